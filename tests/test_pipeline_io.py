@@ -44,5 +44,5 @@ def test_table_escapes_text_and_formats_numbers(tmp_path):
     frame = pd.DataFrame({"name": ["a_b & c"], "value": [1234.5678]})
     text = latex.table_tex(frame, caption="c", label="l", formats={"value": "{:.1f}"})
     assert r"a\_b \& c" in text
-    assert r"\num{1234.6}" in text
+    assert r"& 1234.6 \\" in text
     assert r"\toprule" in text and r"\bottomrule" in text

@@ -11,7 +11,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
+# Student's t quantile from scipy.special: what scipy.stats.t.ppf calls, without the ~1 s import.
+from scipy.special import stdtrit
 
 from lss.errors import SolverError
 
@@ -48,11 +49,11 @@ class PowerLaw:
         log_n = (self.log_a - math.log(undeployed_fraction)) / self.p
         grad = np.array([1.0 / self.p, -log_n / self.p])
         sd = math.sqrt(float(grad @ np.array(self.cov) @ grad))
-        t = stats.t.ppf(0.5 + confidence / 2.0, self.points - 2)
+        t = stdtrit(self.points - 2, 0.5 + confidence / 2.0)
         return math.exp(log_n - t * sd), math.exp(log_n + t * sd)
 
     def p_interval(self, confidence: float) -> tuple[float, float]:
-        t = stats.t.ppf(0.5 + confidence / 2.0, self.points - 2)
+        t = stdtrit(self.points - 2, 0.5 + confidence / 2.0)
         return self.p - t * self.p_se, self.p + t * self.p_se
 
 

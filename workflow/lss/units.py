@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import pint
 
-ureg = pint.UnitRegistry()
+# pint keeps the parsed definitions in the user's cache folder (keyed by their content hash):
+# building the registry then takes ~0.01 s instead of ~0.14 s in every job.
+ureg = pint.UnitRegistry(cache_folder=":auto:")
 Q_ = ureg.Quantity
 
 # Units the sources use that pint does not name the way the sources do.

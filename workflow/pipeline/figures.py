@@ -20,7 +20,9 @@ plt.rcParams.update(
         "grid.alpha": 0.3,
         "font.size": 10,
         "svg.hashsalt": "lss",
-        "pdf.fonttype": 42,
+        # Type 3: matplotlib writes the glyphs itself; Type 42 subsets fonts with fontTools,
+        # which took ~0.4 s of every figure's save.
+        "pdf.fonttype": 3,
     }
 )
 

@@ -42,10 +42,49 @@ def fmt(value, digits: int = 4) -> str:
     return f"{float(value):.{digits}g}"
 
 
+# A number as Python formats it: sign, integer digits, decimals, exponent.
+_NUMBER = re.compile(r"^([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?$")
+
+
+def _grouped(digits: str, from_left: bool) -> str:
+    """Thin spaces between groups of three, as siunitx's group-minimum-digits=5 would set them."""
+    if len(digits) < 5:
+        return digits
+    if from_left:
+        groups = [digits[i : i + 3] for i in range(0, len(digits), 3)]
+    else:
+        head = len(digits) % 3 or 3
+        groups = [digits[:head]] + [digits[i : i + 3] for i in range(head, len(digits), 3)]
+    return r"\,".join(groups)
+
+
+def number_tex(text: str) -> str:
+    """Typeset a formatted number the way ``\\num`` would, without siunitx's parser.
+
+    ``\\num`` cost about 1 s of every pdflatex pass over the report's ~6000 numbers; the same
+    output (math minus, ``\\times 10^{n}`` exponents, thin-space digit groups) written here is
+    free. Text that is not a plain number is escaped and returned as text.
+    """
+    match = _NUMBER.match(str(text).strip())
+    if match is None or not (match[2] or match[3]):
+        return escape(text)
+    sign, whole, decimals, exponent = match.groups()
+    body = _grouped(whole or "0", from_left=False)
+    if decimals:
+        body += "." + _grouped(decimals, from_left=True)
+    if exponent is not None:
+        body = rf"{body}\times10^{{{int(exponent)}}}"
+    if sign == "-":
+        return rf"\ensuremath{{-{body}}}"
+    if sign == "+" or exponent is not None:
+        return rf"\ensuremath{{{sign}{body}}}"
+    return body
+
+
 def write_macros(path: str | os.PathLike, prefix: str, values: Mapping[str, object]) -> None:
     """Write ``\\newcommand{\\<Prefix><Name>}{value}`` lines, sorted, one per value.
 
-    Numbers are typeset with siunitx's ``\\num``; strings are written as given (already LaTeX).
+    Numbers are typeset by :func:`number_tex`; strings are written as given (already LaTeX).
     """
     if not _MACRO_NAME.match(prefix):
         raise ValueError(f"macro prefix {prefix!r} must be letters only")
@@ -54,7 +93,7 @@ def write_macros(path: str | os.PathLike, prefix: str, values: Mapping[str, obje
         if not _MACRO_NAME.match(name):
             raise ValueError(f"macro name {name!r} must be letters only (LaTeX forbids digits)")
         value = values[name]
-        body = value if isinstance(value, str) else rf"\num{{{fmt(value)}}}"
+        body = value if isinstance(value, str) else number_tex(fmt(value))
         lines.append(rf"\newcommand{{\{prefix}{name}}}{{{body}}}")
     atomic_write_text(path, "\n".join(lines) + "\n")
 
@@ -81,7 +120,7 @@ def _number(value, pattern: str) -> str:
             return "--"
     except TypeError:
         pass
-    return rf"\num{{{pattern.format(value)}}}"
+    return number_tex(pattern.format(value))
 
 
 def table_tex(
@@ -98,8 +137,8 @@ def table_tex(
 ) -> str:
     """Return a booktabs table of ``frame`` as LaTeX.
 
-    ``formats`` maps a column to a ``str.format`` pattern (numbers, wrapped in ``\\num``) or to a
-    callable returning LaTeX. ``headers`` maps a column to its LaTeX header.
+    ``formats`` maps a column to a ``str.format`` pattern (numbers, set by :func:`number_tex`) or
+    to a callable returning LaTeX. ``headers`` maps a column to its LaTeX header.
     """
     import pandas as pd
 

@@ -68,6 +68,7 @@ rule provenance:
 rule report:
     input:
         main="paper/report.tex",
+        latexmkrc="paper/latexmkrc",
         sections=[f"paper/sections/{name}.tex" for name in ["introduction", *STAGES]],
         appendices="paper/sections/appendices.tex",
         stages=stage_outputs,
@@ -94,7 +95,7 @@ rule report:
         "if [ ! -e {params.build}/.complete ]; then rm -rf {params.build}; fi; "
         "rm -f {params.build}/.complete; "
         "SOURCE_DATE_EPOCH={params.epoch} FORCE_SOURCE_DATE=1 TZ=UTC "
-        "latexmk -pdf -interaction=nonstopmode -halt-on-error -file-line-error "
+        "latexmk -r {input.latexmkrc} -pdf -interaction=nonstopmode -halt-on-error -file-line-error "
         "-outdir={params.build} {input.main} > {log} 2>&1 "
         "|| {{ tail -n 40 {log} >&2; exit 1; }}; "
         "cp {params.build}/report.pdf {output.pdf}.tmp && mv {output.pdf}.tmp {output.pdf} && "

@@ -9,7 +9,7 @@ from lss import foil_fit, foil_fold, foil_tables
 from lss.units import to_si
 from pipeline import figures
 from pipeline.io import write_csv, write_json
-from pipeline.latex import write_macros, write_table
+from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.scoring import (
     printed_decimal,
     read_published,
@@ -782,7 +782,7 @@ def _source_table(pid: str) -> str:
 
 def _num(value: float, digits: int) -> str:
     """A siunitx number with ``digits`` significant figures, for the prose."""
-    return rf"\num{{{_sig(value, digits)}}}"
+    return number_tex(f"{_sig(value, digits)}")
 
 
 def _sig(value: float, digits: int = 3) -> str:
@@ -924,9 +924,9 @@ def write_outputs(out, cfg, rec, tolerance, scan, model, law, data) -> None:
         "RowsAgree": int(counts[0]),
         "RowsExplained": int(counts[1]),
         "RowsOpen": int(len(derived) - counts[0] - counts[1]),
-        "GravityLow": rf"\num{{{scan['low']:.5f}}}",
-        "GravityHigh": rf"\num{{{scan['high']:.5f}}}",
-        "GravityStandard": rf"\num{{{STANDARD_GRAVITY:.5f}}}",
+        "GravityLow": number_tex(f"{scan['low']:.5f}"),
+        "GravityHigh": number_tex(f"{scan['high']:.5f}"),
+        "GravityStandard": number_tex(f"{STANDARD_GRAVITY:.5f}"),
         "GravityRows": int(scan["rows"]),
         "GravityCovered": int(scan["covered"]),
         "GravityStandardRows": int(scan["standard_rows"]),
@@ -959,10 +959,10 @@ def write_outputs(out, cfg, rec, tolerance, scan, model, law, data) -> None:
         "YoungsGPa": cfg["youngs_modulus_pa"] / 1e9,
         "Thickness": cfg["foil_thickness_m"],
         "FoldSpacing": cfg["fold_spacing_m"],
-        "RefLength": rf"\num{{{cfg['strip_folded_length_m']:.3f}}}",
+        "RefLength": number_tex(f"{cfg['strip_folded_length_m']:.3f}"),
         "RemovedPct": 100.0 * cfg["square_removed_area_fraction"],
         "HingeRatio": _num(model["third_reaches_60_load"] / model["hinge_60_load"], 2),
-        "BThreeRowFourteenPrinted": rf"\num{{{rec.printed['b3-14-eff']}}}",
+        "BThreeRowFourteenPrinted": number_tex(f"{rec.printed['b3-14-eff']}"),
         "BThreeRowFourteenOurs": _num(rec.value("b3-14-eff"), 4),
         "SquareRatioMin": _num(float(law["square_ratio"].min()), 2),
         "SquareRatioMax": _num(float(law["square_ratio"].max()), 2),

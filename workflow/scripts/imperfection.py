@@ -695,7 +695,7 @@ def main(published_path, out, cfg):
 
     # --- macros for the prose
     def num(v, digits=4):
-        return rf"\num{{{latex.fmt(float(v), digits)}}}"
+        return latex.number_tex(f"{latex.fmt(float(v), digits)}")
 
     macros = {
         "Delta": num(delta, 3),
@@ -739,7 +739,7 @@ def main(published_path, out, cfg):
         "SineLargestN": str(largest_n),
         "SineInnerN": ", ".join(str(n) for n in inner_x) if inner_x else "none",
         "SineInnerDetail": " and ".join(
-            rf"$n={n}$ (at $x/L=\num{{{latex.fmt(x_at[n], 3)}}}$)" for n in inner_x
+            rf"$n={n}$ (at $x/L={latex.number_tex(latex.fmt(x_at[n], 3))}$)" for n in inner_x
         )
         or "none",
         "DistClGain": num(100 * (worst_dist[(CL, (0, 1))].error / cl_w.error - 1), 2),

@@ -15,7 +15,7 @@ from lss import pointing as pt
 from lss import pointing_dynamics as dyn
 from pipeline import figures
 from pipeline.io import write_csv, write_json
-from pipeline.latex import write_macros, write_table
+from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.scoring import printed_decimal, read_published, write_ledger, write_reproduced
 
 KM = 1000.0
@@ -986,7 +986,7 @@ def main(snakemake):
         moments[mcols],
         out.moments_tex,
         caption=f"Aerodynamic pitching moment (N m) at {cfg['moment_table_altitude_km']:g} km, "
-        rf"$P_d$ = \num{{{p500:.3g}}} N/m$^2$, exact $C_m$, beside the printed Sec. 3.2 table.",
+        rf"$P_d$ = {number_tex(f'{p500:.3g}')} N/m$^2$, exact $C_m$, beside the printed Sec. 3.2 table.",
         label="tab:pointing-moments",
         headers={
             "f_over_d": "$f/D$",
@@ -1212,9 +1212,9 @@ def main(snakemake):
         "AreaExact": f"{area_exact:.4f}",
         "PropellantMass": f"{mprop:.4f}",
         "Yaw": f"{yaw:.2f}",
-        "Field": rf"\num{{{field:.2e}}}",
-        "FieldEquator": rf"\num{{{field_eq:.2e}}}",
-        "SolarPressure": rf"\num{{{solar_check:.3e}}}",
+        "Field": number_tex(f"{field:.2e}"),
+        "FieldEquator": number_tex(f"{field_eq:.2e}"),
+        "SolarPressure": number_tex(f"{solar_check:.3e}"),
         "AtmosphereMin": f"{pd_table.ratio.min():.1f}",
         "AtmosphereMax": f"{pd_table.ratio.max():.1f}",
         "Shape": shape,
@@ -1225,7 +1225,7 @@ def main(snakemake):
         "PrintedCrossoverB": say("s54_harmonic_over_steady_km"),
         "PrintedAnchor": say("eq68_example"),
         "PrintedAnchorLength": f"{pub('eq69_length') / KM:g}",
-        "PrintedOmegaExample": rf"\num{{{say('eq53_omega2')}}}",
+        "PrintedOmegaExample": number_tex(f"{say('eq53_omega2')}"),
         "PrintedGravity": say("eq19_gravity"),
         "ReferenceAltitude": f"{cfg['example_altitude_km']:g}",
         "AnchorAltitude": f"{cfg['anchor_altitude_km']:g}",

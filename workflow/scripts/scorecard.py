@@ -32,11 +32,11 @@ def breakable(text):
 
 
 def number(value):
-    return "--" if value != value else rf"\num{{{value:.6g}}}"
+    return "--" if value != value else latex.number_tex(f"{value:.6g}")
 
 
 def percent(value):
-    return "--" if value != value else rf"\num{{{100 * value:.3g}}}"
+    return "--" if value != value else latex.number_tex(f"{100 * value:.3g}")
 
 
 latex.write_table(

@@ -18,7 +18,7 @@ from lss.errors import DesignError
 from lss.units import rev_per_hr_to_rad_s, to_si
 from pipeline import figures
 from pipeline.io import read_json, write_csv, write_json
-from pipeline.latex import write_macros, write_table
+from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.scoring import (
     printed_decimal,
     read_published,
@@ -376,14 +376,14 @@ def segment_study(cfg, basis, spin):
 
 
 def num(value, pattern):
-    """A siunitx number with a chosen format (macros whose digits matter)."""
-    return rf"\num{{{pattern.format(value)}}}"
+    """A typeset number with a chosen format (macros whose digits matter)."""
+    return number_tex(f"{pattern.format(value)}")
 
 
 def sci(value, digits):
-    """``value`` in scientific notation with ``digits`` significant digits, as siunitx input."""
+    """``value`` in scientific notation with ``digits`` significant digits, typeset."""
     mantissa, exponent = f"{value:.{digits - 1}e}".split("e")
-    return rf"\num{{{mantissa}e{int(exponent)}}}"
+    return number_tex(f"{mantissa}e{int(exponent)}")
 
 
 def marked_cell(value, printed_value, digits):
@@ -392,9 +392,9 @@ def marked_cell(value, printed_value, digits):
     if value is None or not math.isfinite(value):
         return "--"
     if printed_value is None:
-        return rf"\num{{{value:.{digits}f}}}"
+        return number_tex(f"{value:.{digits}f}")
     places = max(0, -printed_decimal(printed_value).as_tuple().exponent)
-    text = rf"\num{{{value:.{places}f}}}"
+    text = number_tex(f"{value:.{places}f}")
     return text if rounds_to_printed(value, printed_value) else text + r"$^\dagger$"
 
 
@@ -1083,7 +1083,7 @@ def main(snakemake):
         "StickLength": basis.stick_length_m,
         "JointFractionPct": 100 * cfg["joint_mass_fraction_1"],
         "VariantStepPct": 100 * cfg["variant_relative_step_1"],
-        "PrintedRatio": rf"\num{{{printed['s22_specific_stiffness']}}}",
+        "PrintedRatio": number_tex(f"{printed['s22_specific_stiffness']}"),
         "CellsFixedPoint": int(by_name.loc["mass-ratio-fixed_point"].matched)
         if mode != "fixed_point"
         else matched_cells,

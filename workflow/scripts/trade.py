@@ -15,7 +15,7 @@ from lss import trade
 from lss import trade_montecarlo as mc
 from pipeline import figures
 from pipeline.io import read_json, write_csv, write_json
-from pipeline.latex import fmt, write_macros, write_table
+from pipeline.latex import fmt, number_tex, write_macros, write_table
 from pipeline.scoring import write_ledger, write_reproduced
 
 smk = snakemake  # noqa: F821 (injected by Snakemake's script directive)
@@ -79,12 +79,14 @@ def write_mass_table(table, lengths):
     for length in lengths:
         key = f"mass_kg_{length:g}"
         shown[key] = [
-            "--" if math.isnan(m) else rf"\num{{{m:.3g}}}\,{s[:2]}"
+            "--" if math.isnan(m) else rf"{number_tex(f'{m:.3g}')}\,{s[:2]}"
             for m, s in zip(table[key], table[f"shape_{length:g}"], strict=True)
         ]
     columns = ["spin_rate_rev_per_hr", *[f"mass_kg_{length:g}" for length in lengths]]
     headers = {"spin_rate_rev_per_hr": r"$\Omega$ (rev/hr)"}
-    headers |= {f"mass_kg_{length:g}": rf"$2L = \num{{{length:g}}}$ m" for length in lengths}
+    headers |= {
+        f"mass_kg_{length:g}": rf"$2L = {number_tex(f'{length:g}')}$ m" for length in lengths
+    }
     write_table(
         shown,
         out.mass_table_tex,
