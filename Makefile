@@ -4,8 +4,9 @@ PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
 CORES ?= 2
-# Snakemake's default throttle adds a 1 s timer to every run that executes jobs.
-SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --max-jobs-per-timespan 100/0s
+# Snakemake's default job-rate limit (100/1s); the Snakefile stops its timer from busy-looping
+# or holding the process at the end (workflow/pipeline/scheduling.py).
+SNAKEMAKE := $(BIN)/snakemake --cores $(CORES)
 TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-science \
 	texlive-fonts-recommended lmodern
 

@@ -11,10 +11,20 @@ sys.path.insert(0, str(LIBRARY_DIR))
 os.environ.update(
     PYTHONPATH=os.pathsep.join(
         filter(None, [str(LIBRARY_DIR), os.environ.get("PYTHONPATH")])
-    )
+    ),
+    # pint's parsed unit definitions, kept between jobs (lss.units; ~0.13 s a job).
+    LSS_PINT_CACHE=os.environ.get(
+        "LSS_PINT_CACHE", str(ROOT / ".snakemake" / "pint-cache")
+    ),
 )
 
 from pipeline.configcheck import ConfigError, load_config_file, validate
+from pipeline.scheduling import quiet_rate_limiter_timer
+
+# Snakemake's job-rate limiter re-checks the queue on a timer after every scheduling pass: with a
+# zero timespan that is a busy loop (13 CPU-s of a cold build), with the default 1 s the timer
+# holds the finished process for one more second. A daemon timer at the default avoids both.
+quiet_rate_limiter_timer()
 
 # Checked before Snakemake reads it: its own message for a broken file names no file or line.
 CONFIG_FILE = "config/config.yaml"

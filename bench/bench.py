@@ -32,7 +32,7 @@ sys.path.insert(0, str(ROOT))
 
 from tests.workflow_util import IGNORED  # noqa: E402
 
-SNAKEMAKE = [sys.executable, "-m", "snakemake", "--cores", "2", "--max-jobs-per-timespan", "100/0s"]
+SNAKEMAKE = [sys.executable, "-m", "snakemake", "--cores", "2"]
 
 
 def _children_cpu() -> float:

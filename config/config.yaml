@@ -625,9 +625,10 @@ trade:
   # pointing budget: seed 000 ch. 1, minimum spin rate for gyroscopic stiffness (1 rev/hr)
   minimum_spin_rate_rev_per_hr: 1.0
   # jobs: the grid (spin rate x segment length, every imperfection and frequency with each)
-  # is cut into this many contiguous chunks, one job each (assumption: 2 for 2 cores; raise it
-  # on a cluster together with the grid)
-  sweep_chunks: 2
+  # is cut into this many contiguous chunks, one job each (assumption: 1 here, where the
+  # default grid takes 0.3 s and a job's start-up ~1 s; raise it on a cluster with the grid;
+  # the merged tables do not depend on it)
+  sweep_chunks: 1
   # --- phase-error Monte Carlo: element phase errors on the stick's N x N array (seed 003
   # ch. 2 sec. 5, Eq. 65, through lss.phase_array), realisations cut into chunk jobs ---
   monte_carlo_elements_per_side: 10  # seed 003 ch. 2 sec. 5.3 "N >= 10" (assumption: N = 10, as the phase stage)

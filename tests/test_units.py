@@ -43,3 +43,25 @@ def test_quantity_and_registry_are_shared():
 def test_incompatible_units_are_refused():
     with pytest.raises(Exception, match="Cannot convert"):
         units.to_si(1.0, "ft", "kg")
+
+
+def test_registry_cache_is_used_and_a_truncated_cache_is_discarded(tmp_path, monkeypatch):
+    cache = tmp_path / "pint-cache"
+    monkeypatch.setenv("LSS_PINT_CACHE", str(cache))
+    first = units._registry()
+    pickles = sorted(cache.glob("*.pickle"))
+    assert pickles, "pint wrote no cache file"
+    for path in pickles:  # as a job killed while writing would leave them
+        path.write_bytes(path.read_bytes()[:10])
+    again = units._registry()
+    assert not cache.exists() or not any(p.stat().st_size == 10 for p in cache.glob("*.pickle"))
+    for registry in (first, again):
+        assert registry.Quantity(1.0, "ft").to("m").magnitude == pytest.approx(0.3048, rel=1e-15)
+
+
+def test_registry_without_cache_folder_writes_nothing(tmp_path, monkeypatch):
+    monkeypatch.delenv("LSS_PINT_CACHE", raising=False)
+    monkeypatch.chdir(tmp_path)
+    registry = units._registry()
+    assert registry.Quantity(1.0, "inch").to("m").magnitude == pytest.approx(0.0254, rel=1e-15)
+    assert list(tmp_path.iterdir()) == []

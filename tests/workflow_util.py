@@ -47,7 +47,6 @@ def snakemake(
     workdir: Path, *args: str, check: bool = True, cores: int = 2
 ) -> subprocess.CompletedProcess:
     cmd = [sys.executable, "-m", "snakemake", "--cores", str(cores)]
-    cmd += ["--max-jobs-per-timespan", "100/0s"]
     proc = subprocess.run([*cmd, *args], cwd=workdir, capture_output=True, text=True)
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {' '.join(args)} failed:\n{proc.stdout}\n{proc.stderr}")

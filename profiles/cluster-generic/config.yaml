@@ -5,7 +5,6 @@ executor: cluster-generic
 cluster-generic-submit-cmd: "profiles/cluster-generic/submit.sh"
 jobs: 2
 latency-wait: 5
-max-jobs-per-timespan: "100/0s"
 default-resources:
   mem_mb: 1000
   runtime: 10

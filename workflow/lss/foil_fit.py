@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
 # Student's t quantile from scipy.special: what scipy.stats.t.ppf calls, without the ~1 s import.
 from scipy.special import stdtrit
 

@@ -2,11 +2,25 @@
 
 from __future__ import annotations
 
+import os
+import shutil
+
 import pint
 
-# pint keeps the parsed definitions in the user's cache folder (keyed by their content hash):
-# building the registry then takes ~0.01 s instead of ~0.14 s in every job.
-ureg = pint.UnitRegistry(cache_folder=":auto:")
+
+def _registry() -> pint.UnitRegistry:
+    """pint's registry; with LSS_PINT_CACHE set (the Snakefile does), its parsed definitions are
+    kept in that folder, which cuts building it from ~0.14 s to ~0.01 s in every job."""
+    cache = os.environ.get("LSS_PINT_CACHE")
+    if cache:
+        try:
+            return pint.UnitRegistry(cache_folder=cache)
+        except Exception:  # a cache file cut short by a killed job: parse afresh
+            shutil.rmtree(cache, ignore_errors=True)
+    return pint.UnitRegistry()
+
+
+ureg = _registry()
 Q_ = ureg.Quantity
 
 # Units the sources use that pint does not name the way the sources do.

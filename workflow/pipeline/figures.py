@@ -10,12 +10,12 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 
 plt.rcParams.update(
     {
         "figure.figsize": (6.0, 4.0),
         "figure.dpi": 100,
-        "savefig.bbox": "tight",
         "axes.grid": True,
         "grid.alpha": 0.3,
         "font.size": 10,
@@ -38,13 +38,25 @@ def new(*args, **kwargs):
     return plt.subplots(*args, **kwargs)
 
 
+def _tight_bbox(fig):
+    """The figure's tight bounding box (inches, padded), measured with the Agg renderer.
+
+    savefig's own ``bbox_inches="tight"`` finds it by drawing the whole figure once more through
+    the PDF backend, about a fifth of the cost of saving a figure; text extents from Agg differ
+    from the PDF's by far less than the padding.
+    """
+    canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+    renderer = canvas.get_renderer()
+    return fig.get_tightbbox(renderer).padded(plt.rcParams["savefig.pad_inches"])
+
+
 def save(fig, path: str | os.PathLike) -> None:
     """Save ``fig`` to ``path`` (format from the suffix) through a temporary file, then close it."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp{path.suffix}")
     try:
-        fig.savefig(tmp, metadata=_METADATA.get(path.suffix.lower()))
+        fig.savefig(tmp, bbox_inches=_tight_bbox(fig), metadata=_METADATA.get(path.suffix.lower()))
         os.replace(tmp, path)
     finally:
         if tmp.exists():

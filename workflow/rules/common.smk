@@ -4,7 +4,9 @@ from importlib import metadata
 
 # The I/O helpers every script imports: an edit to them re-runs every stage.
 PIPELINE_SOURCES = sorted(
-    str(p.relative_to(ROOT)) for p in (LIBRARY_DIR / "pipeline").glob("*.py")
+    str(p.relative_to(ROOT))
+    for p in (LIBRARY_DIR / "pipeline").glob("*.py")
+    if p.name != "scheduling.py"  # used by the Snakefile itself, not by the jobs
 )
 LSS_BASE_SOURCES = [
     "workflow/lss/__init__.py",
