@@ -273,7 +273,9 @@ def test_error_scales_with_fourth_power_of_length(support, delta, length):
         imp.step_stiffness(ei0, delta, 1.0, length), support, length, load
     )
     w0 = imp.uniform_deflection(support, 1.0) * load * length**4 / ei0
-    assert w0 - float(numeric.deflection_m(np.array([length]))[0]) == pytest.approx(one, rel=1e-10)
+    assert w0 - float(numeric.deflection_m(np.array([length]))[0]) == pytest.approx(
+        one, rel=1e-10, abs=0.0
+    )
 
 
 def test_softer_section_gives_larger_error_than_stiffer():

@@ -76,7 +76,7 @@ def test_density_constant_needs_the_rounded_speed():
 @pytest.mark.parametrize("diameter", [0.02, 0.005, 0.001])
 def test_closed_form_fracture_rate_equals_quadrature(diameter):
     assert met.fracture_rate_numeric(ENV, diameter) == pytest.approx(
-        float(met.fracture_rate(ENV, diameter)), rel=1e-6
+        float(met.fracture_rate(ENV, diameter)), rel=1e-6, abs=0.0
     )
 
 
@@ -98,9 +98,9 @@ def test_ratio_is_below_one_for_steep_spectra_and_reduces_to_the_source(gamma, a
 def test_rate_scales_with_length_and_diameter_power():
     r1 = float(met.fracture_rate(ENV, 0.004, 10.0))
     r2 = float(met.fracture_rate(ENV, 0.004, 20.0))
-    assert r2 == pytest.approx(2 * r1)
+    assert r2 == pytest.approx(2 * r1, rel=1e-6, abs=0.0)
     r3 = float(met.fracture_rate(ENV, 0.008, 10.0))
-    assert r3 / r1 == pytest.approx(2 ** (1 - ENV.gamma / ENV.mass_exponent))
+    assert r3 / r1 == pytest.approx(2 ** (1 - ENV.gamma / ENV.mass_exponent), rel=1e-6, abs=0.0)
 
 
 def test_worked_probabilities():
@@ -113,7 +113,7 @@ def test_worked_probabilities():
 
 def test_probability_limits():
     assert float(met.fracture_probability(0.0)) == 0.0
-    assert float(met.fracture_probability(1e-9)) == pytest.approx(1e-9)
+    assert float(met.fracture_probability(1e-9)) == pytest.approx(1e-9, rel=1e-6, abs=0.0)
     assert float(met.fracture_probability(50.0)) == pytest.approx(1.0)
 
 

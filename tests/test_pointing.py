@@ -274,7 +274,9 @@ def test_thermal_table_with_spherical_rim(fd, tag):
         pt.strain_per_pointing_error(fd, "sphere"), printed(f"appA_ratio_{tag}")
     )
     exact = pt.thermal_pointing_error_exact(fd, 1e-6, "sphere")
-    assert exact == pytest.approx(1e-6 / pt.strain_per_pointing_error(fd, "sphere"), rel=1e-9)
+    assert exact == pytest.approx(
+        1e-6 / pt.strain_per_pointing_error(fd, "sphere"), rel=1e-9, abs=0.0
+    )
 
 
 def test_paraboloid_rim_misses_the_first_thermal_entry():

@@ -385,12 +385,14 @@ def test_the_printed_reading_of_eq_4_2_has_the_printed_coefficients(column):
     p, length, e, a = spec.load_n, spec.length_m, spec.youngs_modulus_pa, spec.imperfection_m
     tan = math.tan(phi)
     scale = 4.0 * length * p / (3.0 * math.pi**3 * e * b)
-    assert float(c2) == pytest.approx(-2.0 * b**2 * p * tan**2 / (math.pi**3 * e), rel=1e-13)
+    assert float(c2) == pytest.approx(
+        -2.0 * b**2 * p * tan**2 / (math.pi**3 * e), rel=1e-13, abs=0.0
+    )
     assert float(c1) == pytest.approx(
-        -scale * (length / b + 2.0 * b * a * math.sqrt(3.0) * tan), rel=1e-13
+        -scale * (length / b + 2.0 * b * a * math.sqrt(3.0) * tan), rel=1e-13, abs=0.0
     )
     assert float(c0) == pytest.approx(
-        (2.0 / 3.0) * (p * length * tan / (math.pi**3 * e)) ** 2, rel=1e-13
+        (2.0 / 3.0) * (p * length * tan / (math.pi**3 * e)) ** 2, rel=1e-13, abs=0.0
     )
     with pytest.raises(ValueError, match=r"unknown reading of Eq 4\.2: 'typed'"):
         truss.longeron_cubic(spec, b, phi, reading="typed")
