@@ -102,3 +102,50 @@ def test_rounds_to_printed_takes_numpy_scalars():
     import numpy as np
 
     assert scoring.rounds_to_printed(np.float64(6.4524), "6.452")
+
+
+def test_bounds_are_scored_by_their_side():
+    published = _published(
+        [
+            ["above", "003", "T", "x", "dB", ">30", "", ""],
+            ["below", "003", "T", "x", "dB", "<0.5", "", ""],
+            ["short", "003", "T", "x", "dB", ">30", "", ""],
+            ["edge", "003", "T", "x", "dB", ">30", "", ""],
+            ["noted", "003", "T", "x", "dB", "> 30", "", ""],
+            ["nan", "003", "T", "x", "dB", ">30", "", ""],
+        ]
+    )
+    reproduced = pd.DataFrame(
+        [
+            ["above", 36.0, "", ""],
+            ["below", 0.49, "", ""],
+            ["short", 29.9, "", ""],
+            ["edge", 30.0, "", ""],  # 'more than 30': 30 itself does not meet it
+            ["noted", 12.0, "weak", ""],
+            ["nan", math.nan, "", ""],
+        ],
+        columns=scoring.REPRODUCED_COLUMNS,
+    )
+    card = scoring.score(published, reproduced, ["weak"], "demo").set_index("id")
+    assert card["status"].to_dict() == {
+        "above": "match",
+        "below": "match",
+        "short": "mismatch",
+        "edge": "mismatch",
+        "noted": "explained",
+        "nan": "mismatch",
+    }
+    assert "meets the printed bound >30" in card.loc["above", "note"]
+    assert math.isclose(card.loc["above", "rel_error"], 6.0 / 30.0)
+
+
+def test_a_bound_is_read_as_its_limit_and_takes_no_tolerance(tmp_path):
+    assert scoring.printed_decimal(">30") == scoring.printed_decimal("30")
+    assert scoring.printed_bound(" <2.5") == "<" and scoring.printed_bound("30") is None
+    assert not scoring.satisfies_bound(math.inf, ">30")
+    path = tmp_path / "p.csv"
+    path.write_text(",".join(scoring.PUBLISHED_COLUMNS) + "\na,000,T,x,m,>1.0,0.1,why\n")
+    with pytest.raises(ValueError, match="takes no tolerance"):
+        scoring.read_published(path)
+    with pytest.raises(ValueError, match="not a number"):
+        scoring.printed_decimal(">")

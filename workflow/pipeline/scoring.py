@@ -91,15 +91,35 @@ def read_published(path: str | os.PathLike) -> pd.DataFrame:
         printed_decimal(row["published"])  # fail early on an unreadable printed value
         if row["tolerance"] and not row["tolerance_reason"].strip():
             raise ValueError(f"{path}: row {row['id']} has a tolerance without a reason")
+        if row["tolerance"] and printed_bound(row["published"]) is not None:
+            raise ValueError(f"{path}: row {row['id']} is a bound; a bound takes no tolerance")
     return frame
 
 
+def printed_bound(printed: str) -> str | None:
+    """``">"`` or ``"<"`` when the source states a bound ("more than 30 dB" is written >30)."""
+    head = str(printed).strip()[:1]
+    return head if head in ("<", ">") else None
+
+
 def printed_decimal(printed: str) -> Decimal:
-    """The published value as a Decimal, keeping the printed digits (commas dropped)."""
+    """The published value (of a bound: its limit) as a Decimal, keeping the printed digits."""
+    text = str(printed).replace(",", "").strip()
+    if printed_bound(text) is not None:
+        text = text[1:].strip()
     try:
-        return Decimal(str(printed).replace(",", "").strip())
+        return Decimal(text)
     except InvalidOperation as exc:
         raise ValueError(f"published value {printed!r} is not a number") from exc
+
+
+def satisfies_bound(reproduced: float, printed: str) -> bool:
+    """True when ``reproduced`` lies strictly on the stated side of a printed bound."""
+    reproduced = float(reproduced)
+    if not math.isfinite(reproduced):
+        return False
+    limit = float(printed_decimal(printed))
+    return reproduced > limit if printed_bound(printed) == ">" else reproduced < limit
 
 
 def rounds_to_printed(reproduced: float, printed: str) -> bool:
@@ -144,10 +164,9 @@ def score(
         tolerance = float(pub["tolerance"]) if pub["tolerance"] else None
         ledger = "" if pd.isna(rep["ledger"]) else str(rep["ledger"])
         note = "" if pd.isna(rep["note"]) else str(rep["note"])
-        if rounds_to_printed(got, printed):
-            status, why = "match", "rounds to the printed digits"
-        elif tolerance is not None and math.isfinite(rel) and abs(rel) <= tolerance:
-            status, why = "match", f"within {tolerance:g}: {pub['tolerance_reason']}"
+        matched = _match(got, printed, rel, tolerance, pub["tolerance_reason"])
+        if matched:
+            status, why = "match", matched
         elif ledger and ledger in known_ledger:
             status, why = "explained", f"see ledger {ledger}"
         elif ledger:
@@ -156,6 +175,17 @@ def score(
             status, why = "mismatch", "no explanation"
         rows.append(row | _verdict(got, rel, status, ledger, "; ".join(filter(None, [note, why]))))
     return pd.DataFrame.from_records(rows, columns=SCORECARD_COLUMNS)
+
+
+def _match(got: float, printed: str, rel: float, tolerance, reason: str) -> str:
+    """Why ``got`` reproduces the printed value, or "" when it does not."""
+    if printed_bound(printed) is not None:
+        return f"meets the printed bound {printed}" if satisfies_bound(got, printed) else ""
+    if rounds_to_printed(got, printed):
+        return "rounds to the printed digits"
+    if tolerance is not None and math.isfinite(rel) and abs(rel) <= tolerance:
+        return f"within {tolerance:g}: {reason}"
+    return ""
 
 
 def _verdict(got, rel, status, ledger, note):
