@@ -363,3 +363,14 @@ def test_numbers_are_typeset_like_siunitx_num(text, expected):
 @pytest.mark.parametrize("text", ["--", "nan", "inf", "a_b", "1.2.3", "e5", "", "-"])
 def test_text_that_is_not_a_number_is_escaped_not_typeset(text):
     assert latex.number_tex(text) == latex.escape(text)
+
+
+def test_written_files_get_the_mode_a_plain_open_would_give(tmp_path):
+    old = os.umask(0o022)
+    try:
+        io.atomic_write_text(tmp_path / "a.txt", "x\n")
+        (tmp_path / "b.txt").write_text("x\n")
+    finally:
+        os.umask(old)
+    mode = (tmp_path / "a.txt").stat().st_mode & 0o777
+    assert mode == 0o644 == (tmp_path / "b.txt").stat().st_mode & 0o777

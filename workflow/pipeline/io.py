@@ -16,6 +16,12 @@ if TYPE_CHECKING:  # pandas only for the annotation: JSON-only jobs skip its 0.4
 FLOAT_FORMAT = "%.10g"
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:
     """Write ``text`` to ``path`` through a temporary file, so a crash never leaves half a file."""
     path = Path(path)
@@ -24,6 +30,8 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> None:
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
             handle.write(text)
+            # mkstemp makes the file private (0600); give it the mode open() would have.
+            os.chmod(handle.fileno(), 0o666 & ~_umask())
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
