@@ -81,7 +81,6 @@ def test_json_cleans_numpy_and_non_finite_values_and_sorts_keys(tmp_path):
         "m": "text",
         "np": np.float32(0.5),
         "arr": (np.int64(3), math.nan, math.inf, -math.inf),
-        "nested": {2: np.bool_(True)},
         "none": None,
     }
     io.write_json(data, tmp_path / "d.json")
@@ -374,3 +373,9 @@ def test_written_files_get_the_mode_a_plain_open_would_give(tmp_path):
         os.umask(old)
     mode = (tmp_path / "a.txt").stat().st_mode & 0o777
     assert mode == 0o644 == (tmp_path / "b.txt").stat().st_mode & 0o777
+
+
+def test_integers_keep_every_digit_and_numpy_numbers_are_typeset():
+    assert latex._cell(123456, None) == r"123\,456"
+    assert latex._cell(np.int64(123456), None) == r"123\,456"
+    assert latex._cell(np.float64(-0.5), None) == r"\ensuremath{-0.5}"

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import numbers
 import os
 import re
 from collections.abc import Callable, Mapping, Sequence
@@ -103,7 +104,9 @@ def _cell(value, formatter) -> str:
         return formatter(value) if callable(formatter) else _number(value, formatter)
     if isinstance(value, bool):
         return "yes" if value else "no"
-    if isinstance(value, (int, float)) and not isinstance(value, bool):
+    if isinstance(value, numbers.Integral):  # numpy integers too; bool was handled above
+        return _number(value, "{:d}")
+    if isinstance(value, numbers.Real):
         return _number(value, "{:.4g}")
     if value is None or (isinstance(value, float) and math.isnan(value)):
         return "--"
