@@ -81,6 +81,7 @@ def test_json_cleans_numpy_and_non_finite_values_and_sorts_keys(tmp_path):
         "m": "text",
         "np": np.float32(0.5),
         "arr": (np.int64(3), math.nan, math.inf, -math.inf),
+        "nested": {2: np.bool_(True)},
         "none": None,
     }
     io.write_json(data, tmp_path / "d.json")
