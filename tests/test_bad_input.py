@@ -394,8 +394,13 @@ def test_broken_yaml_message_carries_the_parsers_reason(tmp_path):
     path.write_text("a: [1, 2\n")
     with pytest.raises(configcheck.ConfigError) as caught:
         configcheck.load_config_file(path)
-    assert str(caught.value).endswith(
-        "at line 2, column 1: expected ',' or ']', but got '<stream end>'"
+    # libyaml's wording ("did not find expected ...") or PyYAML's ("expected ..., but got ...").
+    message = str(caught.value)
+    assert "is not valid YAML at line 2, column 1: " in message
+    assert (
+        message.split("column 1: ", 1)[1]
+        .rstrip()
+        .startswith(("did not find expected ',' or ']'", "expected ',' or ']'"))
     )
 
 

@@ -13,6 +13,10 @@ from pathlib import Path
 import jsonschema
 import yaml
 
+# libyaml's safe loader when PyYAML has it: ten times faster than the pure-Python one, which
+# costs every Snakemake start 0.1 s on the config and its schema files.
+SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 
 class ConfigError(ValueError):
     """The configuration breaks the schema; the message lists every violation."""
@@ -28,7 +32,7 @@ def load_config_file(path: str | Path) -> dict:
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError(f"cannot read configuration file {path}: {exc}") from exc
     try:
-        data = yaml.safe_load(text)
+        data = yaml.load(text, Loader=SAFE_LOADER)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
@@ -48,7 +52,7 @@ def load_schema(path: str | Path) -> dict:
     to its own ``#/...`` definitions (which would dangle once the file is embedded)."""
     path = Path(path)
     with open(path, encoding="utf-8") as handle:
-        schema = yaml.safe_load(handle)
+        schema = yaml.load(handle, Loader=SAFE_LOADER)
     return _inline(schema, path.parent, schema)
 
 
