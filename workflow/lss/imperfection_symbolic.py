@@ -111,7 +111,8 @@ def sine_first_order_deflection() -> sp.Expr:
     m1 = sp.integrate(s * moment, (X, 0, 1))
     curvature = m1 - s * moment
     slope = sp.integrate(curvature.subs(X, xi), (xi, 0, X))
-    return sp.simplify(sp.integrate(slope.subs(X, xi), (xi, 0, X)))
+    # Left unsimplified: it is only evaluated, and simplify() took 0.6 s of the stage.
+    return sp.integrate(slope.subs(X, xi), (xi, 0, X))
 
 
 # ---------------------------------------------------------------------------------------------
