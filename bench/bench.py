@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import copy
 import json
+import re
 import resource
 import shutil
 import statistics
@@ -40,14 +41,19 @@ def _children_cpu() -> float:
     return usage.ru_utime + usage.ru_stime
 
 
-def run(workdir: Path, *args: str) -> tuple[float, float]:
-    """(wall, cpu) seconds of one Snakemake invocation."""
+JOB_LINE = re.compile(r"^\s*(localrule|rule) (\w+):", re.MULTILINE)
+
+
+def run(workdir: Path, *args: str, jobs: list | None = None) -> tuple[float, float]:
+    """(wall, cpu) seconds of one Snakemake invocation; the rules it ran go into ``jobs``."""
     cpu = _children_cpu()
     start = time.perf_counter()
     proc = subprocess.run([*SNAKEMAKE, *args], cwd=workdir, capture_output=True, text=True)
     elapsed = time.perf_counter() - start
     if proc.returncode != 0:
         raise SystemExit(f"snakemake {' '.join(args)} failed:\n{proc.stderr[-3000:]}")
+    if jobs is not None:
+        jobs[:] = sorted({name for _, name in JOB_LINE.findall(proc.stderr)} - {"all"})
     return elapsed, _children_cpu() - cpu
 
 
@@ -89,6 +95,7 @@ def builds(args) -> None:
         config = yaml.safe_load((work / "config" / "config.yaml").read_text())
         params = args.param or [default_param(config)]
         samples = {"cold": [], "noop": [], **{f"one_param:{p}": [] for p in params}}
+        rerun = {p: [] for p in params}
         loads = []
         for i in range(args.runs):
             shutil.rmtree(work / "results", ignore_errors=True)
@@ -103,7 +110,9 @@ def builds(args) -> None:
                 changed[stage][key] = config[stage][key] * (1.0 + 1e-3 * (i + 1))
                 override = work / "bench-override.yaml"
                 override.write_text(yaml.safe_dump(changed, sort_keys=False))
-                samples[f"one_param:{param}"].append(run(work, "--configfile", str(override)))
+                samples[f"one_param:{param}"].append(
+                    run(work, "--configfile", str(override), jobs=rerun[param])
+                )
                 run(work)  # back to the shipped configuration for the next parameter
 
     def median(kind, index):
@@ -116,6 +125,7 @@ def builds(args) -> None:
         "median_cpu_s": {kind: median(kind, 1) for kind in samples},
         "samples": {kind: [{"wall_s": w, "cpu_s": c} for w, c in s] for kind, s in samples.items()},
         "cold_job_costs": costs,
+        "one_param_reruns": rerun,
     }
     (ROOT / "bench" / "results.json").write_text(
         json.dumps(results, indent=2, sort_keys=True) + "\n"
@@ -124,6 +134,9 @@ def builds(args) -> None:
     print("| build | median wall (s) | median CPU (s) |\n|---|---|---|")
     for kind in samples:
         print(f"| {kind} | {median(kind, 0):.1f} | {median(kind, 1):.1f} |")
+    print("\n| parameter | jobs re-run |\n|---|---|")
+    for param, names in rerun.items():
+        print(f"| `{param}` | {len(names)}: {', '.join(names)} |")
     print("\n| job (cold build) | wall (s) | CPU (s) |\n|---|---|---|")
     for name, cost in costs.items():
         print(f"| {name} | {cost['wall_s']:.2f} | {cost['cpu_s']:.2f} |")

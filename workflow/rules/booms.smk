@@ -29,6 +29,8 @@ rule booms:
         "results/logs/booms.log",
     benchmark:
         "results/benchmarks/booms.tsv"
+    # a long job with no upstream: start it early so that it does not end the build
+    priority: 20
     conda:
         "../envs/pipeline.yaml"
     params:

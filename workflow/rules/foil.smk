@@ -40,6 +40,8 @@ rule foil:
         "results/logs/foil.log",
     benchmark:
         "results/benchmarks/foil.tsv"
+    # a long job with no upstream: start it early so that it does not end the build
+    priority: 20
     conda:
         "../envs/pipeline.yaml"
     params:

@@ -38,6 +38,8 @@ rule imperfection:
         "results/logs/imperfection.log",
     benchmark:
         "results/benchmarks/imperfection.tsv"
+    # a long job with no upstream: start it early so that it does not end the build
+    priority: 20
     conda:
         "../envs/pipeline.yaml"
     params:

@@ -29,6 +29,8 @@ rule loads:
         "results/logs/loads.log",
     benchmark:
         "results/benchmarks/loads.tsv"
+    # on the chain sizing -> spin -> loads -> members -> (vibration, meteoroids): first
+    priority: 30
     conda:
         "../envs/pipeline.yaml"
     params:

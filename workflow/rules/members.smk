@@ -32,6 +32,8 @@ rule members:
         "results/logs/members.log",
     benchmark:
         "results/benchmarks/members.tsv"
+    # on the chain sizing -> spin -> loads -> members -> (vibration, meteoroids): first
+    priority: 30
     conda:
         "../envs/pipeline.yaml"
     params:

@@ -28,6 +28,8 @@ rule meteoroids:
         "results/logs/meteoroids.log",
     benchmark:
         "results/benchmarks/meteoroids.tsv"
+    # waits on the chain; start it as soon as it is ready
+    priority: 10
     conda:
         "../envs/pipeline.yaml"
     params:

@@ -42,6 +42,8 @@ rule phase:
         "results/logs/phase.log",
     benchmark:
         "results/benchmarks/phase.tsv"
+    # a long job with no upstream: start it early so that it does not end the build
+    priority: 20
     conda:
         "../envs/pipeline.yaml"
     params:

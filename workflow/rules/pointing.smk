@@ -39,6 +39,8 @@ rule pointing:
         "results/logs/pointing.log",
     benchmark:
         "results/benchmarks/pointing.tsv"
+    # a long job with no upstream: start it early so that it does not end the build
+    priority: 20
     conda:
         "../envs/pipeline.yaml"
     params:

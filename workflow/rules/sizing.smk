@@ -32,6 +32,8 @@ rule sizing:
         "results/logs/sizing.log",
     benchmark:
         "results/benchmarks/sizing.tsv"
+    # on the chain sizing -> spin -> loads -> members -> (vibration, meteoroids): first
+    priority: 30
     conda:
         "../envs/pipeline.yaml"
     params:

@@ -53,6 +53,8 @@ rule spin:
         "results/logs/spin.log",
     benchmark:
         "results/benchmarks/spin.tsv"
+    # on the chain sizing -> spin -> loads -> members -> (vibration, meteoroids): first
+    priority: 30
     conda:
         "../envs/pipeline.yaml"
     params:

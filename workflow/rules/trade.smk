@@ -18,6 +18,8 @@ rule trade_sweep_chunk:
         "results/benchmarks/trade_sweep_chunk_{chunk}.tsv"
     wildcard_constraints:
         chunk=r"\d+",
+    # waits on the chain; start it as soon as it is ready
+    priority: 10
     conda:
         "../envs/pipeline.yaml"
     threads: 1

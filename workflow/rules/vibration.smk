@@ -41,6 +41,8 @@ rule vibration:
         "results/logs/vibration.log",
     benchmark:
         "results/benchmarks/vibration.tsv"
+    # waits on the chain; start it as soon as it is ready
+    priority: 10
     conda:
         "../envs/pipeline.yaml"
     threads: 1
