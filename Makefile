@@ -59,8 +59,13 @@ format: venv
 	$(BIN)/ruff check --fix workflow tests bench
 	$(BIN)/snakefmt Snakefile workflow/rules
 
+# Cold, no-op and one-parameter builds (medians of 3); the parameters span a leaf of each kind and
+# the root of the longest chain (sizing). The README's Speed tables come from this.
+BENCH_PARAMS := booms.length_ft sizing.wave_frequency_hz members.cord_safety_factor_1 \
+	meteoroids.mission_life_years foil.yield_stress_pa phase.requirement_sidelobe_db \
+	pointing.mission_years
 bench: venv tex
-	$(BIN)/python bench/bench.py
+	$(BIN)/python bench/bench.py --runs 3 $(addprefix --param ,$(BENCH_PARAMS))
 
 # The design sweep alone, cut into 1..16 jobs: per-job overhead and jobs per second.
 bench-scale: venv
