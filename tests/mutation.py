@@ -52,6 +52,20 @@ TARGETS = {
     ),
     "meteoroids": (["lss/meteoroids.py"], ["tests/test_meteoroids.py"]),
     "foil_fold": (["lss/foil_fold.py"], ["tests/test_foil.py", "tests/test_foil_fold_contract.py"]),
+    # session 2: booms ... pointing_dynamics
+    "booms": (
+        ["lss/booms.py"],
+        ["tests/test_booms.py", "tests/test_booms_contract.py", "tests/test_solver_failures.py"],
+    ),
+    "booms_stability": (
+        ["lss/booms_stability.py"],
+        ["tests/test_booms.py", "tests/test_booms_stability_contract.py"],
+    ),
+    "phase_aperture": (["lss/phase_aperture.py"], ["tests/test_phase.py"]),
+    "phase_array": (["lss/phase_array.py"], ["tests/test_phase.py"]),
+    "phase_random": (["lss/phase_random.py"], ["tests/test_phase.py"]),
+    "pointing": (["lss/pointing.py"], ["tests/test_pointing.py"]),
+    "pointing_dynamics": (["lss/pointing_dynamics.py"], ["tests/test_pointing.py"]),
 }
 
 PYPROJECT = """\

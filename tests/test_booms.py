@@ -71,6 +71,18 @@ def solved(name: str) -> booms_study.CaseResult:
     return booms_study.solve_case(design(), case(name), SETTINGS)
 
 
+@pytest.fixture(autouse=True, scope="module")
+def _solve_afresh_in_each_session():
+    """Drop the cached solutions when this module starts.
+
+    A process that runs the tests more than once (mutmut forks every mutant from the process
+    that ran the suite first) would otherwise keep solutions from an earlier run, and a change
+    to the library would go unseen.
+    """
+    solved.cache_clear()
+    yield
+
+
 def theta1():
     return design().half_angle_rad
 
