@@ -61,9 +61,18 @@ TARGETS = {
         ["lss/booms_stability.py"],
         ["tests/test_booms.py", "tests/test_booms_stability_contract.py"],
     ),
-    "phase_aperture": (["lss/phase_aperture.py"], ["tests/test_phase.py"]),
-    "phase_array": (["lss/phase_array.py"], ["tests/test_phase.py"]),
-    "phase_random": (["lss/phase_random.py"], ["tests/test_phase.py"]),
+    "phase_aperture": (
+        ["lss/phase_aperture.py"],
+        ["tests/test_phase.py", "tests/test_phase_contract.py"],
+    ),
+    "phase_array": (
+        ["lss/phase_array.py"],
+        ["tests/test_phase.py", "tests/test_phase_contract.py"],
+    ),
+    "phase_random": (
+        ["lss/phase_random.py"],
+        ["tests/test_phase.py", "tests/test_phase_contract.py"],
+    ),
     "pointing": (["lss/pointing.py"], ["tests/test_pointing.py"]),
     "pointing_dynamics": (["lss/pointing_dynamics.py"], ["tests/test_pointing.py"]),
 }
