@@ -73,8 +73,14 @@ TARGETS = {
         ["lss/phase_random.py"],
         ["tests/test_phase.py", "tests/test_phase_contract.py"],
     ),
-    "pointing": (["lss/pointing.py"], ["tests/test_pointing.py"]),
-    "pointing_dynamics": (["lss/pointing_dynamics.py"], ["tests/test_pointing.py"]),
+    "pointing": (
+        ["lss/pointing.py"],
+        ["tests/test_pointing.py", "tests/test_pointing_contract.py"],
+    ),
+    "pointing_dynamics": (
+        ["lss/pointing_dynamics.py"],
+        ["tests/test_pointing.py", "tests/test_pointing_contract.py"],
+    ),
 }
 
 PYPROJECT = """\
