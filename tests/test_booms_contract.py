@@ -90,6 +90,9 @@ def test_root_reaction_balances_the_tidal_load_on_the_deflected_boom(theta0):
     scale = math.hypot(*applied)
     assert abs(root[0] - applied[0]) < 1.0e-7 * scale
     assert abs(root[1] - applied[1]) < 1.0e-7 * scale
+    # and the sum of moments about the root: with M' = -V and F' = -f, M(0) = -int r x f ds
+    moment = -integrate.simpson(sol.x_m * fy - sol.y_m * fx, x=sol.s_m)
+    assert sol.moment_n_m[0] == pytest.approx(moment, rel=1.0e-7)
     # and the exact field really bends this boom differently from the expanded one
     linear = booms.solve_boom(STIFF, replace(NEAR, field="linear"), theta0)
     assert math.dist(sol.tip, linear.tip) > 0.5
@@ -174,8 +177,15 @@ def test_one_continuation_step_is_allowed_and_none_is_refused():
     one = booms.solve_boom(BOOM, ORBIT, THETA0, continuation_steps=1)
     assert one.continuation_steps == 1
     assert math.dist(one.tip, booms.solve_boom(BOOM, ORBIT, THETA0).tip) < 1.0e-6
-    with pytest.raises(ValueError, match="continuation_steps must be at least 1"):
+    with pytest.raises(ValueError, match=r"^continuation_steps must be at least 1$"):
         booms.solve_boom(BOOM, ORBIT, THETA0, continuation_steps=0)
+
+
+def test_the_initial_mesh_has_the_requested_nodes():
+    # a loose tolerance is met on the initial mesh itself, which then comes back unchanged
+    for nodes in (11, 21):
+        sol = booms.solve_boom(BOOM, ORBIT, THETA0, nodes=nodes, tolerance=1.0e-3)
+        assert sol.nodes == nodes
 
 
 def test_a_tight_tolerance_is_met_with_a_mesh_finer_than_scipys_default_limit():

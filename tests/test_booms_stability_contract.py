@@ -12,9 +12,11 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from scipy import optimize
 
 from lss import booms
 from lss import booms_stability as bs
+from lss.errors import SolverError
 
 BOOM = booms.Boom(
     length_m=228.6,
@@ -149,7 +151,7 @@ def test_equilibrium_stiffness_and_oscillation_frequencies():
     forces = _expected_forces(BOOM, NEAR, THETA0, phi)
     assert np.max(np.abs(forces)) < 1.0e-6 * BOOM.bending_stiffness_n_m2 / h
     recomputed = np.max(np.abs(bs.generalized_forces(BOOM, NEAR, THETA0, phi))) * h
-    assert chain.residual == pytest.approx(recomputed / BOOM.bending_stiffness_n_m2, abs=1e-15)
+    assert chain.residual == pytest.approx(recomputed / BOOM.bending_stiffness_n_m2, rel=1e-12)
     assert isinstance(chain.residual, float) and chain.residual < 1.0e-10
     # joints: the explicit walk along the links
     _, tip = _midpoints(phi, h)
@@ -166,25 +168,31 @@ def test_equilibrium_stiffness_and_oscillation_frequencies():
     assert chain.lowest_frequency_ratio == pytest.approx(math.sqrt(expected[0]), rel=1e-4)
 
 
+# thirty times the sun's pressure and ten times its heating: the non-conservative loads then
+# make the spectrum visibly lopsided (growth rates up to a tenth of the orbit rate)
+SUNNY = replace(ORBIT, solar_pressure_pa=30 * ORBIT.solar_pressure_pa, delta_t_max_k=11.1111)
+
+
 def test_gyroscopic_exponents_and_their_summary():
-    chain = bs.chain_equilibrium(BOOM, ORBIT, THETA0, 6)
+    chain = bs.chain_equilibrium(BOOM, SUNNY, THETA0, 6)
     phi = chain.link_angles_rad
     h = BOOM.length_m / 6
-    stiffness = _stiffness(ORBIT, phi)
+    stiffness = _stiffness(SUNNY, phi)
     jac = _midpoint_jacobian(phi, h)
     m = BOOM.mass_per_length_kg_per_m * h
     mass = m * np.einsum("ick,icl->kl", jac, jac)
     z_cross = np.stack([-jac[:, 1, :], jac[:, 0, :]], axis=1)
-    coriolis = 2.0 * ORBIT.orbit_rate_rad_s * m * np.einsum("ick,icl->kl", jac, z_cross)
+    coriolis = 2.0 * SUNNY.orbit_rate_rad_s * m * np.einsum("ick,icl->kl", jac, z_cross)
     # M q'' + G q' + K q = 0 with q = e^{s t}: det(s^2 M + s G + K) = 0 at each exponent
-    got = bs.gyroscopic_exponents(BOOM, ORBIT, THETA0, chain)
+    got = bs.gyroscopic_exponents(BOOM, SUNNY, THETA0, chain)
     assert got.size == 12
     for s_over_w in got:
-        s = s_over_w * ORBIT.orbit_rate_rad_s
+        s = s_over_w * SUNNY.orbit_rate_rad_s
         matrix = np.linalg.solve(mass, s * s * mass + s * coriolis + stiffness)
         singular = np.linalg.svd(matrix, compute_uv=False)
         assert singular[-1] < 1e-5 * singular[0]
-    summary = bs.gyroscopic_stability(BOOM, ORBIT, THETA0, chain)
+    assert np.max(got.real) > 0.09 > 0.06 > -np.min(got.real)  # not symmetric about Re s = 0
+    summary = bs.gyroscopic_stability(BOOM, SUNNY, THETA0, chain)
     worst = got[np.argmax(got.real)]
     assert summary.max_growth_ratio == worst.real
     assert summary.growing_frequency_ratio == abs(worst.imag)
@@ -193,6 +201,15 @@ def test_gyroscopic_exponents_and_their_summary():
     growing = upper[upper.real > 0]
     needed = np.max(growing.real / growing.imag) if growing.size else 0.0
     assert summary.damping_ratio_needed == needed
+
+
+def test_chain_that_cannot_reach_equilibrium_names_its_inputs():
+    strong = replace(ORBIT, solar_pressure_pa=100 * ORBIT.solar_pressure_pa, delta_t_max_k=33.3)
+    with pytest.raises(SolverError) as caught:
+        bs.chain_equilibrium(BOOM, strong, THETA0, 6)
+    text = str(caught.value)
+    assert "rigid-link chain equilibrium (6 links) did not converge" in text
+    assert "theta0=22.5 deg, alpha=90 deg, residual=" in text
 
 
 def test_stability_flags_of_hand_made_spectra():
@@ -221,8 +238,9 @@ def test_search_finds_the_distinct_equilibria_of_a_soft_boom():
     h = soft.length_m / 10
     for eq in found.equilibria:
         forces = bs.generalized_forces(soft, ORBIT, THETA0, eq.link_angles_rad)
-        assert np.max(np.abs(forces)) < 1e-8 * soft.bending_stiffness_n_m2 / h
+        assert np.max(np.abs(forces)) < 1e-9 * soft.bending_stiffness_n_m2 / h
         assert eq.x_m.size == 11 and eq.link_angles_rad.size == 10
+        assert eq.residual == 0.0
     stable = [eq for eq in found.equilibria if eq.stable]
     assert len(stable) == 1
     near_straight = bs.chain_equilibrium(soft, ORBIT, THETA0, 10)
@@ -233,3 +251,18 @@ def test_search_finds_the_distinct_equilibria_of_a_soft_boom():
     one = bs.search_equilibria(soft, ORBIT, THETA0, 10, (0.0,), (0.0,), 1.0)
     assert (one.starts, one.converged, len(one.equilibria)) == (1, 1, 1)
     assert one.equilibria[0].tip == pytest.approx(near_straight.tip, abs=1e-6)
+    # each start is theta0 + c s/l + b (s/l)^2 at the link midpoints, followed by Newton
+    mid = (np.arange(10) + 0.5) / 10
+    for curl, bend in ((-6.0, 0.0), (3.0, -3.0), (6.0, 3.0), (-3.0, 3.0)):
+        single = bs.search_equilibria(soft, ORBIT, THETA0, 10, (curl,), (bend,), 1.0)
+        newton = optimize.root(
+            lambda p: (
+                bs.generalized_forces(soft, ORBIT, THETA0, p) / (soft.bending_stiffness_n_m2 / h)
+            ),
+            THETA0 + curl * mid + bend * mid**2,
+            method="hybr",
+        )
+        if single.converged:
+            assert single.equilibria[0].link_angles_rad == pytest.approx(newton.x, abs=1e-9)
+        else:
+            assert not newton.success or np.max(np.abs(newton.fun)) > 1e-9
