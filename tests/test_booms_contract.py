@@ -72,11 +72,13 @@ def test_radial_boom_in_the_exact_field_carries_the_integrated_tidal_tension():
         * length**2
         * (0.5 + r0 / (r0 + length))
     )
-    assert sol.tension_n[0] == pytest.approx(expected, rel=1.0e-9)
+    assert sol.tension_n[0] == pytest.approx(expected, rel=1.0e-9, abs=0)
     assert np.max(np.abs(sol.theta_rad)) < 1.0e-12
     # the expanded field (Eq 20) gives 3/2 rho w^2 l^2, a quarter more here
     linear = booms.solve_boom(STIFF, replace(NEAR, field="linear"), 0.0)
-    assert linear.tension_n[0] / sol.tension_n[0] == pytest.approx(1.5 / (0.5 + 0.75), rel=1e-9)
+    assert linear.tension_n[0] / sol.tension_n[0] == pytest.approx(
+        1.5 / (0.5 + 0.75), rel=1e-9, abs=0
+    )
 
 
 @pytest.mark.parametrize("theta0", [0.4, math.pi / 2, 2.5])
@@ -92,7 +94,7 @@ def test_root_reaction_balances_the_tidal_load_on_the_deflected_boom(theta0):
     assert abs(root[1] - applied[1]) < 1.0e-7 * scale
     # and the sum of moments about the root: with M' = -V and F' = -f, M(0) = -int r x f ds
     moment = -integrate.simpson(sol.x_m * fy - sol.y_m * fx, x=sol.s_m)
-    assert sol.moment_n_m[0] == pytest.approx(moment, rel=1.0e-7)
+    assert sol.moment_n_m[0] == pytest.approx(moment, rel=1.0e-7, abs=0)
     # and the exact field really bends this boom differently from the expanded one
     linear = booms.solve_boom(STIFF, replace(NEAR, field="linear"), theta0)
     assert math.dist(sol.tip, linear.tip) > 0.5
@@ -129,13 +131,13 @@ def test_linear_answer_holds_for_an_oblique_sun_at_small_loads():
 def test_gravity_parameter_by_hand_and_against_the_linear_gravity_term():
     boom = replace(BOOM, length_m=2.0, bending_stiffness_n_m2=4.0, mass_per_length_kg_per_m=5.0)
     env = replace(ORBIT, orbit_rate_rad_s=3.0)
-    assert booms.gravity_parameter(boom, env) == pytest.approx(3 * 5 * 9 * 16 / 4, rel=1e-15)
+    assert booms.gravity_parameter(boom, env) == pytest.approx(3 * 5 * 9 * 16 / 4, rel=1e-15, abs=0)
     # Eq A8's gravity term -11 B l^5 / (120 EI) with B = 1.5 rho w^2 sin 2 theta0 is
     # -(11/240) lambda l sin 2 theta0 in terms of lambda = 3 rho w^2 l^4 / EI
     lam = booms.gravity_parameter(BOOM, ORBIT)
     lin = booms.linear_tip(BOOM, ORBIT, THETA0)
     expected = -11.0 / 240.0 * lam * BOOM.length_m * math.sin(2 * THETA0)
-    assert lin.gravity_term_m == pytest.approx(expected, rel=1e-12)
+    assert lin.gravity_term_m == pytest.approx(expected, rel=1e-12, abs=0)
 
 
 def test_linear_profile_takes_integer_stations_as_lengths():
@@ -143,8 +145,8 @@ def test_linear_profile_takes_integer_stations_as_lengths():
     lin = booms.linear_tip(boom, ORBIT, THETA0)
     ints = booms.linear_profile_m(boom, lin, np.array([0, 3500, 7000]))
     floats = booms.linear_profile_m(boom, lin, np.array([0.0, 3500.0, 7000.0]))
-    assert ints == pytest.approx(floats, rel=1e-14)
-    assert ints[-1] == pytest.approx(lin.total_m, rel=1e-12)
+    assert ints == pytest.approx(floats, rel=1e-14, abs=0)
+    assert ints[-1] == pytest.approx(lin.total_m, rel=1e-12, abs=0)
 
 
 # --- what a solution reports ------------------------------------------------------------------
@@ -170,7 +172,7 @@ def test_collocation_solution_reports_its_method_mesh_and_residuals():
     ]
     assert sol.boundary_residual == pytest.approx(np.max(np.abs(conditions)), rel=1e-12, abs=0)
     assert sol.boundary_residual < 1.0e-10
-    assert sol.s_m[0] == 0.0 and sol.s_m[-1] == pytest.approx(length, rel=1e-15)
+    assert sol.s_m[0] == 0.0 and sol.s_m[-1] == pytest.approx(length, rel=1e-15, abs=0)
 
 
 def test_one_continuation_step_is_allowed_and_none_is_refused():
@@ -215,7 +217,7 @@ def test_a_neighbouring_guess_gives_the_cold_solution_of_the_new_root_angle():
     assert warm.theta0_rad == THETA0 + 0.01
     assert warm.theta_rad[0] == pytest.approx(THETA0 + 0.01, abs=1e-12)
     assert math.dist(warm.tip, cold.tip) < 1.0e-8
-    assert warm.root_loads == pytest.approx(cold.root_loads, rel=1e-6)
+    assert warm.root_loads == pytest.approx(cold.root_loads, rel=1e-6, abs=0)
 
 
 def test_shooting_solution_reports_its_method_samples_and_residual():
@@ -224,14 +226,14 @@ def test_shooting_solution_reports_its_method_samples_and_residual():
     assert shot.theta0_rad == THETA0
     assert shot.continuation_steps == 2
     assert shot.nodes == 201
-    assert shot.s_m == pytest.approx(np.linspace(0.0, BOOM.length_m, 201), rel=1e-15)
+    assert shot.s_m == pytest.approx(np.linspace(0.0, BOOM.length_m, 201), rel=1e-15, abs=0)
     length, stiffness = BOOM.length_m, BOOM.bending_stiffness_n_m2
     tip = [
         shot.moment_n_m[-1] * length / stiffness,
         shot.shear_n[-1] * length**2 / stiffness,
         shot.tension_n[-1] * length**2 / stiffness,
     ]
-    assert shot.boundary_residual == pytest.approx(np.max(np.abs(tip)), rel=1e-12)
+    assert shot.boundary_residual == pytest.approx(np.max(np.abs(tip)), rel=1e-12, abs=0)
     assert shot.boundary_residual < 1.0e-9
     assert shot.max_residual == shot.boundary_residual
     assert shot.tip_deflection_m()[0] == pytest.approx(

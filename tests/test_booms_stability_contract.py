@@ -151,7 +151,9 @@ def test_equilibrium_stiffness_and_oscillation_frequencies():
     forces = _expected_forces(BOOM, NEAR, THETA0, phi)
     assert np.max(np.abs(forces)) < 1.0e-6 * BOOM.bending_stiffness_n_m2 / h
     recomputed = np.max(np.abs(bs.generalized_forces(BOOM, NEAR, THETA0, phi))) * h
-    assert chain.residual == pytest.approx(recomputed / BOOM.bending_stiffness_n_m2, rel=1e-12)
+    assert chain.residual == pytest.approx(
+        recomputed / BOOM.bending_stiffness_n_m2, rel=1e-9, abs=0
+    )
     assert isinstance(chain.residual, float) and chain.residual < 1.0e-10
     # joints: the explicit walk along the links
     _, tip = _midpoints(phi, h)
@@ -163,9 +165,9 @@ def test_equilibrium_stiffness_and_oscillation_frequencies():
     mass = BOOM.mass_per_length_kg_per_m * h * np.einsum("ick,icl->kl", jac, jac)
     expected = np.sort(np.linalg.eigvals(np.linalg.solve(mass, stiffness)).real)
     expected /= NEAR.orbit_rate_rad_s**2
-    assert np.sort(chain.omega_sq_ratio.real) == pytest.approx(expected, rel=1e-4)
+    assert np.sort(chain.omega_sq_ratio.real) == pytest.approx(expected, rel=1e-4, abs=0)
     assert list(chain.omega_sq_ratio.real) == sorted(chain.omega_sq_ratio.real)
-    assert chain.lowest_frequency_ratio == pytest.approx(math.sqrt(expected[0]), rel=1e-4)
+    assert chain.lowest_frequency_ratio == pytest.approx(math.sqrt(expected[0]), rel=1e-4, abs=0)
 
 
 # thirty times the sun's pressure and ten times its heating: the non-conservative loads then

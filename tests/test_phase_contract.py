@@ -53,7 +53,7 @@ def test_nyquist_guard_sits_two_orders_below_half_the_azimuthal_samples():
 
     with pytest.raises(SolverError, match="reach the Nyquist order"):
         gain(14, 32)
-    assert gain(13, 32)[0] == pytest.approx((2 * special.j1(1.0)) ** 2, rel=1e-9)
+    assert gain(13, 32)[0] == pytest.approx((2 * special.j1(1.0)) ** 2, rel=1e-9, abs=0)
     with pytest.raises(SolverError, match="Nyquist"):
         gain(14, 33)
 
@@ -61,7 +61,9 @@ def test_nyquist_guard_sits_two_orders_below_half_the_azimuthal_samples():
 def test_tilt_error_expansion_and_weighted_rms():
     # delta = c rho cos(phi'): odd order, so the linear term 2 Re(e0 e1*) does not vanish
     tilt = pa.ErrorCase("tilt", 1, 1, 1)
-    assert pa.weighted_rms(tilt.taper(), tilt.phase(0.37), GRID) == pytest.approx(0.37, rel=1e-10)
+    assert pa.weighted_rms(tilt.taper(), tilt.phase(0.37), GRID) == pytest.approx(
+        0.37, rel=1e-10, abs=0
+    )
     u = np.array([0.0, 2.0, 4.5])
     for phi in (0.0, 0.7):
         errs = [
@@ -96,13 +98,15 @@ def test_error_shapes_have_zero_weighted_mean():
 
 
 def test_illumination_and_its_normalisation():
-    assert pa.illumination(2, normalised=False)(0.5) == pytest.approx(0.5625, rel=1e-15)
-    assert pa.illumination(2)(0.5) == pytest.approx(3 * 0.5625, rel=1e-15)
+    assert pa.illumination(2, normalised=False)(0.5) == pytest.approx(0.5625, rel=1e-15, abs=0)
+    assert pa.illumination(2)(0.5) == pytest.approx(3 * 0.5625, rel=1e-15, abs=0)
     for p in (0, 1, 3):
         taper = pa.ErrorCase("any", p, 1, 2).taper()
         assert taper(0.0) == pytest.approx(1.0 + p)
         rho, w = pa.radial_nodes(32)
-        assert pa.aperture_mean(taper(rho), rho, w) == pytest.approx(1.0, rel=1e-13)  # Eq. 10
+        assert pa.aperture_mean(taper(rho), rho, w) == pytest.approx(
+            1.0, rel=1e-13, abs=0
+        )  # Eq. 10
 
 
 def test_pattern_zeros_on_hand_made_fields():
@@ -133,7 +137,7 @@ def test_table_one_row_locates_half_power_and_side_lobe_precisely(p):
 
 def test_table_one_row_needs_two_zeros_and_no_more():
     row = pa.table_one_row(0, 48, u_max=8.0)  # zeros of J1 at 3.83 and 7.02 only
-    assert row.second_zero_u == pytest.approx(special.jn_zeros(1, 2)[1], rel=1e-12)
+    assert row.second_zero_u == pytest.approx(special.jn_zeros(1, 2)[1], rel=1e-12, abs=0)
     with pytest.raises(SolverError, match="fewer than two pattern zeros below u=5"):
         pa.table_one_row(0, 48, u_max=5.0)
 
@@ -142,6 +146,10 @@ def test_sidelobe_peak_refines_a_parabola_exactly_and_keeps_window_edges():
     u, level = pa.sidelobe_peak(lambda x: 3.0 - (x - 1.234) ** 2, (0.0, 3.0), 31)
     assert u == pytest.approx(1.234, abs=1e-12)
     assert level == pytest.approx(3.0, abs=1e-12)
+    # peaks next to either end of the scan, on a window that does not start at zero
+    for peak in (1.1234, 1.9321):
+        u, level = pa.sidelobe_peak(lambda x, c=peak: 3.0 - (x - c) ** 2, (1.0, 2.0), 11)
+        assert (u, level) == pytest.approx((peak, 3.0), abs=1e-12)
     u, level = pa.sidelobe_peak(lambda x: 2.0 + 0.5 * (x - 4.0), (2.0, 4.0), 21)
     assert (u, level) == pytest.approx((4.0, 2.0), abs=1e-15)
     u, level = pa.sidelobe_peak(lambda x: -x, (1.0, 2.0), 11)
@@ -160,7 +168,9 @@ def test_eq53_as_printed_meets_the_corrected_form_where_u_j1_is_two():
     # on axis, u J1(u) -> 0: printed (1/(4 s^2)) (2 J0(2s)/J1(2s) - 2s)^2, corrected 1
     b = 2 * rms
     expected = (2 * special.j0(b) / special.j1(b) - b) ** 2 / (4 * rms**2)
-    assert pa.eq53_ratio_as_printed(rms, np.array([1e-9]))[0] == pytest.approx(expected, rel=1e-9)
+    assert pa.eq53_ratio_as_printed(rms, np.array([1e-9]))[0] == pytest.approx(
+        expected, rel=1e-9, abs=0
+    )
 
 
 def test_scallop_field_and_eq52_at_the_edges():
@@ -177,7 +187,7 @@ def test_scallop_field_and_eq52_at_the_edges():
 
 def test_j1_over_u_series_and_no_warning_at_zero():
     u = np.array([9.0e-7, -5.0e-7])
-    assert pa.j1_over_u(u) == pytest.approx(0.5 - u**2 / 16.0 + u**4 / 384.0, rel=2e-16)
+    assert pa.j1_over_u(u) == pytest.approx(0.5 - u**2 / 16.0 + u**4 / 384.0, rel=2e-16, abs=0)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert pa.j1_over_u(np.array([0.0, 2.0]))[0] == 0.5
@@ -195,7 +205,9 @@ def test_spherical_path_phase_refuses_an_aperture_as_wide_as_the_sphere():
 
 def test_direction_resolves_u_on_the_cut():
     x, y = ar.direction(np.array([2.0]), 0.4)
-    assert (x[0], y[0]) == pytest.approx((2.0 * math.cos(0.4), 2.0 * math.sin(0.4)), rel=1e-15)
+    assert (x[0], y[0]) == pytest.approx(
+        (2.0 * math.cos(0.4), 2.0 * math.sin(0.4)), rel=1e-15, abs=0
+    )
 
 
 def test_phase_ramp_steers_the_array_beam():
@@ -214,7 +226,7 @@ def test_phase_ramp_steers_the_array_beam():
 
     expected = ar.element_factor(x, y, n) * factor(theta_x) * factor(theta_y) / n**4
     assert got == pytest.approx(expected, rel=1e-12, abs=1e-15)
-    assert got[0] == pytest.approx(ar.element_factor(x[:1], y[:1], n)[0], rel=1e-12)
+    assert got[0] == pytest.approx(ar.element_factor(x[:1], y[:1], n)[0], rel=1e-12, abs=0)
 
 
 def test_checkerboard_phases_and_main_lobe():
@@ -224,7 +236,7 @@ def test_checkerboard_phases_and_main_lobe():
         axis = ar.array_pattern(
             np.ones((4, 4)), ar.checkerboard_phases(4, delta), np.array([0.0]), np.array([0.0])
         )[0]
-        assert ar.checkerboard_mainlobe_gain(delta) == pytest.approx(axis, rel=1e-13)
+        assert ar.checkerboard_mainlobe_gain(delta) == pytest.approx(axis, rel=1e-13, abs=0)
         assert ar.checkerboard_mainlobe_gain(delta) == pytest.approx(math.cos(delta) ** 2)
 
 
@@ -234,7 +246,7 @@ def test_checkerboard_pattern_on_higher_grating_lobes(n):
     for j in (3, 5):
         xg = np.array([j * n * math.pi / 2])
         direct = ar.array_pattern(np.ones((n, n)), ar.checkerboard_phases(n, 0.4), xg, xg)
-        assert ar.checkerboard_pattern(xg, xg, n, 0.4) == pytest.approx(direct, rel=1e-9)
+        assert ar.checkerboard_pattern(xg, xg, n, 0.4) == pytest.approx(direct, rel=1e-9, abs=0)
 
 
 def test_random_array_monte_carlo_reports_its_sampling_error():
@@ -243,9 +255,9 @@ def test_random_array_monte_carlo_reports_its_sampling_error():
     phases = np.random.default_rng(9).normal(0.0, 0.5, size=(30, 4, 4))
     samples = ar.array_pattern(np.ones((4, 4)), phases, x, y)
     assert mc.trials == 30
-    assert mc.mean == pytest.approx(samples.mean(axis=0), rel=1e-13)
+    assert mc.mean == pytest.approx(samples.mean(axis=0), rel=1e-13, abs=0)
     spread = np.sqrt(np.sum((samples - samples.mean(axis=0)) ** 2, axis=0) / 29)
-    assert mc.standard_error == pytest.approx(spread / math.sqrt(30), rel=1e-12)
+    assert mc.standard_error == pytest.approx(spread / math.sqrt(30), rel=1e-12, abs=0)
 
 
 # --- phase_random ------------------------------------------------------------------------------
@@ -272,7 +284,9 @@ def test_ruze_off_axis_terms_narrow_as_one_over_n():
         expected += (
             sigma ** (2 * n) / (n * math.factorial(n)) * np.exp(-((u * 2 * c) ** 2) / (4 * n))
         )
-    assert pr.ruze_scattered(u, sigma, c) == pytest.approx((2 * c) ** 2 * expected, rel=1e-12)
+    assert pr.ruze_scattered(u, sigma, c) == pytest.approx(
+        (2 * c) ** 2 * expected, rel=1e-12, abs=0
+    )
 
 
 def test_ruze_series_that_cannot_converge_is_reported():
@@ -314,10 +328,12 @@ def test_correlated_monte_carlo_equals_the_direct_double_sum():
     )
     assert mc.trials == 3
     assert mc.u == pytest.approx(u)
-    assert mc.mean_gain == pytest.approx(gains.mean(axis=0), rel=1e-10)
+    assert mc.mean_gain == pytest.approx(gains.mean(axis=0), rel=1e-10, abs=0)
     spread = np.sqrt(np.sum((gains - gains.mean(axis=0)) ** 2, axis=0) / 2)
-    assert mc.standard_error == pytest.approx(spread / math.sqrt(3), rel=1e-10)
-    assert mc.sampled_rms == pytest.approx(math.sqrt(np.mean(phases[:, inside] ** 2)), rel=1e-12)
+    assert mc.standard_error == pytest.approx(spread / math.sqrt(3), rel=1e-10, abs=0)
+    assert mc.sampled_rms == pytest.approx(
+        math.sqrt(np.mean(phases[:, inside] ** 2)), rel=1e-12, abs=0
+    )
 
 
 def test_correlation_length_of_two_cells_is_accepted():

@@ -30,7 +30,9 @@ def test_dipole_field_by_hand():
     assert pt.dipole_field(3.0e-5, 6.4e6, 6.4e6, math.radians(30)) == pytest.approx(
         3.0e-5 / 8 * math.sqrt(1.75), rel=1e-14
     )
-    assert pt.dipole_field(3.0e-5, 6.4e6, 0.0, math.pi / 2) == pytest.approx(6.0e-5, rel=1e-14)
+    assert pt.dipole_field(3.0e-5, 6.4e6, 0.0, math.pi / 2) == pytest.approx(
+        6.0e-5, rel=1e-14, abs=0
+    )
 
 
 H_TABLE = [200e3, 300e3, 400e3, 500e3]
@@ -39,16 +41,22 @@ P_TABLE = [8.0e-3, 2.0e-3, 4.0e-4, 1.0e-4]
 
 def test_drag_pressure_interpolates_and_extrapolates_as_documented():
     # log law (the default): the geometric mean halfway between rows
-    assert pt.drag_pressure(250e3, H_TABLE, P_TABLE) == pytest.approx(math.sqrt(16e-6), rel=1e-12)
+    assert pt.drag_pressure(250e3, H_TABLE, P_TABLE) == pytest.approx(
+        math.sqrt(16e-6), rel=1e-12, abs=0
+    )
     # linear law inside the table, in the first and the last interval
-    assert pt.drag_pressure(250e3, H_TABLE, P_TABLE, "linear") == pytest.approx(5.0e-3, rel=1e-12)
-    assert pt.drag_pressure(475e3, H_TABLE, P_TABLE, "linear") == pytest.approx(1.75e-4, rel=1e-12)
+    assert pt.drag_pressure(250e3, H_TABLE, P_TABLE, "linear") == pytest.approx(
+        5.0e-3, rel=1e-12, abs=0
+    )
+    assert pt.drag_pressure(475e3, H_TABLE, P_TABLE, "linear") == pytest.approx(
+        1.75e-4, rel=1e-12, abs=0
+    )
     # outside the table both laws extrapolate the end rows exponentially
     for law in ("log", "linear"):
         above = pt.drag_pressure(550e3, H_TABLE, P_TABLE, law)
-        assert above == pytest.approx(1.0e-4 * math.sqrt(0.25), rel=1e-12)
+        assert above == pytest.approx(1.0e-4 * math.sqrt(0.25), rel=1e-12, abs=0)
         below = pt.drag_pressure(150e3, H_TABLE, P_TABLE, law)
-        assert below == pytest.approx(8.0e-3 * 2.0, rel=1e-12)
+        assert below == pytest.approx(8.0e-3 * 2.0, rel=1e-12, abs=0)
     with pytest.raises(ValueError, match="law must be 'log' or 'linear'"):
         pt.drag_pressure(250e3, H_TABLE, P_TABLE, "cubic")
 
@@ -89,7 +97,7 @@ def test_altitude_for_drag_pressure_inverts_beyond_the_table_ends():
 def test_cap_half_angle_limit():
     with pytest.raises(ValueError, match="too small for a spherical cap"):
         pt.cap_half_angle(0.25)
-    assert pt.cap_half_angle(0.5) == pytest.approx(math.pi / 6, rel=1e-15)
+    assert pt.cap_half_angle(0.5) == pytest.approx(math.pi / 6, rel=1e-15, abs=0)
 
 
 def test_moment_formulas_by_hand():
@@ -104,9 +112,11 @@ def test_moment_formulas_by_hand():
     assert pt.strip_moment_per_length(2.0, 3.0, 2.0, 0.3) == pytest.approx(
         2.0 * 27.0 * math.sin(0.6) / 24.0, rel=1e-14
     )
-    assert pt.gravity_gradient_equivalent_pressure(2.0e-6, 0.4) == pytest.approx(1.2e-6, rel=1e-14)
-    assert pt.solar_panel_area_ratio(0.03) == pytest.approx(0.12, rel=1e-14)
-    assert pt.solar_panel_torque_per_mass(4.0e-6, 3.0) == pytest.approx(3.0e-6, rel=1e-14)
+    assert pt.gravity_gradient_equivalent_pressure(2.0e-6, 0.4) == pytest.approx(
+        1.2e-6, rel=1e-14, abs=0
+    )
+    assert pt.solar_panel_area_ratio(0.03) == pytest.approx(0.12, rel=1e-14, abs=0)
+    assert pt.solar_panel_torque_per_mass(4.0e-6, 3.0) == pytest.approx(3.0e-6, rel=1e-14, abs=0)
 
 
 def test_exact_strip_moment_is_eq_5_times_cos_beta():
@@ -116,7 +126,7 @@ def test_exact_strip_moment_is_eq_5_times_cos_beta():
         beta = math.asin(chord / (2 * radius))
         eq5 = pt.strip_moment_per_length(1.5, chord, radius, gamma)
         exact = pt.strip_moment_per_length_exact(1.5, chord, radius, gamma)
-        assert exact == pytest.approx(eq5 * math.cos(beta), rel=1e-10)
+        assert exact == pytest.approx(eq5 * math.cos(beta), rel=1e-10, abs=0)
 
 
 # --- control systems ------------------------------------------------------------------------------
@@ -130,8 +140,10 @@ def test_expellant_formulas_and_their_inverse():
     )
     # Eq 15 and its inverse
     m = pt.expelled_mass_per_area_drag(0.7, 2.0e-5, t, g0, isp)
-    assert m == pytest.approx(0.7 * 2.0e-5 * t / (g0 * isp), rel=1e-14)
-    assert pt.drag_pressure_for_expellant(m, 0.7, t, g0, isp) == pytest.approx(2.0e-5, rel=1e-14)
+    assert m == pytest.approx(0.7 * 2.0e-5 * t / (g0 * isp), rel=1e-14, abs=0)
+    assert pt.drag_pressure_for_expellant(m, 0.7, t, g0, isp) == pytest.approx(
+        2.0e-5, rel=1e-14, abs=0
+    )
     # Eq 19: c = 4 sqrt(sigma/rho) / (G I_sp)
     assert pt.wheel_to_jet_coefficient(700.0, g0, isp) == pytest.approx(
         2800.0 / (g0 * isp), rel=1e-14
@@ -143,14 +155,14 @@ def test_gyrostabilizer_coefficients_by_hand():
     gyro = pt.gyrostabilizer(k, p, r, v, f)
     c_m = k * math.pi / 4 * p  # M_x / D^3
     h = r * v  # H / m_w
-    assert gyro.moment_per_d3 == pytest.approx(c_m, rel=1e-14)
-    assert gyro.momentum_per_wheel_mass == pytest.approx(h, rel=1e-14)
+    assert gyro.moment_per_d3 == pytest.approx(c_m, rel=1e-14, abs=0)
+    assert gyro.momentum_per_wheel_mass == pytest.approx(h, rel=1e-14, abs=0)
     # phi = I_z M / H^2 with I_z = m_r D^2/8 and m_r = (pi/4) m' D^2, m_w = (pi/4) m'_w D^2
-    assert gyro.roll_per_mass == pytest.approx(c_m / (8 * h * h), rel=1e-14)
-    assert gyro.roll_per_area == pytest.approx(c_m / (8 * h * h) / (math.pi / 4), rel=1e-14)
-    assert gyro.roll_with_fraction == pytest.approx(gyro.roll_per_area / f**2, rel=1e-14)
+    assert gyro.roll_per_mass == pytest.approx(c_m / (8 * h * h), rel=1e-14, abs=0)
+    assert gyro.roll_per_area == pytest.approx(c_m / (8 * h * h) / (math.pi / 4), rel=1e-14, abs=0)
+    assert gyro.roll_with_fraction == pytest.approx(gyro.roll_per_area / f**2, rel=1e-14, abs=0)
     # psi = M t / H: per D t / m'_w
-    assert gyro.yaw_rate_per_area == pytest.approx(c_m / (h * math.pi / 4), rel=1e-14)
+    assert gyro.yaw_rate_per_area == pytest.approx(c_m / (h * math.pi / 4), rel=1e-14, abs=0)
 
 
 # --- inertia of reflector and feed ----------------------------------------------------------------
@@ -160,18 +172,20 @@ def test_aperture_mass_paraboloid_moments_in_closed_form():
     # z = r^2/(4f), mass uniform over the aperture disc of radius 1/2 (D = 1)
     f = 0.5
     z, z2, x2 = pt.reflector_moments(f, "paraboloid", "aperture")
-    assert (z, z2, x2) == pytest.approx((1 / (32 * f), 1 / (768 * f * f), 1 / 16), rel=1e-12)
+    assert (z, z2, x2) == pytest.approx((1 / (32 * f), 1 / (768 * f * f), 1 / 16), rel=1e-12, abs=0)
     # with a point feed at the focus (Eq 51): I_zz about the centre of mass
     mu = 0.5
     inertia = pt.reflector_feed_inertia(f, mu, "paraboloid", "aperture")
     cg = (z + mu * f) / (1 + mu)
-    assert inertia.cg_from_vertex == pytest.approx(cg, rel=1e-12)
-    assert inertia.izz == pytest.approx(z2 + mu * f * f - (1 + mu) * cg * cg, rel=1e-12)
+    assert inertia.cg_from_vertex == pytest.approx(cg, rel=1e-12, abs=0)
+    assert inertia.izz == pytest.approx(z2 + mu * f * f - (1 + mu) * cg * cg, rel=1e-12, abs=0)
     # the least feed mass that makes I_zz = I_xx, from the closed forms
     target = optimize.brentq(
         lambda m: z2 + m * f * f - (z + m * f) ** 2 / (1 + m) - 1 / 16, 0.0, 10.0, xtol=1e-14
     )
-    assert pt.minimum_feed_ratio(f, "paraboloid", "aperture") == pytest.approx(target, rel=1e-9)
+    assert pt.minimum_feed_ratio(f, "paraboloid", "aperture") == pytest.approx(
+        target, rel=1e-9, abs=0
+    )
 
 
 def test_shell_moments_in_closed_form():
@@ -181,14 +195,16 @@ def test_shell_moments_in_closed_form():
     radius = 2 * f
     z_rim = radius - math.sqrt(radius**2 - 0.25)
     z, z2, x2 = pt.reflector_moments(f, "sphere", "surface")
-    assert z == pytest.approx(z_rim / 2, rel=1e-12)
-    assert z2 == pytest.approx(z_rim**2 / 3, rel=1e-12)
-    assert x2 == pytest.approx((2 * radius * z_rim / 2 - z_rim**2 / 3) / 2, rel=1e-12)
+    assert z == pytest.approx(z_rim / 2, rel=1e-12, abs=0)
+    assert z2 == pytest.approx(z_rim**2 / 3, rel=1e-12, abs=0)
+    assert x2 == pytest.approx((2 * radius * z_rim / 2 - z_rim**2 / 3) / 2, rel=1e-12, abs=0)
     # a paraboloidal shell: with u = 1 + r^2/(4 f^2), r dr = 2 f^2 du, z = f (u - 1)
     u = 1 + 1 / (16 * f * f)
     mass = 4 / 3 * f * f * (u**1.5 - 1)
     mean_z = 2 * f**3 * (0.4 * (u**2.5 - 1) - 2 / 3 * (u**1.5 - 1)) / mass
-    assert pt.reflector_moments(f, "paraboloid", "surface")[0] == pytest.approx(mean_z, rel=1e-12)
+    assert pt.reflector_moments(f, "paraboloid", "surface")[0] == pytest.approx(
+        mean_z, rel=1e-12, abs=0
+    )
     with pytest.raises(ValueError, match="distribution must be one of"):
         pt.reflector_moments(f, "sphere", "volume")
     with pytest.raises(ValueError, match="shape must be one of"):
@@ -219,9 +235,9 @@ def test_steady_errors_by_hand():
     # Eqs 48-50: roll M_x/(4 W^2 (I_zz - I_yy)), pitch M_y/(3 W^2 (I_zz - I_xx)),
     # yaw M_z/(W^2 (I_xx - I_yy))
     roll, pitch, yaw = pt.steady_errors(2.0, 3.0, 1.0, 5.0, (8.0, 12.0, 6.0))
-    assert roll == pytest.approx(8.0 / (4 * 2.0 * 4.0), rel=1e-15)
-    assert pitch == pytest.approx(12.0 / (3 * 2.0 * 2.0), rel=1e-15)
-    assert yaw == pytest.approx(6.0 / (2.0 * 2.0), rel=1e-15)
+    assert roll == pytest.approx(8.0 / (4 * 2.0 * 4.0), rel=1e-15, abs=0)
+    assert pitch == pytest.approx(12.0 / (3 * 2.0 * 2.0), rel=1e-15, abs=0)
+    assert yaw == pytest.approx(6.0 / (2.0 * 2.0), rel=1e-15, abs=0)
     # Eq 52: C_m p / (3 C_i W^2 m' D)
     assert pt.steady_pitch_error(0.02, 3.0e-5, 0.25, 1.3e-6, 2.0) == pytest.approx(
         0.02 * 3.0e-5 / (3 * 0.25 * 1.3e-6 * 2.0), rel=1e-14
@@ -239,7 +255,7 @@ def test_roll_yaw_roots_real_when_stable_and_complex_when_not():
 
 def test_anchor_formulas_by_hand():
     # Eq 62: T = 3 W^2 m_a z_a ; Eq 66: C_i = (m_a/m_r)(z_a l / D^2) ; Eq 68: 2 C_m p / (3 W^2)
-    assert pt.cable_tension(2.0e-6, 50.0, 1000.0) == pytest.approx(0.3, rel=1e-14)
+    assert pt.cable_tension(2.0e-6, 50.0, 1000.0) == pytest.approx(0.3, rel=1e-14, abs=0)
     assert pt.anchor_inertia_coefficient(0.02, 1000.0, 10.0, 20.0) == pytest.approx(
         0.02 * 1000.0 * 10.0 / 400.0, rel=1e-14
     )
@@ -346,21 +362,23 @@ def test_loop_gain_and_peak_error_from_the_polynomial():
     # F Z = (closed loop polynomial) / (p . I p^2 . I_i q(p)) - 1
     modal = mode[0] * (p * p + mode[2] * mode[1] * p + mode[1] ** 2)
     poly = np.polyval(dyn.characteristic_polynomial(inertia, gain, corner, damping, mode=mode), p)
-    assert exact == pytest.approx(abs(poly / (p * inertia * p * p * modal) - 1), rel=1e-12)
-    assert approx == pytest.approx(gain / (mode[0] * mode[2] * mode[1]), rel=1e-14)
+    assert exact == pytest.approx(abs(poly / (p * inertia * p * p * modal) - 1), rel=1e-12, abs=0)
+    assert approx == pytest.approx(gain / (mode[0] * mode[2] * mode[1]), rel=1e-14, abs=0)
     # Eq F-6 at p = i w0: |p / (I p^3 + A (p^2 + w0 g p + w0^2))| = 1 / (w0 |A g - I w0|)
     exact, approx = dyn.peak_error(inertia, gain, corner, damping)
-    assert exact == pytest.approx(1 / (corner * abs(gain * damping - inertia * corner)), rel=1e-12)
-    assert approx == pytest.approx(1 / (gain * corner * damping), rel=1e-14)
+    assert exact == pytest.approx(
+        1 / (corner * abs(gain * damping - inertia * corner)), rel=1e-12, abs=0
+    )
+    assert approx == pytest.approx(1 / (gain * corner * damping), rel=1e-14, abs=0)
 
 
 def test_stable_gain_range_edges_from_routh_hurwitz():
     # without roll-off the cubic I p^3 + A p^2 + A w0 g p + A w0^2 needs A > I w0 / g (Eq F-7)
     low, high = dyn.stable_gain_range(2.0, 1.0e3, 0.5)
-    assert low == pytest.approx(4.0e3, rel=1e-9) and math.isinf(high)
+    assert low == pytest.approx(4.0e3, rel=1e-9, abs=0) and math.isinf(high)
     # lower edge in the first scan interval, and below the scan (then reported as zero)
     g = 1 / (1e-6 * 10**0.025)
-    assert dyn.stable_gain_range(1.0, 1.0, g)[0] == pytest.approx(1 / g, rel=1e-9)
+    assert dyn.stable_gain_range(1.0, 1.0, g)[0] == pytest.approx(1 / g, rel=1e-9, abs=0)
     assert dyn.stable_gain_range(1.0, 1.0, 1e7)[0] == 0.0
     # with roll-off the loop is a quintic: its upper gain edge by the Routh array
     inertia, corner, damping, (w1, w2) = 1.0, 1.0, 0.5, (30.0, 50.0)
