@@ -240,6 +240,12 @@ def test_checkerboard_phases_and_main_lobe():
         assert ar.checkerboard_mainlobe_gain(delta) == pytest.approx(math.cos(delta) ** 2)
 
 
+def test_checkerboard_pattern_off_the_cuts_equals_the_array_sum():
+    x, y = np.array([1.0, 0.0, 2.5]), np.array([2.0, 1.0, 1.0])
+    direct = ar.array_pattern(np.ones((6, 6)), ar.checkerboard_phases(6, 0.7), x, y)
+    assert ar.checkerboard_pattern(x, y, 6, 0.7) == pytest.approx(direct, rel=1e-12, abs=0)
+
+
 @pytest.mark.parametrize("n", [6, 10, 14])
 def test_checkerboard_pattern_on_higher_grating_lobes(n):
     # X = Y = 3 N pi / 2 (and 5 N pi / 2): cos(X/N) = 0, where the L'Hopital limit is needed
@@ -309,6 +315,12 @@ def test_correlated_field_statistics_and_no_wrap_around():
     assert corr(fields[:, 5:50, 5:50], fields[:, 9:54, 9:54]) == pytest.approx(
         math.exp(-2), abs=0.05
     )
+    # Gaussian in the lag (exp(-r^2/c^2)), not exponential: at half and at twice c too
+    for lag, expected in ((2, math.exp(-0.25)), (8, math.exp(-4.0))):
+        along_x = corr(fields[:, :, 5 : 50 - lag], fields[:, :, 5 + lag : 50])
+        along_y = corr(fields[:, 5 : 50 - lag, :], fields[:, 5 + lag : 50, :])
+        assert along_x == pytest.approx(expected, abs=0.05)
+        assert along_y == pytest.approx(expected, abs=0.05)
     # the first and last columns are 59 cells apart, not neighbours across a periodic seam
     assert abs(corr(fields[:, :, 0], fields[:, :, -1])) < 0.05
 
