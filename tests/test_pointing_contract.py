@@ -64,10 +64,14 @@ def test_drag_pressure_interpolates_and_extrapolates_as_documented():
 def test_drag_table_checks():
     pt.drag_pressure(250e3, H_TABLE[:2], P_TABLE[:2])  # two rows are enough
     cases = [
-        (H_TABLE[:1], P_TABLE[:1], "needs matching altitude and value lists"),
-        (H_TABLE, P_TABLE[:3], "needs matching altitude and value lists"),
-        ([200e3, 200e3, 400e3, 500e3], P_TABLE, "altitudes must increase"),
-        (H_TABLE, [8.0e-3, 0.0, 4.0e-4, 1.0e-4], "values must be positive"),
+        (
+            H_TABLE[:1],
+            P_TABLE[:1],
+            r"^pressure table needs matching altitude and value lists \(>= 2 rows\)$",
+        ),
+        (H_TABLE, P_TABLE[:3], r"^pressure table needs matching altitude and value lists"),
+        ([200e3, 200e3, 400e3, 500e3], P_TABLE, r"^pressure table altitudes must increase$"),
+        (H_TABLE, [8.0e-3, 0.0, 4.0e-4, 1.0e-4], r"^pressure table values must be positive$"),
     ]
     for altitudes, pressures, message in cases:
         with pytest.raises(ValueError, match=message):
@@ -85,7 +89,9 @@ def test_altitude_for_drag_pressure_inverts_beyond_the_table_ends():
         )
     # default law is log: between rows the exponential atmosphere is inverted exactly
     assert pt.altitude_for_drag_pressure(4.0e-3, H_TABLE, P_TABLE) == pytest.approx(250e3, abs=1e-2)
-    with pytest.raises(ValueError, match="must decrease with altitude to be inverted"):
+    with pytest.raises(
+        ValueError, match=r"^pressure table must decrease with altitude to be inverted$"
+    ):
         pt.altitude_for_drag_pressure(1e-3, H_TABLE, [8.0e-3, 8.0e-3, 4.0e-4, 1.0e-4])
     with pytest.raises(SolverError, match=r"no altitude in \[0, 700000\] m gives drag pressure"):
         pt.altitude_for_drag_pressure(1e-9, H_TABLE, P_TABLE)
@@ -191,7 +197,7 @@ def test_aperture_mass_paraboloid_moments_in_closed_form():
 def test_shell_moments_in_closed_form():
     # a spherical shell of uniform thickness: its mass is uniform in height (Archimedes), so
     # <z> = z_rim/2, <z^2> = z_rim^2/3 and <r^2> = 2 R <z> - <z^2>
-    f = 0.5
+    f = 1.0
     radius = 2 * f
     z_rim = radius - math.sqrt(radius**2 - 0.25)
     z, z2, x2 = pt.reflector_moments(f, "sphere", "surface")
@@ -310,7 +316,7 @@ def test_second_band_edges_solve_the_perturbation_equations():
     assert pt.mathieu_band_perturbation(eps, 1) == pytest.approx(
         (0.5 / math.sqrt(1 + eps / 2), 0.5 / math.sqrt(1 - eps / 2)), rel=1e-14
     )
-    with pytest.raises(ValueError, match="order must be 1 or 2"):
+    with pytest.raises(ValueError, match=r"^order must be 1 or 2$"):
         pt.mathieu_band_perturbation(eps, 3)
 
 
@@ -355,7 +361,7 @@ def test_marginal_roots_are_not_stable():
 
 
 def test_loop_gain_and_peak_error_from_the_polynomial():
-    inertia, gain, corner, damping = 1.0, 5.0, 2.0, 0.5
+    inertia, gain, corner, damping = 1.0, 5.0, 1.5, 0.5
     mode = (1.0, 3.0, 0.05)
     exact, approx = dyn.loop_gain_peak(inertia, gain, corner, damping, mode)
     p = 1j * mode[1]
