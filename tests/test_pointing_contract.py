@@ -205,6 +205,7 @@ def test_shell_moments_in_closed_form():
     assert z2 == pytest.approx(z_rim**2 / 3, rel=1e-12, abs=0)
     assert x2 == pytest.approx((2 * radius * z_rim / 2 - z_rim**2 / 3) / 2, rel=1e-12, abs=0)
     # a paraboloidal shell: with u = 1 + r^2/(4 f^2), r dr = 2 f^2 du, z = f (u - 1)
+    f = 0.4
     u = 1 + 1 / (16 * f * f)
     mass = 4 / 3 * f * f * (u**1.5 - 1)
     mean_z = 2 * f**3 * (0.4 * (u**2.5 - 1) - 2 / 3 * (u**1.5 - 1)) / mass
