@@ -124,7 +124,7 @@ def test_linear_answer_holds_for_an_oblique_sun_at_small_loads():
     assert lin.total_m / exact == pytest.approx(1.0, abs=3.0e-3)
     sun = math.sin(math.radians(30.0) - THETA0)
     assert lin.solar_load_n_per_m == pytest.approx(
-        4.0 / 3.0 * env.solar_pressure_pa * BOOM.diameter_m * sun * abs(sun), rel=1e-12
+        4.0 / 3.0 * env.solar_pressure_pa * BOOM.diameter_m * sun * abs(sun), rel=1e-12, abs=0.0
     )
 
 
