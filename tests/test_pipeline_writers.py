@@ -380,3 +380,30 @@ def test_integers_keep_every_digit_and_numpy_numbers_are_typeset():
     assert latex._cell(123456, None) == r"123\,456"
     assert latex._cell(np.int64(123456), None) == r"123\,456"
     assert latex._cell(np.float64(-0.5), None) == r"\ensuremath{-0.5}"
+
+
+def _page_size_pt(path):
+    import re as _re
+
+    box = _re.search(rb"/MediaBox \[\s*([\d.]+) ([\d.]+) ([\d.]+) ([\d.]+)\s*\]", path.read_bytes())
+    x0, y0, x1, y1 = (float(v) for v in box.groups())
+    return x1 - x0, y1 - y0
+
+
+def test_figures_are_cropped_to_their_content_like_matplotlibs_tight_box(tmp_path):
+    from pipeline import figures
+
+    def drawing():
+        fig, ax = figures.new()
+        ax.plot([0, 1], [0, 1], label="a legend placed outside the axes, to the right")
+        ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))
+        return fig
+
+    figures.save(drawing(), tmp_path / "ours.pdf")
+    reference = drawing()
+    reference.savefig(tmp_path / "tight.pdf", bbox_inches="tight")
+    figures.plt.close(reference)
+    width, height = _page_size_pt(tmp_path / "ours.pdf")
+    tight_width, tight_height = _page_size_pt(tmp_path / "tight.pdf")
+    assert width > 6.0 * 72.0 + 50.0  # the legend sticks out: the uncropped page is 432 pt wide
+    assert abs(width - tight_width) < 3.0 and abs(height - tight_height) < 3.0

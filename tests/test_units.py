@@ -65,3 +65,12 @@ def test_registry_without_cache_folder_writes_nothing(tmp_path, monkeypatch):
     registry = units._registry()
     assert registry.Quantity(1.0, "inch").to("m").magnitude == pytest.approx(0.0254, rel=1e-15)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_registry_falls_back_when_the_cache_folder_cannot_be_made(tmp_path, monkeypatch):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("not a folder")
+    monkeypatch.setenv("LSS_PINT_CACHE", str(blocker / "pint-cache"))
+    registry = units._registry()
+    assert registry.Quantity(2.0, "ft").to("m").magnitude == pytest.approx(0.6096, rel=1e-15)
+    assert blocker.read_text() == "not a folder"

@@ -108,7 +108,7 @@ def _cell(value, formatter) -> str:
         return _number(value, "{:d}")
     if isinstance(value, numbers.Real):
         return _number(value, "{:.4g}")
-    if value is None or (isinstance(value, float) and math.isnan(value)):
+    if value is None:  # NaN is a Real: _number set it as "--" above
         return "--"
     return escape(value)
 
