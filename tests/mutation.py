@@ -52,6 +52,16 @@ TARGETS = {
     ),
     "meteoroids": (["lss/meteoroids.py"], ["tests/test_meteoroids.py"]),
     "foil_fold": (["lss/foil_fold.py"], ["tests/test_foil.py", "tests/test_foil_fold_contract.py"]),
+    # session 2: sizing ... spin_precession
+    "sizing": (["lss/sizing.py"], ["tests/test_sizing.py", "tests/test_sizing_contract.py"]),
+    "imperfection": (["lss/imperfection.py"], ["tests/test_imperfection.py"]),
+    "femodal": (["lss/femodal.py"], ["tests/test_vibration.py", "tests/test_solver_failures.py"]),
+    "vibration": (
+        ["lss/vibration.py"],
+        ["tests/test_vibration.py", "tests/test_solver_failures.py"],
+    ),
+    "spin": (["lss/spin.py"], ["tests/test_spin.py"]),
+    "spin_precession": (["lss/spin_precession.py"], ["tests/test_spin.py"]),
 }
 
 PYPROJECT = """\
