@@ -54,7 +54,10 @@ TARGETS = {
     "foil_fold": (["lss/foil_fold.py"], ["tests/test_foil.py", "tests/test_foil_fold_contract.py"]),
     # session 2: sizing ... spin_precession
     "sizing": (["lss/sizing.py"], ["tests/test_sizing.py", "tests/test_sizing_contract.py"]),
-    "imperfection": (["lss/imperfection.py"], ["tests/test_imperfection.py"]),
+    "imperfection": (
+        ["lss/imperfection.py"],
+        ["tests/test_imperfection.py", "tests/test_imperfection_contract.py"],
+    ),
     "femodal": (["lss/femodal.py"], ["tests/test_vibration.py", "tests/test_solver_failures.py"]),
     "vibration": (
         ["lss/vibration.py"],

@@ -551,8 +551,9 @@ def _bang_bang(support, delta, low, high, direction, max_iterations):
             support, _PiecewiseStiffness(delta, changes, signs)
         )
         new_signs = _signs(product, new_changes, low, high, direction)
+        # rtol=0: np.allclose's default rtol of 1e-5 would stop the iteration 1e-7 short
         converged = len(new_changes) == len(changes) and np.allclose(
-            new_changes, changes, atol=1e-13
+            new_changes, changes, rtol=0.0, atol=1e-13
         )
         changes, signs = new_changes, new_signs
         if converged:
