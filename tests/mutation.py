@@ -58,12 +58,19 @@ TARGETS = {
         ["lss/imperfection.py"],
         ["tests/test_imperfection.py", "tests/test_imperfection_contract.py"],
     ),
-    "femodal": (["lss/femodal.py"], ["tests/test_vibration.py", "tests/test_solver_failures.py"]),
+    "femodal": (
+        ["lss/femodal.py"],
+        [
+            "tests/test_vibration.py",
+            "tests/test_solver_failures.py",
+            "tests/test_femodal_contract.py",
+        ],
+    ),
     "vibration": (
         ["lss/vibration.py"],
         ["tests/test_vibration.py", "tests/test_solver_failures.py"],
     ),
-    "spin": (["lss/spin.py"], ["tests/test_spin.py"]),
+    "spin": (["lss/spin.py"], ["tests/test_spin.py", "tests/test_spin_contract.py"]),
     "spin_precession": (["lss/spin_precession.py"], ["tests/test_spin.py"]),
 }
 
