@@ -68,7 +68,11 @@ TARGETS = {
     ),
     "vibration": (
         ["lss/vibration.py"],
-        ["tests/test_vibration.py", "tests/test_solver_failures.py"],
+        [
+            "tests/test_vibration.py",
+            "tests/test_solver_failures.py",
+            "tests/test_vibration_contract.py",
+        ],
     ),
     "spin": (["lss/spin.py"], ["tests/test_spin.py", "tests/test_spin_contract.py"]),
     "spin_precession": (["lss/spin_precession.py"], ["tests/test_spin.py"]),

@@ -32,7 +32,7 @@ def test_bad_arguments_are_named():
         imp.sine_stiffness(1.0, 0.1, 2, 1.0)
     with pytest.raises(ValueError, match=r"shape must be one of .*got 'cosine'"):
         imp.max_error_coefficient(SS, 0.1, shape="cosine")
-    with pytest.raises(ValueError, match="alpha_grid_points must be at least 3"):
+    with pytest.raises(ValueError, match=r"^alpha_grid_points must be at least 3$"):
         imp.worst_step(SS, 0.1, alpha_grid_points=2)
     with pytest.raises(ValueError, match=r"values must be \(0, 1\) or \(-1, 1\), got \(0, 2\)"):
         imp.worst_distribution(CL, 0.1, (0, 2))
@@ -162,11 +162,19 @@ def test_first_order_sine_of_a_scalar_is_a_scalar():
 
 
 @pytest.mark.parametrize(
-    "support,delta,n", [(CL, None, 3), (CL, None, 7), (CL, 0.3, 7), (SS, 0.3, 3)]
+    "support,delta,n,grid",
+    [
+        (CL, None, 3, 11),
+        (CL, None, 7, 11),
+        (CL, 0.3, 7, 11),
+        (SS, 0.3, 3, 11),
+        (SS, None, 5, 3),  # the middle of three points is the largest: refined from there
+        (CL, None, 3, 3),
+    ],
 )
-def test_sine_error_maximum_refines_a_coarse_grid(support, delta, n):
-    """With only 11 grid points the refinement must find the peak that a fine grid finds."""
-    peak = imp.sine_error_maximum(support, delta, n, grid_points=11)
+def test_sine_error_maximum_refines_a_coarse_grid(support, delta, n, grid):
+    """With a coarse grid the refinement must find the peak that a fine grid finds."""
+    peak = imp.sine_error_maximum(support, delta, n, grid_points=grid)
 
     def profile(x):
         if delta is None:
@@ -260,6 +268,14 @@ def test_simply_supported_worst_distribution_is_found_at_once():
     assert imp.worst_distribution(CL, 0.3).iterations > 1
     with pytest.raises(SolverError, match="worst-distribution iteration did not converge for"):
         imp.worst_distribution(CL, 0.3, max_iterations=1)
+
+
+def test_worst_distribution_iteration_budget_is_exact():
+    """The search converges within max_iterations = the count it reports, not within one less."""
+    needed = imp.worst_distribution(CL, 0.3).iterations
+    assert imp.worst_distribution(CL, 0.3, max_iterations=needed).iterations == needed
+    with pytest.raises(SolverError, match=r"support=clamped, delta=0\.3, values=\(0, 1\)"):
+        imp.worst_distribution(CL, 0.3, max_iterations=needed - 1)
 
 
 def test_piecewise_stiffness_takes_the_sign_of_its_interval():
