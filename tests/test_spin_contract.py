@@ -97,6 +97,8 @@ def test_selection_map_by_hand():
     # weekly (1 + u) <= budget: u = 0 -> 3, 2, 1, none; u = 0.5 -> none, 3, 1, none
     expected = [[3.0, np.nan], [2.0, 3.0], [1.0, 1.0], [np.nan, np.nan]]
     np.testing.assert_array_equal(grid, np.array(expected))
+    # exactly on the budget qualifies
+    np.testing.assert_array_equal(sp.selection_map([1.0, 2.0], [1.0, 0.5], [0.5], [0.0]), [[2.0]])
 
 
 def test_rod_and_point_inertia_by_hand():
@@ -158,12 +160,12 @@ def test_structure_inertia_sums_rods_and_points():
 
 
 def test_designed_structure_inertia_by_hand():
-    members = {"stick": {"length_m": 6.0, "count": 3, "mass_per_length_kg_per_m": 1.0}}
+    members = {"stick": {"length_m": 6.0, "count": 3, "mass_per_length_kg_per_m": 2.0}}
     total, parts = sp.designed_structure_inertia(members, 2.0, 3.0, 0.5)
     assert set(parts) == {"stick", "joints"}
-    assert parts["stick"][2, 2] == pytest.approx(72.0, rel=1e-14)  # 3 rods of 6 kg at R = 2
-    # joints: 0.5 * 18 kg = 9 kg over 15 hinges at radius 2
-    assert parts["joints"][2, 2] == pytest.approx(9.0 * 4.0, rel=1e-14)
+    assert parts["stick"][2, 2] == pytest.approx(144.0, rel=1e-14)  # 3 rods of 12 kg at R = 2
+    # joints: 0.5 * 36 kg = 18 kg over 15 hinges at radius 2
+    assert parts["joints"][2, 2] == pytest.approx(18.0 * 4.0, rel=1e-14)
     np.testing.assert_allclose(total, parts["stick"] + parts["joints"])
     with pytest.raises(DesignError, match="member type 'strut' has no place"):
         sp.designed_structure_inertia(
@@ -174,7 +176,7 @@ def test_designed_structure_inertia_by_hand():
         )
     with pytest.raises(DesignError, match="2 stick members given, the Figure 4-1 layout has 3"):
         sp.designed_structure_inertia({"stick": {**members["stick"], "count": 2}}, 2.0, 3.0, 0.5)
-    with pytest.raises(DesignError, match="needs its sticks"):
+    with pytest.raises(DesignError, match=r"^the structure needs its sticks$"):
         sp.designed_structure_inertia(
             {"cross": {"length_m": 1.0, "count": 9, "mass_per_length_kg_per_m": 1.0}},
             2.0,
