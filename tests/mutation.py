@@ -81,6 +81,30 @@ TARGETS = {
         ["lss/pointing_dynamics.py"],
         ["tests/test_pointing.py", "tests/test_pointing_contract.py"],
     ),
+    # session 2: sizing ... spin_precession
+    "sizing": (["lss/sizing.py"], ["tests/test_sizing.py", "tests/test_sizing_contract.py"]),
+    "imperfection": (
+        ["lss/imperfection.py"],
+        ["tests/test_imperfection.py", "tests/test_imperfection_contract.py"],
+    ),
+    "femodal": (
+        ["lss/femodal.py"],
+        [
+            "tests/test_vibration.py",
+            "tests/test_solver_failures.py",
+            "tests/test_femodal_contract.py",
+        ],
+    ),
+    "vibration": (
+        ["lss/vibration.py"],
+        [
+            "tests/test_vibration.py",
+            "tests/test_solver_failures.py",
+            "tests/test_vibration_contract.py",
+        ],
+    ),
+    "spin": (["lss/spin.py"], ["tests/test_spin.py", "tests/test_spin_contract.py"]),
+    "spin_precession": (["lss/spin_precession.py"], ["tests/test_spin.py"]),
 }
 
 PYPROJECT = """\
