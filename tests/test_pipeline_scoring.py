@@ -113,6 +113,7 @@ def test_bounds_are_scored_by_their_side():
             ["edge", "003", "T", "x", "dB", ">30", "", ""],
             ["noted", "003", "T", "x", "dB", "> 30", "", ""],
             ["nan", "003", "T", "x", "dB", ">30", "", ""],
+            ["lt-edge", "003", "T", "x", "dB", "<0.5", "", ""],
         ]
     )
     reproduced = pd.DataFrame(
@@ -123,6 +124,7 @@ def test_bounds_are_scored_by_their_side():
             ["edge", 30.0, "", ""],  # 'more than 30': 30 itself does not meet it
             ["noted", 12.0, "weak", ""],
             ["nan", math.nan, "", ""],
+            ["lt-edge", 0.5, "", ""],  # 'less than 0.5': 0.5 itself does not meet it
         ],
         columns=scoring.REPRODUCED_COLUMNS,
     )
@@ -134,6 +136,7 @@ def test_bounds_are_scored_by_their_side():
         "edge": "mismatch",
         "noted": "explained",
         "nan": "mismatch",
+        "lt-edge": "mismatch",
     }
     assert "meets the printed bound >30" in card.loc["above", "note"]
     assert math.isclose(card.loc["above", "rel_error"], 6.0 / 30.0)
