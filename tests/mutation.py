@@ -104,7 +104,10 @@ TARGETS = {
         ],
     ),
     "spin": (["lss/spin.py"], ["tests/test_spin.py", "tests/test_spin_contract.py"]),
-    "spin_precession": (["lss/spin_precession.py"], ["tests/test_spin.py"]),
+    "spin_precession": (
+        ["lss/spin_precession.py"],
+        ["tests/test_spin.py", "tests/test_spin_precession_contract.py"],
+    ),
 }
 
 PYPROJECT = """\
