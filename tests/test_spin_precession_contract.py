@@ -38,7 +38,7 @@ def _plate(sun, normal, optics):
     )
 
 
-def _lateral_quadrature(sun, optics, r, s, centre=np.zeros(3), phi_range=(0.0, 2 * np.pi)):
+def _lateral_quadrature(sun, optics, r, s, centre=(0.0, 0.0, 0.0), phi_range=(0.0, 2 * np.pi)):
     """Force and torque (about the origin) on a cylinder's lateral surface by midpoint
     quadrature around the circumference (the load does not depend on z)."""
     n = 7200
@@ -50,7 +50,7 @@ def _lateral_quadrature(sun, optics, r, s, centre=np.zeros(3), phi_range=(0.0, 2
         normal = np.array([np.cos(p), np.sin(p), 0.0])
         f = _plate(sun, normal, optics) * r * (hi - lo) / n * 2.0 * s
         force += f
-        torque += np.cross(centre + r * normal, f)  # the z arm integrates to zero
+        torque += np.cross(np.asarray(centre) + r * normal, f)  # the z arm integrates to zero
     return force, torque
 
 
@@ -283,7 +283,7 @@ def test_body_load_outside_shadows_is_three_unshaded_cylinders():
         dec, az = np.radians(23.44), 0.4  # windows at 0.4 + 30 deg + k 60 deg
         sun = _sun(dec, az)
         force, torque = pm.body_force_torque(geometry, OPTICS, dec, az, 16)
-        lateral_f, lateral_t = _lateral_quadrature(sun, OPTICS, R_CYL, HALF)
+        _, lateral_t = _lateral_quadrature(sun, OPTICS, R_CYL, HALF)
         own = pm.cylinder_own_torque_unshaded(geometry, OPTICS, sun)
         np.testing.assert_allclose(
             force[0], 3 * pm.cylinder_force_unshaded(geometry, OPTICS, sun), rtol=1e-13
