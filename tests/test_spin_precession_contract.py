@@ -527,3 +527,141 @@ def test_rigid_body_momentum_change_equals_the_spin_averaged_torque_times_time()
     expected = torque * 2 * np.pi / spin
     np.testing.assert_allclose(dh, expected, rtol=2e-2, atol=2e-2 * np.abs(expected).max())
     assert np.abs(expected).max() > 0
+
+
+# --- a second integration of the precession model, written from its docstring ----------------
+
+
+def _reference_history(cases, grid, force_rows, torque_rows, orbit, epoch, duration, samples):
+    """dH/dt = <tau_solar> + tau_gg, z'' = -n^2 z + F_z / M for each case, loads interpolated
+    with np.interp and mapped from the sun frame (sun horizontal, axis x horizontal, axis)."""
+    from scipy.integrate import solve_ivp
+
+    n = 2 * np.pi / orbit.period_s
+    r0 = (orbit.mu_m3_s2 / n**2) ** (1 / 3)
+
+    def loads(t, k, state):
+        h, z = state[0:3], state[3]
+        direction, distance_au = pm.sun_direction_eci(epoch + t / 86400.0)
+        angle = orbit.initial_right_ascension_rad + n * t
+        position = np.array([r0 * np.cos(angle), r0 * np.sin(angle), z])
+        sun = direction * distance_au * orbit.au_m - position
+        sun = sun / np.linalg.norm(sun)
+        axis = h / np.linalg.norm(h)
+        dec = np.arcsin(sun @ axis)
+        tau = np.array([np.interp(dec, grid, torque_rows[k][:, i]) for i in range(3)])
+        force = np.array([np.interp(dec, grid, force_rows[k][:, i]) for i in range(3)])
+        horizontal = sun - (sun @ axis) * axis
+        horizontal = horizontal / np.linalg.norm(horizontal)
+        perp = np.cross(axis, horizontal)
+        to_inertial = np.array([horizontal, perp, axis]).T
+        distance = np.linalg.norm(position)
+        nadir = position / distance
+        c = cases[k]
+        gg = (
+            3
+            * orbit.mu_m3_s2
+            / distance**3
+            * (c.inertia_zz_kg_m2 - c.inertia_xx_kg_m2)
+            * (nadir @ axis)
+            * np.cross(nadir, axis)
+        )
+        return to_inertial @ tau, gg, to_inertial @ force
+
+    out = []
+    times = np.linspace(0.0, duration, samples)
+    for k, c in enumerate(cases):
+
+        def rhs(t, y, k=k, c=c):
+            tau, gg, force = loads(t, k, y)
+            return np.concatenate([tau + gg, [y[4], -(n**2) * y[3] + force[2] / c.total_mass_kg]])
+
+        y0 = np.array([0.0, 0.0, c.inertia_zz_kg_m2 * c.spin_rad_s, 0.0, 0.0])
+        sol = solve_ivp(rhs, (0, duration), y0, method="LSODA", t_eval=times, rtol=1e-11, atol=1e-9)
+        tilt = np.degrees(np.arccos(sol.y[2] / np.linalg.norm(sol.y[0:3], axis=0)))
+        solar = [np.linalg.norm(loads(t, k, y)[0]) for t, y in zip(times, sol.y.T, strict=True)]
+        grav = [np.linalg.norm(loads(t, k, y)[1]) for t, y in zip(times, sol.y.T, strict=True)]
+        out.append((tilt, sol.y[3], np.array(solar), np.array(grav)))
+    return times, out
+
+
+@pytest.mark.parametrize(("method", "step"), [("dop853", 1.0), ("rk4", 5.0)])
+def test_two_cases_at_once_agree_with_a_separate_integration_of_each(method, step):
+    """A nearby sun (parallax), declination-dependent loads, gravity gradient of both signs of
+    I_zz - I_xx and an out-of-plane force: every term of the model matters."""
+    period = 6000.0
+    orbit = pm.Orbit(MU, period, 0.4, 30 * (MU * (period / 2 / np.pi) ** 2) ** (1 / 3))
+    cases = [
+        pm.PrecessionCase(0.02, 6.0e6, 8.0e6, 2.0e4, _geometry(True)),
+        pm.PrecessionCase(0.03, 7.0e6, 5.0e6, 1.0e4, _geometry(True)),
+    ]
+    grid = np.array([-1.6, 0.0, 1.6])
+    torque_rows = [
+        np.array([[0.1, 1.5, 0.2], [0.3, 1.0, 0.0], [0.9, 0.2, -0.2]]),
+        np.array([[-0.4, 0.5, 0.1], [-0.2, 0.8, 0.05], [0.6, 1.6, 0.0]]),
+    ]
+    force_rows = [
+        np.array([[0.1, 0.2, 2.0], [0.0, 0.1, 1.0], [0.3, 0.0, 0.2]]),
+        np.array([[0.0, 0.0, -1.0], [0.2, 0.1, 0.5], [0.1, 0.3, 3.0]]),
+    ]
+    table = pm.LoadTable(grid, np.array(force_rows), np.array(torque_rows))
+    epoch = pm.days_since_j2000(datetime(2020, 5, 1, tzinfo=UTC))
+    duration = 0.75 * period
+    h = pm.precession_history(cases, table, orbit, epoch, duration, 6, method, step, 1e-11)
+    times, ref = _reference_history(cases, grid, force_rows, torque_rows, orbit, epoch, duration, 6)
+    np.testing.assert_allclose(h.time_s, times)
+    for k, (tilt, z, solar, grav) in enumerate(ref):
+        assert tilt[-1] > 0.5 and np.abs(z).max() > 1.0 and grav.max() > 0.01 * solar.max()
+        np.testing.assert_allclose(h.precession_deg[:, k], tilt, rtol=1e-6, atol=1e-9)
+        np.testing.assert_allclose(h.cm_offset_m[:, k], z, rtol=1e-6, atol=1e-6)
+        np.testing.assert_allclose(h.solar_torque_n_m[:, k], solar, rtol=1e-6)
+        np.testing.assert_allclose(h.gravity_torque_n_m[:, k], grav, rtol=1e-5, atol=1e-9)
+
+
+def test_two_declinations_are_enough_for_a_table():
+    table = pm.load_table([_geometry(True)], OPTICS, [0.2, 0.1], 8, 8)
+    np.testing.assert_allclose(table.declination_rad, [0.1, 0.2])
+
+
+def _rk4_oscillator(n, a, dt, steps):
+    """Reference RK4 on z'' = -n^2 z + a from rest."""
+    y = np.zeros(2)
+
+    def f(v):
+        return np.array([v[1], -(n**2) * v[0] + a])
+
+    for _ in range(steps):
+        k1 = f(y)
+        k2 = f(y + dt / 2 * k1)
+        k3 = f(y + dt / 2 * k2)
+        k4 = f(y + dt * k3)
+        y = y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return y[0]
+
+
+def test_rk4_step_count_per_sample_interval():
+    """Two intervals of 250 s with a 250 s step: one step each (not two, not three)."""
+    period = 1000.0
+    orbit = pm.Orbit(MU, period, 0.0, AU)
+    table = _table([0.0, 0.0, 2.0e4], [0.0, 0.0, 0.0])  # a = 1 m/s^2
+    h = pm.precession_history([_case()], table, orbit, 0.0, 500.0, 3, "rk4", 250.0, 0.0)
+    n = 2 * np.pi / period
+    # the second interval restarts from the first's end: two single steps in a row
+    assert h.cm_offset_m[1, 0] == pytest.approx(_rk4_oscillator(n, 1.0, 250.0, 1), rel=1e-12)
+    assert h.cm_offset_m[2, 0] == pytest.approx(_rk4_oscillator(n, 1.0, 250.0, 2), rel=1e-12)
+    h = pm.precession_history([_case()], table, orbit, 0.0, 500.0, 3, "rk4", 100.0, 0.0)
+    assert h.cm_offset_m[2, 0] == pytest.approx(_rk4_oscillator(n, 1.0, 500.0 / 6, 6), rel=1e-12)
+
+
+def test_sampled_average_over_all_six_window_centres():
+    geometry = _geometry(False)
+    centres = geometry.centres()
+    expected = np.zeros(3)
+    for w in pm.shadow_windows(geometry):
+        lat_b, _ = _lateral_quadrature(_sun(0.0, w.centre_rad), OPTICS, R_CYL, HALF)
+        expected -= _sun_frame(np.cross(centres[w.shaded], lat_b), w.centre_rad) / 6
+    single = pm.sampled_average_torque(geometry, OPTICS, 0.0, 1, [np.radians(-30.0)], 48)[0]
+    got = pm.sampled_average_torque(geometry, OPTICS, 0.0, 6, [np.radians(-30.0)], 48)[0]
+    scale = np.abs(single).max()
+    np.testing.assert_allclose(got, expected, atol=1e-6 * scale)
+    assert np.abs(got - single).max() > 0.1 * scale  # six different windows, not one six times
