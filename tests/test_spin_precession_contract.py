@@ -525,7 +525,8 @@ def test_rigid_body_momentum_change_equals_the_spin_averaged_torque_times_time()
     )
     _, torque = pm.spin_averaged_load(geometry, OPTICS, dec, 32, 16)
     expected = torque * 2 * np.pi / spin
-    np.testing.assert_allclose(dh, expected, rtol=2e-2, atol=2e-2 * np.abs(expected).max())
+    # 4 RK4 steps per (widened) window resolve the shadows to a few parts in 1e3
+    np.testing.assert_allclose(dh, expected, rtol=5e-3, atol=5e-3 * np.abs(expected).max())
     assert np.abs(expected).max() > 0
 
 
