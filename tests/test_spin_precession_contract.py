@@ -666,3 +666,16 @@ def test_sampled_average_over_all_six_window_centres():
     scale = np.abs(single).max()
     np.testing.assert_allclose(got, expected, atol=1e-6 * scale)
     assert np.abs(got - single).max() > 0.1 * scale  # six different windows, not one six times
+
+
+def test_panel_reference_with_the_sun_in_the_plane():
+    """Sun in the body plane (the ray test's dz = 0 branch): unshaded, three cylinders' lateral
+    loads; at a window centre, minus one whole lit half. End discs are edge-on: no load."""
+    geometry = _geometry(True)
+    w = _window(geometry, 0, 1)
+    for az, shaded in ((0.0, False), (w.centre_rad, True)):
+        sun = _sun(0.0, az)
+        lateral, _ = _lateral_quadrature(sun, OPTICS, R_CYL, HALF)
+        force, _ = pm.panel_force_torque(geometry, OPTICS, sun, 360, 1, 1)
+        expected = (2.0 if shaded else 3.0) * lateral
+        np.testing.assert_allclose(force, expected, rtol=1e-4, atol=1e-4 * np.abs(lateral).max())
