@@ -14,22 +14,9 @@ from scipy import integrate
 
 from lss import booms
 from lss.errors import SolverError
+from tests.designs import RAE_BOOM, RAE_ORBIT, RAE_THETA0
 
-BOOM = booms.Boom(
-    length_m=228.6,
-    bending_stiffness_n_m2=4.13253,
-    mass_per_length_kg_per_m=0.0305,
-    diameter_m=0.0127,
-    thermal_expansion_per_k=1.8e-5,
-)
-ORBIT = booms.Environment(
-    orbit_rate_rad_s=4.58482e-4,
-    orbit_radius_m=6.378e6 + 5.9e6,
-    solar_pressure_pa=4.54862e-6,
-    delta_t_max_k=1.11111,
-    sun_angle_rad=math.pi / 2,
-)
-THETA0 = math.radians(22.5)
+BOOM, ORBIT, THETA0 = RAE_BOOM, RAE_ORBIT, RAE_THETA0
 
 # A stiffer boom in a field whose centre is only three boom lengths away: the tidal load of
 # Eq 16 then differs from its expansion (Eq 20) at first order, not at the 1e-5 level.

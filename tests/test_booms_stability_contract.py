@@ -14,24 +14,11 @@ import numpy as np
 import pytest
 from scipy import optimize
 
-from lss import booms
 from lss import booms_stability as bs
 from lss.errors import SolverError
+from tests.designs import RAE_BOOM, RAE_ORBIT
 
-BOOM = booms.Boom(
-    length_m=228.6,
-    bending_stiffness_n_m2=4.13253,
-    mass_per_length_kg_per_m=0.0305,
-    diameter_m=0.0127,
-    thermal_expansion_per_k=1.8e-5,
-)
-ORBIT = booms.Environment(
-    orbit_rate_rad_s=4.58482e-4,
-    orbit_radius_m=6.378e6 + 5.9e6,
-    solar_pressure_pa=4.54862e-6,
-    delta_t_max_k=1.11111,
-    sun_angle_rad=math.pi / 2,
-)
+BOOM, ORBIT = RAE_BOOM, RAE_ORBIT
 # the Earth's centre three boom lengths away, sun and heating on: every load term counts
 NEAR = replace(ORBIT, orbit_radius_m=3.0 * 228.6, sun_angle_rad=1.1, field="exact")
 THETA0 = math.radians(22.5)

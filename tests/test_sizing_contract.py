@@ -12,29 +12,14 @@ import yaml
 
 from lss import sizing
 from lss.errors import DesignError, SolverError
+from tests.designs import hand_basis
 from tests.workflow_util import ROOT
 
 CFG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["sizing"]
 SPIN = 12.0 * 2.0 * math.pi / 3600.0  # 12 rev/hr, by hand
 
 
-def basis(**changes):
-    """A hand-written basis (round numbers), independent of the config."""
-    values = dict(
-        specific_stiffness_m2_per_s2=7.0e7,
-        density_kg_per_m3=1500.0,
-        wall_thickness_m=4.0e-4,
-        stick_length_m=1000.0,
-        element_mass_per_length_kg_per_m=0.8,
-        radius_m=600.0,
-        allowed_error_m=5.0e-3,
-        load_margin=1.5,
-        buckling_safety_factor=1.5,
-        error_coefficient=5.0 / 24.0,
-        imperfection=0.1,
-    )
-    values.update(changes)
-    return sizing.StickBasis(**values)
+basis = hand_basis  # round numbers, independent of the config
 
 
 # ------------------------------------------------------------------ small functions

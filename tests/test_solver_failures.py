@@ -21,25 +21,12 @@ import pytest
 
 from lss import booms, loads
 from lss.errors import SolverError
+from tests.designs import RAE_BOOM, RAE_ORBIT, RAE_THETA0
 from tests.workflow_util import copy_project, load_config, snakemake, write_config
 
 # A boom that the collocation solver can meet only with a fine mesh (the RAE boom of seed 001
 # in SI; the exact values do not matter for the failure, only that they are named).
-BOOM = booms.Boom(
-    length_m=228.6,
-    bending_stiffness_n_m2=4.13253,
-    mass_per_length_kg_per_m=0.0305,
-    diameter_m=0.0127,
-    thermal_expansion_per_k=1.8e-5,
-)
-ORBIT = booms.Environment(
-    orbit_rate_rad_s=4.58482e-4,
-    orbit_radius_m=6.378e6 + 5.9e6,
-    solar_pressure_pa=4.54862e-6,
-    delta_t_max_k=1.11111,
-    sun_angle_rad=np.pi / 2,
-)
-THETA0 = np.radians(22.5)
+BOOM, ORBIT, THETA0 = RAE_BOOM, RAE_ORBIT, RAE_THETA0
 
 
 def _assert_names(error: SolverError, *fragments: str) -> None:

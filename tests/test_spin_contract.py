@@ -5,27 +5,11 @@ import math
 import numpy as np
 import pytest
 
-from lss import sizing
 from lss import spin as sp
 from lss.errors import DesignError, SolverError
+from tests.designs import hand_basis
 
-
-def basis(**changes):
-    values = dict(
-        specific_stiffness_m2_per_s2=7.0e7,
-        density_kg_per_m3=1500.0,
-        wall_thickness_m=4.0e-4,
-        stick_length_m=1000.0,
-        element_mass_per_length_kg_per_m=0.8,
-        radius_m=600.0,
-        allowed_error_m=5.0e-3,
-        load_margin=1.5,
-        buckling_safety_factor=1.5,
-        error_coefficient=5.0 / 24.0,
-        imperfection=0.1,
-    )
-    values.update(changes)
-    return sizing.StickBasis(**values)
+basis = hand_basis
 
 
 def test_rigid_model_inputs_by_hand():
