@@ -407,3 +407,26 @@ def test_figures_are_cropped_to_their_content_like_matplotlibs_tight_box(tmp_pat
     tight_width, tight_height = _page_size_pt(tmp_path / "tight.pdf")
     assert width > 6.0 * 72.0 + 50.0  # the legend sticks out: the uncropped page is 432 pt wide
     assert abs(width - tight_width) < 3.0 and abs(height - tight_height) < 3.0
+
+
+def test_figures_use_matplotlibs_own_fonts_whatever_the_font_cache_lists(monkeypatch):
+    from pathlib import Path
+
+    import matplotlib
+    from matplotlib import font_manager
+
+    from pipeline import figures
+
+    bundled = Path(matplotlib.get_data_path(), "fonts", "ttf")
+    manager = font_manager.fontManager
+    system_copy = font_manager.FontEntry(
+        fname="/usr/share/fonts/DejaVuSans.ttf", name="DejaVu Sans"
+    )
+    # A cache built by another matplotlib: no bundled fonts, a system DejaVu Sans first.
+    stale = [system_copy] + [f for f in manager.ttflist if Path(f.fname).parent != bundled]
+    monkeypatch.setattr(manager, "ttflist", stale)
+    figures.use_bundled_fonts()
+    assert manager.ttflist and all(Path(f.fname).parent == bundled for f in manager.ttflist)
+    assert {Path(f.fname).name for f in manager.ttflist} == {p.name for p in bundled.glob("*.ttf")}
+    chosen = manager.findfont("DejaVu Sans", rebuild_if_missing=False, fallback_to_default=False)
+    assert Path(chosen) == bundled / "DejaVuSans.ttf"

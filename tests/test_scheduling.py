@@ -1,4 +1,4 @@
-"""The Snakefile's fix to Snakemake's rate-limiter timer (workflow/pipeline/scheduling.py)."""
+"""The Snakefile's fixes to Snakemake's overheads (workflow/pipeline/scheduling.py)."""
 
 import threading
 
@@ -28,3 +28,54 @@ def test_snakemake_scheduler_is_patched():
         assert JobScheduler._schedule_reevalutation is scheduling._daemon_reevaluation
     finally:
         JobScheduler._schedule_reevalutation = original
+
+
+def test_params_are_serialised_alike_with_or_without_the_pandas_hook(monkeypatch):
+    import sys
+
+    from snakemake.persistence import PersistenceBase
+
+    original = PersistenceBase.__dict__["_serialize_param"]
+    try:
+        assert scheduling.params_check_without_pandas() is True
+
+        class Probe:  # PersistenceBase is abstract; its serialisers use no state
+            _serialize_param = PersistenceBase._serialize_param
+            _serialize_param_builtin = PersistenceBase._serialize_param_builtin
+            _serialize_param_pandas = PersistenceBase._serialize_param_pandas
+
+        persistence = Probe()
+        value = {"a": [1.0, 2.5], "b": "text", "c": (1, None)}
+        monkeypatch.delitem(sys.modules, "pandas", raising=False)
+        serialise = persistence._serialize_param
+        assert serialise == persistence._serialize_param_builtin
+        assert serialise(value) == persistence._serialize_param_pandas(value) == repr(value)
+        monkeypatch.undo()
+        import pandas as pd
+
+        frame = pd.DataFrame({"x": [1, 2]})
+        # With pandas loaded, a DataFrame parameter is hashed as Snakemake does itself.
+        assert persistence._serialize_param == persistence._serialize_param_pandas
+        assert persistence._serialize_param(frame) != repr(frame)
+    finally:
+        PersistenceBase._serialize_param = original
+
+
+def test_the_snakefile_does_not_load_pandas(tmp_path):
+    """Else the hook above saves nothing: a dry run's import log must not name pandas."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    proc = subprocess.run(
+        [sys.executable, "-X", "importtime", "-m", "snakemake", "-n", "--cores", "1", "-q"],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        env={**__import__("os").environ, "LSS_PINT_CACHE": str(tmp_path / "pint")},
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    imported = {line.rsplit("|", 1)[-1].strip() for line in proc.stderr.splitlines()}
+    assert "snakemake.api" in imported
+    assert not {name for name in imported if name.split(".")[0] == "pandas"}

@@ -62,10 +62,10 @@ def step_constants(support: str, continuity: str) -> dict[str, sp.Expr]:
             (d(w_out, 2) - d(w_in, 2)).subs(X, xs),
             (d(w_out, 3) - d(w_in, 3)).subs(X, xs),
         ]
-    solution = sp.solve(conditions, list(symbols), dict=True)[0]
-    return {
-        name: sp.factor(solution[sym]) for name, sym in zip(CONSTANT_NAMES, symbols, strict=True)
-    }
+    # The conditions are linear in the constants: a matrix solve, much faster than sp.solve.
+    matrix, rhs = sp.linear_eq_to_matrix(conditions, list(symbols))
+    solution = matrix.LUsolve(rhs)
+    return {name: sp.factor(solution[i]) for i, name in enumerate(CONSTANT_NAMES)}
 
 
 def _deflections(support: str, constants: dict[str, sp.Expr]) -> tuple[sp.Expr, sp.Expr]:
@@ -82,7 +82,8 @@ def step_errors(support: str, continuity: str) -> tuple[sp.Expr, sp.Expr]:
     """(eps_outer(x), eps_inner(x)) for the central step, exact rational functions."""
     w_out, w_in = _deflections(support, step_constants(support, continuity))
     w0 = uniform_deflection(support)
-    return sp.factor(sp.simplify(w0 - w_out)), sp.factor(sp.simplify(w0 - w_in))
+    # Rational functions: factor() brings them to lowest terms; simplify() only cost time.
+    return sp.factor(w0 - w_out), sp.factor(w0 - w_in)
 
 
 def uniform_deflection(support: str) -> sp.Expr:
@@ -95,7 +96,7 @@ def uniform_deflection(support: str) -> sp.Expr:
 def normalized_centre_error(support: str, continuity: str) -> sp.Expr:
     """eps(L) * 24 (1 + delta)/delta, the normalisation of the thesis's figures."""
     inner = step_errors(support, continuity)[1]
-    return sp.factor(sp.simplify(inner.subs(X, 1) * 24 * (1 + DELTA) / DELTA))
+    return sp.factor(inner.subs(X, 1) * 24 * (1 + DELTA) / DELTA)
 
 
 @cache
@@ -185,7 +186,7 @@ def printed_constants_that_differ(support: str) -> dict[str, tuple[sp.Expr, sp.E
     return {
         name: (solved[name], sp.factor(printed[name]))
         for name in CONSTANT_NAMES
-        if sp.simplify(solved[name] - printed[name]) != 0
+        if sp.cancel(solved[name] - printed[name]) != 0
     }
 
 

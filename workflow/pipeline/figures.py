@@ -10,7 +10,31 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt
+from matplotlib import font_manager
 from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+
+def use_bundled_fonts() -> None:
+    """Draw only with the fonts matplotlib ships, whatever the user's font cache lists.
+
+    The cache (``~/.cache/matplotlib``) is shared by every matplotlib on the machine; one built
+    by another installation lacks this one's bundled fonts, and "DejaVu Sans" then resolves to
+    the system's copy, which changes the figure files' bytes. Keeping only the bundled fonts
+    (added from matplotlib's data directory when the cache lacks them) makes the choice the
+    same on every machine with this matplotlib.
+    """
+    bundled = Path(matplotlib.get_data_path(), "fonts", "ttf")
+    manager = font_manager.fontManager
+    manager.ttflist = [f for f in manager.ttflist if Path(f.fname).parent == bundled]
+    listed = {Path(f.fname).name for f in manager.ttflist}
+    for path in sorted(bundled.glob("*.ttf")):
+        if path.name not in listed:
+            manager.addfont(str(path))
+    # forget any lookup made with the old list
+    font_manager.FontManager._findfont_cached.cache_clear()
+
+
+use_bundled_fonts()
 
 plt.rcParams.update(
     {

@@ -1,7 +1,8 @@
-"""A fix to how Snakemake's scheduler waits, applied from the Snakefile (Snakemake 9.27)."""
+"""Two fixes to Snakemake's own overheads, applied from the Snakefile (Snakemake 9.27)."""
 
 from __future__ import annotations
 
+import sys
 import threading
 
 
@@ -29,4 +30,32 @@ def quiet_rate_limiter_timer() -> bool:
     if not hasattr(JobScheduler, "_schedule_reevalutation"):
         return False
     JobScheduler._schedule_reevalutation = _daemon_reevaluation
+    return True
+
+
+def _params_serializer(persistence):
+    # A parameter can only be a pandas object if pandas is loaded in this process.
+    if "pandas" in sys.modules:
+        return persistence._serialize_param_pandas
+    return persistence._serialize_param_builtin
+
+
+def params_check_without_pandas() -> bool:
+    """Let Snakemake compare rule params without importing pandas; False if it has no such hook.
+
+    To record and compare ``params:`` Snakemake serialises each value, and picks a serialiser
+    that imports pandas (0.23 s of every start, no-op builds included) whenever pandas is
+    installed, so as to hash DataFrames. The Snakefile never loads pandas: when it is not loaded
+    no parameter can be a DataFrame, and the built-in serialiser gives the same records.
+    """
+    try:
+        from snakemake.persistence import PersistenceBase
+    except ImportError:
+        return False
+    if not all(
+        hasattr(PersistenceBase, name)
+        for name in ("_serialize_param", "_serialize_param_builtin", "_serialize_param_pandas")
+    ):
+        return False
+    PersistenceBase._serialize_param = property(_params_serializer)
     return True

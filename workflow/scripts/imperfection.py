@@ -57,10 +57,11 @@ def main(published_path, out, cfg):
     ss_thesis_outer, ss_thesis_inner = sym.step_errors(SS, "thesis")
     ss_printed_outer, ss_printed_inner = sym.printed_simply_supported_step()
     norm = 24 * (1 + sym.DELTA) / sym.DELTA
-    ss_printed_gap = sp.simplify(ss_thesis_inner * norm - ss_printed_inner) == 0 and (
-        sp.simplify(ss_thesis_outer * norm - ss_printed_outer) == 0
+    # rational functions in x, alpha, delta: cancel() decides identity, simplify() is not needed
+    ss_printed_gap = sp.cancel(ss_thesis_inner * norm - ss_printed_inner) == 0 and (
+        sp.cancel(ss_thesis_outer * norm - ss_printed_outer) == 0
     )
-    cl_thesis_outer = sp.expand(sp.simplify(sym.step_errors(CL, "thesis")[0] * norm))
+    cl_thesis_outer = sp.expand(sp.cancel(sym.step_errors(CL, "thesis")[0] * norm))
     cl_printed_outer = sp.expand(sym.printed_clamped_step()[0])
 
     # alpha sweep of the centre error and the largest error
@@ -516,9 +517,7 @@ def main(published_path, out, cfg):
     cl_bad = sym.printed_constants_that_differ(CL)
     a12f = sym.step_constants(CL, "a12f")
     printed_cl = sym.printed_step_constants(CL)
-    a12f_reproduces_print = all(
-        sp.simplify(a12f[k] - printed_cl[k]) == 0 for k in sym.CONSTANT_NAMES
-    )
+    a12f_reproduces_print = all(sp.cancel(a12f[k] - printed_cl[k]) == 0 for k in sym.CONSTANT_NAMES)
     ss_bad = sym.printed_constants_that_differ(SS)
 
     def constants_text(bad):
