@@ -355,6 +355,34 @@ def test_characteristic_polynomial_clears_the_loop_equation():
         )
 
 
+@pytest.mark.parametrize(
+    "rolloff, mode",
+    [(None, None), ((5.0, 9.0), None), (None, (0.5, 4.0, 0.05)), ((5.0, 9.0), (0.5, 4.0, 0.05))],
+)
+def test_the_loop_is_affine_in_the_gain(rolloff, mode):
+    fixed, per_gain = dyn.closed_loop_parts(2.0, 0.7, 0.4, rolloff, mode)
+    for gain in (0.0, 1.0, 3.7):
+        direct = dyn.characteristic_polynomial(2.0, gain, 0.7, 0.4, rolloff, mode)
+        assert direct == pytest.approx(fixed + gain * per_gain, rel=1e-14, abs=0.0)
+    assert per_gain[-1] == pytest.approx(
+        0.7**2 * (1.0 if mode is None else mode[0] * mode[1] ** 2), rel=1e-14, abs=0.0
+    )
+
+
+def test_batched_stability_agrees_with_the_roots_one_by_one():
+    rng = np.random.default_rng(7)
+    rows = rng.normal(size=(400, 6))
+    rows[:, 0] = np.abs(rows[:, 0]) + 0.1
+    rows[:50, 1:] = np.abs(rows[:50, 1:])  # positive coefficients: some of these are stable
+    rows[50:60] = [1.0, 5.0, 10.0, 10.0, 5.0, 1.0]  # (p + 1)^5, stable
+    expected = [dyn.is_stable(r) for r in rows]
+    assert 10 <= sum(expected) < len(rows)
+    assert dyn.all_roots_stable(rows).tolist() == expected
+    assert dyn.all_roots_stable(np.array([1.0, 1.0, 0.0])).tolist() == [False]
+    with pytest.raises(ValueError, match="leading"):
+        dyn.all_roots_stable(np.array([[0.0, 1.0, 1.0]]))
+
+
 def test_marginal_roots_are_not_stable():
     assert not dyn.is_stable(np.array([1.0, 0.0]))
     assert not dyn.is_stable(np.array([1.0, 1.0, 0.0]))

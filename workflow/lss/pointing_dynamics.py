@@ -134,6 +134,36 @@ def damping_amplification_energy(system: CableSystem) -> np.ndarray:
 
 
 # ------------------------------------------------------------------ Appendix F
+def closed_loop_parts(
+    inertia: float,
+    corner: float,
+    damping: float,
+    rolloff: tuple[float, float] | None = None,
+    mode: tuple[float, float, float] | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """(P0, P1), equal-length coefficient arrays (highest power first) with the characteristic
+    polynomial of :func:`characteristic_polynomial` equal to P0 + A P1: the gain A enters the
+    loop linearly, so a scan over A needs the polynomial products only once."""
+    numerator = np.array([1.0, corner * damping, corner**2])
+    denominator = np.array([1.0, 0.0])  # p
+    if rolloff is not None:
+        w1, w2 = rolloff
+        denominator = np.polymul(denominator, np.polymul([1 / w1, 1.0], [1 / w2, 1.0]))
+    if mode is None:
+        plant, per_gain = np.polymul([inertia, 0.0, 0.0], denominator), numerator
+    else:
+        modal_mass, frequency, modal_damping = mode
+        modal = modal_mass * np.array([1.0, modal_damping * frequency, frequency**2])
+        # Z = (I_i q + I p^2) / (I p^2 I_i q): clear the fractions
+        plant = np.polymul(denominator, np.polymul([inertia, 0.0, 0.0], modal))
+        per_gain = np.polymul(numerator, np.polyadd(modal, [inertia, 0.0, 0.0]))
+    size = max(len(plant), len(per_gain))
+    return (
+        np.pad(plant, (size - len(plant), 0)),
+        np.pad(per_gain, (size - len(per_gain), 0)),
+    )
+
+
 def characteristic_polynomial(
     inertia: float,
     gain: float,
@@ -147,22 +177,25 @@ def characteristic_polynomial(
     ``rolloff`` = (w1, w2) is given (Eq F-14), and the rigid body Z = 1/(I p^2) plus, when
     ``mode`` = (I_i, w_i, g_i) is given, one structural mode 1/(I_i (p^2 + g_i w_i p + w_i^2))
     (Eq F-8). Without a mode this is I p^2 H(p) + G(p) = 0 (Eq F-2)."""
-    numerator = gain * np.array([1.0, corner * damping, corner**2])
-    denominator = np.array([1.0, 0.0])  # p
-    if rolloff is not None:
-        w1, w2 = rolloff
-        denominator = np.polymul(denominator, np.polymul([1 / w1, 1.0], [1 / w2, 1.0]))
-    if mode is None:
-        return np.polyadd(np.polymul([inertia, 0.0, 0.0], denominator), numerator)
-    modal_mass, frequency, modal_damping = mode
-    modal = modal_mass * np.array([1.0, modal_damping * frequency, frequency**2])
-    # Z = (I_i q + I p^2) / (I p^2 I_i q): clear the fractions
-    plant = np.polymul(denominator, np.polymul([inertia, 0.0, 0.0], modal))
-    return np.polyadd(plant, np.polymul(numerator, np.polyadd(modal, [inertia, 0.0, 0.0])))
+    fixed, per_gain = closed_loop_parts(inertia, corner, damping, rolloff, mode)
+    return fixed + gain * per_gain
 
 
 def is_stable(coefficients: np.ndarray) -> bool:
     return bool(np.all(np.roots(coefficients).real < 0))
+
+
+def all_roots_stable(coefficients: np.ndarray) -> np.ndarray:
+    """:func:`is_stable` of each row of ``coefficients`` (leading coefficients nonzero), from
+    one batched eigenvalue call on the rows' companion matrices (the matrices np.roots builds)."""
+    rows = np.atleast_2d(np.asarray(coefficients, dtype=float))
+    degree = rows.shape[1] - 1
+    if np.any(rows[:, 0] == 0.0):
+        raise ValueError("all_roots_stable needs nonzero leading coefficients")
+    companion = np.zeros((len(rows), degree, degree))
+    companion[:, 0, :] = -rows[:, 1:] / rows[:, :1]
+    companion[:, np.arange(1, degree), np.arange(degree - 1)] = 1.0
+    return np.all(np.linalg.eigvals(companion).real < 0, axis=1)
 
 
 def stable_gain_range(
@@ -176,13 +209,14 @@ def stable_gain_range(
 ) -> tuple[float, float]:
     """(A_min, A_max) of the gains that make every root of Eq F-2 stable, from a log scan of
     A refined by bisection on the root real parts; A_max = inf without roll-off."""
+    fixed, per_gain = closed_loop_parts(inertia, corner, damping, rolloff, mode)
 
     def stable(a):
-        return is_stable(characteristic_polynomial(inertia, a, corner, damping, rolloff, mode))
+        return is_stable(fixed + a * per_gain)
 
     scale = inertia * corner
     gains = scale * np.logspace(math.log10(span[0]), math.log10(span[1]), points)
-    flags = np.array([stable(a) for a in gains])
+    flags = all_roots_stable(fixed + gains[:, None] * per_gain)
     if not flags.any():
         raise SolverError(
             f"no stabilising gain for I = {inertia}, w0 = {corner}, g = {damping}, "
