@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy import optimize, special
@@ -36,10 +37,15 @@ PhaseFunction = Callable[[np.ndarray, np.ndarray], np.ndarray]
 # --------------------------------------------------------------------------------------------
 
 
+@lru_cache(maxsize=16)
 def radial_nodes(n_rho: int) -> tuple[np.ndarray, np.ndarray]:
-    """Gauss-Legendre nodes and weights on rho in [0, 1]."""
+    """Gauss-Legendre nodes and weights on rho in [0, 1] (read-only: they are cached, since
+    the eigenvalue problem behind them was most of the cost of a gain evaluation)."""
     x, w = np.polynomial.legendre.leggauss(n_rho)
-    return 0.5 * (x + 1.0), 0.5 * w
+    rho, weights = 0.5 * (x + 1.0), 0.5 * w
+    rho.setflags(write=False)
+    weights.setflags(write=False)
+    return rho, weights
 
 
 def illumination(p: int, normalised: bool = True) -> Callable[[np.ndarray], np.ndarray]:
