@@ -210,9 +210,10 @@ def test_numeric_pattern_keeps_dashes_for_missing_values():
 
 def test_longtable_repeats_the_head_and_restores_the_size():
     frame = pd.DataFrame({"a": [1, 2]})
-    text = latex.table_tex(frame, caption="c", label="l", longtable=True)
+    fixed = latex.fixed_column(1.0, "r")
+    text = latex.table_tex(frame, caption="c", label="l", longtable=True, align=fixed)
     lines = text.splitlines()
-    assert lines[0] == r"\small" and lines[1] == r"\begin{longtable}{r}"
+    assert lines[0] == r"\small" and lines[1] == rf"\begin{{longtable}}{{{fixed}}}"
     assert lines[2] == r"\caption{c}\label{l}\\"
     assert lines.count(r"a \\") == 2
     assert r"\endfirsthead" in lines and r"\endhead" in lines and r"\endfoot" in lines
@@ -237,9 +238,12 @@ def test_cells_of_missing_and_tiny_values():
 
 def test_longtable_is_laid_out_exactly():
     frame = pd.DataFrame({"a": [1.5]})
-    assert latex.table_tex(frame, caption="c", label="l", longtable=True).splitlines() == [
+    align = r">{\raggedleft\arraybackslash}p{1.5cm}"
+    assert latex.table_tex(
+        frame, caption="c", label="l", longtable=True, align=align
+    ).splitlines() == [
         r"\small",
-        r"\begin{longtable}{r}",
+        r"\begin{longtable}{>{\raggedleft\arraybackslash}p{1.5cm}}",
         r"\caption{c}\label{l}\\",
         r"\toprule",
         r"a \\",
@@ -255,6 +259,25 @@ def test_longtable_is_laid_out_exactly():
         r"\end{longtable}",
         r"\normalsize",
     ]
+
+
+def test_fixed_columns_and_which_columns_take_their_width_from_the_cells():
+    assert latex.fixed_column(2.25) == r">{\raggedright\arraybackslash}p{2.25cm}"
+    assert latex.fixed_column(1, "c") == r">{\centering\arraybackslash}p{1cm}"
+    assert latex.fixed_column(1.5, "r") == r">{\raggedleft\arraybackslash}p{1.5cm}"
+    with pytest.raises(KeyError):
+        latex.fixed_column(1.0, "x")
+    assert latex.natural_width_columns(latex.fixed_column(1.0, "r") * 3) == ""
+    assert latex.natural_width_columns(r"lr@{\,}c|p{2cm}m{1cm}b{3mm}<{\bf}r") == "lrcr"
+
+
+@pytest.mark.parametrize("align", [None, "rl", latex.fixed_column(1.0) + "r"])
+def test_a_longtable_with_natural_width_columns_is_refused(align):
+    frame = pd.DataFrame({"a": [1.5], "b": ["x"]})
+    with pytest.raises(ValueError, match="longtable 'tab:x' needs fixed-width columns"):
+        latex.table_tex(frame, caption="c", label="tab:x", longtable=True, align=align)
+    # the same columns are fine in a float, whose tabular is measured in one pass
+    assert r"\begin{tabular}" in latex.table_tex(frame, caption="c", label="tab:x", align=align)
 
 
 def test_table_is_laid_out_exactly():

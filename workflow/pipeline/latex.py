@@ -126,6 +126,23 @@ def _number(value, pattern: str) -> str:
     return number_tex(pattern.format(value))
 
 
+_COLUMN_DECORATIONS = re.compile(r"[<>@!]\{[^{}]*\}")
+_FIXED_COLUMNS = re.compile(r"[pmb]\{[^{}]*\}")
+
+
+def fixed_column(width_cm: float, align: str = "l") -> str:
+    """A column ``width_cm`` wide whose text is set ragged-right (l), centred (c) or flush
+    right (r): the width does not depend on what the cells hold."""
+    command = {"l": r"\raggedright", "c": r"\centering", "r": r"\raggedleft"}[align]
+    return rf">{{{command}\arraybackslash}}p{{{width_cm:g}cm}}"
+
+
+def natural_width_columns(align: str) -> str:
+    """The l/c/r columns of a column specification: those as wide as their widest cell."""
+    bare = _FIXED_COLUMNS.sub("", _COLUMN_DECORATIONS.sub("", align))
+    return "".join(ch for ch in bare if ch in "lcr")
+
+
 def table_tex(
     frame: pd.DataFrame,
     *,
@@ -142,9 +159,18 @@ def table_tex(
 
     ``formats`` maps a column to a ``str.format`` pattern (numbers, set by :func:`number_tex`) or
     to a callable returning LaTeX. ``headers`` maps a column to its LaTeX header.
+
+    A longtable needs ``align`` with fixed-width columns only (:func:`fixed_column`): it keeps
+    its column widths in the .aux file, so a cell that changes a natural width makes the next
+    build run pdflatex twice.
     """
     import pandas as pd
 
+    if longtable and (align is None or natural_width_columns(align)):
+        raise ValueError(
+            f"longtable {label!r} needs fixed-width columns (fixed_column), not {align!r}: "
+            "natural widths are kept in the .aux and force a second pdflatex pass when they change"
+        )
     columns = list(columns or frame.columns)
     headers = dict(headers or {})
     formats = dict(formats or {})

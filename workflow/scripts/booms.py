@@ -726,7 +726,6 @@ def main(snk):
         caption="Tip positions, tip deflections and root loads of every boom (each solved "
         "directly at its own root angle).",
         label="tab:booms-booms",
-        longtable=True,
         size=r"\footnotesize",
     )
     latex.write_table(

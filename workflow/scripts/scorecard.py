@@ -72,9 +72,20 @@ latex.write_table(
         "rel_error": percent,
         "status": status_cell,
     },
-    # Ragged-right text columns: justified narrow cells spread their words apart.
-    align=r">{\raggedright\arraybackslash}p{2.0cm}>{\raggedright\arraybackslash}p{2.3cm}"
-    r">{\raggedright\arraybackslash}p{2.1cm}>{\raggedright\arraybackslash}p{1.3cm}rrrl",
+    # Fixed widths (ragged-right text, flush-right numbers): a longtable keeps natural column
+    # widths in the .aux, and a value that widened one would cost every rebuild a second pass.
+    align="".join(
+        [
+            latex.fixed_column(1.9),
+            latex.fixed_column(2.3),
+            latex.fixed_column(2.1),
+            latex.fixed_column(1.3),
+            latex.fixed_column(1.8, "r"),
+            latex.fixed_column(2.2, "r"),
+            latex.fixed_column(1.8, "r"),
+            latex.fixed_column(1.3),
+        ]
+    ),
     caption="Every value that the sources publish, against what this run computes.",
     label="tab:scorecard",
     longtable=True,
