@@ -1,5 +1,6 @@
 """The unit edge: exact conversion factors of the units the sources use."""
 
+import json
 import math
 
 import pytest
@@ -74,3 +75,102 @@ def test_registry_falls_back_when_the_cache_folder_cannot_be_made(tmp_path, monk
     registry = units._registry()
     assert registry.Quantity(2.0, "ft").to("m").magnitude == pytest.approx(0.6096, rel=1e-15)
     assert blocker.read_text() == "not a folder"
+
+
+@pytest.fixture
+def factor_cache(tmp_path, monkeypatch):
+    """A fresh factor file, and a fresh in-process memory of it (as in a new job)."""
+    monkeypatch.setenv("LSS_PINT_CACHE", str(tmp_path / "pint-cache"))
+    monkeypatch.setattr(units, "_known", None)
+    return tmp_path / "pint-cache"
+
+
+SOURCE_PAIRS = [
+    ("ft", "m"),
+    ("inch", "m"),
+    ("km", "m"),
+    ("kg/m^3", "g/cm^3"),
+    ("delta_degF", "K"),
+    ("1/delta_degF", "1/K"),
+    ("lbf*ft**2", "N*m**2"),
+    ("slug * foot ** 2", "kg * m ** 2"),
+    ("revolution / hour", "radian / second"),
+    ("standard_gravity", "m/s^2"),
+]
+
+
+@pytest.mark.parametrize(("unit", "target"), SOURCE_PAIRS)
+def test_remembered_factors_give_pints_own_bits(factor_cache, unit, target):
+    import random
+
+    rng = random.Random(f"{unit}->{target}")
+    values = [rng.uniform(-1e4, 1e4) * 10.0 ** rng.randint(-9, 9) for _ in range(50)] + [0.0, 3]
+    direct = [float(units.Q_(v, unit).to(target).magnitude) for v in values]
+    assert [units.to_si(v, unit, target) for v in values] == direct  # pint found the factor
+    units._known = None  # a later job: the factor comes from the file
+    assert [units.to_si(v, unit, target) for v in values] == direct
+
+
+def test_a_later_job_converts_without_pint(factor_cache, monkeypatch):
+    first = units.to_si(2.5, "lbf/ft", "N/m")
+    assert units.factor_file().parent == factor_cache and units.factor_file().exists()
+    units._known = None
+
+    def no_pint():
+        raise AssertionError("pint was needed for a remembered factor")
+
+    monkeypatch.setattr(units, "registry", no_pint)
+    assert units.to_si(2.5, "lbf/ft", "N/m") == first == pytest.approx(2.5 * 14.593903, rel=1e-7)
+
+
+def test_a_fresh_process_with_a_warm_file_does_not_import_pint(factor_cache):
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    units.to_si(1.0, "ft", "m")
+    probe = (
+        "import sys; from lss.units import to_si; to_si(2.0, 'ft', 'm'); "
+        "print('pint' in sys.modules)"
+    )
+    workflow = Path(units.__file__).resolve().parents[1]
+    env = {**os.environ, "PYTHONPATH": str(workflow)}
+    out = subprocess.run([sys.executable, "-c", probe], env=env, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "False"
+
+
+def test_offset_conversions_are_left_to_pint(factor_cache):
+    assert units.conversion_factor("degC", "K") is None
+    assert units.to_si(20.0, "degC", "K") == pytest.approx(293.15, rel=1e-15, abs=0.0)
+    units._known = None
+    assert units.to_si(-40.0, "degC", "degF") == pytest.approx(-40.0, rel=1e-13, abs=0.0)
+    assert units.conversion_factor("degC", "K") is None  # read back as "not multiplicative"
+
+
+def test_a_damaged_factor_file_is_ignored_and_rewritten(factor_cache):
+    units.to_si(1.0, "ft", "m")
+    path = units.factor_file()
+    path.write_text('{"ft -> m": 0.30')  # cut short
+    units._known = None
+    assert units.to_si(1.0, "ft", "m") == pytest.approx(0.3048, rel=1e-15, abs=0.0)
+    assert json.loads(path.read_text()) == {"ft -> m": pytest.approx(0.3048, rel=1e-15, abs=0.0)}
+
+
+def test_a_wrong_conversion_is_refused_and_not_remembered(factor_cache):
+    with pytest.raises(Exception, match="Cannot convert"):
+        units.to_si(1.0, "ft", "kg")
+    assert "ft -> kg" not in units._known
+    assert units.factor_file() is None or not units.factor_file().exists()
+
+
+def test_the_factor_file_is_named_for_the_installed_pint_and_the_definitions(
+    factor_cache, monkeypatch
+):
+    name = units.factor_file().name
+    assert name.startswith("factors-") and name.endswith(".json")
+    monkeypatch.setattr(units, "DEFINITIONS", (*units.DEFINITIONS, "furlong_per_fortnight = 1"))
+    assert units.factor_file().name != name
+    monkeypatch.delenv("LSS_PINT_CACHE")
+    assert units.factor_file() is None
