@@ -1,6 +1,5 @@
 """The unit edge: exact conversion factors of the units the sources use."""
 
-import json
 import math
 
 import pytest
@@ -78,11 +77,9 @@ def test_registry_falls_back_when_the_cache_folder_cannot_be_made(tmp_path, monk
 
 
 @pytest.fixture
-def factor_cache(tmp_path, monkeypatch):
-    """A fresh factor file, and a fresh in-process memory of it (as in a new job)."""
-    monkeypatch.setenv("LSS_PINT_CACHE", str(tmp_path / "pint-cache"))
-    monkeypatch.setattr(units, "_known", None)
-    return tmp_path / "pint-cache"
+def fresh_factors(monkeypatch):
+    """lss.units as a new job finds it: no factor remembered yet."""
+    monkeypatch.setattr(units, "_known", {})
 
 
 SOURCE_PAIRS = [
@@ -100,77 +97,43 @@ SOURCE_PAIRS = [
 
 
 @pytest.mark.parametrize(("unit", "target"), SOURCE_PAIRS)
-def test_remembered_factors_give_pints_own_bits(factor_cache, unit, target):
+def test_remembered_factors_give_pints_own_bits(fresh_factors, unit, target):
     import random
 
     rng = random.Random(f"{unit}->{target}")
     values = [rng.uniform(-1e4, 1e4) * 10.0 ** rng.randint(-9, 9) for _ in range(50)] + [0.0, 3]
     direct = [float(units.Q_(v, unit).to(target).magnitude) for v in values]
-    assert [units.to_si(v, unit, target) for v in values] == direct  # pint found the factor
-    units._known = None  # a later job: the factor comes from the file
     assert [units.to_si(v, unit, target) for v in values] == direct
+    assert f"{unit} -> {target}" in units.remembered_factors()
 
 
-def test_a_later_job_converts_without_pint(factor_cache, monkeypatch):
-    first = units.to_si(2.5, "lbf/ft", "N/m")
-    assert units.factor_file().parent == factor_cache and units.factor_file().exists()
-    units._known = None
+def test_handed_factors_are_used_without_pint(fresh_factors, monkeypatch):
+    units.remember_factors({"lbf/ft -> N/m": 14.593902937206364})
 
     def no_pint():
         raise AssertionError("pint was needed for a remembered factor")
 
     monkeypatch.setattr(units, "registry", no_pint)
-    assert units.to_si(2.5, "lbf/ft", "N/m") == first == pytest.approx(2.5 * 14.593903, rel=1e-7)
+    assert units.to_si(2.0, "lbf/ft", "N/m") == 2.0 * 14.593902937206364
 
 
-def test_a_fresh_process_with_a_warm_file_does_not_import_pint(factor_cache):
-    import os
-    import subprocess
-    import sys
-    from pathlib import Path
-
-    units.to_si(1.0, "ft", "m")
-    probe = (
-        "import sys; from lss.units import to_si; to_si(2.0, 'ft', 'm'); "
-        "print('pint' in sys.modules)"
-    )
-    workflow = Path(units.__file__).resolve().parents[1]
-    env = {**os.environ, "PYTHONPATH": str(workflow)}
-    out = subprocess.run([sys.executable, "-c", probe], env=env, capture_output=True, text=True)
-    assert out.returncode == 0, out.stderr
-    assert out.stdout.strip() == "False"
-
-
-def test_offset_conversions_are_left_to_pint(factor_cache):
+def test_offset_conversions_are_left_to_pint(fresh_factors):
     assert units.conversion_factor("degC", "K") is None
     assert units.to_si(20.0, "degC", "K") == pytest.approx(293.15, rel=1e-15, abs=0.0)
-    units._known = None
     assert units.to_si(-40.0, "degC", "degF") == pytest.approx(-40.0, rel=1e-13, abs=0.0)
-    assert units.conversion_factor("degC", "K") is None  # read back as "not multiplicative"
+    assert units.remembered_factors()["degC -> K"] is None
 
 
-def test_a_damaged_factor_file_is_ignored_and_rewritten(factor_cache):
-    units.to_si(1.0, "ft", "m")
-    path = units.factor_file()
-    path.write_text('{"ft -> m": 0.30')  # cut short
-    units._known = None
-    assert units.to_si(1.0, "ft", "m") == pytest.approx(0.3048, rel=1e-15, abs=0.0)
-    assert json.loads(path.read_text()) == {"ft -> m": pytest.approx(0.3048, rel=1e-15, abs=0.0)}
-
-
-def test_a_wrong_conversion_is_refused_and_not_remembered(factor_cache):
+def test_a_wrong_conversion_is_refused_and_not_remembered(fresh_factors):
     with pytest.raises(Exception, match="Cannot convert"):
         units.to_si(1.0, "ft", "kg")
-    assert "ft -> kg" not in units._known
-    assert units.factor_file() is None or not units.factor_file().exists()
+    assert "ft -> kg" not in units.remembered_factors()
 
 
-def test_the_factor_file_is_named_for_the_installed_pint_and_the_definitions(
-    factor_cache, monkeypatch
-):
-    name = units.factor_file().name
-    assert name.startswith("factors-") and name.endswith(".json")
-    monkeypatch.setattr(units, "DEFINITIONS", (*units.DEFINITIONS, "furlong_per_fortnight = 1"))
-    assert units.factor_file().name != name
-    monkeypatch.delenv("LSS_PINT_CACHE")
-    assert units.factor_file() is None
+@pytest.mark.parametrize(
+    "factors", [{"ft": 0.3048}, {"ft -> m": "0.3048"}, {"ft -> m": True}, {"ft -> m": 1}]
+)
+def test_malformed_factors_are_refused_whole(fresh_factors, factors):
+    with pytest.raises(ValueError):
+        units.remember_factors({"inch -> m": 0.0254, **factors})
+    assert units.remembered_factors() == {}

@@ -1,22 +1,18 @@
 """One unit registry for the whole library: source units are converted here, at the edges.
 
-pint does every conversion, but importing it and loading its registry costs about 0.2 s, which
-was a tenth of a small stage's job. So each conversion factor pint finds is kept (with
-LSS_PINT_CACHE set, as the Snakefile does, in a file beside pint's own cache) and pint is
-imported only in a job that meets a unit pair no job has converted before. For a multiplicative
-conversion pint itself returns ``value * factor``, so the stored factor gives the same bits.
+pint does every conversion, but importing it and loading its registry costs about 0.2 s, a
+tenth of a small stage's job. So each conversion factor pint finds is remembered, and can be
+handed to later jobs (:mod:`pipeline.unit_factors` keeps them in a file): pint is imported only
+for a unit pair that no job has converted before. For a multiplicative conversion pint itself
+returns ``value * factor``, so a remembered factor gives the same bits.
 """
 
 from __future__ import annotations
 
-import hashlib
-import json
 import os
 import shutil
-import tempfile
+from collections.abc import Mapping
 from functools import cache
-from importlib.util import find_spec
-from pathlib import Path
 
 # Units the sources use that pint does not name the way the sources do.
 DEFINITIONS = ("rev_per_hr = revolution / hour",)
@@ -54,61 +50,38 @@ def __getattr__(name: str):
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-def factor_file() -> Path | None:
-    """Where conversion factors are kept between jobs (None without LSS_PINT_CACHE); the name
-    changes with the installed pint (its location and modification time: reading its version
-    from the package metadata costs 30 ms) and with :data:`DEFINITIONS`."""
-    folder = os.environ.get("LSS_PINT_CACHE")
-    if not folder:
-        return None
-    origin = find_spec("pint").origin
-    key = "\n".join([origin, str(os.stat(origin).st_mtime_ns), *DEFINITIONS])
-    return Path(folder) / f"factors-{hashlib.sha256(key.encode()).hexdigest()[:16]}.json"
+_known: dict[str, float | None] = {}
 
 
-def _read_factors(path: Path | None) -> dict:
-    if path is None:
-        return {}
-    try:
-        stored = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError):  # absent, or not ours to trust: start afresh
-        return {}
-    return stored if isinstance(stored, dict) else {}
+def remembered_factors() -> dict[str, float | None]:
+    """The conversion factors found so far, by ``"unit -> target"`` (None: has an offset)."""
+    return dict(_known)
 
 
-def _store_factor(path: Path | None, key: str, factor: float | None) -> None:
-    if path is None:
-        return
-    path.parent.mkdir(parents=True, exist_ok=True)
-    merged = _read_factors(path) | {key: factor}  # another job may have added its own
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            json.dump(merged, handle, sort_keys=True)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+def check_factors(factors: Mapping[str, float | None]) -> None:
+    """Raise ValueError unless every entry is ``"unit -> target": float or None``."""
+    for key, factor in factors.items():
+        if not isinstance(key, str) or " -> " not in key:
+            raise ValueError(f"not a conversion key: {key!r}")
+        if factor is not None and (isinstance(factor, bool) or not isinstance(factor, float)):
+            raise ValueError(f"conversion factor for {key!r} is not a float: {factor!r}")
 
 
-_known: dict[str, float | None] | None = None
+def remember_factors(factors: Mapping[str, float | None]) -> None:
+    """Take factors found earlier (by another job: :mod:`pipeline.unit_factors` keeps them)."""
+    check_factors(factors)  # all checked before any is taken
+    _known.update(factors)
 
 
 def conversion_factor(unit: str, target: str) -> float | None:
     """``f`` with (x ``unit``) = (x f ``target``), found by pint once and then remembered; None
     for a conversion with an offset (degC to K), which pint must do value by value."""
-    global _known
-    path = factor_file()
-    if _known is None:
-        _known = _read_factors(path)
     key = f"{unit} -> {target}"
     if key not in _known:
         quantity = registry().Quantity
         factor = float(quantity(1.0, unit).to(target).magnitude)  # raises for wrong dimensions
         multiplicative = quantity(0.0, unit).to(target).magnitude == 0.0
         _known[key] = factor if multiplicative else None
-        _store_factor(path, key, _known[key])
     return _known[key]
 
 

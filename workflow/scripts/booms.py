@@ -11,8 +11,11 @@ from lss import booms_study as study
 from lss.booms_stability import chain_equilibrium, gyroscopic_stability, search_equilibria
 from lss.errors import SolverError
 from lss.units import to_si
-from pipeline import figures, latex, scoring
+from pipeline import figures, latex, scoring, unit_factors
 from pipeline.io import write_csv, write_json
+
+# factors that earlier jobs found: pint is imported only for a unit pair none has met
+unit_factors.install()
 
 # Metres to feet, from pint once (scalars and arrays alike).
 FT_PER_M = to_si(1.0, "m", "ft")

@@ -7,7 +7,7 @@ import pandas as pd
 
 from lss import foil_fit, foil_fold, foil_tables
 from lss.units import to_si
-from pipeline import figures
+from pipeline import figures, unit_factors
 from pipeline.io import write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.scoring import (
@@ -17,6 +17,9 @@ from pipeline.scoring import (
     write_ledger,
     write_reproduced,
 )
+
+# factors that earlier jobs found: pint is imported only for a unit pair none has met
+unit_factors.install()
 
 IN_TO_M = to_si(1.0, "inch", "m")
 G_TO_KG = to_si(1.0, "gram", "kg")

@@ -10,8 +10,11 @@ import sympy as sp
 from lss import loads as L
 from lss import loads_symbolic as S
 from lss.units import to_si
-from pipeline import figures, latex, scoring
+from pipeline import figures, latex, scoring, unit_factors
 from pipeline.io import read_json, write_csv, write_json
+
+# factors that earlier jobs found: pint is imported only for a unit pair none has met
+unit_factors.install()
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 cfg = sm.params.cfg

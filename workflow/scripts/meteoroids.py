@@ -8,9 +8,12 @@ import pandas as pd
 
 from lss import meteoroids as met
 from lss.units import to_si
-from pipeline import figures, latex, scoring
+from pipeline import figures, latex, scoring, unit_factors
 from pipeline.io import read_json, write_csv, write_json
 from pipeline.scoring import read_published
+
+# factors that earlier jobs found: pint is imported only for a unit pair none has met
+unit_factors.install()
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 cfg = sm.params.cfg

@@ -16,7 +16,7 @@ import pandas as pd
 from lss import sizing
 from lss.errors import DesignError
 from lss.units import rev_per_hr_to_rad_s, to_si
-from pipeline import figures
+from pipeline import figures, unit_factors
 from pipeline.io import read_json, write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.scoring import (
@@ -26,6 +26,9 @@ from pipeline.scoring import (
     write_ledger,
     write_reproduced,
 )
+
+# factors that earlier jobs found: pint is imported only for a unit pair none has met
+unit_factors.install()
 
 SHAPES = {"tube": "t21", "truss": "t22"}
 QUANTITY_TEX = {

@@ -11,10 +11,13 @@ from lss import spin as sp
 from lss import spin_precession as pm
 from lss.sizing import basis_from_config
 from lss.units import to_si
-from pipeline import figures
+from pipeline import figures, unit_factors
 from pipeline.io import write_csv, write_json
 from pipeline.latex import fmt, write_macros, write_table
 from pipeline.scoring import read_published, write_ledger, write_reproduced
+
+# factors that earlier jobs found: pint is imported only for a unit pair none has met
+unit_factors.install()
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 cfg = sm.params.cfg

@@ -13,10 +13,13 @@ import pandas as pd
 
 from lss import trade
 from lss import trade_montecarlo as mc
-from pipeline import figures
+from pipeline import figures, unit_factors
 from pipeline.io import read_json, write_csv, write_json
 from pipeline.latex import fmt, number_tex, write_macros, write_table
 from pipeline.scoring import write_ledger, write_reproduced
+
+# factors that earlier jobs found: pint is imported only for a unit pair none has met
+unit_factors.install()
 
 smk = snakemake  # noqa: F821 (injected by Snakemake's script directive)
 cfg = smk.params.cfg

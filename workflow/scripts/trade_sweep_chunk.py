@@ -7,7 +7,11 @@ gather at full precision.
 """
 
 from lss import trade
+from pipeline import unit_factors
 from pipeline.io import write_json
+
+# factors that earlier jobs found: pint is imported only for a unit pair none has met
+unit_factors.install()
 
 smk = snakemake  # noqa: F821 (injected by Snakemake's script directive)
 cfg = smk.params.cfg
