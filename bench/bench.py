@@ -98,8 +98,11 @@ def builds(args) -> None:
         rerun = {p: [] for p in params}
         loads = []
         for i in range(args.runs):
-            shutil.rmtree(work / "results", ignore_errors=True)
-            shutil.rmtree(work / ".snakemake", ignore_errors=True)
+            # A cold build is what `make clean` leaves: no results and no job records, but the
+            # caches derived from the installed software (pint's, in .snakemake/pint-cache)
+            # kept. The first run starts from a fresh copy, so it builds those caches too.
+            for gone in ("results", ".snakemake/metadata", ".snakemake/incomplete"):
+                shutil.rmtree(work / gone, ignore_errors=True)
             loads.append(load_average())
             samples["cold"].append(run(work))
             costs = job_costs(work)  # the cold build's jobs: every rule once
