@@ -229,7 +229,9 @@ def test_search_finds_the_distinct_equilibria_of_a_soft_boom():
         forces = bs.generalized_forces(soft, ORBIT, THETA0, eq.link_angles_rad)
         assert np.max(np.abs(forces)) < 1e-9 * soft.bending_stiffness_n_m2 / h
         assert eq.x_m.size == 11 and eq.link_angles_rad.size == 10
-        assert eq.residual == 0.0
+        # the reported residual is the size of that force in EI/h, as chain_equilibrium's
+        size = np.max(np.abs(forces)) * h / soft.bending_stiffness_n_m2
+        assert eq.residual == pytest.approx(size, rel=1e-9, abs=0.0) and eq.residual < 1e-9
     stable = [eq for eq in found.equilibria if eq.stable]
     assert len(stable) == 1
     near_straight = bs.chain_equilibrium(soft, ORBIT, THETA0, 10)

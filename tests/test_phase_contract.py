@@ -302,6 +302,15 @@ def test_ruze_series_that_cannot_converge_is_reported():
             pr.ruze_scattered(np.array([0.0]), math.nan, 0.05)
 
 
+@pytest.mark.parametrize("sigma", [1e200, np.float64(1e200)])
+def test_ruze_series_for_an_absurd_phase_error_is_a_solver_error(sigma):
+    # a Python float's power overflows with an exception, numpy's with inf: both are reported
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        with pytest.raises(SolverError, match=r"sigma=1e\+200, c/D=0\.05"):
+            pr.ruze_scattered(np.array([0.0, 1.0]), sigma, 0.05)
+
+
 def test_correlated_field_statistics_and_no_wrap_around():
     fields = pr.correlated_field(60, 4.0, 100, np.random.default_rng(2))
     assert fields.shape == (100, 60, 60)

@@ -245,14 +245,15 @@ def search_equilibria(
             starts += 1
             phi0 = theta0_rad + curl * mid + bend * mid**2
             attempt = root(residual, phi0, method="hybr")
-            if not attempt.success or np.max(np.abs(residual(attempt.x))) > 1.0e-9:
+            size = float(np.max(np.abs(residual(attempt.x))))
+            if not attempt.success or size > 1.0e-9:
                 continue
             converged += 1
             _, _, jx, jy, _, _ = _geometry(attempt.x, h)
             tip = (jx[-1], jy[-1])
             if any(math.dist(tip, eq.tip) < distinct_m for eq in found):
                 continue
-            found.append(_assess(boom, env, theta0_rad, attempt.x, 0.0))
+            found.append(_assess(boom, env, theta0_rad, attempt.x, size))
     return SearchResult(found, starts, converged)
 
 

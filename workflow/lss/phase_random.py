@@ -12,6 +12,7 @@ correlation ignored). The Monte Carlo check samples the field on a square grid o
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,11 +37,16 @@ def ruze_scattered(u: np.ndarray, sigma: float, c_over_d: float, tol: float = 1e
     scale = (2.0 * c_over_d) ** 2
     total = np.zeros_like(u)
     for n in range(1, 400):
-        term = (
-            sigma ** (2 * n)
-            / (n * special.factorial(n))
-            * np.exp(-((u * 2.0 * c_over_d) ** 2) / (4 * n))
-        )
+        try:
+            weight = sigma ** (2 * n) / (n * special.factorial(n))
+        except OverflowError:  # a Python float's power raises; numpy's gives inf (below)
+            weight = math.inf
+        term = weight * np.exp(-((u * 2.0 * c_over_d) ** 2) / (4 * n))
+        if np.any(np.isinf(term)):
+            raise SolverError(
+                f"ruze_scattered: term {n} overflows for sigma={sigma}, c/D={c_over_d}; the "
+                "series is summed for phase errors of a few radians at most"
+            )
         total += term
         if np.all(term <= tol * np.maximum(total, 1e-300)):
             return scale * total
