@@ -135,6 +135,20 @@ def test_one_parameter_reruns_exactly_the_dependants(built, stage, tmp_path):
         assert not planned & stage_rules(other), f"changing {stage}.{key} re-runs {other}"
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("key", ["requirement_sidelobe_db", "requirement_gain_loss_db"])
+def test_a_requirement_limit_reruns_only_the_requirements_study(built, key, tmp_path):
+    """The phase chapter's sub-study with a rule of its own: its limits re-run it alone."""
+    config = load_config(built)
+    new = copy.deepcopy(config)
+    value = config["phase"][key]
+    new["phase"][key] = [v * 1.01 for v in value] if isinstance(value, list) else value * 1.01
+    override = write_config(built, new, name=f"override-{key}.yaml")
+    planned = planned_rules(built, "--configfile", str(override))
+    # its table and macros feed the report only: no stage, and no scorecard, runs again
+    assert planned == {"phase_requirements", "provenance", "report"}
+
+
 def _lss_imports(path, seen=None):
     """The lss modules a file imports, followed through the library (paths under workflow/)."""
     seen = set() if seen is None else seen

@@ -1,5 +1,8 @@
 # Stage `phase`: phase errors and antenna performance (seed 003 ch. 2).
 
+# Read only by the surface-requirements study (rule phase_requirements, below).
+PHASE_REQUIREMENT_KEYS = ("requirement_gain_loss_db", "requirement_sidelobe_db")
+
 
 rule phase:
     input:
@@ -31,8 +34,6 @@ rule phase:
         equation_checks="results/phase/equation_checks.json",
         spherical_csv="results/phase/spherical_eq37.csv",
         spherical_tex="results/phase/spherical_eq37.tex",
-        requirements_csv="results/phase/surface_requirements.csv",
-        requirements_tex="results/phase/surface_requirements.tex",
         fig_overall="results/phase/fig2to5_overall_errors.pdf",
         fig6="results/phase/fig6_scallop.pdf",
         fig_array="results/phase/fig7to8_square_array.pdf",
@@ -47,6 +48,40 @@ rule phase:
     conda:
         "../envs/pipeline.yaml"
     params:
-        cfg=config["phase"],
+        cfg={
+            key: value
+            for key, value in config["phase"].items()
+            if key not in PHASE_REQUIREMENT_KEYS
+        },
     script:
         "../scripts/phase.py"
+
+
+# The surface-accuracy requirements (sec. 6) are the only study that reads the requirement
+# limits: a rule of its own, so that changing a limit re-runs this study and not the chapter.
+REPORT_EXTRA_RULES["phase"] = ["phase_requirements"]
+
+
+rule phase_requirements:
+    input:
+        lib=lib_sources(
+            "lss/phase_aperture.py",
+            "lss/phase_array.py",
+            "lss/phase_random.py",
+            "lss/phase_study.py",
+        ),
+    output:
+        requirements_csv="results/phase/surface_requirements.csv",
+        requirements_tex="results/phase/surface_requirements.tex",
+        macros="results/phase/requirements_macros.tex",
+    log:
+        "results/logs/phase_requirements.log",
+    benchmark:
+        "results/benchmarks/phase_requirements.tsv"
+    priority: 20
+    conda:
+        "../envs/pipeline.yaml"
+    params:
+        cfg=config["phase"],
+    script:
+        "../scripts/phase_requirements.py"

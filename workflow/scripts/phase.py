@@ -10,6 +10,7 @@ import pandas as pd
 from lss import phase_study as ps
 from pipeline import figures, latex
 from pipeline.io import write_csv, write_json
+from pipeline.phase_labels import case_text
 from pipeline.scoring import read_published, write_ledger, write_reproduced
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
@@ -17,20 +18,6 @@ cfg = sm.params.cfg
 out = sm.output
 # The source's numbers as transcribed, for quoting them in the ledger (never for computing).
 printed = read_published(sm.input.published).set_index("id")["published"].to_dict()
-
-
-CASE_TEXT = {
-    "random": "random (local for side lobes)",
-    "linear_uniform": r"linear $\cos 2\phi'$, uniform",
-    "linear_quadratic": r"linear $\cos 2\phi'$, quadratic",
-    "quadratic_quadratic": r"quadratic $\cos 2\phi'$, quadratic",
-    "spherical": "spherical, quadratic",
-    "scallop": "scallop, uniform",
-}
-
-
-def case_text(name):
-    return CASE_TEXT.get(name, latex.escape(name))
 
 
 def db(x):
@@ -51,7 +38,6 @@ checks = ps.array_checks(cfg)
 ruze = pd.DataFrame(ps.ruze_study(cfg))
 eqs = ps.equation_checks(cfg)
 spherical = pd.DataFrame(ps.spherical_eq37_check(cfg))
-requirements = pd.DataFrame(ps.surface_requirements(cfg))
 phase50, phase16 = ps.surface_phases(cfg)
 # Labels of the two surfaces as lambda/N, from the configured fractions (sec. 6: N = 50, 16).
 label50, label16 = (
@@ -169,28 +155,6 @@ write_json(checks, out.array_checks)
 write_csv(ruze, out.ruze_csv)
 write_json(eqs, out.equation_checks)
 write_csv(spherical, out.spherical_csv)
-write_csv(requirements, out.requirements_csv)
-requirement_columns = [c for c in requirements.columns if c != "case"]
-requirement_view = requirements.copy()
-for column in requirement_columns:
-    requirement_view[column] = 1.0 / requirement_view[column]  # as lambda / n
-latex.write_table(
-    requirement_view,
-    out.requirements_tex,
-    columns=["case", *requirement_columns],
-    headers={
-        "case": "error type",
-        **{f"loss_{d:g}_db": rf"{d:g}~dB loss" for d in cfg["requirement_gain_loss_db"]},
-        "sidelobe": rf"side lobe $\le -{cfg['requirement_sidelobe_db']:g}$~dB",
-    },
-    formats={"case": case_text, **{c: "{:.1f}" for c in requirement_columns}},
-    caption=r"Surface-accuracy requirement: the largest surface rms error, written as "
-    r"$\lambda/n$ (the table gives $n$), that keeps the main-lobe loss or the first side-lobe "
-    r"increment within the stated limit, by exact integration (random: Ruze's "
-    r"$e^{-\overline{\delta^2}}$ and Eq.~67 with the error-area ratio of Section~6). A dash: the "
-    r"limit is not reached below the largest phase error studied.",
-    label="tab:phase-requirements",
-)
 latex.write_table(
     spherical,
     out.spherical_tex,
@@ -767,13 +731,6 @@ macros = {
     "RuzeTrials": int(cfg["ruze_trials"]),
     "RuzeGrid": int(cfg["ruze_grid"]),
     "SphericalRatioMin": float(spherical.rms_ratio.min()),
-    "RequireSideLinear": 1.0 / requirements.set_index("case").loc["linear_uniform", "sidelobe"],
-    "RequireSideSpherical": 1.0 / requirements.set_index("case").loc["spherical", "sidelobe"],
-    "RequireSideRandom": 1.0 / requirements.set_index("case").loc["random", "sidelobe"],
-    "RequireSideDb": float(cfg["requirement_sidelobe_db"]),
-    "RequireLossMax": 1.0 / requirements[requirement_columns[0]].min(),
-    "RequireLossMin": 1.0 / requirements[requirement_columns[0]].max(),
-    "RequireLossDb": float(cfg["requirement_gain_loss_db"][0]),
     "SphericalRatioMax": float(spherical.rms_ratio.max()),
 }
 latex.write_macros(out.macros, "Phase", macros)
