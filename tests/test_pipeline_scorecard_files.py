@@ -207,6 +207,27 @@ def test_collect_scores_every_stage_and_joins_the_ledgers(tmp_path):
     }
 
 
+def test_a_stage_ledger_may_come_in_parts_listed_together_by_id(tmp_path):
+    """A sub-study with a rule of its own writes its own ledger file beside the stage's."""
+    pub, rep, led = _stage_files(
+        tmp_path,
+        "one",
+        [["a", "0", "T", "x", "m", "5", "", ""], ["b", "0", "T", "y", "m", "5", "", ""]],
+        [{"id": "a", "reproduced": 7.0, "ledger": "L3"}, {"id": "b", "reproduced": 7.0}],
+        [_entry("L1"), _entry("L4")],
+    )
+    part = tmp_path / "one_part_ledger.json"
+    scoring.write_ledger([_entry("L3"), _entry("L2")], part)
+    card, ledger = scoring.collect(["one"], [pub], [rep], [[led, part]])
+    assert ledger["id"].tolist() == ["L1", "L2", "L3", "L4"]
+    assert set(ledger["stage"]) == {"one"}
+    # an entry of the part explains a value of the stage; an id in no part explains nothing
+    assert card.set_index("id")["status"].to_dict() == {"a": "explained", "b": "mismatch"}
+    scoring.write_ledger([_entry("L1")], part)
+    with pytest.raises(ValueError, match=r"ledger ids used twice: \['L1'\]"):
+        scoring.collect(["one"], [pub], [rep], [[led, part]])
+
+
 def test_collect_keeps_the_stage_order_not_the_alphabet(tmp_path):
     zed = _stage_files(
         tmp_path,

@@ -15,8 +15,11 @@ from pipeline.io import read_json
 from pipeline.scoring import read_published, score
 from tests.workflow_util import ROOT
 
-RULE = (ROOT / "workflow" / "rules" / "pointing.smk").read_text()
+RULES = (ROOT / "workflow" / "rules" / "pointing.smk").read_text()
+# the chapter's rule, and Appendix F's rule of its own
+RULE, FEEDBACK_RULE = RULES.split("\nrule pointing_feedback:")
 OUTPUTS = dict(re.findall(r'^\s+(\w+)="results/pointing/([^"]+)"', RULE, re.M))
+FEEDBACK_OUTPUTS = dict(re.findall(r'^\s+(\w+)="results/pointing/([^"]+)"', FEEDBACK_RULE, re.M))
 CFG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["pointing"]
 PUBLISHED = ROOT / "workflow" / "resources" / "published" / "pointing.csv"
 
@@ -43,6 +46,45 @@ def run(cfg, out):
 @pytest.fixture(scope="module")
 def outputs(tmp_path_factory):
     return run(CFG, tmp_path_factory.mktemp("pointing"))
+
+
+@pytest.fixture(scope="module")
+def feedback_outputs(tmp_path_factory):
+    out = tmp_path_factory.mktemp("pointing_feedback")
+    cfg = {k: v for k, v in CFG.items() if k.startswith("feedback_")}
+    fake = types.SimpleNamespace(
+        params=Namespace(cfg=cfg),
+        output=Namespace({k: str(out / v) for k, v in FEEDBACK_OUTPUTS.items()}),
+    )
+    script = ROOT / "workflow" / "scripts" / "pointing_feedback.py"
+    runpy.run_path(str(script), init_globals={"snakemake": fake}, run_name="pointing_feedback")
+    return out
+
+
+def test_the_feedback_study_writes_its_table_and_ledger_entries(feedback_outputs, outputs):
+    assert set(FEEDBACK_OUTPUTS) == {"feedback", "feedback_tex", "ledger"}
+    for name in FEEDBACK_OUTPUTS.values():
+        assert (feedback_outputs / name).stat().st_size > 0, name
+    ledger = read_json(feedback_outputs / FEEDBACK_OUTPUTS["ledger"])
+    assert [e["id"] for e in ledger] == ["pointing-feedback", "pointing-feedback-mode"]
+    for entry in ledger:
+        assert all(entry[k].strip() for k in ("topic", "source_says", "finding", "evidence"))
+    table = pd.read_csv(feedback_outputs / "feedback.csv")
+    # one row per damping, plus one per damping and roll-off; Eq F-7 exact where no roll-off
+    damping, rolloffs = CFG["feedback_damping_1"], CFG["feedback_rolloffs_rad_per_s"]
+    assert len(table) == len(damping) * (1 + len(rolloffs))
+    bare = table[~table.w1.map(math.isfinite)]
+    assert bare.a_min.to_numpy() == pytest.approx(bare.f7.to_numpy(), rel=1e-9, abs=0.0)
+    # the chapter's ledger no longer holds the feedback entries: ids stay unique in the stage
+    chapter = {e["id"] for e in read_json(outputs / "ledger.json")}
+    assert chapter and not {e["id"] for e in ledger} & chapter
+
+
+def test_the_chapter_takes_no_feedback_key_and_the_feedback_rule_nothing_else():
+    assert "if not key.startswith(FEEDBACK_PREFIX)" in RULE
+    assert "if key.startswith(FEEDBACK_PREFIX)" in FEEDBACK_RULE
+    script = (ROOT / "workflow" / "scripts" / "pointing.py").read_text()
+    assert "feedback_" not in script
 
 
 def card(out):

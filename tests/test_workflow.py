@@ -149,6 +149,18 @@ def test_a_requirement_limit_reruns_only_the_requirements_study(built, key, tmp_
     assert planned == {"phase_requirements", "provenance", "report"}
 
 
+@pytest.mark.slow
+def test_a_feedback_parameter_reruns_only_the_feedback_study(built, tmp_path):
+    """Appendix F has a rule of its own: its keys re-run it, the scorecard (its ledger entries)
+    and the report, not the pointing chapter."""
+    config = load_config(built)
+    new = copy.deepcopy(config)
+    new["pointing"]["feedback_mode_damping_1"] *= 1.01
+    override = write_config(built, new, name="override-feedback.yaml")
+    planned = planned_rules(built, "--configfile", str(override))
+    assert planned == {"pointing_feedback", "scorecard", "provenance", "report"}
+
+
 def _lss_imports(path, seen=None):
     """The lss modules a file imports, followed through the library (paths under workflow/)."""
     seen = set() if seen is None else seen

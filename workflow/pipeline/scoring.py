@@ -193,10 +193,16 @@ def _verdict(got, rel, status, ledger, note):
 
 
 def collect(stages: Sequence[str], published_paths, reproduced_paths, ledger_paths):
-    """Score every stage; return (scorecard frame, ledger frame)."""
+    """Score every stage; return (scorecard frame, ledger frame).
+
+    A stage's ledger is one file or a list of files (its own and those of its extra rules);
+    their entries are listed together, by id.
+    """
     ledgers = []
-    for stage, path in zip(stages, ledger_paths, strict=True):
-        for entry in read_json(path):
+    for stage, paths in zip(stages, ledger_paths, strict=True):
+        parts = [paths] if isinstance(paths, (str, os.PathLike)) else paths
+        entries = [entry for path in parts for entry in read_json(path)]
+        for entry in sorted(entries, key=lambda e: e["id"]):
             ledgers.append({"stage": stage, **entry})
     ledger = pd.DataFrame.from_records(ledgers, columns=["stage", *LEDGER_KEYS])
     if ledger["id"].duplicated().any():

@@ -53,6 +53,8 @@ def package_versions():
 # Further rules of a stage whose outputs the report needs (for results that must wait for a
 # later stage, e.g. spin stability once the members are designed): stage -> rule names.
 REPORT_EXTRA_RULES = {}
+# Stage -> ledger files of its extra rules: the scorecard reads them with the stage's own.
+STAGE_EXTRA_LEDGERS = {}
 
 
 def stage_outputs(wildcards=None):

@@ -1,6 +1,9 @@
 # Stage `pointing`: disturbing torques and pointing errors of large Earth-oriented reflectors
 # (seed 003 ch. 1; Appendix C belongs to the `meteoroids` stage).
 
+# The keys of the Appendix F feedback study (rule pointing_feedback, below).
+FEEDBACK_PREFIX = "feedback_"
+
 
 rule pointing:
     input:
@@ -25,8 +28,6 @@ rule pointing:
         participation_tex="results/pointing/participation.tex",
         damping="results/pointing/damping.csv",
         damping_tex="results/pointing/damping.tex",
-        feedback="results/pointing/feedback.csv",
-        feedback_tex="results/pointing/feedback.tex",
         thermal="results/pointing/thermal.csv",
         thermal_tex="results/pointing/thermal.tex",
         fig_1="results/pointing/fig_1_pressures.pdf",
@@ -44,6 +45,41 @@ rule pointing:
     conda:
         "../envs/pipeline.yaml"
     params:
-        cfg=config["pointing"],
+        cfg={
+            key: value
+            for key, value in config["pointing"].items()
+            if not key.startswith(FEEDBACK_PREFIX)
+        },
     script:
         "../scripts/pointing.py"
+
+
+# Appendix F (integral feedback) reads only the feedback_* keys and adds no published value: a
+# rule of its own, so that changing one re-runs this study, not the chapter. Its two ledger
+# entries join the stage's in the scorecard.
+REPORT_EXTRA_RULES["pointing"] = ["pointing_feedback"]
+STAGE_EXTRA_LEDGERS["pointing"] = ["results/pointing/feedback_ledger.json"]
+
+
+rule pointing_feedback:
+    input:
+        lib=lib_sources("lss/pointing_dynamics.py"),
+    output:
+        feedback="results/pointing/feedback.csv",
+        feedback_tex="results/pointing/feedback.tex",
+        ledger="results/pointing/feedback_ledger.json",
+    log:
+        "results/logs/pointing_feedback.log",
+    benchmark:
+        "results/benchmarks/pointing_feedback.tsv"
+    priority: 20
+    conda:
+        "../envs/pipeline.yaml"
+    params:
+        cfg={
+            key: value
+            for key, value in config["pointing"].items()
+            if key.startswith(FEEDBACK_PREFIX)
+        },
+    script:
+        "../scripts/pointing_feedback.py"

@@ -13,6 +13,7 @@ rule scorecard:
         published=expand("workflow/resources/published/{stage}.csv", stage=STAGES),
         reproduced=expand("results/{stage}/reproduced.csv", stage=STAGES),
         ledger=expand("results/{stage}/ledger.json", stage=STAGES),
+        extra_ledgers=[path for paths in STAGE_EXTRA_LEDGERS.values() for path in paths],
         lib=lib_sources(),
     output:
         csv="results/scorecard.csv",
@@ -35,6 +36,7 @@ rule scorecard:
         runtime=5,
     params:
         stages=STAGES,
+        extra_ledgers=STAGE_EXTRA_LEDGERS,
     script:
         "../scripts/scorecard.py"
 

@@ -5,9 +5,12 @@ from pipeline.io import atomic_write_text
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 
-card, ledger = scoring.collect(
-    sm.params.stages, sm.input.published, sm.input.reproduced, sm.input.ledger
-)
+# each stage's ledger, then those of its extra rules (a sub-study with a rule of its own)
+ledgers = [
+    [main, *sm.params.extra_ledgers.get(stage, [])]
+    for stage, main in zip(sm.params.stages, sm.input.ledger, strict=True)
+]
+card, ledger = scoring.collect(sm.params.stages, sm.input.published, sm.input.reproduced, ledgers)
 scoring.write_outputs(card, ledger, sm.output.csv, sm.output.ledger, sm.output.counts)
 summary = scoring.summary_line(card)
 atomic_write_text(sm.output.summary, summary + "\n")
