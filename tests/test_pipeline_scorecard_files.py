@@ -13,6 +13,7 @@ import pandas as pd
 import pytest
 
 from pipeline import scoring
+from tests.workflow_util import ROOT
 
 HEADER = ",".join(scoring.PUBLISHED_COLUMNS)
 
@@ -401,3 +402,82 @@ def test_collect_refuses_a_missing_ledger_file_and_numbers_rows_across_stages(tm
         scoring.collect(["one", "two"], pubs, reps, leds[:1])
     card, _ = scoring.collect(["one", "two"], pubs, reps, leds)
     assert list(card.index) == [0, 1, 2]
+
+
+def _two_stages(tmp_path):
+    one = _stage_files(
+        tmp_path,
+        "one",
+        [
+            ["a", "000", "T", "x", "m", "1.0", "", ""],
+            ["b", "000", "T", "y", "m", "5", "0.5", "a loose check"],
+            ["n", "000", "T", "z", "m", ">3", "", ""],
+            ["m", "000", "T", "w", "m", "2", "", ""],
+        ],
+        [
+            {"id": "a", "reproduced": 1.0200000001234},
+            {"id": "b", "reproduced": 7.0, "ledger": "L1", "note": 'a note, "quoted"'},
+            {"id": "n", "reproduced": None},
+        ],
+        [_entry("L1")],
+    )
+    two = _stage_files(
+        tmp_path,
+        "two",
+        [["c", "001", "F", "z", "s", "3.00", "", ""]],
+        [{"id": "c", "reproduced": 3.1}],
+        [],
+    )
+    return ["one", "two"], [list(paths) for paths in zip(one, two, strict=True)]
+
+
+def test_rows_and_frames_give_the_same_scorecard_and_files(tmp_path):
+    stages, (published, reproduced, ledgers) = _two_stages(tmp_path)
+    card_rows, ledger_rows = scoring.collect_rows(stages, published, reproduced, ledgers)
+    card, ledger = scoring.collect(stages, published, reproduced, ledgers)
+
+    def plain(rows):  # NaN is not equal to itself: compare it as None
+        return [{k: None if v != v else v for k, v in row.items()} for row in rows]
+
+    assert plain(card.to_dict("records")) == plain(card_rows)
+    assert ledger.to_dict("records") == ledger_rows
+    assert scoring.stage_counts(card_rows) == scoring.summary_by_stage(card).to_dict("records")
+    assert scoring.summary_line(card_rows) == scoring.summary_line(card)
+    # the files: the rows' writer gives pandas' bytes (float format, quoting, empty NaN)
+    rows_paths = [tmp_path / n for n in ("r.csv", "rl.csv", "r.json")]
+    scoring.write_outputs(card_rows, ledger_rows, *rows_paths)
+    from pipeline.io import write_csv
+
+    write_csv(card.astype({"reproduced": float, "rel_error": float}), tmp_path / "f.csv")
+    write_csv(ledger, tmp_path / "fl.csv")
+    assert rows_paths[0].read_bytes() == (tmp_path / "f.csv").read_bytes()
+    assert rows_paths[1].read_bytes() == (tmp_path / "fl.csv").read_bytes()
+    assert b'"a note, ""quoted""; within 0.5: a loose check"' in rows_paths[0].read_bytes()
+    assert json.loads(rows_paths[2].read_text()) == scoring.status_counts(card) | {"total": 5}
+
+
+def test_the_scorecard_path_needs_no_pandas(tmp_path):
+    import subprocess
+    import sys
+
+    stages, (published, reproduced, ledgers) = _two_stages(tmp_path)
+    job = f"""
+import sys
+from pipeline import latex, scoring
+card, ledger = scoring.collect_rows({stages!r}, {[str(p) for p in published]!r},
+                                    {[str(p) for p in reproduced]!r}, {[str(p) for p in ledgers]!r})
+scoring.write_outputs(card, ledger, *{[str(tmp_path / n) for n in ("a.csv", "b.csv", "c.json")]!r})
+latex.records_table_tex(scoring.stage_counts(card), columns=["stage", *scoring.STATUSES],
+                        align="lrrr", caption="c", label="l",
+                        formats={{s: "{{:d}}" for s in scoring.STATUSES}})
+print("pandas" in sys.modules)
+"""
+    workflow = ROOT / "workflow"
+    out = subprocess.run(
+        [sys.executable, "-c", job],
+        env={**__import__("os").environ, "PYTHONPATH": str(workflow)},
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "False"

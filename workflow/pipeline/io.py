@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import csv
+import io
 import json
 import math
 import os
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -43,6 +45,27 @@ def write_csv(frame: pd.DataFrame, path: str | os.PathLike) -> None:
     """Write a table with a fixed float format and Unix line ends (byte-identical reruns)."""
     text = frame.to_csv(index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
     atomic_write_text(path, text)
+
+
+def _csv_cell(value) -> str:
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return ""
+    if isinstance(value, float):
+        return FLOAT_FORMAT % value
+    return str(value)
+
+
+def write_records_csv(
+    records: Iterable[Mapping], columns: Sequence[str], path: str | os.PathLike
+) -> None:
+    """:func:`write_csv` of rows given as mappings, without pandas: the same bytes as pandas
+    writes for columns of strings, integers and floats (NaN and None as empty cells)."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(columns)
+    for record in records:
+        writer.writerow([_csv_cell(record[c]) for c in columns])
+    atomic_write_text(path, buffer.getvalue())
 
 
 def _clean(value):

@@ -6,7 +6,7 @@ import math
 import numbers
 import os
 import re
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:  # imported where a table needs it: macro-only jobs skip its 0.4 s import
@@ -116,6 +116,8 @@ def _cell(value, formatter) -> str:
 def _number(value, pattern: str) -> str:
     if value is None or (isinstance(value, float) and not math.isfinite(value)):
         return "--"
+    if type(value) in (int, float, str):  # plain values: no missing-value check to make
+        return number_tex(pattern.format(value))
     import pandas as pd
 
     try:
@@ -158,7 +160,8 @@ def table_tex(
     """Return a booktabs table of ``frame`` as LaTeX.
 
     ``formats`` maps a column to a ``str.format`` pattern (numbers, set by :func:`number_tex`) or
-    to a callable returning LaTeX. ``headers`` maps a column to its LaTeX header.
+    to a callable returning LaTeX. ``headers`` maps a column to its LaTeX header. Without
+    ``align``, numeric columns are set flush right and the others flush left.
 
     A longtable needs ``align`` with fixed-width columns only (:func:`fixed_column`): it keeps
     its column widths in the .aux file, so a cell that changes a natural width makes the next
@@ -166,22 +169,46 @@ def table_tex(
     """
     import pandas as pd
 
-    if longtable and (align is None or natural_width_columns(align)):
+    columns = list(columns or frame.columns)
+    align = align or "".join(
+        "r" if pd.api.types.is_numeric_dtype(frame[c]) else "l" for c in columns
+    )
+    # rows as iterrows gives them (a row of mixed numbers comes as floats): the tables' digits
+    return records_table_tex(
+        (row for _, row in frame.iterrows()),
+        columns=columns,
+        caption=caption,
+        label=label,
+        headers=headers,
+        formats=formats,
+        align=align,
+        longtable=longtable,
+        size=size,
+    )
+
+
+def records_table_tex(
+    records: Iterable[Mapping],
+    *,
+    columns: Sequence[str],
+    caption: str,
+    label: str,
+    align: str,
+    headers: Mapping[str, str] | None = None,
+    formats: Mapping[str, str | Callable] | None = None,
+    longtable: bool = False,
+    size: str = r"\small",
+) -> str:
+    """:func:`table_tex` of rows given as mappings (no pandas needed), with ``align`` given."""
+    if longtable and natural_width_columns(align):
         raise ValueError(
             f"longtable {label!r} needs fixed-width columns (fixed_column), not {align!r}: "
             "natural widths are kept in the .aux and force a second pdflatex pass when they change"
         )
-    columns = list(columns or frame.columns)
     headers = dict(headers or {})
     formats = dict(formats or {})
-    align = align or "".join(
-        "r" if pd.api.types.is_numeric_dtype(frame[c]) else "l" for c in columns
-    )
     head = " & ".join(headers.get(c, escape(c)) for c in columns) + r" \\"
-    body = [
-        " & ".join(_cell(row[c], formats.get(c)) for c in columns) + r" \\"
-        for _, row in frame.iterrows()
-    ]
+    body = [" & ".join(_cell(row[c], formats.get(c)) for c in columns) + r" \\" for row in records]
     if longtable:
         lines = [
             size,

@@ -2,14 +2,17 @@
 
 from __future__ import annotations
 
+import csv
 import math
 import os
 from collections.abc import Iterable, Mapping, Sequence
 from decimal import ROUND_HALF_UP, Decimal, InvalidOperation
+from typing import TYPE_CHECKING
 
-import pandas as pd
+from pipeline.io import read_json, write_csv, write_json, write_records_csv
 
-from pipeline.io import read_json, write_csv, write_json
+if TYPE_CHECKING:  # the scorecard job works on rows: pandas (0.4 s) only for the stages' frames
+    import pandas as pd
 
 PUBLISHED_COLUMNS = [
     "id",
@@ -59,6 +62,8 @@ def write_reproduced(rows: Iterable[Mapping], path: str | os.PathLike) -> None:
                 "note": row.get("note", "") or "",
             }
         )
+    import pandas as pd
+
     frame = pd.DataFrame.from_records(records, columns=REPRODUCED_COLUMNS)
     write_csv(frame.sort_values("id", kind="stable"), path)
 
@@ -78,22 +83,52 @@ def write_ledger(entries: Iterable[Mapping], path: str | os.PathLike) -> None:
     write_json(sorted(cleaned, key=lambda e: e["id"]), path)
 
 
-def read_published(path: str | os.PathLike) -> pd.DataFrame:
-    """Read a published-values file, keeping ``published`` as the printed string."""
-    frame = pd.read_csv(path, dtype=str, keep_default_na=False)
-    missing = [c for c in PUBLISHED_COLUMNS if c not in frame.columns]
+def _csv_rows(path: str | os.PathLike) -> tuple[list[str], list[dict[str, str]]]:
+    with open(path, encoding="utf-8", newline="") as handle:
+        reader = csv.DictReader(handle)
+        return list(reader.fieldnames or []), list(reader)
+
+
+def read_published_rows(path: str | os.PathLike) -> list[dict[str, str]]:
+    """Read a published-values file as rows of strings (``published`` as printed), checked."""
+    columns, rows = _csv_rows(path)
+    missing = [c for c in PUBLISHED_COLUMNS if c not in columns]
     if missing:
         raise ValueError(f"{path}: missing columns {missing}")
-    if frame["id"].duplicated().any():
-        dupes = sorted(set(frame.loc[frame["id"].duplicated(), "id"]))
-        raise ValueError(f"{path}: duplicated ids {dupes}")
-    for _, row in frame.iterrows():
+    seen, dupes = set(), set()
+    for row in rows:
+        (dupes if row["id"] in seen else seen).add(row["id"])
+    if dupes:
+        raise ValueError(f"{path}: duplicated ids {sorted(dupes)}")
+    for row in rows:
         printed_decimal(row["published"])  # fail early on an unreadable printed value
         if row["tolerance"] and not row["tolerance_reason"].strip():
             raise ValueError(f"{path}: row {row['id']} has a tolerance without a reason")
         if row["tolerance"] and printed_bound(row["published"]) is not None:
             raise ValueError(f"{path}: row {row['id']} is a bound; a bound takes no tolerance")
-    return frame
+    return rows
+
+
+def read_published(path: str | os.PathLike) -> pd.DataFrame:
+    """:func:`read_published_rows` as a frame of strings."""
+    import pandas as pd
+
+    columns, _ = _csv_rows(path)
+    return pd.DataFrame(read_published_rows(path), columns=columns, dtype=str)
+
+
+def read_reproduced_rows(path: str | os.PathLike) -> list[dict]:
+    """A stage's reproduced values as :func:`write_reproduced` wrote them (NaN for none)."""
+    _, rows = _csv_rows(path)
+    return [
+        {
+            "id": row["id"],
+            "reproduced": float(row["reproduced"]) if row["reproduced"] else math.nan,
+            "ledger": row["ledger"],
+            "note": row["note"],
+        }
+        for row in rows
+    ]
 
 
 def printed_bound(printed: str) -> str | None:
@@ -140,30 +175,36 @@ def relative_error(reproduced: float, published: float) -> float:
     return (reproduced - published) / abs(published)
 
 
-def score(
-    published: pd.DataFrame, reproduced: pd.DataFrame, ledger_ids: Sequence[str], stage: str
-) -> pd.DataFrame:
-    """Score one stage's published values against what it reproduced."""
+def _text(value) -> str:
+    """A cell as text: missing (None, NaN) as the empty string."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return ""
+    return str(value)
+
+
+def score_rows(
+    published: Sequence[Mapping], reproduced: Sequence[Mapping], ledger_ids, stage: str
+) -> list[dict]:
+    """Score one stage's published values (rows) against what it reproduced (rows)."""
     known_ledger = set(ledger_ids)
-    extra = sorted(set(reproduced["id"]) - set(published["id"]))
+    extra = sorted({r["id"] for r in reproduced} - {p["id"] for p in published})
     if extra:
         raise ValueError(f"stage {stage}: reproduced ids with no published row: {extra}")
-    by_id = reproduced.set_index("id")
+    by_id = {rep["id"]: rep for rep in reproduced}
     rows = []
-    for _, pub in published.iterrows():
+    for pub in published:
         printed = pub["published"]
         value = printed_decimal(printed)
         row = {c: pub[c] for c in ("id", "seed", "location", "quantity", "unit", "published")}
         row["stage"] = stage
-        if pub["id"] not in by_id.index:
+        if pub["id"] not in by_id:
             rows.append(row | _verdict(float("nan"), float("nan"), "mismatch", "", "not computed"))
             continue
-        rep = by_id.loc[pub["id"]]
+        rep = by_id[pub["id"]]
         got = float(rep["reproduced"])
         rel = relative_error(got, float(value))
         tolerance = float(pub["tolerance"]) if pub["tolerance"] else None
-        ledger = "" if pd.isna(rep["ledger"]) else str(rep["ledger"])
-        note = "" if pd.isna(rep["note"]) else str(rep["note"])
+        ledger, note = _text(rep["ledger"]), _text(rep["note"])
         matched = _match(got, printed, rel, tolerance, pub["tolerance_reason"])
         if matched:
             status, why = "match", matched
@@ -174,6 +215,18 @@ def score(
         else:
             status, why = "mismatch", "no explanation"
         rows.append(row | _verdict(got, rel, status, ledger, "; ".join(filter(None, [note, why]))))
+    return [{c: r[c] for c in SCORECARD_COLUMNS} for r in rows]
+
+
+def score(
+    published: pd.DataFrame, reproduced: pd.DataFrame, ledger_ids: Sequence[str], stage: str
+) -> pd.DataFrame:
+    """:func:`score_rows` of frames, as a frame."""
+    import pandas as pd
+
+    rows = score_rows(
+        published.to_dict("records"), reproduced.to_dict("records"), ledger_ids, stage
+    )
     return pd.DataFrame.from_records(rows, columns=SCORECARD_COLUMNS)
 
 
@@ -192,49 +245,78 @@ def _verdict(got, rel, status, ledger, note):
     return {"reproduced": got, "rel_error": rel, "status": status, "ledger": ledger, "note": note}
 
 
-def collect(stages: Sequence[str], published_paths, reproduced_paths, ledger_paths):
-    """Score every stage; return (scorecard frame, ledger frame).
+def collect_rows(stages: Sequence[str], published_paths, reproduced_paths, ledger_paths):
+    """Score every stage; return (scorecard rows, ledger rows), without pandas.
 
     A stage's ledger is one file or a list of files (its own and those of its extra rules);
     their entries are listed together, by id.
     """
-    ledgers = []
+    ledger = []
     for stage, paths in zip(stages, ledger_paths, strict=True):
         parts = [paths] if isinstance(paths, (str, os.PathLike)) else paths
         entries = [entry for path in parts for entry in read_json(path)]
         for entry in sorted(entries, key=lambda e: e["id"]):
-            ledgers.append({"stage": stage, **entry})
-    ledger = pd.DataFrame.from_records(ledgers, columns=["stage", *LEDGER_KEYS])
-    if ledger["id"].duplicated().any():
-        raise ValueError(
-            f"ledger ids used twice: {sorted(ledger.loc[ledger['id'].duplicated(), 'id'])}"
-        )
-    cards = []
+            ledger.append({"stage": stage, **{k: entry[k] for k in LEDGER_KEYS}})
+    seen, twice = set(), set()
+    for entry in ledger:
+        (twice if entry["id"] in seen else seen).add(entry["id"])
+    if twice:
+        raise ValueError(f"ledger ids used twice: {sorted(twice)}")
+    card = []
     for stage, pub_path, rep_path in zip(stages, published_paths, reproduced_paths, strict=True):
-        published = read_published(pub_path)
-        reproduced = pd.read_csv(rep_path, dtype={"id": str, "ledger": str, "note": str})
-        stage_ledger = ledger.loc[ledger["stage"] == stage, "id"].tolist()
-        cards.append(score(published, reproduced, stage_ledger, stage))
-    card = pd.concat(cards, ignore_index=True) if cards else pd.DataFrame(columns=SCORECARD_COLUMNS)
+        stage_ledger = [e["id"] for e in ledger if e["stage"] == stage]
+        card += score_rows(
+            read_published_rows(pub_path), read_reproduced_rows(rep_path), stage_ledger, stage
+        )
     return card, ledger
 
 
-def summary_line(card: pd.DataFrame) -> str:
-    counts = card["status"].value_counts()
-    parts = [f"{int(counts.get(s, 0))} {s}" for s in STATUSES]
-    return "scorecard: " + ", ".join(parts)
+def collect(stages: Sequence[str], published_paths, reproduced_paths, ledger_paths):
+    """:func:`collect_rows` as (scorecard frame, ledger frame)."""
+    import pandas as pd
+
+    card, ledger = collect_rows(stages, published_paths, reproduced_paths, ledger_paths)
+    return (
+        pd.DataFrame.from_records(card, columns=SCORECARD_COLUMNS),
+        pd.DataFrame.from_records(ledger, columns=["stage", *LEDGER_KEYS]),
+    )
+
+
+def _records(table) -> list[dict]:
+    """Rows of a frame or of a list of mappings."""
+    return table.to_dict("records") if hasattr(table, "to_dict") else [dict(r) for r in table]
+
+
+def status_counts(card) -> dict[str, int]:
+    """How many rows of the scorecard (frame or rows) have each status."""
+    statuses = [r["status"] for r in _records(card)]
+    return {s: statuses.count(s) for s in STATUSES}
+
+
+def summary_line(card) -> str:
+    counts = status_counts(card)
+    return "scorecard: " + ", ".join(f"{counts[s]} {s}" for s in STATUSES)
+
+
+def stage_counts(card) -> list[dict]:
+    """Per stage, in the order the stages first appear: the count of each status."""
+    rows = _records(card)
+    return [
+        {"stage": stage}
+        | {s: sum(r["stage"] == stage and r["status"] == s for r in rows) for s in STATUSES}
+        for stage in dict.fromkeys(r["stage"] for r in rows)
+    ]
 
 
 def summary_by_stage(card: pd.DataFrame) -> pd.DataFrame:
-    table = card.groupby(["stage", "status"]).size().unstack(fill_value=0).reindex(columns=STATUSES)
-    table = table.fillna(0).astype(int).reset_index()
-    order = list(dict.fromkeys(card["stage"]))
-    table["stage"] = pd.Categorical(table["stage"], categories=order, ordered=True)
-    return table.sort_values("stage").reset_index(drop=True).astype({"stage": str})
+    """:func:`stage_counts` as a frame."""
+    import pandas as pd
+
+    return pd.DataFrame(stage_counts(card), columns=["stage", *STATUSES])
 
 
 def write_outputs(card, ledger, csv_path, ledger_csv_path, json_path) -> None:
-    write_csv(card, csv_path)
-    write_csv(ledger, ledger_csv_path)
-    counts = card["status"].value_counts()
-    write_json({s: int(counts.get(s, 0)) for s in STATUSES} | {"total": len(card)}, json_path)
+    """The scorecard and the ledger (frames or rows) as CSV, and the counts as JSON."""
+    write_records_csv(_records(card), SCORECARD_COLUMNS, csv_path)
+    write_records_csv(_records(ledger), ["stage", *LEDGER_KEYS], ledger_csv_path)
+    write_json(status_counts(card) | {"total": len(_records(card))}, json_path)

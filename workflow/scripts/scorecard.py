@@ -10,7 +10,10 @@ ledgers = [
     [main, *sm.params.extra_ledgers.get(stage, [])]
     for stage, main in zip(sm.params.stages, sm.input.ledger, strict=True)
 ]
-card, ledger = scoring.collect(sm.params.stages, sm.input.published, sm.input.reproduced, ledgers)
+# rows, not frames: this job is on every rebuild's path, and pandas would cost it 0.4 s
+card, ledger = scoring.collect_rows(
+    sm.params.stages, sm.input.published, sm.input.reproduced, ledgers
+)
 scoring.write_outputs(card, ledger, sm.output.csv, sm.output.ledger, sm.output.counts)
 summary = scoring.summary_line(card)
 atomic_write_text(sm.output.summary, summary + "\n")
@@ -42,68 +45,74 @@ def percent(value):
     return "--" if value != value else latex.number_tex(f"{100 * value:.3g}")
 
 
-latex.write_table(
-    card,
+atomic_write_text(
     sm.output.tex,
-    columns=[
-        "id",
-        "location",
-        "quantity",
-        "unit",
-        "published",
-        "reproduced",
-        "rel_error",
-        "status",
-    ],
-    headers={
-        "id": "id",
-        "location": "where",
-        "quantity": "quantity",
-        "unit": "unit",
-        "published": "published",
-        "reproduced": "reproduced",
-        "rel_error": r"error (\%)",
-        "status": "status",
-    },
-    formats={
-        "id": breakable,
-        "location": breakable,
-        "quantity": breakable,
-        "unit": breakable,
-        "published": lambda v: latex.escape(v),
-        "reproduced": number,
-        "rel_error": percent,
-        "status": status_cell,
-    },
-    # Fixed widths (ragged-right text, flush-right numbers): a longtable keeps natural column
-    # widths in the .aux, and a value that widened one would cost every rebuild a second pass.
-    align="".join(
-        [
-            latex.fixed_column(1.9),
-            latex.fixed_column(2.3),
-            latex.fixed_column(2.1),
-            latex.fixed_column(1.3),
-            latex.fixed_column(1.8, "r"),
-            latex.fixed_column(2.2, "r"),
-            latex.fixed_column(1.8, "r"),
-            latex.fixed_column(1.3),
-        ]
+    latex.records_table_tex(
+        card,
+        columns=[
+            "id",
+            "location",
+            "quantity",
+            "unit",
+            "published",
+            "reproduced",
+            "rel_error",
+            "status",
+        ],
+        headers={
+            "id": "id",
+            "location": "where",
+            "quantity": "quantity",
+            "unit": "unit",
+            "published": "published",
+            "reproduced": "reproduced",
+            "rel_error": r"error (\%)",
+            "status": "status",
+        },
+        formats={
+            "id": breakable,
+            "location": breakable,
+            "quantity": breakable,
+            "unit": breakable,
+            "published": lambda v: latex.escape(v),
+            "reproduced": number,
+            "rel_error": percent,
+            "status": status_cell,
+        },
+        # Fixed widths (ragged-right text, flush-right numbers): a longtable keeps natural column
+        # widths in the .aux, and a value that widened one would cost every rebuild a second pass.
+        align="".join(
+            [
+                latex.fixed_column(1.9),
+                latex.fixed_column(2.3),
+                latex.fixed_column(2.1),
+                latex.fixed_column(1.3),
+                latex.fixed_column(1.8, "r"),
+                latex.fixed_column(2.2, "r"),
+                latex.fixed_column(1.8, "r"),
+                latex.fixed_column(1.3),
+            ]
+        ),
+        caption="Every value that the sources publish, against what this run computes.",
+        label="tab:scorecard",
+        longtable=True,
+        size=r"\scriptsize\setlength{\tabcolsep}{3pt}",
     ),
-    caption="Every value that the sources publish, against what this run computes.",
-    label="tab:scorecard",
-    longtable=True,
-    size=r"\scriptsize\setlength{\tabcolsep}{3pt}",
 )
-latex.write_table(
-    scoring.summary_by_stage(card),
+atomic_write_text(
     sm.output.by_stage,
-    caption="Scorecard by stage.",
-    label="tab:scorecard-by-stage",
-    formats={s: "{:d}" for s in scoring.STATUSES},
+    latex.records_table_tex(
+        scoring.stage_counts(card),
+        columns=["stage", *scoring.STATUSES],
+        align="l" + "r" * len(scoring.STATUSES),
+        caption="Scorecard by stage.",
+        label="tab:scorecard-by-stage",
+        formats={s: "{:d}" for s in scoring.STATUSES},
+    ),
 )
 
 entries = []
-for _, row in ledger.iterrows():
+for row in ledger:
     entries.append(
         "\n".join(
             [
@@ -118,14 +127,14 @@ for _, row in ledger.iterrows():
 body = "\n".join(entries) if entries else r"\item[--] No entries."
 atomic_write_text(sm.output.ledger_tex, "\\begin{description}\n" + body + "\n\\end{description}\n")
 
-counts = card["status"].value_counts()
+counts = scoring.status_counts(card)
 latex.write_macros(
     sm.output.macros,
     "Score",
     {
-        "Match": int(counts.get("match", 0)),
-        "Explained": int(counts.get("explained", 0)),
-        "Mismatch": int(counts.get("mismatch", 0)),
+        "Match": counts["match"],
+        "Explained": counts["explained"],
+        "Mismatch": counts["mismatch"],
         "Total": len(card),
         "Ledger": len(ledger),
     },
