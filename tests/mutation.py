@@ -28,6 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 # mutant is judged by the tests that call the mutated function (mutmut tracks which ones).
 TARGETS = {
     "units": (["lss/units.py"], ["tests/test_units.py"]),
+    "unit_factors": (["pipeline/unit_factors.py"], ["tests/test_pipeline_unit_factors.py"]),
     "io": (["pipeline/io.py"], ["tests/test_pipeline_io.py", "tests/test_pipeline_writers.py"]),
     "scoring": (
         ["pipeline/scoring.py"],

@@ -481,3 +481,24 @@ print("pandas" in sys.modules)
     )
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "False"
+
+
+def test_empty_tables_keep_their_columns(tmp_path):
+    stage = _stage_files(tmp_path, "none", [], [], [])
+    published = scoring.read_published(stage[0])
+    assert list(published.columns) == scoring.PUBLISHED_COLUMNS and published.empty
+    card, ledger = scoring.collect(["none"], *([p] for p in stage))
+    assert list(card.columns) == scoring.SCORECARD_COLUMNS and card.empty
+    assert list(ledger.columns) == ["stage", *scoring.LEDGER_KEYS] and ledger.empty
+    assert list(scoring.summary_by_stage(card).columns) == ["stage", *scoring.STATUSES]
+    empty = scoring.score(published, pd.DataFrame(columns=scoring.REPRODUCED_COLUMNS), [], "x")
+    assert list(empty.columns) == scoring.SCORECARD_COLUMNS
+
+
+def test_a_value_not_computed_is_nan_not_none(tmp_path):
+    stage = _stage_files(tmp_path, "one", [["a", "0", "T", "x", "m", "1", "", ""]], [], [])
+    card, _ = scoring.collect_rows(["one"], *([p] for p in stage))
+    (row,) = card
+    assert row["note"] == "not computed"
+    assert isinstance(row["reproduced"], float) and math.isnan(row["reproduced"])
+    assert isinstance(row["rel_error"], float) and math.isnan(row["rel_error"])

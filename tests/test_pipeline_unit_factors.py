@@ -2,8 +2,10 @@
 
 import json
 import os
+import re
 import subprocess
 import sys
+import types
 from pathlib import Path
 
 import pytest
@@ -86,3 +88,51 @@ def test_a_job_with_a_warm_file_does_not_import_pint(cache):
     )
     assert all(run.returncode == 0 for run in runs), [run.stderr for run in runs]
     assert [run.stdout.strip() for run in runs] == ["True", "False"]
+
+
+def test_install_loads_now_and_saves_at_exit(cache, monkeypatch):
+    units.to_si(1.0, "ft", "m")
+    unit_factors.save()
+    monkeypatch.setattr(units, "_known", {})
+    registered = []
+    monkeypatch.setattr(unit_factors.atexit, "register", registered.append)
+    unit_factors.install()
+    assert registered == [unit_factors.save]
+    assert set(units.remembered_factors()) == {"ft -> m"}
+
+
+def test_the_file_name_changes_when_pint_is_reinstalled(cache, tmp_path, monkeypatch):
+    fake = tmp_path / "pint" / "__init__.py"
+    fake.parent.mkdir()
+    fake.write_text("")
+    monkeypatch.setattr(
+        unit_factors, "find_spec", lambda name: types.SimpleNamespace(origin=str(fake))
+    )
+    os.utime(fake, ns=(1_000_000_000, 1_000_000_000))
+    first = unit_factors.factor_file().name
+    os.utime(fake, ns=(2_000_000_000, 2_000_000_000))
+    assert unit_factors.factor_file().name != first
+    assert re.fullmatch(r"factors-[0-9a-f]{16}\.json", first)
+
+
+def test_the_file_is_sorted_json_and_its_folder_is_made(tmp_path, monkeypatch):
+    monkeypatch.setenv("LSS_PINT_CACHE", str(tmp_path / "a" / "b" / "pint-cache"))
+    monkeypatch.setattr(units, "_known", {})
+    units.to_si(1.0, "inch", "m")
+    units.to_si(1.0, "ft", "m")
+    unit_factors.save()
+    text = unit_factors.factor_file().read_text(encoding="utf-8")
+    assert list(json.loads(text)) == ["ft -> m", "inch -> m"]
+    assert text == json.dumps(json.loads(text), sort_keys=True)
+
+
+def test_a_failed_save_leaves_no_temporary_file(cache, monkeypatch):
+    units.to_si(1.0, "ft", "m")
+
+    def broken(*args, **kwargs):
+        raise OSError("disk full")
+
+    monkeypatch.setattr(unit_factors.json, "dump", broken)
+    with pytest.raises(OSError, match="disk full"):
+        unit_factors.save()
+    assert list(cache.iterdir()) == []

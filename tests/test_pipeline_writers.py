@@ -453,3 +453,55 @@ def test_figures_use_matplotlibs_own_fonts_whatever_the_font_cache_lists(monkeyp
     assert {Path(f.fname).name for f in manager.ttflist} == {p.name for p in bundled.glob("*.ttf")}
     chosen = manager.findfont("DejaVu Sans", rebuild_if_missing=False, fallback_to_default=False)
     assert Path(chosen) == bundled / "DejaVuSans.ttf"
+    # a cache that already lists the bundled fonts (the usual case) is kept as it is
+    kept = list(manager.ttflist)
+    figures.use_bundled_fonts()
+    assert manager.ttflist == kept
+
+
+def test_rows_are_written_as_pandas_writes_the_same_table(tmp_path):
+    records = [
+        {"s": "plain", "f": 0.1 + 0.2, "i": 3, "b": True, "n": None},
+        {"s": 'a, "quoted"\nline', "f": math.nan, "i": -7, "b": False, "n": math.inf},
+        {"s": "", "f": -1.5e-12, "i": 0, "b": True, "n": 123456789012.5},
+    ]
+    columns = ["s", "f", "i", "b", "n"]
+    io.write_records_csv(records, columns, tmp_path / "rows.csv")
+    frame = pd.DataFrame(records, columns=columns).astype({"n": float})
+    io.write_csv(frame, tmp_path / "frame.csv")
+    assert (tmp_path / "rows.csv").read_bytes() == (tmp_path / "frame.csv").read_bytes()
+    lines = (tmp_path / "rows.csv").read_text().split("\n")
+    assert lines[0] == "s,f,i,b,n"
+    assert lines[1] == "plain,0.3,3,True,"
+    assert lines[-1] == ""
+
+
+def test_rows_tables_default_to_a_small_float_and_match_frame_tables():
+    rows = [{"name": "a_b", "n": 3, "x": 0.5}, {"name": "c", "n": 12345, "x": 1e-7}]
+    text = latex.records_table_tex(
+        rows, columns=["name", "n", "x"], align="lrr", caption="c", label="tab:r"
+    )
+    lines = text.splitlines()
+    assert lines[:4] == [
+        r"\begin{table}[htbp]",
+        r"\centering",
+        r"\small",
+        r"\caption{c}\label{tab:r}",
+    ]
+    assert (
+        r"a\_b & 3 & 0.5 \\" in lines and r"c & 12\,345 & \ensuremath{1\times10^{-7}} \\" in lines
+    )
+    frame = pd.DataFrame({"name": ["a_b", "c"], "n": ["3", "12345"], "x": [0.5, 1e-7]})
+    from_frame = latex.table_tex(frame, caption="c", label="tab:r", align="lrr")
+    assert from_frame.replace("12345", r"12\,345") == text
+
+
+def test_the_longtable_refusal_says_why():
+    with pytest.raises(ValueError) as refused:
+        latex.records_table_tex(
+            [], columns=["a"], align="r", caption="c", label="t", longtable=True
+        )
+    assert str(refused.value) == (
+        "longtable 't' needs fixed-width columns (fixed_column), not 'r': natural widths are "
+        "kept in the .aux and force a second pdflatex pass when they change"
+    )

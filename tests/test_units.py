@@ -104,7 +104,8 @@ def test_remembered_factors_give_pints_own_bits(fresh_factors, unit, target):
     values = [rng.uniform(-1e4, 1e4) * 10.0 ** rng.randint(-9, 9) for _ in range(50)] + [0.0, 3]
     direct = [float(units.Q_(v, unit).to(target).magnitude) for v in values]
     assert [units.to_si(v, unit, target) for v in values] == direct
-    assert f"{unit} -> {target}" in units.remembered_factors()
+    factor = units.remembered_factors()[f"{unit} -> {target}"]
+    assert type(factor) is float and factor == float(units.Q_(1.0, unit).to(target).magnitude)
 
 
 def test_handed_factors_are_used_without_pint(fresh_factors, monkeypatch):
@@ -134,6 +135,13 @@ def test_a_wrong_conversion_is_refused_and_not_remembered(fresh_factors):
     "factors", [{"ft": 0.3048}, {"ft -> m": "0.3048"}, {"ft -> m": True}, {"ft -> m": 1}]
 )
 def test_malformed_factors_are_refused_whole(fresh_factors, factors):
-    with pytest.raises(ValueError):
+    key = next(iter(factors))
+    message = "not a conversion key: 'ft'" if key == "ft" else "conversion factor for 'ft -> m'"
+    with pytest.raises(ValueError, match=message):
         units.remember_factors({"inch -> m": 0.0254, **factors})
     assert units.remembered_factors() == {}
+
+
+def test_an_unknown_module_attribute_is_named():
+    with pytest.raises(AttributeError, match=r"module 'lss\.units' has no attribute 'nonesuch'"):
+        units.nonesuch  # noqa: B018
