@@ -307,7 +307,11 @@ def test_ruze_series_for_an_absurd_phase_error_is_a_solver_error(sigma):
     # a Python float's power overflows with an exception, numpy's with inf: both are reported
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        with pytest.raises(SolverError, match=r"sigma=1e\+200, c/D=0\.05"):
+        with pytest.raises(
+            SolverError,
+            match=r"overflows for sigma=1e\+200, c/D=0\.05; the series is summed for phase errors "
+            r"of a few radians at most$",
+        ):
             pr.ruze_scattered(np.array([0.0, 1.0]), sigma, 0.05)
 
 

@@ -379,7 +379,7 @@ def test_batched_stability_agrees_with_the_roots_one_by_one():
     assert 10 <= sum(expected) < len(rows)
     assert dyn.all_roots_stable(rows).tolist() == expected
     assert dyn.all_roots_stable(np.array([1.0, 1.0, 0.0])).tolist() == [False]
-    with pytest.raises(ValueError, match="leading"):
+    with pytest.raises(ValueError, match=r"^all_roots_stable needs nonzero leading coefficients$"):
         dyn.all_roots_stable(np.array([[0.0, 1.0, 1.0]]))
 
 
