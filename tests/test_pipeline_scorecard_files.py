@@ -502,3 +502,9 @@ def test_a_value_not_computed_is_nan_not_none(tmp_path):
     assert row["note"] == "not computed"
     assert isinstance(row["reproduced"], float) and math.isnan(row["reproduced"])
     assert isinstance(row["rel_error"], float) and math.isnan(row["rel_error"])
+
+
+def test_a_ledger_entry_has_the_ledger_fields_in_order():
+    entry = scoring.ledger_entry("id-1", "topic", "the source says", "we found", "numbers")
+    assert list(entry) == list(scoring.LEDGER_KEYS)
+    assert list(entry.values()) == ["id-1", "topic", "the source says", "we found", "numbers"]

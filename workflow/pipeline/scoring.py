@@ -68,6 +68,11 @@ def write_reproduced(rows: Iterable[Mapping], path: str | os.PathLike) -> None:
     write_csv(frame.sort_values("id", kind="stable"), path)
 
 
+def ledger_entry(key: str, topic: str, source_says: str, finding: str, evidence: str) -> dict:
+    """One ledger entry, in the fields of :data:`LEDGER_KEYS`."""
+    return dict(zip(LEDGER_KEYS, (key, topic, source_says, finding, evidence), strict=True))
+
+
 def write_ledger(entries: Iterable[Mapping], path: str | os.PathLike) -> None:
     """Write a stage's ledger entries; each must carry every key of :data:`LEDGER_KEYS`."""
     cleaned = []

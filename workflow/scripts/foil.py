@@ -11,6 +11,7 @@ from pipeline import figures, unit_factors
 from pipeline.io import write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.scoring import (
+    ledger_entry,
     printed_decimal,
     read_published,
     rounds_to_printed,
@@ -485,15 +486,7 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
             return
         for pid in ids:
             rec.cite(pid, eid)
-        entries.append(
-            {
-                "id": eid,
-                "topic": topic,
-                "source_says": source_says,
-                "finding": finding,
-                "evidence": evidence,
-            }
-        )
+        entries.append(ledger_entry(eid, topic, source_says, finding, evidence))
 
     g = cfg["gravity_m_per_s2"]
     entry(

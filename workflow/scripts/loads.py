@@ -381,15 +381,7 @@ ledger = []
 
 
 def entry(lid, topic, source_says, finding, evidence):
-    ledger.append(
-        {
-            "id": lid,
-            "topic": topic,
-            "source_says": source_says,
-            "finding": finding,
-            "evidence": evidence,
-        }
-    )
+    ledger.append(scoring.ledger_entry(lid, topic, source_says, finding, evidence))
 
 
 def printed_text(rid):

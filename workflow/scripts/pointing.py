@@ -16,7 +16,13 @@ from lss import pointing_dynamics as dyn
 from pipeline import figures
 from pipeline.io import write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
-from pipeline.scoring import printed_decimal, read_published, write_ledger, write_reproduced
+from pipeline.scoring import (
+    ledger_entry,
+    printed_decimal,
+    read_published,
+    write_ledger,
+    write_reproduced,
+)
 
 KM = 1000.0
 TAGS = {0.5: "05", 1.0: "10", 2.0: "20"}
@@ -75,15 +81,7 @@ def main(snakemake):
     ledger = []
 
     def finding(key, topic, source_says, text, evidence):
-        ledger.append(
-            {
-                "id": key,
-                "topic": topic,
-                "source_says": source_says,
-                "finding": text,
-                "evidence": evidence,
-            }
-        )
+        ledger.append(ledger_entry(key, topic, source_says, text, evidence))
 
     focal_ratios = cfg["focal_ratios_1"]
     gamma = math.radians(cfg["sun_angle_deg"])

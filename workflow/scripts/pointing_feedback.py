@@ -14,7 +14,7 @@ import pandas as pd
 from lss import pointing_dynamics as dyn
 from pipeline.io import write_csv
 from pipeline.latex import write_table
-from pipeline.scoring import write_ledger
+from pipeline.scoring import ledger_entry, write_ledger
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 cfg = sm.params.cfg
@@ -23,15 +23,7 @@ ledger = []
 
 
 def finding(key, topic, source_says, text, evidence):
-    ledger.append(
-        {
-            "id": key,
-            "topic": topic,
-            "source_says": source_says,
-            "finding": text,
-            "evidence": evidence,
-        }
-    )
+    ledger.append(ledger_entry(key, topic, source_says, text, evidence))
 
 
 # ---------------------------------------------------------------- Appendix F
