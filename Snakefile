@@ -19,7 +19,11 @@ os.environ.update(
 )
 
 from pipeline.configcheck import ConfigError, load_config_file, validate
-from pipeline.scheduling import params_check_without_pandas, quiet_rate_limiter_timer
+from pipeline.scheduling import (
+    params_check_without_pandas,
+    quiet_rate_limiter_timer,
+    script_params_without_imports,
+)
 
 # Snakemake's job-rate limiter re-checks the queue on a timer after every scheduling pass: with a
 # zero timespan that is a busy loop (13 CPU-s of a cold build), with the default 1 s the timer
@@ -27,6 +31,8 @@ from pipeline.scheduling import params_check_without_pandas, quiet_rate_limiter_
 quiet_rate_limiter_timer()
 # Comparing rule params imported pandas at every start (0.23 s); the Snakefile never needs it.
 params_check_without_pandas()
+# So did pickling a script job's params, before the first job of every build.
+script_params_without_imports()
 
 # Checked before Snakemake reads it: its own message for a broken file names no file or line.
 CONFIG_FILE = "config/config.yaml"

@@ -79,3 +79,42 @@ def test_the_snakefile_does_not_load_pandas(tmp_path):
     imported = {line.rsplit("|", 1)[-1].strip() for line in proc.stderr.splitlines()}
     assert "snakemake.api" in imported
     assert not {name for name in imported if name.split(".")[0] == "pandas"}
+
+
+def _stored(store, params):
+    from snakemake.iocontainers import Snakemake
+
+    holder = Snakemake.__new__(Snakemake)
+    store(holder, params)
+    return list(holder._params_store), holder._params_types, list(holder._params_store._get_names())
+
+
+def test_script_params_are_stored_alike_without_importing_pandas(monkeypatch):
+    import sys
+
+    import numpy as np
+    from snakemake.iocontainers import Params, Snakemake
+
+    original = Snakemake.__dict__["_safely_store_params"]
+    try:
+        assert scheduling.script_params_without_imports() is True
+        patched = Snakemake.__dict__["_safely_store_params"]
+        assert patched is not original and patched.original is original
+        assert scheduling.script_params_without_imports() is True  # applied once only
+        assert Snakemake.__dict__["_safely_store_params"] is patched
+
+        params = Params(fromdict={"cfg": {"a": 1.5, "b": [1, 2]}, "grid": np.arange(3.0)})
+        expected = _stored(original, params)  # pandas is loaded in this process
+        assert expected[1] == {1: "np.ndarray"}
+        monkeypatch.delitem(sys.modules, "pandas", raising=False)
+        monkeypatch.delitem(sys.modules, "polars", raising=False)
+        assert _stored(patched, params) == expected
+        assert "pandas" not in sys.modules, "the patched store imported pandas"
+        monkeypatch.undo()
+        # With pandas loaded, Snakemake's own conversion runs (a DataFrame becomes a dict).
+        import pandas as pd
+
+        frame = Params(fromdict={"table": pd.DataFrame({"x": [1, 2]})})
+        assert _stored(patched, frame)[1] == {0: "pd.DataFrame"}
+    finally:
+        Snakemake._safely_store_params = original

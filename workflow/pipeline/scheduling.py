@@ -1,4 +1,4 @@
-"""Two fixes to Snakemake's own overheads, applied from the Snakefile (Snakemake 9.27)."""
+"""Fixes to Snakemake's own overheads, applied from the Snakefile (Snakemake 9.27)."""
 
 from __future__ import annotations
 
@@ -58,4 +58,43 @@ def params_check_without_pandas() -> bool:
     ):
         return False
     PersistenceBase._serialize_param = property(_params_serializer)
+    return True
+
+
+def _store_params_without_imports(original, params_class):
+    def store(self, params):
+        # A parameter can only be a DataFrame if pandas or polars is loaded here.
+        if "pandas" in sys.modules or "polars" in sys.modules:
+            return original(self, params)
+        numpy = sys.modules.get("numpy")
+        self._params_store = params_class(toclone=list(params))
+        self._params_types = {}
+        for i, value in enumerate(params):
+            if numpy is not None and isinstance(value, numpy.ndarray):
+                self._params_store[i] = value.tolist()
+                self._params_types[i] = "np.ndarray"
+        self._params_store._take_names(params._get_names())
+        return None
+
+    store.original = original
+    return store
+
+
+def script_params_without_imports() -> bool:
+    """Let Snakemake pickle a script job's params without importing pandas; False if it cannot.
+
+    Before it starts a ``script:`` job, Snakemake imports pandas and polars (0.25 s in the
+    scheduler's process, on the way to the first script job of every build) to convert any
+    DataFrame among the params. When neither is loaded no parameter can be one; arrays are
+    converted as Snakemake does (numpy is loaded: Snakemake's config reader imports it).
+    """
+    try:
+        from snakemake.iocontainers import Params, Snakemake
+    except ImportError:
+        return False
+    current = Snakemake.__dict__.get("_safely_store_params")
+    if current is None:
+        return False
+    if not hasattr(current, "original"):
+        Snakemake._safely_store_params = _store_params_without_imports(current, Params)
     return True
