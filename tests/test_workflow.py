@@ -161,6 +161,24 @@ def test_a_feedback_parameter_reruns_only_the_feedback_study(built, tmp_path):
     assert planned == {"pointing_feedback", "scorecard", "provenance", "report"}
 
 
+@pytest.mark.slow
+def test_a_changed_caption_value_needs_one_pdflatex_pass(built, tmp_path):
+    """The Appendix F table's caption prints a configured damping ratio. Caption text kept out
+    of the .aux (paper/report.tex), changing it re-typesets the report once, not twice."""
+    import shutil
+
+    work = tmp_path / "project"
+    shutil.copytree(built, work, symlinks=True)
+    table = work / "results" / "pointing" / "feedback.tex"
+    before = table.read_text()
+    config = load_config(work)
+    config["pointing"]["feedback_mode_damping_1"] *= 1.01
+    snakemake(work, "--configfile", str(write_config(work, config)))
+    assert table.read_text() != before, "the caption's value did not change"
+    log = (work / "results" / "logs" / "report.log").read_text()
+    assert log.count("Running 'pdflatex") == 1, "the report needed more than one pass"
+
+
 def _lss_imports(path, seen=None):
     """The lss modules a file imports, followed through the library (paths under workflow/)."""
     seen = set() if seen is None else seen
