@@ -229,6 +229,28 @@ def test_a_stage_ledger_may_come_in_parts_listed_together_by_id(tmp_path):
         scoring.collect(["one"], [pub], [rep], [[led, part]])
 
 
+def test_a_stage_reproduced_values_may_come_in_parts(tmp_path):
+    """A sub-study with a rule of its own writes its reproduced values beside the stage's."""
+    pub, rep, led = _stage_files(
+        tmp_path,
+        "one",
+        [["a", "0", "T", "x", "m", "5", "", ""], ["b", "0", "T", "y", "m", "5", "", ""]],
+        [{"id": "a", "reproduced": 5.0}],
+        [_entry("L1")],
+    )
+    part = tmp_path / "one_part_reproduced.csv"
+    scoring.write_reproduced([{"id": "b", "reproduced": 7.0, "ledger": "L1"}], part)
+    card, _ = scoring.collect_rows(["one"], [pub], [[rep, part]], [led])
+    assert {r["id"]: r["status"] for r in card} == {"a": "match", "b": "explained"}
+    assert [r["reproduced"] for r in card] == [5.0, 7.0]  # in the published order
+    # without the part, its value is not computed
+    card, _ = scoring.collect_rows(["one"], [pub], [[rep]], [led])
+    assert {r["id"]: r["status"] for r in card} == {"a": "match", "b": "mismatch"}
+    scoring.write_reproduced([{"id": "a", "reproduced": 5.0}], part)
+    with pytest.raises(ValueError, match=r"stage one: ids reproduced twice: \['a'\]"):
+        scoring.collect_rows(["one"], [pub], [[rep, part]], [led])
+
+
 def test_collect_keeps_the_stage_order_not_the_alphabet(tmp_path):
     zed = _stage_files(
         tmp_path,

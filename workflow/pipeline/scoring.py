@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import math
 import os
+from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
 from decimal import ROUND_HALF_UP, Decimal, InvalidOperation
 from typing import TYPE_CHECKING
@@ -253,13 +254,12 @@ def _verdict(got, rel, status, ledger, note):
 def collect_rows(stages: Sequence[str], published_paths, reproduced_paths, ledger_paths):
     """Score every stage; return (scorecard rows, ledger rows), without pandas.
 
-    A stage's ledger is one file or a list of files (its own and those of its extra rules);
-    their entries are listed together, by id.
+    A stage's reproduced values and its ledger are each one file or a list of files (its own
+    and those of its sub-studies' rules); the parts are read together, the ledger by id.
     """
     ledger = []
     for stage, paths in zip(stages, ledger_paths, strict=True):
-        parts = [paths] if isinstance(paths, (str, os.PathLike)) else paths
-        entries = [entry for path in parts for entry in read_json(path)]
+        entries = [entry for path in _parts(paths) for entry in read_json(path)]
         for entry in sorted(entries, key=lambda e: e["id"]):
             ledger.append({"stage": stage, **{k: entry[k] for k in LEDGER_KEYS}})
     seen, twice = set(), set()
@@ -268,12 +268,19 @@ def collect_rows(stages: Sequence[str], published_paths, reproduced_paths, ledge
     if twice:
         raise ValueError(f"ledger ids used twice: {sorted(twice)}")
     card = []
-    for stage, pub_path, rep_path in zip(stages, published_paths, reproduced_paths, strict=True):
+    for stage, pub_path, rep_paths in zip(stages, published_paths, reproduced_paths, strict=True):
         stage_ledger = [e["id"] for e in ledger if e["stage"] == stage]
-        card += score_rows(
-            read_published_rows(pub_path), read_reproduced_rows(rep_path), stage_ledger, stage
-        )
+        reproduced = [row for path in _parts(rep_paths) for row in read_reproduced_rows(path)]
+        twice = sorted(i for i, n in Counter(row["id"] for row in reproduced).items() if n > 1)
+        if twice:
+            raise ValueError(f"stage {stage}: ids reproduced twice: {twice}")
+        card += score_rows(read_published_rows(pub_path), reproduced, stage_ledger, stage)
     return card, ledger
+
+
+def _parts(paths) -> list:
+    """One path, or a list of them, as a list."""
+    return [paths] if isinstance(paths, (str, os.PathLike)) else list(paths)
 
 
 def collect(stages: Sequence[str], published_paths, reproduced_paths, ledger_paths):

@@ -53,8 +53,21 @@ def package_versions():
 # Further rules of a stage whose outputs the report needs (for results that must wait for a
 # later stage, e.g. spin stability once the members are designed): stage -> rule names.
 REPORT_EXTRA_RULES = {}
-# Stage -> ledger files of its extra rules: the scorecard reads them with the stage's own.
-STAGE_EXTRA_LEDGERS = {}
+
+
+def stage_score_parts(kind):
+    """Stage -> its `kind` files ("reproduced" or "ledger"): the stage rule's, then those of
+    its extra rules that write one (a sub-study's scored values join its stage's)."""
+    parts = {}
+    for stage in STAGES:
+        outputs = [
+            getattr(rules, name).output
+            for name in [stage, *REPORT_EXTRA_RULES.get(stage, [])]
+        ]
+        parts[stage] = [
+            str(getattr(out, kind)) for out in outputs if kind in out.keys()
+        ]
+    return parts
 
 
 def stage_outputs(wildcards=None):

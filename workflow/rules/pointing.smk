@@ -56,9 +56,8 @@ rule pointing:
 
 # Appendix F (integral feedback) reads only the feedback_* keys and adds no published value: a
 # rule of its own, so that changing one re-runs this study, not the chapter. Its two ledger
-# entries join the stage's in the scorecard.
+# entries (output `ledger`) join the stage's in the scorecard.
 REPORT_EXTRA_RULES["pointing"] = ["pointing_feedback"]
-STAGE_EXTRA_LEDGERS["pointing"] = ["results/pointing/feedback_ledger.json"]
 
 
 rule pointing_feedback:

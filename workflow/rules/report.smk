@@ -11,9 +11,10 @@ localrules:
 rule scorecard:
     input:
         published=expand("workflow/resources/published/{stage}.csv", stage=STAGES),
-        reproduced=expand("results/{stage}/reproduced.csv", stage=STAGES),
-        ledger=expand("results/{stage}/ledger.json", stage=STAGES),
-        extra_ledgers=[path for paths in STAGE_EXTRA_LEDGERS.values() for path in paths],
+        reproduced=[
+            p for paths in stage_score_parts("reproduced").values() for p in paths
+        ],
+        ledger=[p for paths in stage_score_parts("ledger").values() for p in paths],
         lib=lib_sources(),
     output:
         csv="results/scorecard.csv",
@@ -36,7 +37,8 @@ rule scorecard:
         runtime=5,
     params:
         stages=STAGES,
-        extra_ledgers=STAGE_EXTRA_LEDGERS,
+        reproduced=stage_score_parts("reproduced"),
+        ledgers=stage_score_parts("ledger"),
     script:
         "../scripts/scorecard.py"
 

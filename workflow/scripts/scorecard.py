@@ -5,15 +5,12 @@ from pipeline.io import atomic_write_text
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 
-# each stage's ledger, then those of its extra rules (a sub-study with a rule of its own)
-ledgers = [
-    [main, *sm.params.extra_ledgers.get(stage, [])]
-    for stage, main in zip(sm.params.stages, sm.input.ledger, strict=True)
-]
+# Per stage, its rule's files, then those of its sub-studies with rules of their own.
+stages = sm.params.stages
+reproduced = [sm.params.reproduced[stage] for stage in stages]
+ledgers = [sm.params.ledgers[stage] for stage in stages]
 # rows, not frames: this job is on every rebuild's path, and pandas would cost it 0.4 s
-card, ledger = scoring.collect_rows(
-    sm.params.stages, sm.input.published, sm.input.reproduced, ledgers
-)
+card, ledger = scoring.collect_rows(stages, sm.input.published, reproduced, ledgers)
 scoring.write_outputs(card, ledger, sm.output.csv, sm.output.ledger, sm.output.counts)
 summary = scoring.summary_line(card)
 atomic_write_text(sm.output.summary, summary + "\n")
