@@ -1,5 +1,6 @@
 """The pointing script's outputs: every published row scored, ledger complete, re-runs exact."""
 
+import ast
 import copy
 import json
 import math
@@ -16,10 +17,23 @@ from pipeline.scoring import read_published, score
 from tests.workflow_util import ROOT
 
 RULES = (ROOT / "workflow" / "rules" / "pointing.smk").read_text()
-# the chapter's rule, and Appendix F's rule of its own
-RULE, FEEDBACK_RULE = RULES.split("\nrule pointing_feedback:")
-OUTPUTS = dict(re.findall(r'^\s+(\w+)="results/pointing/([^"]+)"', RULE, re.M))
-FEEDBACK_OUTPUTS = dict(re.findall(r'^\s+(\w+)="results/pointing/([^"]+)"', FEEDBACK_RULE, re.M))
+# the chapter's rule, and the rules of its own of Chapter 4 and of Appendix F
+BLOCKS = {b.split(":", 1)[0]: b for b in RULES.split("\nrule ")[1:]}
+RULE, CONTROL_RULE, FEEDBACK_RULE = (
+    BLOCKS[name] for name in ("pointing", "pointing_control", "pointing_feedback")
+)
+
+
+def _outputs(rule):
+    return dict(re.findall(r'^\s+(\w+)="results/pointing/([^"]+)"', rule, re.M))
+
+
+def _key_list(name):
+    return ast.literal_eval(re.search(rf"^{name} = (\[.*?\])", RULES, re.M | re.S).group(1))
+
+
+OUTPUTS, CONTROL_OUTPUTS, FEEDBACK_OUTPUTS = map(_outputs, (RULE, CONTROL_RULE, FEEDBACK_RULE))
+CONTROL_KEYS, CONTROL_SHARED_KEYS = _key_list("CONTROL_KEYS"), _key_list("CONTROL_SHARED_KEYS")
 CFG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["pointing"]
 PUBLISHED = ROOT / "workflow" / "resources" / "published" / "pointing.csv"
 
@@ -29,8 +43,10 @@ class Namespace(dict):
 
 
 def run(cfg, out):
+    """The chapter's rule and Chapter 4's, each given the keys its rule gives it."""
+    chapter = {k: v for k, v in cfg.items() if not k.startswith("feedback_")}
     fake = types.SimpleNamespace(
-        params=Namespace(cfg=cfg),
+        params=Namespace(cfg={k: v for k, v in chapter.items() if k not in CONTROL_KEYS}),
         input=Namespace(
             published=str(PUBLISHED),
             atmosphere=str(ROOT / "workflow" / "resources" / "pointing" / "ussa1976_density.csv"),
@@ -40,6 +56,14 @@ def run(cfg, out):
     runpy.run_path(str(ROOT / "workflow" / "scripts" / "pointing.py"), run_name="pointing")["main"](
         fake
     )
+    control = CONTROL_KEYS + CONTROL_SHARED_KEYS
+    fake = types.SimpleNamespace(
+        params=Namespace(cfg={k: v for k, v in cfg.items() if k in control}),
+        input=Namespace(published=str(PUBLISHED)),
+        output=Namespace({k: str(out / v) for k, v in CONTROL_OUTPUTS.items()}),
+    )
+    script = ROOT / "workflow" / "scripts" / "pointing_control.py"
+    runpy.run_path(str(script), run_name="pointing_control")["main"](fake)
     return out
 
 
@@ -88,14 +112,46 @@ def test_the_chapter_takes_no_feedback_key_and_the_feedback_rule_nothing_else():
 
 
 def card(out):
-    reproduced = pd.read_csv(out / "reproduced.csv", dtype={"id": str, "ledger": str, "note": str})
-    ledger = [e["id"] for e in read_json(out / "ledger.json")]
+    """The stage's scorecard rows: the chapter's values and ledger with Chapter 4's."""
+    parts = [(OUTPUTS["reproduced"], OUTPUTS["ledger"])]
+    parts.append((CONTROL_OUTPUTS["reproduced"], CONTROL_OUTPUTS["ledger"]))
+    reproduced = pd.concat(
+        pd.read_csv(out / rep, dtype={"id": str, "ledger": str, "note": str}) for rep, _ in parts
+    )
+    ledger = [e["id"] for _, led in parts for e in read_json(out / led)]
     return score(read_published(PUBLISHED), reproduced, ledger, "pointing")
 
 
 def test_every_output_is_written(outputs):
-    for name in OUTPUTS.values():
+    for name in [*OUTPUTS.values(), *CONTROL_OUTPUTS.values()]:
         assert (outputs / name).stat().st_size > 0, name
+
+
+def test_chapter_4_reads_its_keys_alone_and_writes_its_own_files():
+    """The control study is the only reader of CONTROL_KEYS (the fixture gives each script just
+    its rule's keys, so a key read elsewhere fails there); its files are its own."""
+    assert "and key not in CONTROL_KEYS" in RULE
+    assert "if key in CONTROL_KEYS or key in CONTROL_SHARED_KEYS" in CONTROL_RULE
+    chapter = (ROOT / "workflow" / "scripts" / "pointing.py").read_text()
+    assert CONTROL_KEYS and not [k for k in CONTROL_KEYS if f'"{k}"' in chapter]
+    assert set(CONTROL_KEYS) | set(CONTROL_SHARED_KEYS) <= set(CFG)
+    assert not set(CONTROL_KEYS) & set(CONTROL_SHARED_KEYS)
+    assert set(CONTROL_OUTPUTS) == {"reproduced", "ledger", "macros"}
+    assert not set(CONTROL_OUTPUTS.values()) & set(OUTPUTS.values())
+    section = (ROOT / "paper" / "sections" / "pointing.tex").read_text()
+    assert "\\input{results/pointing/" + CONTROL_OUTPUTS["macros"] + "}" in section
+
+
+def test_chapter_4_scores_its_own_rows(outputs):
+    """Its values and ledger entries are in its files, and not in the chapter's."""
+    control = pd.read_csv(outputs / CONTROL_OUTPUTS["reproduced"])
+    chapter = pd.read_csv(outputs / OUTPUTS["reproduced"])
+    assert {"s41_mission_s", "eq12_example", "eq32_yaw", "eq43_coefficient"} <= set(control.id)
+    assert not set(control.id) & set(chapter.id)
+    ledger = {e["id"] for e in read_json(outputs / CONTROL_OUTPUTS["ledger"])}
+    assert ledger == {"pointing-eq12", "pointing-eq19", "pointing-eq32"}
+    mission = CFG["mission_years"] * CFG["year_s"]
+    assert control.set_index("id").reproduced["s41_mission_s"] == pytest.approx(mission, rel=1e-12)
 
 
 def test_every_published_row_is_computed_and_none_is_unexplained(outputs):
@@ -108,8 +164,12 @@ def test_every_published_row_is_computed_and_none_is_unexplained(outputs):
 
 
 def test_ledger_entries_are_complete_and_referenced(outputs):
-    ledger = json.loads((outputs / "ledger.json").read_text())
-    reproduced = pd.read_csv(outputs / "reproduced.csv", keep_default_na=False)
+    # a value of one part may cite an entry of the other (Chapter 4 cites "pointing-cm")
+    parts = [OUTPUTS, CONTROL_OUTPUTS]
+    ledger = [e for part in parts for e in json.loads((outputs / part["ledger"]).read_text())]
+    reproduced = pd.concat(
+        pd.read_csv(outputs / part["reproduced"], keep_default_na=False) for part in parts
+    )
     used = {x for x in reproduced["ledger"] if x}
     ids = {e["id"] for e in ledger}
     assert used <= ids
@@ -120,14 +180,18 @@ def test_ledger_entries_are_complete_and_referenced(outputs):
 
 def test_macros_have_no_nan(outputs):
     text = (outputs / "macros.tex").read_text()
-    assert not re.search(r"\bnan\b", text, re.I)
+    control = (outputs / CONTROL_OUTPUTS["macros"]).read_text()
+    assert not re.search(r"\bnan\b", text + control, re.I)
     assert r"\newcommand{\PointingCmOne}" in text
+    assert r"\newcommand{\PointingYaw}" in control
+    chapter_names = set(re.findall(r"newcommand\{(\\\w+)\}", text))
+    assert chapter_names and not chapter_names & set(re.findall(r"newcommand\{(\\\w+)\}", control))
 
 
 @pytest.mark.slow
 def test_rerun_is_byte_identical_and_follows_a_changed_parameter(outputs, tmp_path):
     again = run(CFG, tmp_path / "same")
-    for name in OUTPUTS.values():
+    for name in [*OUTPUTS.values(), *CONTROL_OUTPUTS.values()]:
         if name.endswith((".csv", ".json", ".tex")):
             assert (again / name).read_bytes() == (outputs / name).read_bytes(), name
     changed = copy.deepcopy(CFG)

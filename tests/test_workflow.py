@@ -162,6 +162,19 @@ def test_a_feedback_parameter_reruns_only_the_feedback_study(built, tmp_path):
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("key", ["mission_years", "wheel_stress_pa", "magnetic_field_t"])
+def test_a_control_parameter_reruns_only_the_control_study(built, key, tmp_path):
+    """Chapter 4 of the pointing stage has a rule of its own: its keys re-run it, the scorecard
+    (its scored values) and the report, not the chapter."""
+    config = load_config(built)
+    new = copy.deepcopy(config)
+    new["pointing"][key] *= 1.01
+    override = write_config(built, new, name=f"override-{key}.yaml")
+    planned = planned_rules(built, "--configfile", str(override))
+    assert planned == {"pointing_control", "scorecard", "provenance", "report"}
+
+
+@pytest.mark.slow
 def test_a_changed_caption_value_needs_one_pdflatex_pass(built, tmp_path):
     """The Appendix F table's caption prints a configured damping ratio. Caption text kept out
     of the .aux (paper/report.tex), changing it re-typesets the report once, not twice."""

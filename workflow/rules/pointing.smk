@@ -3,6 +3,47 @@
 
 # The keys of the Appendix F feedback study (rule pointing_feedback, below).
 FEEDBACK_PREFIX = "feedback_"
+# The keys that only Chapter 4's sources of control moment read (rule pointing_control, below),
+# and the chapter's keys that it reads too.
+CONTROL_KEYS = [
+    "mission_years",
+    "year_s",
+    "standard_gravity_m_per_s2",
+    "specific_impulse_s",
+    "average_to_maximum_moment_1",
+    "expellant_per_area_kg_per_m2",
+    "expellant_factor_1",
+    "example_drag_coefficient_1",
+    "wheel_stress_pa",
+    "wheel_density_kg_per_m3",
+    "wheel_radius_m",
+    "wheel_mass_fraction_1",
+    "favourable_diameter_m",
+    "favourable_mass_per_area_kg_per_m2",
+    "unfavourable_diameter_m",
+    "unfavourable_mass_per_area_kg_per_m2",
+    "yaw_diameter_m",
+    "yaw_wheel_mass_per_area_kg_per_m2",
+    "control_arm_over_diameter_1",
+    "dipole_surface_field_t",
+    "magnetic_field_t",
+    "magnetic_altitude_km",
+    "magnetic_latitude_deg",
+    "power_mass_kg_per_w",
+    "conductor_resistivity_ohm_m",
+    "conductor_density_kg_per_m3",
+    "panel_area_per_mass_m2_per_kg",
+]
+CONTROL_SHARED_KEYS = [
+    "earth_gravitational_parameter_m3_per_s2",
+    "earth_radius_m",
+    "drag_table_altitudes_km",
+    "drag_table_pressures_pa",
+    "sun_angle_deg",
+    "control_focal_ratio_1",
+    "solar_pressure_design_pa",
+    "example_moment_coefficient_1",
+]
 
 
 rule pointing:
@@ -48,16 +89,47 @@ rule pointing:
         cfg={
             key: value
             for key, value in config["pointing"].items()
-            if not key.startswith(FEEDBACK_PREFIX)
+            if not key.startswith(FEEDBACK_PREFIX) and key not in CONTROL_KEYS
         },
     script:
         "../scripts/pointing.py"
 
 
+# Chapter 4 (expelled mass, stored momentum, control surfaces, solar panels, magnetic loops) is
+# the only reader of CONTROL_KEYS: a rule of its own, so that changing one (the mission length,
+# say) re-runs this study, not the chapter. Its reproduced values, ledger entries and macros join
+# the chapter's.
+REPORT_EXTRA_RULES["pointing"] = ["pointing_control", "pointing_feedback"]
+
+
+rule pointing_control:
+    input:
+        published="workflow/resources/published/pointing.csv",
+        lib=lib_sources("lss/pointing.py"),
+    output:
+        reproduced="results/pointing/control_reproduced.csv",
+        ledger="results/pointing/control_ledger.json",
+        macros="results/pointing/control_macros.tex",
+    log:
+        "results/logs/pointing_control.log",
+    benchmark:
+        "results/benchmarks/pointing_control.tsv"
+    priority: 20
+    conda:
+        "../envs/pipeline.yaml"
+    params:
+        cfg={
+            key: value
+            for key, value in config["pointing"].items()
+            if key in CONTROL_KEYS or key in CONTROL_SHARED_KEYS
+        },
+    script:
+        "../scripts/pointing_control.py"
+
+
 # Appendix F (integral feedback) reads only the feedback_* keys and adds no published value: a
 # rule of its own, so that changing one re-runs this study, not the chapter. Its two ledger
 # entries (output `ledger`) join the stage's in the scorecard.
-REPORT_EXTRA_RULES["pointing"] = ["pointing_feedback"]
 
 
 rule pointing_feedback:

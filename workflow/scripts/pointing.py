@@ -3,7 +3,8 @@
 
 Thin adapter: reads the config block, the published values and the standard-atmosphere data,
 calls `lss.pointing` and `lss.pointing_dynamics`, and writes tables, figures, the reproduced
-values, the ledger, macros and headline numbers.
+values, the ledger, macros and headline numbers. Chapter 4 (the sources of control moment) is
+`pointing_control.py`, Appendix F `pointing_feedback.py`: rules of their own.
 """
 
 import math
@@ -16,15 +17,8 @@ from lss import pointing_dynamics as dyn
 from pipeline import figures
 from pipeline.io import write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
-from pipeline.scoring import (
-    ledger_entry,
-    printed_decimal,
-    read_published,
-    write_ledger,
-    write_reproduced,
-)
+from pipeline.pointing_common import KM, Book, Environment
 
-KM = 1000.0
 TAGS = {0.5: "05", 1.0: "10", 2.0: "20"}
 
 
@@ -32,65 +26,19 @@ def fd_tag(focal_ratio):
     return TAGS.get(focal_ratio, f"{focal_ratio:g}".replace(".", ""))
 
 
-class Environment:
-    """The config block's constants and tables, with the functions that need them."""
-
-    def __init__(self, cfg):
-        self.cfg = cfg
-        self.mu = cfg["earth_gravitational_parameter_m3_per_s2"]
-        self.radius = cfg["earth_radius_m"]
-        self.table_h = [h * KM for h in cfg["drag_table_altitudes_km"]]
-        self.table_p = cfg["drag_table_pressures_pa"]
-
-    def rate2(self, altitude_km):
-        return pt.orbital_rate_squared(self.mu, self.radius, altitude_km * KM)
-
-    def pd(self, altitude_km, law="log"):
-        return pt.drag_pressure(altitude_km * KM, self.table_h, self.table_p, law)
-
-    def altitude_km(self, pressure, law="log"):
-        return pt.altitude_for_drag_pressure(pressure, self.table_h, self.table_p, law) / KM
-
-
 def main(snakemake):
     cfg = snakemake.params.cfg
     out = snakemake.output
     env = Environment(cfg)
-    published = read_published(snakemake.input.published)
-    printed = dict(zip(published["id"], published["published"], strict=True))
-
-    def pub(key):
-        """The printed value as a number; NaN for a row that the configured inputs do not
-        produce (another f/D, say)."""
-        return float(printed_decimal(printed[key])) if key in printed else math.nan
-
-    def say(key):
-        """The value as printed, for the ledger's 'source says'."""
-        return printed.get(key, "--")
-
-    def matches(key, value):
-        return key in printed and _rounds(value, printed[key])
-
-    rows = {}
-
-    def put(key, value, ledger="", note=""):
-        if key not in printed:
-            return  # the configured inputs reach beyond the printed rows: nothing to score
-        rows[key] = {"id": key, "reproduced": float(value), "ledger": ledger, "note": note}
-
-    ledger = []
-
-    def finding(key, topic, source_says, text, evidence):
-        ledger.append(ledger_entry(key, topic, source_says, text, evidence))
+    book = Book(snakemake.input.published)
+    printed = book.printed
+    pub, say, matches, put, finding = book.pub, book.say, book.matches, book.put, book.finding
 
     focal_ratios = cfg["focal_ratios_1"]
     gamma = math.radians(cfg["sun_angle_deg"])
     fd_ctrl = cfg["control_focal_ratio_1"]
     ps = cfg["solar_pressure_pa"]
     ps_design = cfg["solar_pressure_design_pa"]
-    g0 = cfg["standard_gravity_m_per_s2"]
-    isp = cfg["specific_impulse_s"]
-    mission = cfg["mission_years"] * cfg["year_s"]
 
     # ------------------------------------------------------------ orbit and penumbra
     h_pen = cfg["penumbra_altitude_km"] * KM
@@ -222,7 +170,6 @@ def main(snakemake):
         put(f"s33_ks_{tag}", ks, note="Eq 7")
     coefficients = pd.DataFrame(coefficient_rows)
     cm_ctrl = pt.drag_moment_coefficient(fd_ctrl)
-    cd_ctrl = pt.drag_coefficient_from_moment(fd_ctrl, cm_ctrl)
     c1 = coefficients.set_index("f_over_d")
     finding(
         "pointing-cm",
@@ -297,121 +244,10 @@ def main(snakemake):
         + f"; exact C_m {', '.join(f'{cm_of[fd]:.4g}' for fd in focal_ratios)}.",
     )
 
-    # ------------------------------------------------------------- expelled mass
+    # --------------------------------------- Secs. 4.5 and 5.4: solar against drag
+    # (the rest of Chapter 4, the sources of control moment, is pointing_control.py)
     ks_ctrl = pt.solar_moment_coefficient(fd_ctrl, gamma)
-    k_avg = cfg["average_to_maximum_moment_1"] * ks_ctrl
-    put("eq10_coefficient", k_avg, note="half of k_s, f/D = 1")
-    put("eq12_coefficient", 4 * k_avg, "pointing-eq12")
-    put("s41_mission_s", mission)
-    mprop = pt.expelled_mass_per_area_solar(k_avg, ps_design, mission, g0, isp)
-    put("eq12_example", mprop, "pointing-eq12")
-    printed_chain = pub("eq12_coefficient") * ps_design * pub("s41_mission_s") / (g0 * isp)
-    finding(
-        "pointing-eq12",
-        "Sec. 4.1, Eq 12 and its example",
-        f"m'_e = {say('eq12_coefficient')} p_s t_m/(G I_sp) = {say('eq12_example')} kg/m2.",
-        f"The coefficient is 4 x {k_avg:.5f} = {4 * k_avg:.4f}; {say('eq12_coefficient')} is "
-        f"four times the rounded {say('eq10_coefficient')}. The example follows the rounded "
-        "coefficient.",
-        f"Coefficient {4 * k_avg:.5f}; m'_e = {mprop:.5f} kg/m2 exact (t_m = {mission:.5g} s), "
-        f"{printed_chain:.5f} with the printed coefficient and t_m = {say('s41_mission_s')} s.",
-    )
-    put("eq15_cd", cd_ctrl, "pointing-cm", "App. B value")
-    cd_stated = cfg["example_drag_coefficient_1"]
-    m_exp = cfg["expellant_per_area_kg_per_m2"]
-    pd_exp = pt.drag_pressure_for_expellant(m_exp, cd_stated, mission, g0, isp)
-    put("eq15_example_pd", pd_exp, note="with the stated C_d")
-    alt_stated = env.altitude_km(pd_exp, "linear")
-    put("eq15_example_altitude", alt_stated, note="linear in the Sec. 3.2 table")
-    pd_ten = pt.drag_pressure_for_expellant(
-        m_exp * cfg["expellant_factor_1"], cd_stated, mission, g0, isp
-    )
-    alt_ten = env.altitude_km(pd_ten, "linear")
-    put("eq15_tenfold_altitude", alt_ten, note="linear interpolation")
-    alt_exact = env.altitude_km(pt.drag_pressure_for_expellant(m_exp, cd_ctrl, mission, g0, isp))
-
-    # ------------------------------------------------------- stored angular momentum
-    tip = pt.wheel_tip_speed(cfg["wheel_stress_pa"], cfg["wheel_density_kg_per_m3"])
-    put("s42_tip_speed", tip)
-    ratio_c = pt.wheel_to_jet_coefficient(tip, g0, isp)
-    put("eq19_coefficient", ratio_c, "pointing-eq19")
-    put("eq19_gravity", g0, "pointing-eq19", "G of Eqs 12 and 15")
-    misprint = pt.wheel_to_jet_coefficient(tip, pub("eq19_gravity"), isp)
-    finding(
-        "pointing-eq19",
-        "Sec. 4.2, Eq 19",
-        f"Using G = {say('eq19_gravity')} m/s2 and I_sp = {isp:g} s, M_w/M_e = "
-        f"{say('eq19_coefficient')} (m_w/m_e)(r/D).",
-        f"4 sqrt(sigma/rho)/(G I_sp) is {ratio_c:.4f} with G = {g0:g}, truncated rather than "
-        f"rounded in print; G = {say('eq19_gravity')} is a misprint of {g0:g} (it would give "
-        f"{misprint:.3f}).",
-        f"Coefficient {ratio_c:.4f} with G = {g0:g}; {misprint:.4f} with G = "
-        f"{say('eq19_gravity')}.",
-    )
-    gyro = pt.gyrostabilizer(
-        k_avg, ps_design, cfg["wheel_radius_m"], tip, cfg["wheel_mass_fraction_1"]
-    )
-    put("eq22_coefficient", gyro.moment_per_d3, "", "Eq 10 (average moment)")
-    put("eq23_coefficient", gyro.momentum_per_wheel_mass)
-    put("eq25_coefficient", gyro.roll_per_mass)
-    put("eq27_coefficient", gyro.roll_per_area)
-    put("eq28_coefficient", gyro.roll_with_fraction)
-    roll_fav = (
-        gyro.roll_with_fraction
-        * cfg["favourable_diameter_m"] ** 3
-        / cfg["favourable_mass_per_area_kg_per_m2"]
-    )
-    roll_unfav = (
-        gyro.roll_with_fraction
-        * cfg["unfavourable_diameter_m"] ** 3
-        / cfg["unfavourable_mass_per_area_kg_per_m2"]
-    )
-    put("eq29_roll", roll_fav)
-    put("eq30_roll", roll_unfav)
-    led31 = "" if matches("eq31_coefficient", gyro.yaw_rate_per_area) else "pointing-eq32"
-    put("eq31_coefficient", gyro.yaw_rate_per_area, led31)
-    yaw = (
-        gyro.yaw_rate_per_area
-        * cfg["yaw_diameter_m"]
-        * mission
-        / cfg["yaw_wheel_mass_per_area_kg_per_m2"]
-    )
-    put("eq32_yaw", yaw, "pointing-eq32")
-    yaw_printed = (
-        pub("eq31_coefficient")
-        * cfg["yaw_diameter_m"]
-        * pub("s41_mission_s")
-        / cfg["yaw_wheel_mass_per_area_kg_per_m2"]
-    )
-    finding(
-        "pointing-eq32",
-        "Sec. 4.2, Eqs 22 and 31-32: the gyrostabilizer example",
-        f"M_x is 'the maximum moment' from Eq 10; psi = {say('eq31_coefficient')} Dt, and "
-        f"{say('eq32_yaw')} rad for D = {cfg['yaw_diameter_m']:g} m, t = "
-        f"{cfg['mission_years']:g} years, m' = {cfg['yaw_wheel_mass_per_area_kg_per_m2']:g} kg/m2.",
-        "Eq 31 lacks its divisor m'_w (the wheel's mass per unit area; the text's m' is m'_w). "
-        f"{say('eq32_yaw')} follows from the rounded Eq 22 and Eq 31 coefficients (which carry "
-        f"M_x = {say('eq22_coefficient')} D^3 rounded); unrounded the yaw is slightly less. "
-        "Eq 10 is the average moment (half the maximum), so the roll and yaw errors of the "
-        "maximum moment are twice Eqs 25-32.",
-        f"psi = {gyro.yaw_rate_per_area:.5g} D t / m'_w = {yaw:.2f} rad exact, {yaw_printed:.2f} "
-        f"with the printed coefficient; maximum-moment roll for D = 1000 m, m' = 0.01: "
-        f"{2 * roll_unfav:.3f} rad.",
-    )
-
-    # ------------------------------------------------------------ control surfaces
     cm_stated = cfg["example_moment_coefficient_1"]
-    put("eq33_cm", cm_ctrl, "pointing-cm", "App. B value")
-    arm = cfg["control_arm_over_diameter_1"]
-    put("eq35_coefficient", cm_stated / arm, note="with the stated C_m")
-    best_alpha, best_value = pt.best_control_surface_angle()
-    put("s44_max_plate", best_value)
-    put("s44_best_angle", math.degrees(best_alpha))
-    put("eq36_area_ratio", pt.aerodynamic_surface_area_ratio(cm_stated, arm), note="stated C_m")
-    area_exact = pt.aerodynamic_surface_area_ratio(cm_ctrl, arm)
-    put("eq37_coefficient", ks_ctrl)
-    put("eq40_area_ratio", pt.solar_panel_area_ratio(ks_ctrl))
-
     crossover = env.altitude_km(ks_ctrl * ps_design / cm_stated)
     crossover_exact = env.altitude_km(ks_ctrl * ps_design / cm_ctrl)
     put("s45_solar_over_drag_km", crossover, "pointing-crossover", "k_s p_s = C_m P_d")
@@ -431,27 +267,6 @@ def main(snakemake):
         f"(C_m = {cm_stated:g}) or {crossover_exact:.0f} km (exact C_m), log-linear in the "
         "Sec. 3.2 table.",
     )
-
-    # ----------------------------------------------------------------- magnetic
-    field = pt.dipole_field(
-        cfg["dipole_surface_field_t"],
-        env.radius,
-        cfg["magnetic_altitude_km"] * KM,
-        math.radians(cfg["magnetic_latitude_deg"]),
-    )
-    field_eq = pt.dipole_field(
-        cfg["dipole_surface_field_t"], env.radius, cfg["magnetic_altitude_km"] * KM, 0.0
-    )
-    put("s46_field", field, note=f"dipole at latitude {cfg['magnetic_latitude_deg']:g} deg")
-    mag = pt.magnetic_torque_per_mass(
-        cfg["magnetic_field_t"],
-        cfg["power_mass_kg_per_w"],
-        cfg["conductor_resistivity_ohm_m"],
-        cfg["conductor_density_kg_per_m3"],
-    )
-    put("eq43_coefficient", mag)
-    panel = pt.solar_panel_torque_per_mass(ps_design, cfg["panel_area_per_mass_m2_per_kg"])
-    put("eq45_coefficient", panel)
 
     # ------------------------------------------------------ gravity gradient, rigid
     shape, dist = cfg["reflector_shape"], cfg["reflector_mass_distribution"]
@@ -841,10 +656,7 @@ def main(snakemake):
     )
 
     # ------------------------------------------------------------------ outputs
-    # rows whose inputs the config no longer contains (another f/D, say) stay uncomputed:
-    # the scorecard lists them as "not computed"
-    write_reproduced(rows.values(), out.reproduced)
-    write_ledger(ledger, out.ledger)
+    book.write(out.reproduced, out.ledger)
 
     write_csv(coefficients, out.coefficients)
     write_table(
@@ -1084,15 +896,6 @@ def main(snakemake):
         "AnchorLength": f"{length:.0f}",
         "Crossover": f"{crossover:.0f}",
         "CrossoverExact": f"{crossover_exact:.0f}",
-        "AltitudeExact": f"{alt_exact:.0f}",
-        "AltitudeStated": f"{alt_stated:.0f}",
-        "AltitudeTenfold": f"{alt_ten:.0f}",
-        "ExpellantFactor": f"{cfg['expellant_factor_1']:g}",
-        "AreaExact": f"{area_exact:.4f}",
-        "PropellantMass": f"{mprop:.4f}",
-        "Yaw": f"{yaw:.2f}",
-        "Field": number_tex(f"{field:.2e}"),
-        "FieldEquator": number_tex(f"{field_eq:.2e}"),
         "SolarPressure": number_tex(f"{solar_check:.3e}"),
         "AtmosphereMin": f"{pd_table.ratio.min():.1f}",
         "AtmosphereMax": f"{pd_table.ratio.max():.1f}",
@@ -1105,15 +908,10 @@ def main(snakemake):
         "PrintedAnchor": say("eq68_example"),
         "PrintedAnchorLength": f"{pub('eq69_length') / KM:g}",
         "PrintedOmegaExample": number_tex(f"{say('eq53_omega2')}"),
-        "PrintedGravity": say("eq19_gravity"),
         "ReferenceAltitude": f"{cfg['example_altitude_km']:g}",
         "AnchorAltitude": f"{cfg['anchor_altitude_km']:g}",
-        "MagneticAltitude": f"{cfg['magnetic_altitude_km']:g}",
-        "MissionYears": f"{cfg['mission_years']:g}",
-        "SpecificImpulse": f"{isp:g}",
         "SunAngle": f"{cfg['sun_angle_deg']:g}",
         "FocalRatio": f"{fd_ctrl:g}",
-        "Gravity": f"{g0:g}",
         "DesignFraction": f"{ps_design / ps:.3g}",
         "DiameterMin": f"{cfg['diameter_range_m'][0]:g}",
         "DiameterMax": f"{cfg['diameter_range_m'][1]:g}",
@@ -1123,12 +921,6 @@ def main(snakemake):
         "BandTwoWidthRatio": f"{(band2[1] - band2[0]) / (pub('s51_mathieu_band2_high') - pub('s51_mathieu_band2_low')):.2f}",
     }
     write_macros(out.macros, "Pointing", macros)
-
-
-def _rounds(value, printed_value):
-    from pipeline.scoring import rounds_to_printed
-
-    return rounds_to_printed(value, printed_value)
 
 
 # -------------------------------------------------------------------------- figures
