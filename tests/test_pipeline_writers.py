@@ -505,3 +505,118 @@ def test_the_longtable_refusal_says_why():
         "longtable 't' needs fixed-width columns (fixed_column), not 'r': natural widths are "
         "kept in the .aux and force a second pdflatex pass when they change"
     )
+
+
+def _three_figures(figures):
+    made = []
+    for n in range(3):
+        fig, ax = figures.new()
+        ax.semilogy([1, 2, 3], [1, 10 ** (n + 1), 5], label=rf"$\alpha_{n}$")
+        ax.legend()
+        made.append(fig)
+    return made
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_a_batch_writes_each_figure_as_save_would_and_closes_it(tmp_path, workers):
+    import matplotlib.pyplot as plt
+
+    from pipeline import figures
+
+    for n, fig in enumerate(_three_figures(figures)):
+        figures.save(fig, tmp_path / "one" / f"f{n}.pdf")
+    with figures.batch(workers=workers):
+        made = _three_figures(figures)
+        for n, fig in enumerate(made):
+            figures.save(fig, tmp_path / "batch" / f"f{n}.pdf")
+        assert not (tmp_path / "batch").exists(), "written before the block ended"
+        assert all(plt.fignum_exists(fig.number) for fig in made)
+    for n in range(3):
+        assert (tmp_path / "batch" / f"f{n}.pdf").read_bytes() == (
+            tmp_path / "one" / f"f{n}.pdf"
+        ).read_bytes()
+    assert sorted(os.listdir(tmp_path / "batch")) == ["f0.pdf", "f1.pdf", "f2.pdf"]
+    assert not any(plt.fignum_exists(fig.number) for fig in made)
+    # after the block, save writes at once again
+    fig, _ = figures.new()
+    figures.save(fig, tmp_path / "after.pdf")
+    assert (tmp_path / "after.pdf").exists()
+
+
+def test_a_failing_batch_writes_no_figure_and_closes_them(tmp_path):
+    import matplotlib.pyplot as plt
+
+    from pipeline import figures
+
+    made = []
+    with pytest.raises(ValueError, match="stage failed"), figures.batch(workers=2):
+        made += _three_figures(figures)
+        for n, fig in enumerate(made):
+            figures.save(fig, tmp_path / f"f{n}.pdf")
+        raise ValueError("stage failed")
+    assert os.listdir(tmp_path) == []
+    assert not any(plt.fignum_exists(fig.number) for fig in made)
+    fig, _ = figures.new()
+    figures.save(fig, tmp_path / "after.pdf")  # the failed block left save as it was
+    assert os.listdir(tmp_path) == ["after.pdf"]
+
+
+def test_a_figure_that_fails_in_a_worker_is_named(tmp_path):
+    import matplotlib.pyplot as plt
+
+    from pipeline import figures
+
+    (tmp_path / "taken").write_text("a file where a folder should be")
+    figures.defer()
+    made = _three_figures(figures)
+    figures.save(made[0], tmp_path / "ok.pdf")
+    figures.save(made[1], tmp_path / "taken" / "bad.pdf")
+    figures.save(made[2], tmp_path / "ok2.pdf")
+    with pytest.raises(RuntimeError, match=r"writing figure .*taken/bad\.pdf failed"):
+        figures.write_deferred(workers=2)
+    assert not any(plt.fignum_exists(fig.number) for fig in made)
+    assert figures._pending is None and figures._batch_figures == []
+
+
+def test_an_inner_batch_leaves_the_writing_to_the_outer_one(tmp_path):
+    from pipeline import figures
+
+    with figures.batch(workers=1):
+        with figures.batch(workers=1):
+            fig, _ = figures.new()
+            figures.save(fig, tmp_path / "inner.pdf")
+        assert not (tmp_path / "inner.pdf").exists()
+    assert (tmp_path / "inner.pdf").exists()
+
+
+@pytest.mark.parametrize(
+    ("line", "cpus", "idle"),
+    [
+        ("0.10 0.20 0.30 1/120 999", 2, 2),  # this process alone: both CPUs
+        ("1.90 1.20 1.00 2/120 999", 2, 1),  # one other job running
+        ("3.00 2.00 1.00 5/120 999", 2, 1),  # busier than the machine: never below one
+        ("0.10 0.20 0.30 1/120 999", 1, 1),  # a one-CPU allocation
+        ("garbled", 2, 1),
+    ],
+)
+def test_workers_idle_counts_the_free_cpus(tmp_path, monkeypatch, line, cpus, idle):
+    from pipeline import figures
+
+    monkeypatch.setattr(figures, "workers_available", lambda: cpus)
+    path = tmp_path / "loadavg"
+    path.write_text(line)
+    assert figures.workers_idle(str(path)) == idle
+    assert figures.workers_idle(str(tmp_path / "missing")) == 1
+
+
+def test_the_worker_count_may_be_set_from_the_environment(tmp_path, monkeypatch):
+    from pipeline import figures
+
+    seen = []
+    monkeypatch.setenv("LSS_FIGURE_WORKERS", "1")
+    monkeypatch.setattr(figures, "workers_idle", lambda: seen.append("asked") or 2)
+    monkeypatch.setattr(figures, "ProcessPoolExecutor", None)  # a pool would fail
+    with figures.batch():
+        for n, fig in enumerate(_three_figures(figures)):
+            figures.save(fig, tmp_path / f"f{n}.pdf")
+    assert len(os.listdir(tmp_path)) == 3 and seen == []

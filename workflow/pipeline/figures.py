@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import contextlib
+import multiprocessing
 import os
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import matplotlib
@@ -74,9 +77,25 @@ def _tight_bbox(fig):
     return fig.get_tightbbox(renderer).padded(plt.rcParams["savefig.pad_inches"])
 
 
+# Figures saved inside a `batch()` block, written when it ends; None outside one.
+_pending: list | None = None
+
+
 def save(fig, path: str | os.PathLike) -> None:
-    """Save ``fig`` to ``path`` (format from the suffix) through a temporary file, then close it."""
-    path = Path(path)
+    """Save ``fig`` to ``path`` (format from the suffix) through a temporary file, then close it.
+
+    Inside :func:`batch` the figure is written when the block ends instead.
+    """
+    if _pending is not None:
+        _pending.append((fig, Path(path)))
+        return
+    try:
+        _write(fig, Path(path))
+    finally:
+        plt.close(fig)
+
+
+def _write(fig, path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp{path.suffix}")
     try:
@@ -85,4 +104,87 @@ def save(fig, path: str | os.PathLike) -> None:
     finally:
         if tmp.exists():
             tmp.unlink()
-        plt.close(fig)
+
+
+def _write_pending(index: int) -> None:
+    # runs in a forked worker, which inherited the batch's figures
+    fig, path = _batch_figures[index]
+    _write(fig, path)
+
+
+_batch_figures: list = []
+
+
+def workers_available() -> int:
+    """The CPUs this process may run on (a cluster job's allocation, not the node's)."""
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else 1
+
+
+def workers_idle(loadavg: str = "/proc/loadavg") -> int:
+    """Of those CPUs, how many are free now: more workers than that only queue behind the
+    other jobs of a build (measured: the cold build 1 s slower), and fork costs CPU."""
+    try:
+        running = int(Path(loadavg).read_text().split()[3].split("/")[0])
+    except (OSError, ValueError, IndexError):
+        return 1
+    # the count includes this process, which is running as it reads it
+    return max(1, min(workers_available(), workers_available() - (running - 1)))
+
+
+def defer() -> None:
+    """From now on :func:`save` only records a figure; :func:`write_deferred` writes them.
+
+    For scripts without a ``main()`` to wrap in :func:`batch`. A script that fails before
+    :func:`write_deferred` writes none of its figures.
+    """
+    global _pending
+    if _pending is None:
+        _pending = []
+
+
+def write_deferred(workers: int | None = None) -> None:
+    """Write the figures recorded since :func:`defer`, several at a time, and close them.
+
+    Drawing and writing a figure (0.1-0.6 s each) is most of a plotting script's time; forked
+    workers write them side by side, each file exactly as :func:`save` would write it. Up to
+    ``workers`` processes (default: ``LSS_FIGURE_WORKERS`` if set, else the CPUs free now,
+    :func:`workers_idle`; 1 writes them in turn, here).
+    """
+    global _pending, _batch_figures
+    pending, _pending = _pending or [], None
+    try:
+        workers = workers or int(os.environ.get("LSS_FIGURE_WORKERS", "0")) or workers_idle()
+        count = min(len(pending), workers)
+        if count <= 1:
+            for fig, path in pending:
+                _write(fig, path)
+            return
+        _batch_figures = pending
+        with ProcessPoolExecutor(count, mp_context=multiprocessing.get_context("fork")) as pool:
+            done = [pool.submit(_write_pending, i) for i in range(len(pending))]
+            for (_, path), future in zip(pending, done, strict=True):
+                if (error := future.exception()) is not None:
+                    raise RuntimeError(f"writing figure {path} failed: {error}") from error
+    finally:
+        _batch_figures = []
+        for fig, _ in pending:
+            plt.close(fig)
+
+
+@contextlib.contextmanager
+def batch(workers: int | None = None):
+    """:func:`defer` for the block, then :func:`write_deferred`; if the block raises, no figure
+    of it is written. Inside an outer batch, the outer one writes them."""
+    global _pending
+    if _pending is not None:
+        yield
+        return
+    defer()
+    try:
+        yield
+    except BaseException:
+        for fig, _ in _pending:
+            plt.close(fig)
+        _pending = None
+        raise
+    write_deferred(workers)

@@ -922,4 +922,5 @@ def main(snk):
     )
 
 
-main(snakemake)  # noqa: F821
+with figures.batch():  # the figures are written side by side at the end
+    main(snakemake)  # noqa: F821

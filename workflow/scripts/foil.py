@@ -1265,4 +1265,5 @@ def main(inp, out, cfg) -> None:
 
 
 if __name__ == "__main__":
-    main(snakemake.input, snakemake.output, snakemake.params.cfg)  # noqa: F821
+    with figures.batch():  # the figures are written side by side at the end
+        main(snakemake.input, snakemake.output, snakemake.params.cfg)  # noqa: F821

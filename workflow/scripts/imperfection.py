@@ -775,4 +775,5 @@ def main(published_path, out, cfg):
 
 
 if __name__ == "__main__":
-    main(snakemake.input.published, snakemake.output, snakemake.params.cfg)  # type: ignore[name-defined]  # noqa: F821
+    with figures.batch():  # the figures are written side by side at the end
+        main(snakemake.input.published, snakemake.output, snakemake.params.cfg)  # type: ignore[name-defined]  # noqa: F821

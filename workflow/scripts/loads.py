@@ -13,6 +13,9 @@ from lss.units import to_si
 from pipeline import figures, latex, scoring, unit_factors
 from pipeline.io import read_json, write_csv, write_json
 
+# figures are recorded as they are made and written side by side at the end
+figures.defer()
+
 # factors that earlier jobs found: pint is imported only for a unit pair none has met
 unit_factors.install()
 
@@ -884,3 +887,4 @@ write_json(
     },
     out.headline,
 )
+figures.write_deferred()

@@ -12,6 +12,9 @@ from pipeline import figures, latex, scoring, unit_factors
 from pipeline.io import read_json, write_csv, write_json
 from pipeline.scoring import read_published
 
+# figures are recorded as they are made and written side by side at the end
+figures.defer()
+
 # factors that earlier jobs found: pint is imported only for a unit pair none has met
 unit_factors.install()
 
@@ -501,3 +504,4 @@ latex.write_macros(
         "MaxCheck": float(checks["relative_difference"].abs().max()),
     },
 )
+figures.write_deferred()

@@ -13,6 +13,9 @@ from pipeline.io import write_csv, write_json
 from pipeline.phase_labels import case_text
 from pipeline.scoring import read_published, write_ledger, write_reproduced
 
+# figures are recorded as they are made and written side by side at the end
+figures.defer()
+
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 cfg = sm.params.cfg
 out = sm.output
@@ -744,3 +747,4 @@ write_json(
     },
     out.headline,
 )
+figures.write_deferred()

@@ -1064,4 +1064,5 @@ def figure_cable(cfg, path):
 
 
 if __name__ == "__main__":
-    main(snakemake)  # noqa: F821  (injected by Snakemake)
+    with figures.batch():  # the figures are written side by side at the end
+        main(snakemake)  # noqa: F821  (injected by Snakemake)

@@ -1119,4 +1119,5 @@ def main(snakemake):
 
 
 if __name__ == "__main__":
-    main(snakemake)  # noqa: F821  (injected by Snakemake)
+    with figures.batch():  # the figures are written side by side at the end
+        main(snakemake)  # noqa: F821  (injected by Snakemake)

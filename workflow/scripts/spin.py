@@ -16,6 +16,9 @@ from pipeline.io import write_csv, write_json
 from pipeline.latex import fmt, write_macros, write_table
 from pipeline.scoring import read_published, write_ledger, write_reproduced
 
+# figures are recorded as they are made and written side by side at the end
+figures.defer()
+
 # factors that earlier jobs found: pint is imported only for a unit pair none has met
 unit_factors.install()
 
@@ -727,3 +730,4 @@ macros = {
     "DecYearMaxAt": float(np.degrees(study_dec[in_year][np.argmax(dec_torque[in_year])])),
 }
 write_macros(out.macros, "Spin", macros)
+figures.write_deferred()

@@ -18,6 +18,9 @@ from pipeline.io import read_json, write_csv, write_json
 from pipeline.latex import fmt, number_tex, write_macros, write_table
 from pipeline.scoring import write_ledger, write_reproduced
 
+# figures are recorded as they are made and written side by side at the end
+figures.defer()
+
 # factors that earlier jobs found: pint is imported only for a unit pair none has met
 unit_factors.install()
 
@@ -455,3 +458,4 @@ else:
         name: "--" for name in ("LightestMass", "LightestShape", "LightestSpin", "LightestLength")
     }
 write_macros(out.macros, "Trade", macros)
+figures.write_deferred()

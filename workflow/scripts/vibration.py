@@ -1454,4 +1454,5 @@ def main(sm):
 
 
 if __name__ == "__main__":
-    main(snakemake)  # noqa: F821
+    with figures.batch():  # the figures are written side by side at the end
+        main(snakemake)  # noqa: F821
