@@ -575,7 +575,7 @@ def test_a_figure_that_fails_in_a_worker_is_named(tmp_path):
     with pytest.raises(RuntimeError, match=r"writing figure .*taken/bad\.pdf failed"):
         figures.write_deferred(workers=2)
     assert not any(plt.fignum_exists(fig.number) for fig in made)
-    assert figures._pending is None and figures._batch_figures == []
+    assert figures._pending is None
 
 
 def test_an_inner_batch_leaves_the_writing_to_the_outer_one(tmp_path):
@@ -587,36 +587,3 @@ def test_an_inner_batch_leaves_the_writing_to_the_outer_one(tmp_path):
             figures.save(fig, tmp_path / "inner.pdf")
         assert not (tmp_path / "inner.pdf").exists()
     assert (tmp_path / "inner.pdf").exists()
-
-
-@pytest.mark.parametrize(
-    ("line", "cpus", "idle"),
-    [
-        ("0.10 0.20 0.30 1/120 999", 2, 2),  # this process alone: both CPUs
-        ("1.90 1.20 1.00 2/120 999", 2, 1),  # one other job running
-        ("3.00 2.00 1.00 5/120 999", 2, 1),  # busier than the machine: never below one
-        ("0.10 0.20 0.30 1/120 999", 1, 1),  # a one-CPU allocation
-        ("garbled", 2, 1),
-    ],
-)
-def test_workers_idle_counts_the_free_cpus(tmp_path, monkeypatch, line, cpus, idle):
-    from pipeline import figures
-
-    monkeypatch.setattr(figures, "workers_available", lambda: cpus)
-    path = tmp_path / "loadavg"
-    path.write_text(line)
-    assert figures.workers_idle(str(path)) == idle
-    assert figures.workers_idle(str(tmp_path / "missing")) == 1
-
-
-def test_the_worker_count_may_be_set_from_the_environment(tmp_path, monkeypatch):
-    from pipeline import figures
-
-    seen = []
-    monkeypatch.setenv("LSS_FIGURE_WORKERS", "1")
-    monkeypatch.setattr(figures, "workers_idle", lambda: seen.append("asked") or 2)
-    monkeypatch.setattr(figures, "ProcessPoolExecutor", None)  # a pool would fail
-    with figures.batch():
-        for n, fig in enumerate(_three_figures(figures)):
-            figures.save(fig, tmp_path / f"f{n}.pdf")
-    assert len(os.listdir(tmp_path)) == 3 and seen == []

@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import contextlib
-import multiprocessing
 import os
-from concurrent.futures import ProcessPoolExecutor
+from functools import partial
 from pathlib import Path
 
 import matplotlib
@@ -15,6 +14,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 from matplotlib import font_manager
 from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+from pipeline import parallel
 
 
 def use_bundled_fonts() -> None:
@@ -106,31 +107,6 @@ def _write(fig, path: Path) -> None:
             tmp.unlink()
 
 
-def _write_pending(index: int) -> None:
-    # runs in a forked worker, which inherited the batch's figures
-    fig, path = _batch_figures[index]
-    _write(fig, path)
-
-
-_batch_figures: list = []
-
-
-def workers_available() -> int:
-    """The CPUs this process may run on (a cluster job's allocation, not the node's)."""
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else 1
-
-
-def workers_idle(loadavg: str = "/proc/loadavg") -> int:
-    """Of those CPUs, how many are free now: more workers than that only queue behind the
-    other jobs of a build (measured: the cold build 1 s slower), and fork costs CPU."""
-    try:
-        running = int(Path(loadavg).read_text().split()[3].split("/")[0])
-    except (OSError, ValueError, IndexError):
-        return 1
-    # the count includes this process, which is running as it reads it
-    return max(1, min(workers_available(), workers_available() - (running - 1)))
-
-
 def defer() -> None:
     """From now on :func:`save` only records a figure; :func:`write_deferred` writes them.
 
@@ -145,28 +121,18 @@ def defer() -> None:
 def write_deferred(workers: int | None = None) -> None:
     """Write the figures recorded since :func:`defer`, several at a time, and close them.
 
-    Drawing and writing a figure (0.1-0.6 s each) is most of a plotting script's time; forked
-    workers write them side by side, each file exactly as :func:`save` would write it. Up to
-    ``workers`` processes (default: ``LSS_FIGURE_WORKERS`` if set, else the CPUs free now,
-    :func:`workers_idle`; 1 writes them in turn, here).
+    Drawing and writing a figure (0.1-0.6 s each) is most of a plotting script's time; they are
+    written side by side on the CPUs that are free (:func:`pipeline.parallel.run_side_by_side`),
+    each file exactly as :func:`save` would write it.
     """
-    global _pending, _batch_figures
+    global _pending
     pending, _pending = _pending or [], None
     try:
-        workers = workers or int(os.environ.get("LSS_FIGURE_WORKERS", "0")) or workers_idle()
-        count = min(len(pending), workers)
-        if count <= 1:
-            for fig, path in pending:
-                _write(fig, path)
-            return
-        _batch_figures = pending
-        with ProcessPoolExecutor(count, mp_context=multiprocessing.get_context("fork")) as pool:
-            done = [pool.submit(_write_pending, i) for i in range(len(pending))]
-            for (_, path), future in zip(pending, done, strict=True):
-                if (error := future.exception()) is not None:
-                    raise RuntimeError(f"writing figure {path} failed: {error}") from error
+        parallel.run_side_by_side(
+            [(f"writing figure {path}", partial(_write, fig, path)) for fig, path in pending],
+            workers,
+        )
     finally:
-        _batch_figures = []
         for fig, _ in pending:
             plt.close(fig)
 

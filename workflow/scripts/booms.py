@@ -2,6 +2,7 @@
 
 import math
 from dataclasses import replace
+from functools import partial
 
 import numpy as np
 import pandas as pd
@@ -11,7 +12,7 @@ from lss import booms_study as study
 from lss.booms_stability import chain_equilibrium, gyroscopic_stability, search_equilibria
 from lss.errors import SolverError
 from lss.units import to_si
-from pipeline import figures, latex, scoring, unit_factors
+from pipeline import figures, latex, parallel, scoring, unit_factors
 from pipeline.io import write_csv, write_json
 
 # factors that earlier jobs found: pint is imported only for a unit pair none has met
@@ -88,52 +89,57 @@ def symmetry_axis(case: study.SunCase) -> str:
 # --- the analysis ----------------------------------------------------------------------------
 
 
-def analyse_cases(design, cases, settings):
-    results, boom_rows, case_rows, check_rows = {}, [], [], []
+def analyse_case(design, name, case, settings):
+    """One Figure 23 case: its solution, the rows of its booms, its own row, its checks."""
     nominal = deg(design.half_angle_rad)
-    for name, case in cases.items():
-        res = study.solve_case(design, case, settings)
-        results[name] = res
-        geo = res.geometry
-        for k, sol in res.solutions.items():
-            normal, axial = sol.tip_deflection_m()
-            moment, shear, tension = sol.root_loads
-            boom_rows.append(
-                {
-                    "case": name,
-                    "boom": k,
-                    "root_angle_deg": deg(sol.theta0_rad),
-                    "tip_x_ft": ft(sol.tip[0]),
-                    "tip_y_ft": ft(sol.tip[1]),
-                    "tip_normal_ft": ft(normal),
-                    "tip_axial_ft": ft(axial),
-                    "tip_total_ft": ft(math.hypot(normal, axial)),
-                    "chord_angle_deg": deg(sol.chord_angle_rad()),
-                    "tip_slope_deg": deg(sol.theta_rad[-1]),
-                    "root_moment_lbf_ft": to_si(moment, "N*m", "lbf*ft"),
-                    "root_shear_lbf": to_si(shear, "N", "lbf"),
-                    "root_tension_lbf": to_si(tension, "N", "lbf"),
-                    "nodes": sol.nodes,
-                    "max_rms_residual": sol.max_residual,
-                }
-            )
-        case_rows.append(
+    res = study.solve_case(design, case, settings)
+    geo = res.geometry
+    boom_rows = []
+    for k, sol in res.solutions.items():
+        normal, axial = sol.tip_deflection_m()
+        moment, shear, tension = sol.root_loads
+        boom_rows.append(
             {
                 "case": name,
-                "sun_angle_deg": deg(case.sun_angle_rad),
-                "delta_t_max_degf": to_si(case.delta_t_max_k, "K", "delta_degF"),
-                "solar_effects": case.solar_effects,
-                "upper_half_angle_deg": deg(geo.upper_half_angle_rad),
-                "lower_half_angle_deg": deg(geo.lower_half_angle_rad),
-                "upper_change_deg": deg(geo.upper_half_angle_rad) - nominal,
-                "lower_change_deg": deg(geo.lower_half_angle_rad) - nominal,
-                "upper_axis_deg": deg(geo.upper_axis_rad),
-                "lower_axis_rotation_deg": deg(geo.lower_axis_rad) - 180.0,
-                "misalignment_deg": deg(geo.misalignment_rad),
-                "boom1_tip_normal_ft": ft(res.solutions[1].tip_deflection_m()[0]),
+                "boom": k,
+                "root_angle_deg": deg(sol.theta0_rad),
+                "tip_x_ft": ft(sol.tip[0]),
+                "tip_y_ft": ft(sol.tip[1]),
+                "tip_normal_ft": ft(normal),
+                "tip_axial_ft": ft(axial),
+                "tip_total_ft": ft(math.hypot(normal, axial)),
+                "chord_angle_deg": deg(sol.chord_angle_rad()),
+                "tip_slope_deg": deg(sol.theta_rad[-1]),
+                "root_moment_lbf_ft": to_si(moment, "N*m", "lbf*ft"),
+                "root_shear_lbf": to_si(shear, "N", "lbf"),
+                "root_tension_lbf": to_si(tension, "N", "lbf"),
+                "nodes": sol.nodes,
+                "max_rms_residual": sol.max_residual,
             }
         )
-        check_rows.append(checks_for(design, case, res, settings))
+    case_row = {
+        "case": name,
+        "sun_angle_deg": deg(case.sun_angle_rad),
+        "delta_t_max_degf": to_si(case.delta_t_max_k, "K", "delta_degF"),
+        "solar_effects": case.solar_effects,
+        "upper_half_angle_deg": deg(geo.upper_half_angle_rad),
+        "lower_half_angle_deg": deg(geo.lower_half_angle_rad),
+        "upper_change_deg": deg(geo.upper_half_angle_rad) - nominal,
+        "lower_change_deg": deg(geo.lower_half_angle_rad) - nominal,
+        "upper_axis_deg": deg(geo.upper_axis_rad),
+        "lower_axis_rotation_deg": deg(geo.lower_axis_rad) - 180.0,
+        "misalignment_deg": deg(geo.misalignment_rad),
+        "boom1_tip_normal_ft": ft(res.solutions[1].tip_deflection_m()[0]),
+    }
+    return res, boom_rows, case_row, checks_for(design, case, res, settings)
+
+
+def case_tables(analysed):
+    """The results and tables of the analysed cases (name -> :func:`analyse_case`'s return)."""
+    results = {name: res for name, (res, _, _, _) in analysed.items()}
+    boom_rows = [row for _, rows, _, _ in analysed.values() for row in rows]
+    case_rows = [row for _, _, row, _ in analysed.values()]
+    check_rows = [row for _, _, _, row in analysed.values()]
     return results, pd.DataFrame(boom_rows), pd.DataFrame(case_rows), pd.DataFrame(check_rows)
 
 
@@ -183,7 +189,8 @@ def checks_for(design, case, res, settings):
     }
 
 
-def run_sweeps(design, cases, cfg, settings):
+def sweep_rows(design, case, cfg, settings):
+    """The rows of the figure sweeps of one case."""
     sw = cfg["sweeps"]
     n = sw["points"]
     grids = {
@@ -201,31 +208,29 @@ def run_sweeps(design, cases, cfg, settings):
         "delta_t_max_k": lambda v: to_si(v, "K", "delta_degF"),
     }
     rows = []
-    for name in sw["cases"]:
-        case = cases[name]
-        for parameter, values in grids.items():
-            if parameter == "delta_t_max_k" and not case.solar_effects:
-                continue
-            for value, res in study.sweep(design, case, parameter, values, settings):
-                d, _ = study.with_parameter(design, case, parameter, value)
-                geo = res.geometry
-                nominal = deg(d.half_angle_rad)
-                rows.append(
-                    {
-                        "case": name,
-                        "parameter": parameter,
-                        "value": shown[parameter](value),
-                        "boom1_tip_normal_ft": ft(res.solutions[1].tip_deflection_m()[0]),
-                        "max_tip_normal_ft": max(
-                            abs(ft(s.tip_deflection_m()[0])) for s in res.solutions.values()
-                        ),
-                        "upper_change_deg": deg(geo.upper_half_angle_rad) - nominal,
-                        "lower_change_deg": deg(geo.lower_half_angle_rad) - nominal,
-                        "upper_axis_deg": deg(geo.upper_axis_rad),
-                        "misalignment_deg": deg(geo.misalignment_rad),
-                    }
-                )
-    return pd.DataFrame(rows)
+    for parameter, values in grids.items():
+        if parameter == "delta_t_max_k" and not case.solar_effects:
+            continue
+        for value, res in study.sweep(design, case, parameter, values, settings):
+            d, _ = study.with_parameter(design, case, parameter, value)
+            geo = res.geometry
+            nominal = deg(d.half_angle_rad)
+            rows.append(
+                {
+                    "case": case.name,
+                    "parameter": parameter,
+                    "value": shown[parameter](value),
+                    "boom1_tip_normal_ft": ft(res.solutions[1].tip_deflection_m()[0]),
+                    "max_tip_normal_ft": max(
+                        abs(ft(s.tip_deflection_m()[0])) for s in res.solutions.values()
+                    ),
+                    "upper_change_deg": deg(geo.upper_half_angle_rad) - nominal,
+                    "lower_change_deg": deg(geo.lower_half_angle_rad) - nominal,
+                    "upper_axis_deg": deg(geo.upper_axis_rad),
+                    "misalignment_deg": deg(geo.misalignment_rad),
+                }
+            )
+    return rows
 
 
 def two_digits(value) -> float:
@@ -360,18 +365,81 @@ def main(snk):
     design = design_from(cfg)
     settings = settings_from(cfg)
     cases = {name: case_from(name, spec) for name, spec in cfg["cases"].items()}
-    results, boom_df, case_df, check_df = analyse_cases(design, cases, settings)
+    example = cases[cfg["linear_example_case"]]
+    theta1 = booms.root_angles_rad(design.half_angle_rad)[1]
+    sw = cfg["sweeps"]
+    linear_threshold = cfg["linear_error_threshold_1"]
+    statement_ft = float(published.loc["booms_a_tip", "published"])
+    low_number = cfg["low_altitude_statement"]
+    es = cfg["equilibrium_search"]
 
+    # The solves, independent of one another: side by side where CPUs are free.
+    tasks = {
+        f"case {name}": partial(analyse_case, design, name, case, settings)
+        for name, case in cases.items()
+    }
     # The opposite x-axis sun (alpha = 180 deg) with case d's dT_max: which side opens the upper V.
     opposite = replace(
         cases["d"], name="d180", sun_angle_rad=math.radians(cfg["opposite_sun_angle_deg"])
     )
-    opposite_res = study.solve_case(design, opposite, settings)
+    tasks["opposite sun case"] = partial(study.solve_case, design, opposite, settings)
+    # Limits of the linear analysis and stability along the load branch of boom 1.
+    factors = np.geomspace(*sw["load_factor"], sw["load_points"])
+    tasks["load branch"] = partial(study.load_branch, design, example, 1, factors, settings)
+    tasks["linear-error load factor"] = partial(
+        optional,
+        study.linear_error_factor,
+        design,
+        example,
+        1,
+        linear_threshold,
+        tuple(sw["load_factor"]),
+        settings,
+    )
+    # Sweeps of the figures (coarser tolerance, warm-started).
+    sweep_settings = settings_from(cfg, sw["sweep_tolerance"])
+    for name in sw["cases"]:
+        tasks[f"sweeps of case {name}"] = partial(
+            sweep_rows, design, cases[name], cfg, sweep_settings
+        )
+    # Case a against the note's "about 150 feet".
+    tasks["altitude of the 150 ft statement"] = partial(
+        optional,
+        study.altitude_for_deflection,
+        design,
+        cases["a"],
+        1,
+        to_si(statement_ft, "ft", "m"),
+        [to_si(v, "km", "m") for v in cfg["statement_search_altitude_km"]],
+        settings,
+    )
+    # The "2000-foot altitude" of the RESULTS text, read literally and as 2000 km.
+    for label in ("km", "ft"):
+        env_low = study.environment(
+            replace(design, altitude_m=to_si(low_number, label, "m")), cases["a"]
+        )
+        tasks[f"case a at {low_number:g} {label}"] = partial(
+            booms.solve_boom, design.boom, env_low, theta1, **settings.bvp_kwargs()
+        )
+    # Other equilibria: Newton on the rigid-link model from a family of curled shapes.
+    for name, c in cases.items():
+        tasks[f"equilibria of case {name}"] = partial(
+            search_equilibria,
+            design.boom,
+            study.environment(design, c),
+            theta1,
+            es["links"],
+            np.linspace(*es["curl_range_rad"], es["curl_points"]),
+            es["bends_rad"],
+            to_si(es["distinct_ft"], "ft", "m"),
+        )
+    done = dict(zip(tasks, parallel.run_side_by_side(list(tasks.items())), strict=True))
+
+    results, boom_df, case_df, check_df = case_tables({n: done[f"case {n}"] for n in cases})
+    opposite_res = done["opposite sun case"]
 
     # Appendix A: the linear analysis of boom 1 in the configured example case.
-    example = cases[cfg["linear_example_case"]]
     env_ex = study.environment(design, example)
-    theta1 = booms.root_angles_rad(design.half_angle_rad)[1]
     lin = booms.linear_tip(design.boom, env_ex, theta1)
     exact_ex = results[example.name].solutions[1].tip_deflection_m()[0]
     omega_sq = design.orbit_rate_rad_s**2
@@ -403,54 +471,21 @@ def main(snk):
         ]
     )
 
-    # Limits of the linear analysis and stability along the load branch of boom 1.
-    sw = cfg["sweeps"]
-    factors = np.geomspace(*sw["load_factor"], sw["load_points"])
-    branch = study.load_branch(design, example, 1, factors, settings)
-    linear_threshold = cfg["linear_error_threshold_1"]
-    factor10 = optional(
-        study.linear_error_factor,
-        design,
-        example,
-        1,
-        linear_threshold,
-        tuple(sw["load_factor"]),
-        settings,
-    )
+    branch = done["load branch"]
+    factor10 = done["linear-error load factor"]
     lam_nominal = booms.gravity_parameter(design.boom, study.environment(design, example))
     branch_df = pd.DataFrame([p.__dict__ for p in branch])
 
-    # Sweeps of the figures (coarser tolerance, warm-started).
-    sweep_df = run_sweeps(design, cases, cfg, settings_from(cfg, sw["sweep_tolerance"]))
+    sweep_df = pd.DataFrame([row for name in sw["cases"] for row in done[f"sweeps of case {name}"]])
 
-    # Case a against the note's "about 150 feet".
     case_a = results["a"].solutions[1]
     a_normal, a_axial = case_a.tip_deflection_m()
-    statement_ft = float(published.loc["booms_a_tip", "published"])
-    altitude_150 = optional(
-        study.altitude_for_deflection,
-        design,
-        cases["a"],
-        1,
-        to_si(statement_ft, "ft", "m"),
-        [to_si(v, "km", "m") for v in cfg["statement_search_altitude_km"]],
-        settings,
-    )
-    # The "2000-foot altitude" of the RESULTS text, read literally and as 2000 km.
-    low_number = cfg["low_altitude_statement"]
+    altitude_150 = done["altitude of the 150 ft statement"]
     low = {}
-    for label, alt in (
-        ("km", to_si(low_number, "km", "m")),
-        ("ft", to_si(low_number, "ft", "m")),
-    ):
-        sol = booms.solve_boom(
-            design.boom,
-            study.environment(replace(design, altitude_m=alt), cases["a"]),
-            theta1,
-            **settings.bvp_kwargs(),
-        )
+    for label in ("km", "ft"):
+        alt = to_si(low_number, label, "m")
         low[label] = (
-            sol.tip_deflection_m()[0],
+            done[f"case a at {low_number:g} {label}"].tip_deflection_m()[0],
             booms.orbit_rate_squared(design.surface_gravity_m_s2, design.earth_radius_m, alt),
         )
 
@@ -459,19 +494,9 @@ def main(snk):
     g_note = to_si(g_note_ft_s2, "ft/s**2", "m/s**2")
     b_note_g = b_src * cfg["standard_gravity_m_per_s2"] / g_note
 
-    # Other equilibria: Newton on the rigid-link model from a family of curled shapes.
-    es = cfg["equilibrium_search"]
     search_rows = []
-    for name, c in cases.items():
-        found = search_equilibria(
-            design.boom,
-            study.environment(design, c),
-            theta1,
-            es["links"],
-            np.linspace(*es["curl_range_rad"], es["curl_points"]),
-            es["bends_rad"],
-            to_si(es["distinct_ft"], "ft", "m"),
-        )
+    for name in cases:
+        found = done[f"equilibria of case {name}"]
         search_rows.append(
             {
                 "case": name,
