@@ -78,7 +78,7 @@ def _tight_bbox(fig):
     return fig.get_tightbbox(renderer).padded(plt.rcParams["savefig.pad_inches"])
 
 
-# Figures saved inside a `batch()` block, written when it ends; None outside one.
+# Figures saved inside a `batch()` block or after `defer()`, written at its end; else None.
 _pending: list | None = None
 
 
