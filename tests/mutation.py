@@ -46,6 +46,11 @@ TARGETS = {
         ["pipeline/latex.py"],
         ["tests/test_pipeline_io.py", "tests/test_pipeline_writers.py"],
     ),
+    # session 4
+    "parallel": (
+        ["pipeline/parallel.py"],
+        ["tests/test_pipeline_parallel.py", "tests/test_pipeline_writers.py"],
+    ),
     "loads": (["lss/loads.py"], ["tests/test_loads.py", "tests/test_solver_failures.py"]),
     "members": (
         ["lss/members.py", "lss/members_truss.py"],
