@@ -26,6 +26,12 @@ def test_workers_idle_counts_the_free_cpus(tmp_path, monkeypatch, line, cpus, id
     assert parallel.workers_idle(str(tmp_path / "missing")) == 1
 
 
+def test_workers_idle_reads_this_machine_by_default(monkeypatch):
+    # with many CPUs, a handful of running tasks leaves several free
+    monkeypatch.setattr(parallel, "workers_available", lambda: 64)
+    assert 1 < parallel.workers_idle() <= 64
+
+
 def test_workers_available_is_this_process_affinity():
     assert parallel.workers_available() == len(os.sched_getaffinity(0))
 
@@ -46,7 +52,8 @@ def _square(n):
 
 
 @pytest.mark.parametrize("workers", [1, 2])
-def test_results_come_back_in_order(workers):
+def test_results_come_back_in_order(workers, monkeypatch):
+    monkeypatch.setenv("LSS_WORKERS", "1")  # the argument wins over the environment
     offset = 7  # closures work: the workers are forked, not spawned
     tasks = [(f"task {n}", lambda n=n: (_square(n) + offset, os.getpid())) for n in range(5)]
     results = parallel.run_side_by_side(tasks, workers=workers)
@@ -55,7 +62,7 @@ def test_results_come_back_in_order(workers):
     if workers == 1:
         assert pids == {os.getpid()}
     else:
-        assert os.getpid() not in pids
+        assert os.getpid() not in pids and len(pids) <= workers
     assert parallel._tasks == ()
 
 

@@ -587,3 +587,29 @@ def test_an_inner_batch_leaves_the_writing_to_the_outer_one(tmp_path):
             figures.save(fig, tmp_path / "inner.pdf")
         assert not (tmp_path / "inner.pdf").exists()
     assert (tmp_path / "inner.pdf").exists()
+
+
+def test_a_batch_closes_its_figures_and_no_other(tmp_path):
+    import matplotlib.pyplot as plt
+
+    from pipeline import figures
+
+    with figures.batch(workers=1):
+        made = _three_figures(figures)
+        for n, fig in enumerate(made):
+            figures.save(fig, tmp_path / f"f{n}.pdf")
+        other, _ = figures.new()  # made in the block, never saved: the caller's to close
+    assert not any(plt.fignum_exists(fig.number) for fig in made)
+    assert plt.fignum_exists(other.number)
+    plt.close(other)
+
+
+def test_the_batch_worker_count_wins_over_the_environment(tmp_path, monkeypatch):
+    from pipeline import figures, parallel
+
+    monkeypatch.setenv("LSS_WORKERS", "2")
+    monkeypatch.setattr(parallel, "ProcessPoolExecutor", None)  # a pool would fail
+    with figures.batch(workers=1):
+        for n, fig in enumerate(_three_figures(figures)):
+            figures.save(fig, tmp_path / f"f{n}.pdf")
+    assert len(os.listdir(tmp_path)) == 3
