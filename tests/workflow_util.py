@@ -87,7 +87,7 @@ def stage_rules(stage: str) -> set[str]:
 
 
 # Files that legitimately differ between builds: logs, timings, LaTeX's working files.
-VOLATILE_DIRS = ("logs", "benchmarks", "report/build")
+VOLATILE_DIRS = ("logs", "benchmarks", "report/build", "report/format")
 
 
 def make_build(workdir: Path, cores: int = 1, **popen) -> subprocess.Popen:

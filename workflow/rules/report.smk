@@ -5,6 +5,7 @@
 localrules:
     scorecard,
     provenance,
+    report_format,
     report,
 
 
@@ -69,9 +70,36 @@ rule provenance:
         "../scripts/provenance.py"
 
 
+# The report's preamble (every package it loads) dumped into a format file: each pdflatex pass
+# then starts from it instead of reading the packages again (0.12-0.17 s a pass).
+rule report_format:
+    input:
+        main="paper/report.tex",
+    output:
+        fmt="results/report/format/report-preamble.fmt",
+    log:
+        "results/logs/report_format.log",
+    benchmark:
+        "results/benchmarks/report_format.tsv"
+    conda:
+        "../envs/pipeline.yaml"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        epoch=config["report"]["source_date_epoch"],
+    shell:
+        "SOURCE_DATE_EPOCH={params.epoch} FORCE_SOURCE_DATE=1 TZ=UTC "
+        "pdflatex -ini -interaction=nonstopmode -halt-on-error -jobname=report-preamble "
+        "-output-directory=$(dirname {output.fmt}) '&pdflatex' mylatexformat.ltx {input.main} "
+        "> {log} 2>&1 || {{ tail -n 40 {log} >&2; exit 1; }}"
+
+
 rule report:
     input:
         main="paper/report.tex",
+        fmt=rules.report_format.output.fmt,
         latexmkrc="paper/latexmkrc",
         sections=[f"paper/sections/{name}.tex" for name in ["introduction", *STAGES]],
         appendices="paper/sections/appendices.tex",
@@ -99,7 +127,9 @@ rule report:
         "if [ ! -e {params.build}/.complete ]; then rm -rf {params.build}; fi; "
         "rm -f {params.build}/.complete; "
         "SOURCE_DATE_EPOCH={params.epoch} FORCE_SOURCE_DATE=1 TZ=UTC "
+        "TEXFORMATS=$(dirname {input.fmt}): "
         "latexmk -r {input.latexmkrc} -pdf -interaction=nonstopmode -halt-on-error -file-line-error "
+        "-pdflatex='pdflatex -fmt=report-preamble %O %S' "
         "-outdir={params.build} {input.main} > {log} 2>&1 "
         "|| {{ tail -n 40 {log} >&2; exit 1; }}; "
         "cp {params.build}/report.pdf {output.pdf}.tmp && mv {output.pdf}.tmp {output.pdf} && "
