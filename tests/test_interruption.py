@@ -82,9 +82,14 @@ def _kill(build: Build, sig) -> None:
 
 
 def _latex_running(proc, workdir: Path) -> bool:
+    """pdflatex typesetting the report (not dumping its preamble: `report_format`, `-ini`)."""
     for member in _family(proc):
         try:
-            if member.name().startswith("pdflatex") and Path(member.cwd()) == workdir:
+            if (
+                member.name().startswith("pdflatex")
+                and "-ini" not in member.cmdline()
+                and Path(member.cwd()) == workdir
+            ):
                 return True
         except (psutil.NoSuchProcess, psutil.AccessDenied):
             continue
