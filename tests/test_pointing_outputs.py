@@ -17,10 +17,12 @@ from pipeline.scoring import read_published, score
 from tests.workflow_util import ROOT
 
 RULES = (ROOT / "workflow" / "rules" / "pointing.smk").read_text()
-# the chapter's rule, and the rules of its own of Chapter 4 and of Appendix F
+# the chapter's rule, and the rules of its own of Chapter 4, of the stability appendices and of
+# Appendix F
 BLOCKS = {b.split(":", 1)[0]: b for b in RULES.split("\nrule ")[1:]}
-RULE, CONTROL_RULE, FEEDBACK_RULE = (
-    BLOCKS[name] for name in ("pointing", "pointing_control", "pointing_feedback")
+RULE, CONTROL_RULE, STABILITY_RULE, FEEDBACK_RULE = (
+    BLOCKS[name]
+    for name in ("pointing", "pointing_control", "pointing_stability", "pointing_feedback")
 )
 
 
@@ -32,8 +34,16 @@ def _key_list(name):
     return ast.literal_eval(re.search(rf"^{name} = (\[.*?\])", RULES, re.M | re.S).group(1))
 
 
-OUTPUTS, CONTROL_OUTPUTS, FEEDBACK_OUTPUTS = map(_outputs, (RULE, CONTROL_RULE, FEEDBACK_RULE))
+OUTPUTS, CONTROL_OUTPUTS, STABILITY_OUTPUTS, FEEDBACK_OUTPUTS = map(
+    _outputs, (RULE, CONTROL_RULE, STABILITY_RULE, FEEDBACK_RULE)
+)
 CONTROL_KEYS, CONTROL_SHARED_KEYS = _key_list("CONTROL_KEYS"), _key_list("CONTROL_SHARED_KEYS")
+STABILITY_KEYS = _key_list("STABILITY_KEYS")
+STABILITY_SHARED_KEYS = _key_list("STABILITY_SHARED_KEYS")
+# the parts of the chapter that the scorecard joins: (reproduced, ledger) file names
+SCORED_PARTS = [
+    (part["reproduced"], part["ledger"]) for part in (OUTPUTS, CONTROL_OUTPUTS, STABILITY_OUTPUTS)
+]
 CFG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["pointing"]
 PUBLISHED = ROOT / "workflow" / "resources" / "published" / "pointing.csv"
 
@@ -43,10 +53,12 @@ class Namespace(dict):
 
 
 def run(cfg, out):
-    """The chapter's rule and Chapter 4's, each given the keys its rule gives it."""
+    """The chapter's rule, Chapter 4's and the stability appendices', each given the keys its
+    rule gives it."""
     chapter = {k: v for k, v in cfg.items() if not k.startswith("feedback_")}
+    own = set(CONTROL_KEYS) | set(STABILITY_KEYS)
     fake = types.SimpleNamespace(
-        params=Namespace(cfg={k: v for k, v in chapter.items() if k not in CONTROL_KEYS}),
+        params=Namespace(cfg={k: v for k, v in chapter.items() if k not in own}),
         input=Namespace(
             published=str(PUBLISHED),
             atmosphere=str(ROOT / "workflow" / "resources" / "pointing" / "ussa1976_density.csv"),
@@ -64,6 +76,14 @@ def run(cfg, out):
     )
     script = ROOT / "workflow" / "scripts" / "pointing_control.py"
     runpy.run_path(str(script), run_name="pointing_control")["main"](fake)
+    stability = STABILITY_KEYS + STABILITY_SHARED_KEYS
+    fake = types.SimpleNamespace(
+        params=Namespace(cfg={k: v for k, v in cfg.items() if k in stability}),
+        input=Namespace(published=str(PUBLISHED)),
+        output=Namespace({k: str(out / v) for k, v in STABILITY_OUTPUTS.items()}),
+    )
+    script = ROOT / "workflow" / "scripts" / "pointing_stability.py"
+    runpy.run_path(str(script), run_name="pointing_stability")["main"](fake)
     return out
 
 
@@ -112,18 +132,20 @@ def test_the_chapter_takes_no_feedback_key_and_the_feedback_rule_nothing_else():
 
 
 def card(out):
-    """The stage's scorecard rows: the chapter's values and ledger with Chapter 4's."""
-    parts = [(OUTPUTS["reproduced"], OUTPUTS["ledger"])]
-    parts.append((CONTROL_OUTPUTS["reproduced"], CONTROL_OUTPUTS["ledger"]))
+    """The stage's scorecard rows: the chapter's values and ledger with its parts'."""
     reproduced = pd.concat(
-        pd.read_csv(out / rep, dtype={"id": str, "ledger": str, "note": str}) for rep, _ in parts
+        pd.read_csv(out / rep, dtype={"id": str, "ledger": str, "note": str})
+        for rep, _ in SCORED_PARTS
     )
-    ledger = [e["id"] for _, led in parts for e in read_json(out / led)]
+    ledger = [e["id"] for _, led in SCORED_PARTS for e in read_json(out / led)]
     return score(read_published(PUBLISHED), reproduced, ledger, "pointing")
 
 
+ALL_OUTPUTS = [*OUTPUTS.values(), *CONTROL_OUTPUTS.values(), *STABILITY_OUTPUTS.values()]
+
+
 def test_every_output_is_written(outputs):
-    for name in [*OUTPUTS.values(), *CONTROL_OUTPUTS.values()]:
+    for name in ALL_OUTPUTS:
         assert (outputs / name).stat().st_size > 0, name
 
 
@@ -140,6 +162,47 @@ def test_chapter_4_reads_its_keys_alone_and_writes_its_own_files():
     assert not set(CONTROL_OUTPUTS.values()) & set(OUTPUTS.values())
     section = (ROOT / "paper" / "sections" / "pointing.tex").read_text()
     assert "\\input{results/pointing/" + CONTROL_OUTPUTS["macros"] + "}" in section
+
+
+def test_the_stability_appendices_read_their_keys_alone_and_write_their_own_files():
+    """As Chapter 4: the fixture gives each script only its rule's keys, and none of the
+    stability keys is named in the chapter's script; the chapter names no orbit key here."""
+    assert "and key not in STABILITY_KEYS" in RULE
+    assert "if key in STABILITY_KEYS or key in STABILITY_SHARED_KEYS" in STABILITY_RULE
+    chapter = (ROOT / "workflow" / "scripts" / "pointing.py").read_text()
+    assert STABILITY_KEYS and not [k for k in STABILITY_KEYS if f'"{k}"' in chapter]
+    assert set(STABILITY_KEYS) | set(STABILITY_SHARED_KEYS) <= set(CFG)
+    assert not set(STABILITY_KEYS) & (set(STABILITY_SHARED_KEYS) | set(CONTROL_KEYS))
+    assert "earth_radius_m" not in STABILITY_SHARED_KEYS
+    assert not set(STABILITY_OUTPUTS.values()) & (
+        set(OUTPUTS.values()) | set(CONTROL_OUTPUTS.values())
+    )
+    section = (ROOT / "paper" / "sections" / "pointing.tex").read_text()
+    assert "\\input{results/pointing/" + STABILITY_OUTPUTS["macros"] + "}" in section
+
+
+def test_the_stability_appendices_score_their_own_rows(outputs):
+    stability = pd.read_csv(outputs / STABILITY_OUTPUTS["reproduced"])
+    others = pd.concat(
+        pd.read_csv(outputs / part["reproduced"]) for part in (OUTPUTS, CONTROL_OUTPUTS)
+    )
+    assert {"s51_mathieu_band2_low", "appE_p1_05", "appE_ad2_a10_l50", "s54_amp_2omega"} <= set(
+        stability.id
+    )
+    assert not set(stability.id) & set(others.id)
+    ledger = {e["id"] for e in read_json(outputs / STABILITY_OUTPUTS["ledger"])}
+    assert ledger == {
+        "pointing-mathieu",
+        "pointing-debra-delp",
+        "pointing-participation",
+        "pointing-random-response",
+        "pointing-damping",
+        "pointing-amp2",
+    }
+    headline = read_json(outputs / STABILITY_OUTPUTS["headline"])
+    band = stability.set_index("id").reproduced
+    expected = [band["s51_mathieu_band2_low"], band["s51_mathieu_band2_high"]]
+    assert headline["mathieu_band2"] == pytest.approx(expected, rel=1e-9)
 
 
 def test_chapter_4_scores_its_own_rows(outputs):
@@ -164,8 +227,8 @@ def test_every_published_row_is_computed_and_none_is_unexplained(outputs):
 
 
 def test_ledger_entries_are_complete_and_referenced(outputs):
-    # a value of one part may cite an entry of the other (Chapter 4 cites "pointing-cm")
-    parts = [OUTPUTS, CONTROL_OUTPUTS]
+    # a value of one part may cite an entry of another (Chapter 4 cites "pointing-cm")
+    parts = [OUTPUTS, CONTROL_OUTPUTS, STABILITY_OUTPUTS]
     ledger = [e for part in parts for e in json.loads((outputs / part["ledger"]).read_text())]
     reproduced = pd.concat(
         pd.read_csv(outputs / part["reproduced"], keep_default_na=False) for part in parts
@@ -181,17 +244,19 @@ def test_ledger_entries_are_complete_and_referenced(outputs):
 def test_macros_have_no_nan(outputs):
     text = (outputs / "macros.tex").read_text()
     control = (outputs / CONTROL_OUTPUTS["macros"]).read_text()
-    assert not re.search(r"\bnan\b", text + control, re.I)
+    stability = (outputs / STABILITY_OUTPUTS["macros"]).read_text()
+    assert not re.search(r"\bnan\b", text + control + stability, re.I)
     assert r"\newcommand{\PointingCmOne}" in text
     assert r"\newcommand{\PointingYaw}" in control
-    chapter_names = set(re.findall(r"newcommand\{(\\\w+)\}", text))
-    assert chapter_names and not chapter_names & set(re.findall(r"newcommand\{(\\\w+)\}", control))
+    assert r"\newcommand{\PointingBandTwoLow}" in stability
+    names = [set(re.findall(r"newcommand\{(\\\w+)\}", t)) for t in (text, control, stability)]
+    assert all(names) and sum(map(len, names)) == len(set.union(*names))
 
 
 @pytest.mark.slow
 def test_rerun_is_byte_identical_and_follows_a_changed_parameter(outputs, tmp_path):
     again = run(CFG, tmp_path / "same")
-    for name in [*OUTPUTS.values(), *CONTROL_OUTPUTS.values()]:
+    for name in ALL_OUTPUTS:
         if name.endswith((".csv", ".json", ".tex")):
             assert (again / name).read_bytes() == (outputs / name).read_bytes(), name
     changed = copy.deepcopy(CFG)

@@ -175,6 +175,30 @@ def test_a_control_parameter_reruns_only_the_control_study(built, key, tmp_path)
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize(
+    ("key", "expected"),
+    [
+        ("mathieu_epsilon_1", {"pointing_stability"}),
+        ("figure_e4_alpha_1", {"pointing_stability"}),
+        # shared with the chapter's roll-factor check
+        ("figure_harness_ratios_1", {"pointing", "pointing_stability"}),
+        # the orbit: the chapter and Chapter 4, not the stability appendices
+        ("earth_radius_m", {"pointing", "pointing_control"}),
+    ],
+)
+def test_the_stability_appendices_rerun_for_their_keys_alone(built, key, expected, tmp_path):
+    """The attitude-stability appendices have a rule of their own: their keys re-run it (and the
+    scorecard, for its scored values), an orbit key does not."""
+    config = load_config(built)
+    new = copy.deepcopy(config)
+    value = config["pointing"][key]
+    new["pointing"][key] = [v * 1.01 for v in value] if isinstance(value, list) else value * 1.01
+    override = write_config(built, new, name=f"override-{key}.yaml")
+    planned = planned_rules(built, "--configfile", str(override))
+    assert planned == expected | {"scorecard", "provenance", "report"}
+
+
+@pytest.mark.slow
 def test_a_changed_caption_value_needs_one_pdflatex_pass(built, tmp_path):
     """The Appendix F table's caption prints a configured damping ratio. Caption text kept out
     of the .aux (paper/report.tex), changing it re-typesets the report once, not twice."""

@@ -34,6 +34,20 @@ CONTROL_KEYS = [
     "conductor_density_kg_per_m3",
     "panel_area_per_mass_m2_per_kg",
 ]
+# The keys that only the attitude-stability appendices read (rule pointing_stability, below), and
+# the chapter's key that they read too.
+STABILITY_KEYS = [
+    "mathieu_epsilon_1",
+    "mathieu_map_frequency_range_1",
+    "mathieu_map_epsilon_max_1",
+    "stability_map_range_1",
+    "participation_alpha_1",
+    "participation_harness_ratios_1",
+    "damping_cases_1",
+    "figure_e4_alpha_1",
+    "alpha_range_1",
+]
+STABILITY_SHARED_KEYS = ["figure_harness_ratios_1"]
 CONTROL_SHARED_KEYS = [
     "earth_gravitational_parameter_m3_per_s2",
     "earth_radius_m",
@@ -50,7 +64,7 @@ rule pointing:
     input:
         published="workflow/resources/published/pointing.csv",
         atmosphere="workflow/resources/pointing/ussa1976_density.csv",
-        lib=lib_sources("lss/pointing.py", "lss/pointing_dynamics.py"),
+        lib=lib_sources("lss/pointing.py"),
     output:
         reproduced="results/pointing/reproduced.csv",
         ledger="results/pointing/ledger.json",
@@ -65,18 +79,11 @@ rule pointing:
         omega="results/pointing/omega.csv",
         feeds="results/pointing/feeds.csv",
         feeds_tex="results/pointing/feeds.tex",
-        participation="results/pointing/participation.csv",
-        participation_tex="results/pointing/participation.tex",
-        damping="results/pointing/damping.csv",
-        damping_tex="results/pointing/damping.tex",
         thermal="results/pointing/thermal.csv",
         thermal_tex="results/pointing/thermal.tex",
         fig_1="results/pointing/fig_1_pressures.pdf",
         fig_3_5="results/pointing/fig_3_5_pitch.pdf",
         fig_4="results/pointing/fig_4_anchor.pdf",
-        fig_d1="results/pointing/fig_d1_rigid_modes.pdf",
-        fig_e="results/pointing/fig_e_cable.pdf",
-        fig_mathieu="results/pointing/fig_mathieu.pdf",
     log:
         "results/logs/pointing.log",
     benchmark:
@@ -89,7 +96,9 @@ rule pointing:
         cfg={
             key: value
             for key, value in config["pointing"].items()
-            if not key.startswith(FEEDBACK_PREFIX) and key not in CONTROL_KEYS
+            if not key.startswith(FEEDBACK_PREFIX)
+            and key not in CONTROL_KEYS
+            and key not in STABILITY_KEYS
         },
     script:
         "../scripts/pointing.py"
@@ -99,7 +108,11 @@ rule pointing:
 # the only reader of CONTROL_KEYS: a rule of its own, so that changing one (the mission length,
 # say) re-runs this study, not the chapter. Its reproduced values, ledger entries and macros join
 # the chapter's.
-REPORT_EXTRA_RULES["pointing"] = ["pointing_control", "pointing_feedback"]
+REPORT_EXTRA_RULES["pointing"] = [
+    "pointing_control",
+    "pointing_stability",
+    "pointing_feedback",
+]
 
 
 rule pointing_control:
@@ -125,6 +138,44 @@ rule pointing_control:
         },
     script:
         "../scripts/pointing_control.py"
+
+
+# The attitude-stability appendices (the rigid-body map of App. D, the Mathieu chart of Sec. 5.1,
+# the anchor-cable dynamics of App. E) are the only readers of STABILITY_KEYS and need nothing of
+# the orbit: a rule of their own, which also lets the chapter and them run side by side.
+
+
+rule pointing_stability:
+    input:
+        published="workflow/resources/published/pointing.csv",
+        lib=lib_sources("lss/pointing.py", "lss/pointing_dynamics.py"),
+    output:
+        reproduced="results/pointing/stability_reproduced.csv",
+        ledger="results/pointing/stability_ledger.json",
+        macros="results/pointing/stability_macros.tex",
+        headline="results/pointing/stability_headline.json",
+        participation="results/pointing/participation.csv",
+        participation_tex="results/pointing/participation.tex",
+        damping="results/pointing/damping.csv",
+        damping_tex="results/pointing/damping.tex",
+        fig_d1="results/pointing/fig_d1_rigid_modes.pdf",
+        fig_e="results/pointing/fig_e_cable.pdf",
+        fig_mathieu="results/pointing/fig_mathieu.pdf",
+    log:
+        "results/logs/pointing_stability.log",
+    benchmark:
+        "results/benchmarks/pointing_stability.tsv"
+    priority: 20
+    conda:
+        "../envs/pipeline.yaml"
+    params:
+        cfg={
+            key: value
+            for key, value in config["pointing"].items()
+            if key in STABILITY_KEYS or key in STABILITY_SHARED_KEYS
+        },
+    script:
+        "../scripts/pointing_stability.py"
 
 
 # Appendix F (integral feedback) reads only the feedback_* keys and adds no published value: a

@@ -2,9 +2,10 @@
 (seed 003, Chapter 1 without Appendix C).
 
 Thin adapter: reads the config block, the published values and the standard-atmosphere data,
-calls `lss.pointing` and `lss.pointing_dynamics`, and writes tables, figures, the reproduced
-values, the ledger, macros and headline numbers. Chapter 4 (the sources of control moment) is
-`pointing_control.py`, Appendix F `pointing_feedback.py`: rules of their own.
+calls `lss.pointing`, and writes tables, figures, the reproduced values, the ledger, macros and
+headline numbers. Chapter 4 (the sources of control moment) is `pointing_control.py`, the
+attitude-stability appendices (D, E and the Mathieu chart) `pointing_stability.py`, Appendix F
+`pointing_feedback.py`: rules of their own.
 """
 
 import math
@@ -13,7 +14,6 @@ import numpy as np
 import pandas as pd
 
 from lss import pointing as pt
-from lss import pointing_dynamics as dyn
 from pipeline import figures
 from pipeline.io import write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
@@ -356,61 +356,6 @@ def main(snakemake):
         f"{theta2 * pub('eq59_ps') / ps_design:.2f} with {say('eq59_ps')}.",
     )
 
-    eps = cfg["mathieu_epsilon_1"]
-    band1 = pt.instability_band(eps, 0.4, 0.6)
-    band2 = pt.instability_band(eps, 0.95, 1.06)
-    pert1 = pt.mathieu_band_perturbation(eps, 1)
-    pert2 = pt.mathieu_band_perturbation(eps, 2)
-    put("s51_mathieu_band1_low", band1[0], note="Floquet multipliers")
-    put("s51_mathieu_band1_high", band1[1], note="Floquet multipliers")
-    put("s51_mathieu_band2_low", band2[0], "pointing-mathieu")
-    put("s51_mathieu_band2_high", band2[1], "pointing-mathieu")
-    finding(
-        "pointing-mathieu",
-        "Sec. 5.1, after Eq 61: Mathieu instability near omega_y = Omega",
-        f"For eps_1 = {eps:g} the unstable ranges of omega_y/Omega are "
-        f"{say('s51_mathieu_band1_low')} to {say('s51_mathieu_band1_high')}, "
-        f"{say('s51_mathieu_band2_low')} to {say('s51_mathieu_band2_high')}, etc.; the width of "
-        "each range is about proportional to eps_1.",
-        "Floquet multipliers of theta'' + omega_y^2 (1 + eps cos Omega t) theta = 0 confirm the "
-        f"first range and give a second one {(band2[1] - band2[0]) / (pub('s51_mathieu_band2_high') - pub('s51_mathieu_band2_low')):.2f} "
-        "times as wide as printed. Only the first range grows like eps; the second grows like "
-        "eps^2.",
-        f"First range {band1[0]:.4f}-{band1[1]:.4f} (perturbation theory "
-        f"{pert1[0]:.4f}-{pert1[1]:.4f}); second {band2[0]:.4f}-{band2[1]:.4f} "
-        f"(perturbation {pert2[0]:.4f}-{pert2[1]:.4f}).",
-    )
-
-    # rigid-body stability over the inertia plane (Eq D-10 against the roots of Eq D-2)
-    low, high = cfg["stability_map_range_1"]
-    izz_grid = np.linspace(low, high, 60)
-    iyy_grid = np.linspace(low, high, 60)
-    stable = np.array(
-        [[pt.rigid_body_is_stable(1.0, iyy, izz) for izz in izz_grid] for iyy in iyy_grid]
-    )
-    lagrange = (izz_grid[None, :] > 1.0) & (iyy_grid[:, None] < 1.0)
-    extra = stable & ~lagrange
-    extra_points = [(izz_grid[j], iyy_grid[i]) for i, j in zip(*np.nonzero(extra), strict=True)]
-    example_point = extra_points[len(extra_points) // 2] if extra_points else None
-    finding(
-        "pointing-debra-delp",
-        "App. D, Eq D-10: stability of the Earth-pointing attitude",
-        "It is seen from Figure D-1 that the conditions for stability are I_zz > I_xx > I_yy.",
-        "Those are the conditions of static (Lagrange) stability. The roots of the full Eq D-2 "
-        "show a second, gyroscopically stabilised region with I_yy > I_zz > I_xx (the "
-        "DeBra-Delp region), outside the range that Figure D-1 draws; it is lost as soon as "
-        "the structure dissipates energy, so the chapter's conditions are the right design rule.",
-        f"On a {len(izz_grid)} x {len(iyy_grid)} grid of I_zz/I_xx and I_yy/I_xx in "
-        f"[{low:g}, {high:g}]: {int(stable.sum())} stable points, {int(extra.sum())} of them "
-        "outside Eq D-10"
-        + (
-            f", e.g. I_zz/I_xx = {example_point[0]:.3f}, I_yy/I_xx = {example_point[1]:.3f}"
-            if example_point
-            else ""
-        )
-        + ".",
-    )
-
     # ---------------------------------------------------------- anchor and cable
     rate_anchor = env.rate2(cfg["anchor_altitude_km"])
     p_anchor = env.pd(cfg["anchor_altitude_km"])
@@ -463,154 +408,6 @@ def main(snakemake):
     md_max = cfg["mass_per_area_range_kg_per_m2"][1] * cfg["diameter_range_m"][1]
     put("s53_md_min", md_min)
     put("s53_md_max", md_max)
-
-    # ---------------------------------------------------------------- Appendix E
-    alpha = cfg["participation_alpha_1"]
-    part_rows = []
-    for ratio in cfg["participation_harness_ratios_1"]:
-        system = dyn.CableSystem(alpha, 1 + ratio)
-        direct = dyn.participation_factors(system)
-        printed_formula = dyn.participation_factors_as_printed(alpha, 1 + ratio)
-        tag = f"{ratio:g}".replace("0.", "0")
-        values, _ = dyn.modes_direct(system)
-        static = float(np.sum(direct / values))
-        part_rows.append(
-            {
-                "harness_ratio": ratio,
-                "p1_printed_formula": printed_formula[0],
-                "p2_printed_formula": printed_formula[1],
-                "p1_direct": direct[0],
-                "p2_direct": direct[1],
-                "static_sum": static,
-                "static_exact": 1 / (3 * alpha * (1 + ratio)),
-            }
-        )
-        for i in (1, 2):
-            key = f"appE_p{i}_{tag}"
-            value = printed_formula[i - 1]
-            led = "" if matches(key, value) else "pointing-participation"
-            put(key, value, led, "Eq E-11 as printed")
-    participation = pd.DataFrame(part_rows)
-    pr = participation.set_index("harness_ratio")
-    finding(
-        "pointing-participation",
-        "App. E.3, Eq E-11: modal participation factors",
-        f"P_i = 1/(1 + alpha [l/l_a + (l_a/l)(theta_a/theta)^2]); for alpha = {alpha:g}: P = "
-        f"{say('appE_p1_01')}, {say('appE_p2_01')} (l/l_a = 0.1) and {say('appE_p1_05')}, "
-        f"{say('appE_p2_05')} (l/l_a = 0.5).",
-        "Eq E-11 drops the cross term 2 theta_a/theta of the generalised mass "
-        "I + m_bar (l theta + l_a theta_a)^2. The correct factors, from the modes of Eq E-5 "
-        "solved directly, sum to the static response exactly; with them the 2nd mode carries "
-        "nearly all of the reflector's response. The printed l/l_a = 0.5 values follow the "
-        "printed formula; the 0.1 values follow neither.",
-        "; ".join(
-            f"l/l_a = {r:g}: printed formula {pr.p1_printed_formula[r]:.4f}, "
-            f"{pr.p2_printed_formula[r]:.4f}; direct {pr.p1_direct[r]:.4f}, {pr.p2_direct[r]:.4f}"
-            f" (sum P_i/x_i = {pr.static_sum[r]:.5f}, static 1/(3 alpha beta) = "
-            f"{pr.static_exact[r]:.5f})"
-            for r in cfg["participation_harness_ratios_1"]
-        )
-        + ".",
-    )
-    damping_rows = []
-    for a, ratio in cfg["damping_cases_1"]:
-        ad = dyn.damping_amplification(a, 1 + ratio)
-        energy = dyn.damping_amplification_energy(dyn.CableSystem(a, 1 + ratio))
-        system = dyn.CableSystem(a, 1 + ratio)
-        direct = dyn.participation_factors(system)
-        as_printed = dyn.participation_factors_as_printed(a, 1 + ratio)
-        tag = f"a{a:g}_l{f'{ratio:.2f}'.replace('0.', '')}"
-        row = {"alpha": a, "harness_ratio": ratio}
-        for i in (1, 2):
-            key = f"appE_ad{i}_{tag}"
-            row[f"ad{i}"] = ad[i - 1]
-            row[f"ad{i}_energy"] = energy[i - 1]
-            row[f"ad{i}_printed"] = pub(key)
-            row[f"score{i}"] = direct[i - 1] / math.sqrt(ad[i - 1])
-            row[f"score{i}_printed_formula"] = as_printed[i - 1] / math.sqrt(ad[i - 1])
-            led = "" if matches(key, ad[i - 1]) else "pointing-damping"
-            put(key, ad[i - 1], led, "Eq E-18, exact Eq E-6 roots")
-        damping_rows.append(row)
-    damping = pd.DataFrame(damping_rows)
-    damping["rss"] = np.hypot(damping.score1, damping.score2)
-    damping["rss_printed_formula"] = np.hypot(
-        damping.score1_printed_formula, damping.score2_printed_formula
-    )
-    finding(
-        "pointing-random-response",
-        "App. E.4: the harness length that minimises the random response",
-        "The ratio P_i/sqrt(A_d) measures each mode's share of the random response; it appears "
-        "that l/l_a between 0.1 and 0.5 would minimise the reflector's random response.",
-        "With the correct participation factors the measure obeys sum P_i^2/A_d,i = 1 for "
-        "every alpha and l/l_a: A_d,i = (omega_i/Omega)^2/(T l m_i) and sum P_i/(omega_i/Omega)^2 "
-        "is the static compliance 1/(T l), with I = Omega = 1. The harness length only moves "
-        "the response between the two modes; the apparent optimum comes from the printed "
-        "participation formula (Eq E-11), which lacks the cross term.",
-        "RSS of P_i/sqrt(A_d,i), direct / printed formula: "
-        + "; ".join(
-            f"alpha {r.alpha:g}, l/l_a {r.harness_ratio:g}: {r.rss:.6f} / {r.rss_printed_formula:.3f}"
-            for r in damping.itertuples()
-        )
-        + ".",
-    )
-    off = damping.assign(
-        e1=100 * (damping.ad1_printed / damping.ad1 - 1),
-        e2=100 * (damping.ad2_printed / damping.ad2 - 1),
-    )
-    finding(
-        "pointing-damping",
-        "App. E.4 table of the damping amplification factor A_d",
-        "A_d from Eq E-18 for alpha = 3, 10 and l/l_a = .01 to .5.",
-        "Eq E-18 (with I^2 in Eq E-17, which the print shows as I) evaluated with the exact "
-        f"roots of Eq E-6 agrees with the table to within "
-        f"{max(abs(off.e1).max(), abs(off.e2).max()):.1f} %: the table was apparently "
-        "computed with rounded frequencies. The energy form, evaluated on the directly solved "
-        "modes, gives the same A_d.",
-        "Printed / computed - 1 (%), 1st and 2nd mode: "
-        + "; ".join(
-            f"alpha {r.alpha:g}, l/l_a {r.harness_ratio:g}: {r.e1:+.2f}, {r.e2:+.2f}"
-            for r in off.itertuples()
-        )
-        + ".",
-    )
-    amp_rows = []
-    for ratio in cfg["figure_harness_ratios_1"]:
-        system = dyn.CableSystem(cfg["figure_e4_alpha_1"], 1 + ratio)
-        amp_rows.append(
-            {
-                "harness_ratio": ratio,
-                "amp_2omega": dyn.amplification_direct(system, 2.0),
-                "omega1": math.sqrt(dyn.modes_direct(system)[0][0]),
-                "amp_printed_formula": dyn.amplification_as_printed(
-                    cfg["figure_e4_alpha_1"], 1 + ratio, 2.0
-                ),
-            }
-        )
-    amps = pd.DataFrame(amp_rows)
-    smallest = amps.loc[amps.harness_ratio.idxmin()]
-    put(
-        "s54_amp_2omega",
-        smallest.amp_2omega,
-        "pointing-amp2",
-        f"alpha {cfg['figure_e4_alpha_1']:g}, l/l_a {smallest.harness_ratio:g}",
-    )
-    finding(
-        "pointing-amp2",
-        "Sec. 5.4: amplification of the 2nd harmonic (Figure E-4)",
-        f"A typical value of the amplification factor at omega/Omega = 2 is {say('s54_amp_2omega')}.",
-        "Eq E-5 solved at omega = 2 Omega (Eq E-8 agrees to rounding) gives a value that "
-        "depends strongly on l/l_a: near 1 only for short harnesses. The first (rigid-body) "
-        "resonance lies just below 2 Omega, and its participation, which grows with l/l_a, "
-        "pulls the response at 2 Omega down and through zero. Figure 5 with the factor "
-        f"{say('s54_amp_2omega')} is therefore a short-harness estimate.",
-        "Amplification at 2 Omega, alpha = "
-        f"{cfg['figure_e4_alpha_1']:g}: "
-        + ", ".join(
-            f"l/l_a {r.harness_ratio:g}: {r.amp_2omega:.3f} (omega_1 = {r.omega1:.3f} Omega)"
-            for r in amps.itertuples()
-        )
-        + ".",
-    )
 
     # ---------------------------------------------------------------- Appendix A
     thermal_rows = []
@@ -760,69 +557,6 @@ def main(snakemake):
             **{f"{s}_{m}": "{:.4f}" for s in pt.SHAPES for m in pt.MASS_DISTRIBUTIONS},
         },
     )
-    write_csv(participation, out.participation)
-    write_table(
-        participation,
-        out.participation_tex,
-        caption=f"Modal participation factors, $\\alpha$ = {alpha:g}: Eq E-11 as printed and "
-        "from the modes of Eq E-5; the last columns check $\\sum P_i/(\\omega_i/\\Omega)^2$ "
-        "against the static response $1/(3\\alpha\\beta)$.",
-        label="tab:pointing-participation",
-        headers={
-            "harness_ratio": "$l/l_a$",
-            "p1_printed_formula": "$P_1$ (E-11)",
-            "p2_printed_formula": "$P_2$ (E-11)",
-            "p1_direct": "$P_1$ (direct)",
-            "p2_direct": "$P_2$ (direct)",
-            "static_sum": r"$\sum P_i/x_i$",
-            "static_exact": r"$1/(3\alpha\beta)$",
-        },
-        formats={c: "{:.4f}" for c in participation.columns} | {"harness_ratio": "{:g}"},
-    )
-    write_csv(damping, out.damping)
-    write_table(
-        damping[
-            [
-                "alpha",
-                "harness_ratio",
-                "ad1",
-                "ad1_printed",
-                "ad2",
-                "ad2_printed",
-                "score1",
-                "score2",
-                "rss_printed_formula",
-            ]
-        ],
-        out.damping_tex,
-        caption="Damping amplification factors $A_d$ (Eq E-18) beside the printed table, and "
-        r"the measure $P_i/\sqrt{A_{d,i}}$ of each mode's share of the random response (direct "
-        "participation factors; their root sum square is exactly 1), and that root sum square "
-        "with the participation factors of Eq E-11 as printed.",
-        label="tab:pointing-damping",
-        headers={
-            "alpha": r"$\alpha$",
-            "harness_ratio": "$l/l_a$",
-            "ad1": "$A_{d,1}$",
-            "ad1_printed": "printed",
-            "ad2": "$A_{d,2}$",
-            "ad2_printed": "printed",
-            "score1": r"$P_1/\sqrt{A_{d,1}}$",
-            "score2": r"$P_2/\sqrt{A_{d,2}}$",
-            "rss_printed_formula": "RSS, Eq E-11",
-        },
-        formats={
-            "alpha": "{:g}",
-            "harness_ratio": "{:g}",
-            "ad1": "{:.5f}",
-            "ad1_printed": "{:g}",
-            "ad2": "{:.4f}",
-            "ad2_printed": "{:g}",
-            "score1": "{:.3f}",
-            "score2": "{:.3f}",
-            "rss_printed_formula": "{:.3f}",
-        },
-    )
     write_csv(thermal, out.thermal)
     write_table(
         thermal[["f_over_d", "support_over_d", "sphere", "paraboloid", "exact_1e3", "printed"]],
@@ -852,12 +586,6 @@ def main(snakemake):
     figure_pressures(cfg, env, out.fig_1)
     figure_pitch(cfg, env, cm_stated, ks_ctrl, ps_design, amp2, out.fig_3_5)
     figure_anchor(cfg, env, cm_of, out.fig_4)
-    figure_rigid(out.fig_d1, izz_grid, iyy_grid, stable)
-    printed_bands = [
-        (pub(f"s51_mathieu_band{n}_low"), pub(f"s51_mathieu_band{n}_high")) for n in (1, 2)
-    ]
-    figure_mathieu(cfg, band1, band2, printed_bands, out.fig_mathieu)
-    figure_cable(cfg, out.fig_e)
 
     headline = {
         "cm_f_over_d_1": cm_ctrl,
@@ -865,11 +593,9 @@ def main(snakemake):
         "omega2_500km": rate_ex,
         "theta0_mD_stated": theta0,
         "theta0_mD_consistent": theta0_consistent,
-        "mathieu_band2": list(band2),
         "anchor_minimum": anchor_min,
         "anchor_length_m": length,
         "crossover_km": crossover,
-        "participation_direct": {f"{r:g}": [pr.p1_direct[r], pr.p2_direct[r]] for r in pr.index},
     }
     write_json(headline, out.headline)
     macros = {
@@ -887,11 +613,6 @@ def main(snakemake):
         "Ci": f"{example.coefficient:.4f}",
         "InertiaRatio": f"{example.ratio:.3f}",
         "PitchFrequency": f"{wy:.3f}",
-        "BandOneLow": f"{band1[0]:.4f}",
-        "BandOneHigh": f"{band1[1]:.4f}",
-        "BandTwoLow": f"{band2[0]:.4f}",
-        "BandTwoHigh": f"{band2[1]:.4f}",
-        "Epsilon": f"{eps:g}",
         "AnchorMin": f"{anchor_min:.3f}",
         "AnchorLength": f"{length:.0f}",
         "Crossover": f"{crossover:.0f}",
@@ -916,9 +637,6 @@ def main(snakemake):
         "DiameterMin": f"{cfg['diameter_range_m'][0]:g}",
         "DiameterMax": f"{cfg['diameter_range_m'][1]:g}",
         "FeedRatio": f"{cfg['example_feed_ratio_1']:g}",
-        "AlphaFigure": f"{cfg['figure_e4_alpha_1']:g}",
-        "DampingAgreement": f"{max(abs(off.e1).max(), abs(off.e2).max()):.1f}",
-        "BandTwoWidthRatio": f"{(band2[1] - band2[0]) / (pub('s51_mathieu_band2_high') - pub('s51_mathieu_band2_low')):.2f}",
     }
     write_macros(out.macros, "Pointing", macros)
 
@@ -981,85 +699,6 @@ def figure_anchor(cfg, env, cm_of, path):
     ax.set_xlabel("altitude (km)")
     ax.set_ylabel(r"minimum $m' z_a m_a/m_r$ (kg/m)")
     ax.legend()
-    figures.save(fig, path)
-
-
-def figure_rigid(path, izz_grid, iyy_grid, stable):
-    """Figure D-1 (frequencies) beside the stability map of the full Eq D-2."""
-    ratios = np.linspace(1.0, 10.0, 200)
-    fig, (ax, ax_map) = figures.new(1, 2, figsize=(10.0, 3.8))
-    ax.plot(ratios, [pt.pitch_frequency_ratio(r) for r in ratios], "k", label="pitch")
-    for j, ixx_iyy in enumerate((1.0, 1.5, 3.0)):
-        modes = [pt.roll_yaw_frequency_ratios(r, ixx_iyy) for r in ratios]
-        for k, style in ((0, ":"), (1, "-")):
-            ax.plot(
-                ratios,
-                [math.sqrt(max(m[k].real, 0.0)) for m in modes],
-                style,
-                color=f"C{j}",
-                label=f"{'yaw' if k == 0 else 'roll'}, $I_{{xx}}/I_{{yy}}$ = {ixx_iyy:g}",
-            )
-    ax.axhline(2.0, color="grey", lw=0.6)
-    ax.set_xlabel(r"$I_{zz}/I_{xx}$")
-    ax.set_ylabel(r"$\omega/\Omega$")
-    ax.set_title("Fig. D-1", fontsize=9)
-    ax.legend(fontsize=7, ncol=2)
-    ax_map.contourf(izz_grid, iyy_grid, stable.astype(float), levels=[0.5, 1.5], colors=["C0"])
-    ax_map.plot([1.0, izz_grid[-1]], [1.0, 1.0], "k--", lw=0.8)
-    ax_map.plot([1.0, 1.0], [iyy_grid[0], 1.0], "k--", lw=0.8)
-    ax_map.plot(izz_grid, izz_grid, ":", color="grey", lw=0.8)
-    ax_map.set_xlabel(r"$I_{zz}/I_{xx}$")
-    ax_map.set_ylabel(r"$I_{yy}/I_{xx}$")
-    ax_map.set_title("stable (shaded): roots of Eq D-2; dashed: Eq D-10", fontsize=9)
-    figures.save(fig, path)
-
-
-def figure_mathieu(cfg, band1, band2, printed_bands, path):
-    """Unstable tongues of theta'' + w^2 (1 + eps cos t) theta = 0, with the chapter's ranges."""
-    w = np.linspace(*cfg["mathieu_map_frequency_range_1"], 201)
-    eps = np.linspace(0.0, cfg["mathieu_map_epsilon_max_1"], 41)
-    unstable = np.abs(pt.floquet_traces(w[None, :], eps[:, None], steps=500)) > 2
-    fig, ax = figures.new()
-    ax.contourf(w, eps, unstable.astype(float), levels=[0.5, 1.5], colors=["C3"], alpha=0.6)
-    e = cfg["mathieu_epsilon_1"]
-    for band, label in ((band1, "computed"), (band2, None)):
-        ax.plot(band, [e, e], "k-", lw=2, label=label)
-    for k, band in enumerate(printed_bands):
-        ax.plot(band, [e + 0.02, e + 0.02], "b-", lw=2, label="printed" if k == 0 else None)
-    ax.set_xlabel(r"$\omega_y/\Omega$")
-    ax.set_ylabel(r"$\epsilon_1$")
-    ax.set_title("unstable (shaded): Floquet multipliers of Eq 54 with Eq 61", fontsize=9)
-    ax.legend(fontsize=8)
-    figures.save(fig, path)
-
-
-def figure_cable(cfg, path):
-    """Figures E-2, E-3 and E-4: frequencies, mode shapes and amplification of the anchor."""
-    alphas = np.logspace(*np.log10(cfg["alpha_range_1"]), 120)
-    fig, (ax_f, ax_s, ax_a) = figures.new(1, 3, figsize=(12.0, 3.6))
-    w = np.linspace(0.01, 10.0, 1000)
-    for j, ratio in enumerate(cfg["figure_harness_ratios_1"]):
-        beta = 1 + ratio
-        freqs = np.array([dyn.pitch_mode_frequencies(a, beta) for a in alphas])
-        for k, style in ((0, "--"), (1, "-")):
-            label = f"{'1st' if k == 0 else '2nd'}, l/l_a = {ratio:g}"
-            ax_f.loglog(alphas, np.sqrt(freqs[:, k]), style, color=f"C{j}", label=label)
-            shapes = [dyn.mode_ratio(x, beta) for x in freqs[:, k]]
-            ax_s.semilogx(alphas, shapes, style, color=f"C{j}", label=label)
-        system = dyn.CableSystem(cfg["figure_e4_alpha_1"], beta)
-        values = np.abs([dyn.amplification_direct(system, x) for x in w])
-        values[values > 50] = np.nan
-        ax_a.semilogy(w, values, color=f"C{j}", label=f"l/l_a = {ratio:g}")
-    ax_f.set(xlabel=r"$\alpha$", ylabel=r"$\omega/\Omega$", title="Fig. E-2")
-    ax_s.set(xlabel=r"$\alpha$", ylabel=r"$\theta_a/\theta$", title="Fig. E-3")
-    ax_a.axvline(2.0, color="grey", lw=0.6)
-    ax_a.set(
-        xlabel=r"$\omega/\Omega$",
-        ylabel=r"$|\theta/\theta_0|$",
-        title=rf"Fig. E-4, $\alpha$ = {cfg['figure_e4_alpha_1']:g}",
-    )
-    ax_f.legend(fontsize=6)
-    ax_a.legend(fontsize=7)
     figures.save(fig, path)
 
 
