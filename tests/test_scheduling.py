@@ -1,10 +1,13 @@
 """The Snakefile's fixes to Snakemake's overheads (workflow/pipeline/scheduling.py)."""
 
+import subprocess
+import sys
 import threading
 
 from snakemake.scheduling.job_scheduler import JobScheduler
 
 from pipeline import scheduling
+from tests.workflow_util import ROOT
 
 
 class _Scheduler:
@@ -118,3 +121,21 @@ def test_script_params_are_stored_alike_without_importing_pandas(monkeypatch):
         assert _stored(patched, frame)[1] == {0: "pd.DataFrame"}
     finally:
         Snakemake._safely_store_params = original
+
+
+def test_a_process_that_imported_pipeline_ends_with_its_objects_frozen(tmp_path):
+    """The final garbage collection of a job skips what the imports made: the freeze runs at
+    exit, after exit handlers registered later, and everything the process wrote is intact."""
+    script = tmp_path / "job.py"
+    out = tmp_path / "out.txt"
+    script.write_text(
+        "import atexit, gc, sys\n"
+        # registered before pipeline's handler, so it runs after it (handlers run last first)
+        f"atexit.register(lambda: open({str(out)!r}, 'w').write(str(gc.get_freeze_count())))\n"
+        f"sys.path.insert(0, {str(ROOT / 'workflow')!r})\n"
+        "import pipeline\n"
+        "frozen_while_running = gc.get_freeze_count()\n"
+        "assert frozen_while_running == 0, frozen_while_running\n"
+    )
+    subprocess.run([sys.executable, str(script)], check=True)
+    assert int(out.read_text()) > 1000
