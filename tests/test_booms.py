@@ -301,3 +301,35 @@ def test_sun_loads_with_coriolis_grow_only_slowly():
     gyro = gyroscopic_stability(design().boom, env("e"), theta1(), chain)
     assert 0.0 < gyro.max_growth_ratio < 1.0e-2
     assert gyro.damping_ratio_needed < 1.0e-3
+
+
+@pytest.mark.parametrize("exact", [False, True])
+def test_the_collocation_jacobians_are_the_derivatives_of_the_equations(exact):
+    """solve_bvp is given d(rhs)/d(state) and the boundary conditions' Jacobians instead of
+    estimating them: both agree with central differences, in the linear and the exact field,
+    on either side of the Sun's zero (where |sin| turns)."""
+    from lss.booms import _bc_jacobian, _rhs, _rhs_jacobian, _Scaled
+
+    p = _Scaled(gravity=2.3, solar=0.7, thermal=0.4, orbit_radius=50.0, alpha=0.6, exact=exact)
+    rng = np.random.default_rng(7)
+    state = rng.normal(scale=0.5, size=(6, 9))
+    state[0, :2] = [0.6 - 0.05, 0.6 + 0.05]  # sun = sin(alpha - theta) of either sign
+    jac = _rhs_jacobian(p, state)
+    assert jac.shape == (6, 6, 9)
+    h = 1e-6
+    for k in range(6):
+        step = np.zeros_like(state)
+        step[k] = h
+        numeric = (_rhs(p, state + step) - _rhs(p, state - step)) / (2 * h)
+        assert jac[:, k] == pytest.approx(numeric, abs=1e-8), f"column {k}"
+    start, end = rng.normal(size=6), rng.normal(size=6)
+    theta0 = 0.3
+
+    def bc(a, b):
+        return np.array([a[0] - theta0, a[4], a[5], b[1], b[2], b[3]])
+
+    d_start, d_end = _bc_jacobian(start, end)
+    for k in range(6):
+        unit = np.eye(6)[k]
+        assert d_start[:, k] == pytest.approx(bc(start + unit, end) - bc(start, end))
+        assert d_end[:, k] == pytest.approx(bc(start, end + unit) - bc(start, end))

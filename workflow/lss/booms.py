@@ -183,6 +183,74 @@ def _rhs(p: _Scaled, state: np.ndarray) -> np.ndarray:
     )
 
 
+def _field_and_gradient(p: _Scaled, x, y):
+    """The gravity-gradient load (load_x, load_y) and its derivatives by x and y."""
+    zero = 0.0 * x
+    if not p.exact:
+        return 3.0 * p.gravity * x, zero, 3.0 * p.gravity + zero, zero, zero, zero
+    rx, ry = p.orbit_radius + x, y
+    r2_rel = (2.0 * x + (x * x + y * y) / p.orbit_radius) / p.orbit_radius
+    factor = -np.expm1(-1.5 * np.log1p(r2_rel))
+    # d(1 - R0^3/R^3)/d(x, y) = 3 R0^3 R^-5 (rx, ry), with R0^3 R^-5 = (1 + r2_rel)^-2.5 / R0^2
+    scale = 3.0 * np.exp(-2.5 * np.log1p(r2_rel)) / p.orbit_radius**2
+    dfx, dfy = scale * rx, scale * ry
+    g = p.gravity
+    return (
+        g * factor * rx,
+        g * factor * ry,
+        g * (dfx * rx + factor),
+        g * dfy * rx,
+        g * dfx * ry,
+        g * (dfy * ry + factor),
+    )
+
+
+def _rhs_jacobian(p: _Scaled, state: np.ndarray) -> np.ndarray:
+    """d(_rhs)/d(state), shape (6, 6, m): solve_bvp otherwise estimates it by finite
+    differences, six more evaluations of the right-hand side at every Newton step."""
+    theta, moment, shear, tension, x, y = state
+    sin_t, cos_t = np.sin(theta), np.cos(theta)
+    sun = np.sin(p.alpha - theta)
+    dsun = -np.cos(p.alpha - theta)  # d sun / d theta
+    load_x, load_y, dlx_dx, dlx_dy, dly_dx, dly_dy = _field_and_gradient(p, x, y)
+    dtheta = -moment - p.thermal * sun
+    ddtheta = -p.thermal * dsun  # d dtheta / d theta (and -1 by the moment)
+    dnormal_dt = (
+        2.0 * p.solar * np.abs(sun) * dsun + load_x * cos_t + load_y * sin_t
+    )  # d normal / d theta
+    dnormal_dx = dlx_dx * sin_t - dly_dx * cos_t
+    dnormal_dy = dlx_dy * sin_t - dly_dy * cos_t
+    dtang_dt = -load_x * sin_t + load_y * cos_t
+    dtang_dx = dlx_dx * cos_t + dly_dx * sin_t
+    dtang_dy = dlx_dy * cos_t + dly_dy * sin_t
+    jac = np.zeros((6, 6, *np.shape(theta)))
+    jac[0, 0], jac[0, 1] = ddtheta, -1.0
+    jac[1, 2] = -1.0
+    jac[2, 0] = -dnormal_dt + tension * ddtheta
+    jac[2, 1] = -tension
+    jac[2, 3] = dtheta
+    jac[2, 4], jac[2, 5] = -dnormal_dx, -dnormal_dy
+    jac[3, 0] = -dtang_dt - shear * ddtheta
+    jac[3, 1] = shear
+    jac[3, 2] = -dtheta
+    jac[3, 4], jac[3, 5] = -dtang_dx, -dtang_dy
+    jac[4, 0] = -sin_t
+    jac[5, 0] = cos_t
+    return jac
+
+
+# Boundary conditions theta(0) = theta0, x(0) = y(0) = 0, M(l) = V(l) = T(l) = 0: linear, so
+# their Jacobians are constant.
+_BC_JAC_START = np.zeros((6, 6))
+_BC_JAC_START[[0, 1, 2], [0, 4, 5]] = 1.0
+_BC_JAC_END = np.zeros((6, 6))
+_BC_JAC_END[[3, 4, 5], [1, 2, 3]] = 1.0
+
+
+def _bc_jacobian(start, end):
+    return _BC_JAC_START, _BC_JAC_END
+
+
 def _straight(theta0: float, sigma: np.ndarray) -> np.ndarray:
     zeros = np.zeros_like(sigma)
     return np.vstack(
@@ -276,6 +344,8 @@ def solve_boom(
             state,
             tol=tolerance,
             max_nodes=max_nodes,
+            fun_jac=lambda t, z, p=params: _rhs_jacobian(p, z),
+            bc_jac=_bc_jacobian,
         )
         if not result.success:
             raise SolverError(
