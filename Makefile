@@ -64,7 +64,7 @@ format: venv
 BENCH_PARAMS := booms.length_ft sizing.wave_frequency_hz members.cord_safety_factor_1 \
 	meteoroids.mission_life_years foil.yield_stress_pa phase.requirement_sidelobe_db \
 	pointing.mission_years pointing.feedback_mode_damping_1 pointing.earth_radius_m \
-	phase.harmonic_tol vibration.poissons_ratio_1
+	pointing.mathieu_epsilon_1 phase.harmonic_tol vibration.poissons_ratio_1
 bench: venv tex
 	$(BIN)/python bench/bench.py --runs 3 $(addprefix --param ,$(BENCH_PARAMS))
 
