@@ -568,9 +568,11 @@ pointing:
   pointing_tolerance_rad: 0.01  # seed 003 Table 1: the largest tolerance
   harmonic_order_1: 2.0  # seed 003 Eq 57: second harmonic of the orbital frequency
   mathieu_epsilon_1: 0.2  # seed 003 Sec. 5.1: eps_1 = 0.2
+  mathieu_band_brackets_1: [[0.4, 0.6], [0.95, 1.06]]  # numerical: omega_y/Omega intervals searched for the first two unstable ranges (around 1/2 and 1)
   mathieu_map_frequency_range_1: [0.2, 1.6]  # assumption: omega_y/Omega range of the stability chart
   mathieu_map_epsilon_max_1: 0.5  # assumption: largest eps_1 of the stability chart
   stability_map_range_1: [0.05, 3.0]  # assumption: I_zz/I_xx and I_yy/I_xx range of the App. D scan
+  stability_map_points: 60  # numerical: grid points per axis of the App. D scan
   # --- anchor and cable (Secs. 5.2-5.3) ---
   anchor_altitude_km: 400.0  # seed 003 Sec. 5.3 example
   anchor_margin_1: 2.0  # seed 003 Sec. 5.3: value doubled for a margin of safety

@@ -196,6 +196,30 @@ def test_eq_d9_roots_are_the_eigenvalues_of_eq_d2(izz_ixx, ixx_iyy):
     assert np.allclose(squared, np.real(expected), atol=1e-8)
 
 
+def test_the_stability_map_in_one_call_is_the_map_point_by_point():
+    """A grid of inertias in one batched eigenvalue call: the same eigenvalues, bit for bit,
+    and the same verdicts as one matrix at a time, including the DeBra-Delp region."""
+    grid = np.linspace(0.05, 3.0, 25)
+    batched = pt.rigid_body_is_stable(1.0, grid[:, None], grid[None, :])
+    one_by_one = np.array([[pt.rigid_body_is_stable(1.0, y, z) for z in grid] for y in grid])
+    assert batched.shape == (25, 25) and batched.dtype == bool
+    assert (batched == one_by_one).all()
+    assert batched.any() and not batched.all()
+    lagrange = (grid[None, :] > 1.0) & (grid[:, None] < 1.0)
+    assert (batched & ~lagrange).any()  # stable points outside Eq D-10
+    eig = pt.rigid_body_eigenvalues(1.0, grid[:, None], grid[None, :])
+    assert eig.shape == (25, 25, 6)
+    assert np.array_equal(eig[3, 17], pt.rigid_body_eigenvalues(1.0, grid[3], grid[17]))
+    assert isinstance(pt.rigid_body_is_stable(1.0, 0.5, 2.0), bool)
+
+
+def test_bands_scanned_together_are_the_bands_scanned_alone():
+    together = pt.instability_bands(0.2, [(0.4, 0.6), (0.95, 1.06)])
+    assert together == [pt.instability_band(0.2, 0.4, 0.6), pt.instability_band(0.2, 0.95, 1.06)]
+    with pytest.raises(SolverError, match=r"\[0.6, 0.9\]"):
+        pt.instability_bands(0.2, [(0.4, 0.6), (0.6, 0.9)])
+
+
 def test_mathieu_first_band_and_perturbation_limit():
     low, high = pt.instability_band(0.2, 0.4, 0.6)
     assert rounds_to_printed(low, printed("s51_mathieu_band1_low"))

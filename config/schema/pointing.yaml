@@ -59,9 +59,11 @@ required:
   - pointing_tolerance_rad
   - harmonic_order_1
   - mathieu_epsilon_1
+  - mathieu_band_brackets_1
   - mathieu_map_frequency_range_1
   - mathieu_map_epsilon_max_1
   - stability_map_range_1
+  - stability_map_points
   - anchor_altitude_km
   - anchor_margin_1
   - anchor_mass_per_area_kg_per_m2
@@ -100,6 +102,7 @@ properties:
     minItems: 2
     maxItems: 2
     items: {type: number, exclusiveMinimum: 0}
+  stability_map_points: {type: integer, minimum: 3}
   earth_gravitational_parameter_m3_per_s2: {type: number, exclusiveMinimum: 0}
   earth_radius_m: {type: number, exclusiveMinimum: 0}
   sidereal_day_s: {type: number, exclusiveMinimum: 0}
@@ -180,6 +183,15 @@ properties:
   pointing_tolerance_rad: {type: number, exclusiveMinimum: 0}
   harmonic_order_1: {type: number, exclusiveMinimum: 0, maximum: 100}
   mathieu_epsilon_1: {type: number, exclusiveMinimum: 0, maximum: 0.9}
+  mathieu_band_brackets_1:
+    type: array
+    minItems: 2
+    maxItems: 2
+    items:
+      type: array
+      minItems: 2
+      maxItems: 2
+      items: {type: number, exclusiveMinimum: 0}
   anchor_altitude_km: {type: number, exclusiveMinimum: 0}
   anchor_margin_1: {type: number, exclusiveMinimum: 0}
   anchor_mass_per_area_kg_per_m2: {type: number, exclusiveMinimum: 0}

@@ -517,14 +517,25 @@ def roll_yaw_frequency_ratios(izz_over_ixx: float, ixx_over_iyy: float) -> tuple
     return tuple(sorted(roots.real if np.all(np.isreal(roots)) else roots))
 
 
-def rigid_body_eigenvalues(ixx: float, iyy: float, izz: float) -> np.ndarray:
+def rigid_body_eigenvalues(ixx, iyy, izz) -> np.ndarray:
     """Eigenvalues (units of Omega) of the full Eq D-2, principal axes: [I p^2 + B p + K] = 0
-    with the Coriolis coupling 2 Omega I_yy between roll and yaw (Eqs D-3 to D-5)."""
-    inertia = np.diag([iyy + izz, ixx + izz, ixx + iyy])
-    coriolis = 2.0 * np.array([[0.0, 0.0, -iyy], [0.0, 0.0, 0.0], [iyy, 0.0, 0.0]])
-    stiffness = np.diag([4 * (izz - iyy), 3 * (izz - ixx), ixx - iyy])
-    inv = np.linalg.inv(inertia)
-    state = np.block([[np.zeros((3, 3)), np.eye(3)], [-inv @ stiffness, -inv @ coriolis]])
+    with the Coriolis coupling 2 Omega I_yy between roll and yaw (Eqs D-3 to D-5).
+
+    The inertias may be arrays (broadcast together): the result then has their shape plus a
+    last axis of the six eigenvalues, from one batched call (each matrix is solved by the same
+    LAPACK routine as alone, so the values are the same)."""
+    ixx, iyy, izz = np.broadcast_arrays(*(np.asarray(v, float) for v in (ixx, iyy, izz)))
+    zero = np.zeros_like(ixx)
+    inertia = np.stack([iyy + izz, ixx + izz, ixx + iyy], axis=-1)  # diagonal
+    # state matrix [[0, 1], [-I^-1 K, -I^-1 B]]; I is diagonal, so I^-1 scales the rows
+    state = np.zeros((*ixx.shape, 6, 6))
+    state[..., [0, 1, 2], [3, 4, 5]] = 1.0
+    minus_inv = -(1.0 / inertia)
+    stiffness = np.stack([4 * (izz - iyy), 3 * (izz - ixx), ixx - iyy], axis=-1)
+    state[..., [3, 4, 5], [0, 1, 2]] = minus_inv * stiffness
+    coriolis_roll, coriolis_yaw = 2.0 * -iyy + zero, 2.0 * iyy + zero  # B[0, 2] and B[2, 0]
+    state[..., 3, 5] = minus_inv[..., 0] * coriolis_roll
+    state[..., 5, 3] = minus_inv[..., 2] * coriolis_yaw
     return np.linalg.eigvals(state)
 
 
@@ -619,30 +630,45 @@ def instability_band(
     epsilon: float, low: float, high: float, points: int = 400, steps: int = 800
 ) -> tuple[float, float]:
     """(start, end) of the unstable range of omega_y/Omega inside [low, high]: a scan of the
-    Floquet trace, then each edge refined by two finer scans of its bracketing interval."""
-    grid = np.linspace(low, high, points)
+    Floquet trace, then each edge refined by three finer scans of its bracketing interval."""
+    return instability_bands(epsilon, [(low, high)], points, steps)[0]
+
+
+def instability_bands(
+    epsilon: float, ranges, points: int = 400, steps: int = 800
+) -> list[tuple[float, float]]:
+    """:func:`instability_band` for each (low, high) of ``ranges``, all scanned in the same
+    Floquet integrations: the time stepping's cost is per step, not per point, and each
+    point's arithmetic is the same as when its range is scanned alone."""
+    ranges = [(float(low), float(high)) for low, high in ranges]
+    grid = np.array([np.linspace(low, high, points) for low, high in ranges])  # (bands, points)
     unstable = np.abs(floquet_traces(grid, epsilon, steps)) > 2
-    idx = np.flatnonzero(unstable)
-    if idx.size == 0:
-        raise SolverError(
-            f"no Mathieu instability in omega_y/Omega [{low:g}, {high:g}] for eps = {epsilon:g}"
-        )
-    first, last = idx[0], idx[-1]
-    if first == 0 or last == points - 1:
-        raise SolverError(
-            f"Mathieu band for eps = {epsilon:g} is not inside [{low:g}, {high:g}]: widen it"
-        )
-    brackets = np.array([[grid[first - 1], grid[first]], [grid[last], grid[last + 1]]])
+    brackets = np.empty((len(ranges), 2, 2))  # band, (start edge, end edge), bracket
+    for band, (low, high) in enumerate(ranges):
+        idx = np.flatnonzero(unstable[band])
+        if idx.size == 0:
+            raise SolverError(
+                f"no Mathieu instability in omega_y/Omega [{low:g}, {high:g}] for eps = {epsilon:g}"
+            )
+        first, last = idx[0], idx[-1]
+        if first == 0 or last == points - 1:
+            raise SolverError(
+                f"Mathieu band for eps = {epsilon:g} is not inside [{low:g}, {high:g}]: widen it"
+            )
+        g = grid[band]
+        brackets[band] = [[g[first - 1], g[first]], [g[last], g[last + 1]]]
+    edges = brackets.reshape(-1, 2)  # every edge of every band
     fine = 101
     for _ in range(3):
-        samples = np.linspace(brackets[:, 0], brackets[:, 1], fine).T  # (2, fine)
+        samples = np.linspace(edges[:, 0], edges[:, 1], fine).T  # (edges, fine)
         beyond = np.abs(floquet_traces(samples, epsilon, steps)) > 2
-        for row in range(2):
+        for row in range(len(edges)):
             flips = np.flatnonzero(beyond[row] != beyond[row][0])
             if flips.size == 0:
                 raise SolverError(f"Mathieu band edge lost while refining (eps = {epsilon:g})")
-            brackets[row] = samples[row, flips[0] - 1], samples[row, flips[0]]
-    return float(brackets[0].mean()), float(brackets[1].mean())
+            edges[row] = samples[row, flips[0] - 1], samples[row, flips[0]]
+    bands = edges.reshape(-1, 2, 2).mean(axis=-1)
+    return [(float(start), float(end)) for start, end in bands]
 
 
 def mathieu_band_perturbation(epsilon: float, order: int) -> tuple[float, float]:
@@ -662,12 +688,15 @@ def mathieu_band_perturbation(epsilon: float, order: int) -> tuple[float, float]
     return tuple(math.sqrt(a) / 2 for a in sorted(bounds))
 
 
-def rigid_body_is_stable(ixx: float, iyy: float, izz: float, tolerance: float = 1e-9) -> bool:
+def rigid_body_is_stable(ixx, iyy, izz, tolerance: float = 1e-9):
     """True when every root of the full Eq D-2 (principal axes) is on the imaginary axis and
-    no frequency is zero or repeated at zero (bounded undamped motion)."""
+    no frequency is zero or repeated at zero (bounded undamped motion). For arrays of
+    inertias, a boolean array of their broadcast shape."""
     eig = rigid_body_eigenvalues(ixx, iyy, izz)
-    scale = max(1.0, float(np.max(np.abs(eig))))
-    return bool(np.all(np.abs(eig.real) <= tolerance * scale) and np.min(np.abs(eig)) > 1e-6)
+    size = np.abs(eig)
+    scale = np.maximum(1.0, np.max(size, axis=-1, keepdims=True))
+    stable = np.all(np.abs(eig.real) <= tolerance * scale, axis=-1) & (np.min(size, axis=-1) > 1e-6)
+    return bool(stable) if stable.ndim == 0 else stable
 
 
 def roll_restoring_factor(harness_m: float, cable_m: float, anchor_distance_m: float) -> float:

@@ -38,9 +38,11 @@ CONTROL_KEYS = [
 # the chapter's key that they read too.
 STABILITY_KEYS = [
     "mathieu_epsilon_1",
+    "mathieu_band_brackets_1",
     "mathieu_map_frequency_range_1",
     "mathieu_map_epsilon_max_1",
     "stability_map_range_1",
+    "stability_map_points",
     "participation_alpha_1",
     "participation_harness_ratios_1",
     "damping_cases_1",

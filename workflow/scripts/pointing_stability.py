@@ -27,8 +27,7 @@ def main(snakemake):
 
     # ------------------------------------------------------------ Sec. 5.1 and App. D
     eps = cfg["mathieu_epsilon_1"]
-    band1 = pt.instability_band(eps, 0.4, 0.6)
-    band2 = pt.instability_band(eps, 0.95, 1.06)
+    band1, band2 = pt.instability_bands(eps, cfg["mathieu_band_brackets_1"])
     pert1 = pt.mathieu_band_perturbation(eps, 1)
     pert2 = pt.mathieu_band_perturbation(eps, 2)
     put("s51_mathieu_band1_low", band1[0], note="Floquet multipliers")
@@ -53,11 +52,9 @@ def main(snakemake):
 
     # rigid-body stability over the inertia plane (Eq D-10 against the roots of Eq D-2)
     low, high = cfg["stability_map_range_1"]
-    izz_grid = np.linspace(low, high, 60)
-    iyy_grid = np.linspace(low, high, 60)
-    stable = np.array(
-        [[pt.rigid_body_is_stable(1.0, iyy, izz) for izz in izz_grid] for iyy in iyy_grid]
-    )
+    izz_grid = np.linspace(low, high, cfg["stability_map_points"])
+    iyy_grid = np.linspace(low, high, cfg["stability_map_points"])
+    stable = pt.rigid_body_is_stable(1.0, iyy_grid[:, None], izz_grid[None, :])
     lagrange = (izz_grid[None, :] > 1.0) & (iyy_grid[:, None] < 1.0)
     extra = stable & ~lagrange
     extra_points = [(izz_grid[j], iyy_grid[i]) for i, j in zip(*np.nonzero(extra), strict=True)]
