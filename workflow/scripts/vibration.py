@@ -2,6 +2,7 @@
 ch. 5)."""
 
 import math
+from functools import partial
 
 import numpy as np
 import pandas as pd
@@ -9,7 +10,7 @@ import pandas as pd
 from lss import femodal as fe
 from lss import vibration as vib
 from lss.loads import CROSS, DIAGONAL, MEMBERS, STICK, node_positions
-from pipeline import figures, io, latex, scoring
+from pipeline import figures, io, latex, parallel, scoring
 
 TENSION = vib.TENSION
 TYPES = (STICK, CROSS, DIAGONAL, TENSION)
@@ -899,33 +900,39 @@ def main(sm):
         )
 
     # ------------------------------------------------------------------ convergence study
-    conv_rows = []
-    for d in cfg["convergence_divisions_1"]:
-        # A lumped mass has no rotary inertia: only the condensed (3 DOF/node) model exists.
-        for translations_only in (True,) if cfg["model_mass"] == "lumped" else (True, False):
-            m, modes, info = refined(
-                int(d),
-                translations_only,
-                f"convergence model ({d} elements per member)",
-                cfg["solved_modes_1"],
-            )
-            firsts, struct = summary(info)
-            row = {
-                "divisions": int(d),
-                "dof_per_node": "3 (Guyan)" if translations_only else "6",
-                "dof": m.dof,
-            }
-            for g, short in ((DIAGONAL, "diagonal"), (CROSS, "cross")):
-                for h in (1, 2, 3):
-                    lst = firsts[g]
-                    row[f"{short}_{h}_hz"] = lst[h - 1].frequency_hz if len(lst) >= h else np.nan
-            for j in range(3):
-                row[f"structural_{j + 1}_hz"] = (
-                    struct[j].frequency_hz if len(struct) > j else np.nan
-                )
-            row["first_structural_mode"] = struct[0].number if struct else np.nan
-            conv_rows.append(row)
-    conv = pd.DataFrame(conv_rows)
+    def convergence_row(d, translations_only):
+        m, _modes, info = refined(
+            d,
+            translations_only,
+            f"convergence model ({d} elements per member)",
+            cfg["solved_modes_1"],
+        )
+        firsts, struct = summary(info)
+        row = {
+            "divisions": d,
+            "dof_per_node": "3 (Guyan)" if translations_only else "6",
+            "dof": m.dof,
+        }
+        for g, short in ((DIAGONAL, "diagonal"), (CROSS, "cross")):
+            for h in (1, 2, 3):
+                lst = firsts[g]
+                row[f"{short}_{h}_hz"] = lst[h - 1].frequency_hz if len(lst) >= h else np.nan
+        for j in range(3):
+            row[f"structural_{j + 1}_hz"] = struct[j].frequency_hz if len(struct) > j else np.nan
+        row["first_structural_mode"] = struct[0].number if struct else np.nan
+        return row
+
+    # The models are independent (and the finest the costliest): solved side by side where
+    # CPUs are free. A lumped mass has no rotary inertia: only the condensed (3 DOF/node) model.
+    conv_tasks = [
+        (
+            f"convergence model, {d} elements, {'3' if tonly else '6'} DOF/node",
+            partial(convergence_row, int(d), tonly),
+        )
+        for d in cfg["convergence_divisions_1"]
+        for tonly in ((True,) if cfg["model_mass"] == "lumped" else (True, False))
+    ]
+    conv = pd.DataFrame(parallel.run_side_by_side(conv_tasks))
     full_rows = conv[conv.dof_per_node == "6"].sort_values("divisions")
     if full_rows.empty:
         full_rows = conv.sort_values("divisions")
