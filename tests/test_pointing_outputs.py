@@ -68,22 +68,17 @@ def run(cfg, out):
     runpy.run_path(str(ROOT / "workflow" / "scripts" / "pointing.py"), run_name="pointing")["main"](
         fake
     )
-    control = CONTROL_KEYS + CONTROL_SHARED_KEYS
-    fake = types.SimpleNamespace(
-        params=Namespace(cfg={k: v for k, v in cfg.items() if k in control}),
-        input=Namespace(published=str(PUBLISHED)),
-        output=Namespace({k: str(out / v) for k, v in CONTROL_OUTPUTS.items()}),
-    )
-    script = ROOT / "workflow" / "scripts" / "pointing_control.py"
-    runpy.run_path(str(script), run_name="pointing_control")["main"](fake)
-    stability = STABILITY_KEYS + STABILITY_SHARED_KEYS
-    fake = types.SimpleNamespace(
-        params=Namespace(cfg={k: v for k, v in cfg.items() if k in stability}),
-        input=Namespace(published=str(PUBLISHED)),
-        output=Namespace({k: str(out / v) for k, v in STABILITY_OUTPUTS.items()}),
-    )
-    script = ROOT / "workflow" / "scripts" / "pointing_stability.py"
-    runpy.run_path(str(script), run_name="pointing_stability")["main"](fake)
+    for name, keys, outputs in (
+        ("pointing_control", CONTROL_KEYS + CONTROL_SHARED_KEYS, CONTROL_OUTPUTS),
+        ("pointing_stability", STABILITY_KEYS + STABILITY_SHARED_KEYS, STABILITY_OUTPUTS),
+    ):
+        fake = types.SimpleNamespace(
+            params=Namespace(cfg={k: v for k, v in cfg.items() if k in keys}),
+            input=Namespace(published=str(PUBLISHED)),
+            output=Namespace({k: str(out / v) for k, v in outputs.items()}),
+        )
+        script = ROOT / "workflow" / "scripts" / f"{name}.py"
+        runpy.run_path(str(script), run_name=name)["main"](fake)
     return out
 
 
