@@ -220,6 +220,21 @@ def test_bands_scanned_together_are_the_bands_scanned_alone():
         pt.instability_bands(0.2, [(0.4, 0.6), (0.6, 0.9)])
 
 
+@pytest.mark.parametrize("steps", [24, 800])
+def test_band_edges_are_where_the_floquet_trace_of_the_given_steps_crosses_two(steps):
+    """Each edge, of each band, brackets |trace| = 2 of the integration with the step count
+    given (a coarse one moves the edges far enough to tell them apart)."""
+    eps = 0.2
+    bands = pt.instability_bands(eps, [(0.4, 0.6), (0.95, 1.06)], steps=steps)
+    for start, end in bands:
+        assert start < end
+        inside = pt.floquet_traces(np.array([start + 1e-7, end - 1e-7]), eps, steps)
+        outside = pt.floquet_traces(np.array([start - 1e-7, end + 1e-7]), eps, steps)
+        assert (np.abs(inside) > 2).all() and (np.abs(outside) < 2).all()
+    accurate = pt.instability_bands(eps, [(0.4, 0.6), (0.95, 1.06)])
+    assert (steps == 800) == (bands == accurate)
+
+
 def test_mathieu_first_band_and_perturbation_limit():
     low, high = pt.instability_band(0.2, 0.4, 0.6)
     assert rounds_to_printed(low, printed("s51_mathieu_band1_low"))
