@@ -333,3 +333,26 @@ def test_the_collocation_jacobians_are_the_derivatives_of_the_equations(exact):
         unit = np.eye(6)[k]
         assert d_start[:, k] == pytest.approx(bc(start + unit, end) - bc(start, end))
         assert d_end[:, k] == pytest.approx(bc(start, end + unit) - bc(start, end))
+
+
+def test_the_collocation_solver_is_given_the_exact_jacobians(monkeypatch):
+    """solve_boom hands solve_bvp the Jacobians (without them it still converges, by finite
+    differences, only slower: so only a look at the call can tell)."""
+    from lss.booms import _bc_jacobian, _rhs_jacobian
+
+    calls = []
+    real = booms.solve_bvp
+
+    def recording(fun, bc, x, y, **kwargs):
+        calls.append(kwargs)
+        return real(fun, bc, x, y, **kwargs)
+
+    monkeypatch.setattr(booms, "solve_bvp", recording)
+    e = env("b")
+    booms.solve_boom(design().boom, e, theta1(), continuation_steps=1)
+    assert len(calls) == 1
+    sigma = np.linspace(0.0, 1.0, 5)
+    state = booms._straight(theta1(), sigma) + 0.01
+    params = booms._scaled(design().boom, e, 1.0)
+    assert np.array_equal(calls[0]["fun_jac"](sigma, state), _rhs_jacobian(params, state))
+    assert calls[0]["bc_jac"] is _bc_jacobian
