@@ -196,6 +196,20 @@ def test_eq_d9_roots_are_the_eigenvalues_of_eq_d2(izz_ixx, ixx_iyy):
     assert np.allclose(squared, np.real(expected), atol=1e-8)
 
 
+@given(st.floats(0.2, 3.0), st.floats(0.2, 3.0), st.floats(0.2, 3.0), st.floats(0.1, 10.0))
+@settings(max_examples=30, deadline=None)
+def test_eq_d2_roots_do_not_change_when_every_inertia_is_scaled(ixx, iyy, izz, factor):
+    """Eq D-2 is homogeneous in the inertias (inertia, Coriolis and stiffness terms alike), so
+    its roots, in units of Omega, depend only on their ratios."""
+
+    def ordered(eig):  # by imaginary, then real part, rounded: the real parts may be noise
+        return eig[np.lexsort((np.round(eig.real, 6), np.round(eig.imag, 6)))]
+
+    base = ordered(pt.rigid_body_eigenvalues(ixx, iyy, izz))
+    scaled = ordered(pt.rigid_body_eigenvalues(factor * ixx, factor * iyy, factor * izz))
+    assert scaled == pytest.approx(base, rel=1e-6, abs=1e-8)
+
+
 def test_the_stability_map_in_one_call_is_the_map_point_by_point():
     """A grid of inertias in one batched eigenvalue call: the same eigenvalues, bit for bit,
     and the same verdicts as one matrix at a time, including the DeBra-Delp region."""
