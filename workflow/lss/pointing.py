@@ -525,7 +525,6 @@ def rigid_body_eigenvalues(ixx, iyy, izz) -> np.ndarray:
     last axis of the six eigenvalues, from one batched call (each matrix is solved by the same
     LAPACK routine as alone, so the values are the same)."""
     ixx, iyy, izz = np.broadcast_arrays(*(np.asarray(v, float) for v in (ixx, iyy, izz)))
-    zero = np.zeros_like(ixx)
     inertia = np.stack([iyy + izz, ixx + izz, ixx + iyy], axis=-1)  # diagonal
     # state matrix [[0, 1], [-I^-1 K, -I^-1 B]]; I is diagonal, so I^-1 scales the rows
     state = np.zeros((*ixx.shape, 6, 6))
@@ -533,9 +532,9 @@ def rigid_body_eigenvalues(ixx, iyy, izz) -> np.ndarray:
     minus_inv = -(1.0 / inertia)
     stiffness = np.stack([4 * (izz - iyy), 3 * (izz - ixx), ixx - iyy], axis=-1)
     state[..., [3, 4, 5], [0, 1, 2]] = minus_inv * stiffness
-    coriolis_roll, coriolis_yaw = 2.0 * -iyy + zero, 2.0 * iyy + zero  # B[0, 2] and B[2, 0]
-    state[..., 3, 5] = minus_inv[..., 0] * coriolis_roll
-    state[..., 5, 3] = minus_inv[..., 2] * coriolis_yaw
+    # the Coriolis terms B[0, 2] = -2 I_yy and B[2, 0] = 2 I_yy
+    state[..., 3, 5] = minus_inv[..., 0] * (2.0 * -iyy)
+    state[..., 5, 3] = minus_inv[..., 2] * (2.0 * iyy)
     return np.linalg.eigvals(state)
 
 
