@@ -135,16 +135,21 @@ def test_one_parameter_reruns_exactly_the_dependants(built, stage, tmp_path):
         assert not planned & stage_rules(other), f"changing {stage}.{key} re-runs {other}"
 
 
+def _planned_after_scaling(built, stage, key):
+    """The rules a build would run after ``stage.key`` (a number or a list) grows by 1 %."""
+    config = load_config(built)
+    new = copy.deepcopy(config)
+    value = config[stage][key]
+    new[stage][key] = [v * 1.01 for v in value] if isinstance(value, list) else value * 1.01
+    override = write_config(built, new, name=f"override-{key}.yaml")
+    return planned_rules(built, "--configfile", str(override))
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("key", ["requirement_sidelobe_db", "requirement_gain_loss_db"])
 def test_a_requirement_limit_reruns_only_the_requirements_study(built, key, tmp_path):
     """The phase chapter's sub-study with a rule of its own: its limits re-run it alone."""
-    config = load_config(built)
-    new = copy.deepcopy(config)
-    value = config["phase"][key]
-    new["phase"][key] = [v * 1.01 for v in value] if isinstance(value, list) else value * 1.01
-    override = write_config(built, new, name=f"override-{key}.yaml")
-    planned = planned_rules(built, "--configfile", str(override))
+    planned = _planned_after_scaling(built, "phase", key)
     # its table and macros feed the report only: no stage, and no scorecard, runs again
     assert planned == {"phase_requirements", "provenance", "report"}
 
@@ -153,11 +158,7 @@ def test_a_requirement_limit_reruns_only_the_requirements_study(built, key, tmp_
 def test_a_feedback_parameter_reruns_only_the_feedback_study(built, tmp_path):
     """Appendix F has a rule of its own: its keys re-run it, the scorecard (its ledger entries)
     and the report, not the pointing chapter."""
-    config = load_config(built)
-    new = copy.deepcopy(config)
-    new["pointing"]["feedback_mode_damping_1"] *= 1.01
-    override = write_config(built, new, name="override-feedback.yaml")
-    planned = planned_rules(built, "--configfile", str(override))
+    planned = _planned_after_scaling(built, "pointing", "feedback_mode_damping_1")
     assert planned == {"pointing_feedback", "scorecard", "provenance", "report"}
 
 
@@ -166,11 +167,7 @@ def test_a_feedback_parameter_reruns_only_the_feedback_study(built, tmp_path):
 def test_a_control_parameter_reruns_only_the_control_study(built, key, tmp_path):
     """Chapter 4 of the pointing stage has a rule of its own: its keys re-run it, the scorecard
     (its scored values) and the report, not the chapter."""
-    config = load_config(built)
-    new = copy.deepcopy(config)
-    new["pointing"][key] *= 1.01
-    override = write_config(built, new, name=f"override-{key}.yaml")
-    planned = planned_rules(built, "--configfile", str(override))
+    planned = _planned_after_scaling(built, "pointing", key)
     assert planned == {"pointing_control", "scorecard", "provenance", "report"}
 
 
@@ -189,12 +186,7 @@ def test_a_control_parameter_reruns_only_the_control_study(built, key, tmp_path)
 def test_the_stability_appendices_rerun_for_their_keys_alone(built, key, expected, tmp_path):
     """The attitude-stability appendices have a rule of their own: their keys re-run it (and the
     scorecard, for its scored values), an orbit key does not."""
-    config = load_config(built)
-    new = copy.deepcopy(config)
-    value = config["pointing"][key]
-    new["pointing"][key] = [v * 1.01 for v in value] if isinstance(value, list) else value * 1.01
-    override = write_config(built, new, name=f"override-{key}.yaml")
-    planned = planned_rules(built, "--configfile", str(override))
+    planned = _planned_after_scaling(built, "pointing", key)
     assert planned == expected | {"scorecard", "provenance", "report"}
 
 

@@ -154,16 +154,21 @@ def _scaled(boom: Boom, env: Environment, load_factor: float) -> _Scaled:
     )
 
 
+def _exact_field_terms(p: _Scaled, x, y):
+    """(rx, ry, r2_rel, factor) of Eq 16 without the expansion of Eq 18: the load is
+    rho omega^2 (1 - R0^3/R^3) R, with R = (rx, ry) from the Earth's centre."""
+    rx, ry = p.orbit_radius + x, y
+    # 1 - (R0/R)^3 with R^2/R0^2 = 1 + r2_rel; expm1/log1p keep the digits for x << R0.
+    r2_rel = (2.0 * x + (x * x + y * y) / p.orbit_radius) / p.orbit_radius
+    return rx, ry, r2_rel, -np.expm1(-1.5 * np.log1p(r2_rel))
+
+
 def _rhs(p: _Scaled, state: np.ndarray) -> np.ndarray:
     theta, moment, shear, tension, x, y = state
     sin_t, cos_t = np.sin(theta), np.cos(theta)
     sun = np.sin(p.alpha - theta)
     if p.exact:
-        # Eq 16 without the expansion of Eq 18: rho omega^2 (1 - R0^3/R^3) R, R from Earth centre.
-        rx, ry = p.orbit_radius + x, y
-        # 1 - (R0/R)^3 with R^2/R0^2 = 1 + r2_rel; expm1/log1p keep the digits for x << R0.
-        r2_rel = (2.0 * x + (x * x + y * y) / p.orbit_radius) / p.orbit_radius
-        factor = -np.expm1(-1.5 * np.log1p(r2_rel))
+        rx, ry, _, factor = _exact_field_terms(p, x, y)
         load_x, load_y = p.gravity * factor * rx, p.gravity * factor * ry
     else:
         load_x, load_y = 3.0 * p.gravity * x, 0.0 * x
@@ -188,9 +193,7 @@ def _field_and_gradient(p: _Scaled, x, y):
     zero = 0.0 * x
     if not p.exact:
         return 3.0 * p.gravity * x, zero, 3.0 * p.gravity + zero, zero, zero, zero
-    rx, ry = p.orbit_radius + x, y
-    r2_rel = (2.0 * x + (x * x + y * y) / p.orbit_radius) / p.orbit_radius
-    factor = -np.expm1(-1.5 * np.log1p(r2_rel))
+    rx, ry, r2_rel, factor = _exact_field_terms(p, x, y)
     # d(1 - R0^3/R^3)/d(x, y) = 3 R0^3 R^-5 (rx, ry), with R0^3 R^-5 = (1 + r2_rel)^-2.5 / R0^2
     scale = 3.0 * np.exp(-2.5 * np.log1p(r2_rel)) / p.orbit_radius**2
     dfx, dfy = scale * rx, scale * ry
