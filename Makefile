@@ -60,7 +60,7 @@ format: venv
 	$(BIN)/snakefmt Snakefile workflow/rules
 
 # Cold, no-op and one-parameter builds (medians of 3); the parameters span a leaf of each kind and
-# the root of the longest chain (sizing). The README's Speed tables come from this.
+# the root of the longest chain (sizing). docs/speed.md's tables come from this.
 BENCH_PARAMS := booms.length_ft sizing.wave_frequency_hz members.cord_safety_factor_1 \
 	meteoroids.mission_life_years foil.yield_stress_pa phase.requirement_sidelobe_db \
 	pointing.mission_years pointing.feedback_mode_damping_1 pointing.earth_radius_m \

@@ -8,7 +8,7 @@ Runs on a throw-away copy of the project so that results/ is left alone:
 
 Every timing is given as wall time and as CPU time (user + system of Snakemake and every job
 it ran): on a shared machine the wall time also measures the neighbours, the CPU time does not.
-Writes bench/results.json (or bench/scale.json) and prints Markdown tables for the README.
+Writes bench/results.json (or bench/scale.json) and prints Markdown tables for docs/speed.md.
 """
 
 from __future__ import annotations

@@ -259,7 +259,7 @@ foil:
   # Assumption: the empirical law is fitted where the strip is past its initial unrolling
   # (undeployed fraction below this), the regime a reflector designer needs.
   fit_max_undeployed_fraction: 0.15
-  fit_target_deployed_fractions: [0.99, 0.999] # issue 9: tensions for 99 % and 99.9 % deployment
+  fit_target_deployed_fractions: [0.99, 0.999] # tensions for 99 % and 99.9 % deployment
   fit_confidence: 0.95 # assumption: two-sided confidence level of the quoted intervals
   # Assumption: a last-digit slip of the source's arithmetic is at most this many units of the
   # last printed digit; a larger disagreement is not explained by the slip entries (ledger).
@@ -603,7 +603,7 @@ pointing:
   feedback_mode_damping_1: 0.05  # assumption: g_i, a lightly damped structure
 
 trade:
-  # Design-space study (issue 12, beyond the sources). Each point is sized with the `sizing`
+  # Design-space study (beyond the sources). Each point is sized with the `sizing`
   # block's basis (material, stick, margins, c, lambda fraction, diagonal angle); this block
   # gives the grid, the sizing variant, the budgets and how the sweep is cut into jobs.
   spin_rates_rev_per_hr: [0.5, 1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 15.0]  # assumption: Tables 2-1/2-2 span 1-15 rev/hr; 0.5 lies below the pointing floor

@@ -46,7 +46,6 @@ TARGETS = {
         ["pipeline/latex.py"],
         ["tests/test_pipeline_io.py", "tests/test_pipeline_writers.py"],
     ),
-    # session 4
     "parallel": (
         ["pipeline/parallel.py"],
         ["tests/test_pipeline_parallel.py", "tests/test_pipeline_writers.py"],
@@ -58,7 +57,6 @@ TARGETS = {
     ),
     "meteoroids": (["lss/meteoroids.py"], ["tests/test_meteoroids.py"]),
     "foil_fold": (["lss/foil_fold.py"], ["tests/test_foil.py", "tests/test_foil_fold_contract.py"]),
-    # session 2: booms ... pointing_dynamics
     "booms": (
         ["lss/booms.py"],
         ["tests/test_booms.py", "tests/test_booms_contract.py", "tests/test_solver_failures.py"],
@@ -87,7 +85,6 @@ TARGETS = {
         ["lss/pointing_dynamics.py"],
         ["tests/test_pointing.py", "tests/test_pointing_contract.py"],
     ),
-    # session 2: sizing ... spin_precession
     "sizing": (["lss/sizing.py"], ["tests/test_sizing.py", "tests/test_sizing_contract.py"]),
     "imperfection": (
         ["lss/imperfection.py"],

@@ -1,7 +1,7 @@
 """The 1976 Standard Atmosphere densities that the pointing stage reads, checked independently.
 
 The eight densities of workflow/resources/pointing/ussa1976_density.csv were typed from the
-standard's geometric-altitude table (session 1 left them to be checked). Here they are compared
+standard's geometric-altitude table. Here they are compared
 with a published fit to that table: ln rho(z) = A z^4 + B z^3 + C z^2 + D z + E per altitude band
 (z in km, rho in kg/m^3; the coefficients R. A. Braeunig fitted to NOAA-S/T 76-1562, as
 distributed with poliastro 0.17 in data/coesa76_rho.dat). The fit follows the table to about

@@ -1,4 +1,4 @@
-# Schema of the `trade` block (design-space study, issue 12).
+# Schema of the `trade` block (design-space study).
 $schema: "https://json-schema.org/draft/2020-12/schema"
 type: object
 additionalProperties: false

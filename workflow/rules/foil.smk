@@ -1,4 +1,4 @@
-# Seed 003 ch. 3: deployment of folded foil surfaces (issue 9).
+# Seed 003 ch. 3: deployment of folded foil surfaces.
 
 FOIL_DATA = "workflow/resources/foil"
 

@@ -1,4 +1,4 @@
-# Design-space study (issue 12): the stick sizing over spin rate x segment length x
+# Design-space study: the stick sizing over spin rate x segment length x
 # imperfection x antenna frequency, cut into chunk jobs and merged by the gather rule `trade`.
 
 from lss.trade_keys import SIZING_KEYS as TRADE_SIZING_KEYS
