@@ -95,12 +95,31 @@ def _csv_rows(path: str | os.PathLike) -> tuple[list[str], list[dict[str, str]]]
         return list(reader.fieldnames or []), list(reader)
 
 
-def read_published_rows(path: str | os.PathLike) -> list[dict[str, str]]:
-    """Read a published-values file as rows of strings (``published`` as printed), checked."""
+def read_seed_names(path: str | os.PathLike) -> frozenset[str]:
+    """The source files a published row may name as its ``seed`` (``resources/seeds.csv``)."""
+    _, rows = _csv_rows(path)
+    return frozenset(row["seed"] for row in rows)
+
+
+def read_published_rows(
+    path: str | os.PathLike, seeds: frozenset[str] | None = None
+) -> list[dict[str, str]]:
+    """Read a published-values file as rows of strings (``published`` as printed), checked.
+
+    With ``seeds`` (:func:`read_seed_names`), every row's ``seed`` must name one of them: the
+    scorecard names each source by its file, in one form for every stage.
+    """
     columns, rows = _csv_rows(path)
     missing = [c for c in PUBLISHED_COLUMNS if c not in columns]
     if missing:
         raise ValueError(f"{path}: missing columns {missing}")
+    if seeds is not None:
+        unknown = [(row["id"], row["seed"]) for row in rows if row["seed"] not in seeds]
+        if unknown:
+            raise ValueError(
+                f"{path}: seed not one of {sorted(seeds)} in rows {unknown[:5]}"
+                + (f" and {len(unknown) - 5} more" if len(unknown) > 5 else "")
+            )
     seen, dupes = set(), set()
     for row in rows:
         (dupes if row["id"] in seen else seen).add(row["id"])
@@ -251,11 +270,14 @@ def _verdict(got, rel, status, ledger, note):
     return {"reproduced": got, "rel_error": rel, "status": status, "ledger": ledger, "note": note}
 
 
-def collect_rows(stages: Sequence[str], published_paths, reproduced_paths, ledger_paths):
+def collect_rows(
+    stages: Sequence[str], published_paths, reproduced_paths, ledger_paths, seeds=None
+):
     """Score every stage; return (scorecard rows, ledger rows), without pandas.
 
     A stage's reproduced values and its ledger are each one file or a list of files (its own
     and those of its sub-studies' rules); the parts are read together, the ledger by id.
+    ``seeds`` (:func:`read_seed_names`) are the source files a published row may name.
     """
     ledger = []
     for stage, paths in zip(stages, ledger_paths, strict=True):
@@ -274,7 +296,7 @@ def collect_rows(stages: Sequence[str], published_paths, reproduced_paths, ledge
         twice = sorted(i for i, n in Counter(row["id"] for row in reproduced).items() if n > 1)
         if twice:
             raise ValueError(f"stage {stage}: ids reproduced twice: {twice}")
-        card += score_rows(read_published_rows(pub_path), reproduced, stage_ledger, stage)
+        card += score_rows(read_published_rows(pub_path, seeds), reproduced, stage_ledger, stage)
     return card, ledger
 
 

@@ -12,6 +12,7 @@ localrules:
 rule scorecard:
     input:
         published=expand("workflow/resources/published/{stage}.csv", stage=STAGES),
+        seeds="workflow/resources/seeds.csv",
         reproduced=[
             p for paths in stage_score_parts("reproduced").values() for p in paths
         ],

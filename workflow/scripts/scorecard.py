@@ -10,7 +10,8 @@ stages = sm.params.stages
 reproduced = [sm.params.reproduced[stage] for stage in stages]
 ledgers = [sm.params.ledgers[stage] for stage in stages]
 # rows, not frames: this job is on every rebuild's path, and pandas would cost it 0.4 s
-card, ledger = scoring.collect_rows(stages, sm.input.published, reproduced, ledgers)
+seeds = scoring.read_seed_names(sm.input.seeds)
+card, ledger = scoring.collect_rows(stages, sm.input.published, reproduced, ledgers, seeds)
 scoring.write_outputs(card, ledger, sm.output.csv, sm.output.ledger, sm.output.counts)
 summary = scoring.summary_line(card)
 atomic_write_text(sm.output.summary, summary + "\n")

@@ -16,7 +16,7 @@ from pipeline.scoring import PUBLISHED_COLUMNS as HEADER  # one definition of th
 
 HERE = Path(__file__).resolve().parent
 OUT = HERE.parent / "published" / "foil.csv"
-SEED = "003"
+SEED = "003_55e4bafc5df86049.txt"
 
 
 def _rows(name):
