@@ -11,7 +11,7 @@ TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-sc
 	texlive-fonts-recommended lmodern
 
 .PHONY: report build test test-slow coverage mutation lint format bench bench-scale clean venv \
-	tex dry-run
+	tex browser dry-run
 
 # A build killed outright (kill -9, power loss, CI timeout) leaves Snakemake's directory lock and
 # incomplete-job markers behind. Builds started here hold an flock for their whole run (the kernel
@@ -28,8 +28,10 @@ report: venv tex
 test: venv tex
 	$(BIN)/pytest -q -m "not slow"
 
-test-slow: venv tex
-	$(BIN)/pytest -q -m slow
+# The slow suite opens the scorecard page in headless Chromium: installed here (as root) if missing,
+# and required, so that the browser test cannot pass by skipping.
+test-slow: venv tex browser
+	LSS_REQUIRE_BROWSER=1 $(BIN)/pytest -q -m slow
 
 # The report build alone, without the set-up steps (the interruption test drives this).
 build:
@@ -90,6 +92,20 @@ tex:
 	  else \
 	    echo "pdflatex/latexmk not found. As root, run:"; \
 	    echo "  apt-get install --no-install-recommends $(TEX_PACKAGES)"; \
+	    exit 1; \
+	  fi; \
+	fi
+
+# Debian's Chromium for the scorecard page's browser test, only when missing; root installs it.
+browser:
+	@if ! command -v chromium >/dev/null; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing Chromium from Debian"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	      --no-install-recommends chromium >/dev/null; \
+	  else \
+	    echo "chromium not found. As root, run:"; \
+	    echo "  apt-get install --no-install-recommends chromium"; \
 	    exit 1; \
 	  fi; \
 	fi

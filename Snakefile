@@ -87,5 +87,6 @@ rule all:
     input:
         "results/report/report.pdf",
         rules.scorecard.output,
+        rules.scorecard_page.output,
         rules.provenance.output,
         stage_outputs,

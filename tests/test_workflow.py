@@ -19,7 +19,9 @@ from tests.workflow_util import (
     write_config,
 )
 
-REPORT_RULES = {"scorecard", "provenance", "report"}
+# The scorecard (its CSV, the PDF's tables) and the browsable page made from it.
+SCORECARD_RULES = {"scorecard", "scorecard_page"}
+REPORT_RULES = SCORECARD_RULES | {"provenance", "report"}
 
 
 def test_dry_run_plans_every_stage(tmp_path):
@@ -159,7 +161,7 @@ def test_a_feedback_parameter_reruns_only_the_feedback_study(built, tmp_path):
     """Appendix F has a rule of its own: its keys re-run it, the scorecard (its ledger entries)
     and the report, not the pointing chapter."""
     planned = _planned_after_scaling(built, "pointing", "feedback_mode_damping_1")
-    assert planned == {"pointing_feedback", "scorecard", "provenance", "report"}
+    assert planned == {"pointing_feedback", "provenance", "report"} | SCORECARD_RULES
 
 
 @pytest.mark.slow
@@ -168,7 +170,7 @@ def test_a_control_parameter_reruns_only_the_control_study(built, key, tmp_path)
     """Chapter 4 of the pointing stage has a rule of its own: its keys re-run it, the scorecard
     (its scored values) and the report, not the chapter."""
     planned = _planned_after_scaling(built, "pointing", key)
-    assert planned == {"pointing_control", "scorecard", "provenance", "report"}
+    assert planned == {"pointing_control", "provenance", "report"} | SCORECARD_RULES
 
 
 @pytest.mark.slow
@@ -187,7 +189,7 @@ def test_the_stability_appendices_rerun_for_their_keys_alone(built, key, expecte
     """The attitude-stability appendices have a rule of their own: their keys re-run it (and the
     scorecard, for its scored values), an orbit key does not."""
     planned = _planned_after_scaling(built, "pointing", key)
-    assert planned == expected | {"scorecard", "provenance", "report"}
+    assert planned == expected | {"provenance", "report"} | SCORECARD_RULES
 
 
 @pytest.mark.slow

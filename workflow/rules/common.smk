@@ -6,7 +6,8 @@ from importlib import metadata
 PIPELINE_SOURCES = sorted(
     str(p.relative_to(ROOT))
     for p in (LIBRARY_DIR / "pipeline").glob("*.py")
-    if p.name != "scheduling.py"  # used by the Snakefile itself, not by the jobs
+    # scheduling.py serves the Snakefile itself; scorecard_html.py only the scorecard page's rule
+    if p.name not in ("scheduling.py", "scorecard_html.py")
 )
 LSS_BASE_SOURCES = [
     "workflow/lss/__init__.py",

@@ -4,6 +4,7 @@
 # Small, and the report needs TeX Live: on a cluster they run where Snakemake runs.
 localrules:
     scorecard,
+    scorecard_page,
     provenance,
     report_format,
     report,
@@ -43,6 +44,29 @@ rule scorecard:
         ledgers=stage_score_parts("ledger"),
     script:
         "../scripts/scorecard.py"
+
+
+# The whole scorecard as a browsable page; off the report's path (it runs beside pdflatex).
+rule scorecard_page:
+    input:
+        csv=rules.scorecard.output.csv,
+        ledger=rules.scorecard.output.ledger,
+        template="paper/web/scorecard.html.j2",
+        lib=lib_sources("pipeline/scorecard_html.py"),
+    output:
+        html="results/report/scorecard.html",
+    log:
+        "results/logs/scorecard_page.log",
+    benchmark:
+        "results/benchmarks/scorecard_page.tsv"
+    conda:
+        "../envs/pipeline.yaml"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/scorecard_page.py"
 
 
 rule provenance:

@@ -43,10 +43,12 @@ def percent(value):
     return "--" if value != value else latex.number_tex(f"{100 * value:.3g}")
 
 
+# The PDF lists the rows that are not matches; every row is in scorecard.csv and the HTML page.
+not_matched = [row for row in card if row["status"] != "match"]
 atomic_write_text(
     sm.output.tex,
     latex.records_table_tex(
-        card,
+        not_matched,
         columns=[
             "id",
             "location",
@@ -91,7 +93,7 @@ atomic_write_text(
                 latex.fixed_column(1.3),
             ]
         ),
-        caption="Every value that the sources publish, against what this run computes.",
+        caption="The published values that this run does not reproduce to their printed digits or tolerance.",
         label="tab:scorecard",
         longtable=True,
         size=r"\scriptsize\setlength{\tabcolsep}{3pt}",
