@@ -4,6 +4,7 @@ import subprocess
 import sys
 import threading
 
+import pytest
 from snakemake.scheduling.job_scheduler import JobScheduler
 
 from pipeline import scheduling
@@ -139,3 +140,50 @@ def test_a_process_that_imported_pipeline_ends_with_its_objects_frozen(tmp_path)
     )
     subprocess.run([sys.executable, str(script)], check=True)
     assert int(out.read_text()) > 1000
+
+
+@pytest.mark.parametrize(
+    ("choice", "expected"),
+    [
+        (None, set(scheduling.PATCHES)),
+        ("all", set(scheduling.PATCHES)),
+        ("none", set()),
+        ("daemon-timer", {"daemon-timer"}),
+        (" params-without-pandas , daemon-timer ", {"params-without-pandas", "daemon-timer"}),
+    ],
+)
+def test_the_environment_chooses_the_fixes(monkeypatch, choice, expected):
+    if choice is None:
+        monkeypatch.delenv("LSS_SNAKEMAKE_PATCHES", raising=False)
+    else:
+        monkeypatch.setenv("LSS_SNAKEMAKE_PATCHES", choice)
+    assert {name for name in scheduling.PATCHES if scheduling.wanted(name)} == expected
+
+
+def test_an_unknown_fix_is_refused(monkeypatch):
+    monkeypatch.setenv("LSS_SNAKEMAKE_PATCHES", "daemon-timer,dameon-timer")
+    with pytest.raises(ValueError, match=r"unknown fixes \['dameon-timer'\]"):
+        scheduling.wanted("daemon-timer")
+    with pytest.raises(ValueError, match="unknown Snakemake fix"):
+        scheduling.wanted("no-such-fix")
+
+
+def test_a_fix_turned_off_leaves_snakemake_as_it_is(monkeypatch):
+    from snakemake.iocontainers import Snakemake
+    from snakemake.persistence import PersistenceBase
+
+    monkeypatch.setenv("LSS_SNAKEMAKE_PATCHES", "none")
+    before = (
+        JobScheduler.__dict__["_schedule_reevalutation"],
+        PersistenceBase.__dict__["_serialize_param"],
+        Snakemake.__dict__["_safely_store_params"],
+    )
+    assert scheduling.quiet_rate_limiter_timer() is False
+    assert scheduling.params_check_without_pandas() is False
+    assert scheduling.script_params_without_imports() is False
+    after = (
+        JobScheduler.__dict__["_schedule_reevalutation"],
+        PersistenceBase.__dict__["_serialize_param"],
+        Snakemake.__dict__["_safely_store_params"],
+    )
+    assert after == before

@@ -92,6 +92,18 @@ def test_builds_are_byte_identical_on_one_and_two_cores(built, tmp_path):
 
 
 @pytest.mark.slow
+def test_the_fixes_to_snakemake_change_no_artefact(built, tmp_path):
+    """Each fix to Snakemake's overheads (pipeline.scheduling) replaces a private method: a build
+    with every one of them off must give the same bytes."""
+    other = copy_project(tmp_path / "unpatched")
+    snakemake(other, env={"LSS_SNAKEMAKE_PATCHES": "none"})
+    first, second = artefact_hashes(built), artefact_hashes(other)
+    assert first.keys() == second.keys()
+    differing = sorted(k for k in first if first[k] != second[k])
+    assert not differing, f"artefacts differ without the Snakemake fixes: {differing}"
+
+
+@pytest.mark.slow
 def test_two_clean_clones_build_byte_identical_artefacts(tmp_path):
     """As CI builds: fresh clones of the committed tree, one built on two cores, one on one. The
     commit is stamped into the report, so both must come from git (copies would say 'unknown')."""

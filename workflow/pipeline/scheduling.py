@@ -1,9 +1,38 @@
-"""Fixes to Snakemake's own overheads, applied from the Snakefile (Snakemake 9.27)."""
+"""Fixes to Snakemake's own overheads, applied from the Snakefile (Snakemake 9.27).
+
+Each replaces a private Snakemake method, so each must leave the build's artefacts as they are
+without it (a slow test builds with every fix off and compares the bytes) and must still save
+what its docstring says (``bench/patches.py`` measures each one off; ``docs/speed.md``).
+``LSS_SNAKEMAKE_PATCHES`` chooses them: unset or ``all`` applies every one, ``none`` none, or a
+comma-separated list of the names in :data:`PATCHES`.
+"""
 
 from __future__ import annotations
 
+import os
 import sys
 import threading
+
+PATCHES = ("daemon-timer", "params-without-pandas", "script-params-without-imports")
+
+
+def wanted(name: str) -> bool:
+    """Whether ``LSS_SNAKEMAKE_PATCHES`` asks for the fix ``name`` (one of :data:`PATCHES`)."""
+    if name not in PATCHES:
+        raise ValueError(f"unknown Snakemake fix {name!r}; known: {', '.join(PATCHES)}")
+    choice = os.environ.get("LSS_SNAKEMAKE_PATCHES", "all").strip()
+    if choice == "all":
+        return True
+    if choice == "none":
+        return False
+    names = {part.strip() for part in choice.split(",") if part.strip()}
+    unknown = sorted(names - set(PATCHES))
+    if unknown:
+        raise ValueError(
+            f"LSS_SNAKEMAKE_PATCHES names unknown fixes {unknown}; "
+            f"use all, none or a list of {', '.join(PATCHES)}"
+        )
+    return name in names
 
 
 def _daemon_reevaluation(scheduler, delay: float) -> None:
@@ -23,6 +52,8 @@ def quiet_rate_limiter_timer() -> bool:
     and a stat of every input, in a 75 s build). A daemon timer keeps the default timespan and
     lets the process exit as soon as the work is done.
     """
+    if not wanted("daemon-timer"):
+        return False
     try:
         from snakemake.scheduling.job_scheduler import JobScheduler
     except ImportError:
@@ -48,6 +79,8 @@ def params_check_without_pandas() -> bool:
     installed, so as to hash DataFrames. The Snakefile never loads pandas: when it is not loaded
     no parameter can be a DataFrame, and the built-in serialiser gives the same records.
     """
+    if not wanted("params-without-pandas"):
+        return False
     try:
         from snakemake.persistence import PersistenceBase
     except ImportError:
@@ -88,6 +121,8 @@ def script_params_without_imports() -> bool:
     DataFrame among the params. When neither is loaded no parameter can be one; arrays are
     converted as Snakemake does (numpy is loaded: Snakemake's config reader imports it).
     """
+    if not wanted("script-params-without-imports"):
+        return False
     try:
         from snakemake.iocontainers import Params, Snakemake
     except ImportError:
