@@ -162,7 +162,50 @@ def test_clamped_worst_step_is_the_full_width_not_eq_a15(delta):
     factor = worst.error * (1 + delta) / delta / imp.uniform_deflection(CL, 1.0)
     assert worst.alpha == pytest.approx(1.0)
     assert factor == pytest.approx(1.0, rel=1e-12)
-    assert not rounds_to(factor, "imperfection_a15_factor")  # the ledger explains why
+    assert not rounds_to(factor, "imperfection_a15_factor")  # the ledger keeps the gap
+
+
+@pytest.mark.parametrize("delta", [0.01, 0.1, 0.5, 3.0])
+def test_a12f_condition_numeric_solve_equals_its_symbolic_closed_form(delta):
+    # The numeric step solver with Eq A.12f's B1 = B2 gives the symbolic solve's quartics.
+    consts = sym.step_constants(CL, "a12f")
+    for alpha in (0.2, 0.4, 0.9):
+        sol = imp.solve_step(CL, delta, alpha, "a12f")
+        at = {sym.ALPHA: alpha, sym.DELTA: delta}
+        for poly, idx, e in ((sol.outer, "1", 1.0), (sol.inner, "2", 1.0 + delta)):
+            want = [
+                float(consts["D" + idx].subs(at)),
+                float(consts["C" + idx].subs(at)),
+                float(consts["B" + idx].subs(at)) / 2,
+                float(consts["A" + idx].subs(at)) / 6,
+                1 / (24 * e),
+            ]
+            assert np.allclose(poly.coef, want, rtol=1e-12, atol=1e-15)
+        # B1 = B2 holds, and w'' (hence the moment) jumps at the step: the slip of Eq A.12f
+        assert sol.outer.deriv(2)(0.0) == pytest.approx(sol.inner.deriv(2)(0.0), abs=1e-14)
+        assert abs(sol.interface_jumps()["moment"]) > 1e-6
+
+
+@pytest.mark.parametrize("delta", [0.01, 0.1, 1.0])
+def test_a12f_worst_step_reproduces_eq_a15_and_its_exact_optimum(delta):
+    # Symbolically the normalised centre error under B1 = B2 is alpha (8 - 18 alpha + 16 alpha^2
+    # - 5 alpha^3), stationary at alpha = 2/5 with 152/125: the numeric search must find it.
+    centre = sym.normalized_centre_error(CL, "a12f")
+    assert (
+        sp.expand(centre - sym.ALPHA * (8 - 18 * sym.ALPHA + 16 * sym.ALPHA**2 - 5 * sym.ALPHA**3))
+        == 0
+    )
+    assert centre.subs(sym.ALPHA, sp.Rational(2, 5)) == sp.Rational(152, 125)
+    worst = imp.worst_step(CL, delta, "a12f", alpha_grid_points=101)
+    factor = worst.error * (1 + delta) / delta / imp.uniform_deflection(CL, 1.0)
+    # At a smooth maximum f(alpha) - f* ~ -c (alpha - 0.4)^2 is lost in round-off once
+    # |alpha - 0.4| < sqrt(machine eps) ~ 1.5e-8: the location is fixed only to about that.
+    assert worst.alpha == pytest.approx(0.4, abs=1e-7)
+    assert factor == pytest.approx(152 / 125, rel=1e-12)
+    assert worst.x_over_l == pytest.approx(1.0)
+    assert rounds_to(factor, "imperfection_a15_factor")
+    assert rounds_to(worst.alpha, "imperfection_a15_alpha")
+    assert rounds_to(worst.x_over_l, "imperfection_a15_x")
 
 
 def test_printed_eq_a14b_is_where_152_over_125_comes_from():
@@ -340,3 +383,30 @@ def test_worst_distribution_clamped_beats_the_step_and_random_shapes():
         beam = imp.solve_flexibility(stiffness, CL, 1.0, 1.0, breakpoints_m=list(cuts))
         error = w0 - float(beam.deflection_m(np.array([1.0]))[0])
         assert abs(error) <= worst.error * (1 + 1e-12)
+
+
+@pytest.mark.parametrize("sense", ["max", "min"])
+def test_signed_sine_extremes_agree_with_a_dense_grid(sense):
+    x = np.linspace(0.0, 1.0, 4001)
+    eps = imp.sine_first_order_error(CL, 3, x)
+    peak = imp.sine_error_maximum(CL, None, 3, sense=sense)
+    i = np.argmax(eps) if sense == "max" else np.argmin(eps)
+    assert peak.x_over_l == pytest.approx(x[i], abs=5e-4)
+    assert peak.error == pytest.approx(eps[i], rel=1e-6)
+    with pytest.raises(ValueError):
+        imp.sine_error_maximum(CL, None, 3, sense="median")
+
+
+def test_no_reading_of_the_sine_error_peaks_at_x_equal_l_for_every_n():
+    # Figures A-7 to A-10: "the maximum displacement error always occurs at x = L". Each reading
+    # of the maximum puts some n's peak elsewhere (the ledger's claim); n = 1 is at x = L for
+    # |eps| of either solution, and the exact solution at delta = 0.1 moves n = 3's peak to L.
+    at_l = {}
+    for n in (1, 3, 5, 7):
+        for reading, peak in imp.sine_peak_search(CL, 0.1, n).items():
+            at_l.setdefault(reading, set())
+            if abs(peak.x_over_l - 1.0) < 5e-3:
+                at_l[reading].add(n)
+    assert set(at_l) == {"first_order_abs", "first_order_max", "first_order_min", "exact_abs"}
+    assert all(ns != {1, 3, 5, 7} for ns in at_l.values())
+    assert at_l["first_order_abs"] == {1, 5} and at_l["exact_abs"] == {1, 3, 5}

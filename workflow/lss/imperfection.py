@@ -21,7 +21,10 @@ Two solvers, independent of each other:
 At the step, beam theory makes w, w', the moment EI*w'' and the shear (EI*w'')' continuous
 (``continuity="beam"``). The thesis (Eqs 2.3a-d, A.6e-f, A.12e-f) makes w, w', w'' and w'''
 continuous instead (``continuity="thesis"``); both are offered so that the difference can be
-measured.
+measured. The clamped solution that the thesis prints (Eqs A.12-A.14) follows from Eq A.12f's
+B1 = B2 (equal coefficients of x^2/2 in the two quartics) in place of w'' continuity, with w'''
+continuity kept (``continuity="a12f"``): it reproduces the printed constants and the printed
+worst case of Eq A.15, so that the slip can be measured against the exact solution.
 
 Results are in units of Q0*L**4/(E0*I0) (L the half-length) unless a function says otherwise.
 """
@@ -40,7 +43,7 @@ from scipy.optimize import minimize_scalar
 from lss.errors import SolverError
 
 SUPPORTS = ("simply_supported", "clamped")
-CONTINUITIES = ("beam", "thesis")
+CONTINUITIES = ("beam", "thesis", "a12f")
 SHAPES = ("step", "sine")
 
 
@@ -178,6 +181,11 @@ def _step_polynomials(
     if continuity == "beam":
         condition([(0, 2, xs, stiffness[0]), (1, 2, xs, -stiffness[1])])
         condition([(0, 3, xs, stiffness[0]), (1, 3, xs, -stiffness[1])])
+    elif continuity == "a12f":
+        # B1 = B2: at x = 0 the second derivative of (x^3/6, x^2/2, x, 1) is (0, 1, 0, 0), so
+        # order 2 at x = 0 picks out b alone; the load term x^2/(2 e) vanishes there.
+        condition([(0, 2, 0.0), (1, 2, 0.0, -1.0)])
+        condition([(0, 3, xs), (1, 3, xs, -1.0)])
     else:
         condition([(0, 2, xs), (1, 2, xs, -1.0)])
         condition([(0, 3, xs), (1, 3, xs, -1.0)])
@@ -436,11 +444,25 @@ def _uniform_moment(support: str) -> Callable[[np.ndarray], np.ndarray]:
     return lambda x: x**2 / 2 - x + clamp
 
 
+# How an extreme of eps is scored: |eps|, the signed eps, or -eps.
+SENSES = {"abs": np.abs, "max": lambda v: np.asarray(v), "min": lambda v: -np.asarray(v)}
+
+
 def sine_error_maximum(
-    support: str, delta: float | None, half_waves: int, grid_points: int = 201
+    support: str,
+    delta: float | None,
+    half_waves: int,
+    grid_points: int = 201,
+    sense: str = "abs",
 ) -> ErrorMaximum:
     """Largest |eps| over the half-beam for the sinusoid; ``delta=None`` gives the first-order
-    coefficient (eps per unit delta). Grid search refined by a bounded scalar search."""
+    coefficient (eps per unit delta). Grid search refined by a bounded scalar search.
+
+    ``sense="abs"`` maximises |eps|; ``"max"`` the signed eps and ``"min"`` -eps (the extreme
+    of either sign, for reading a plot of the signed error)."""
+    if sense not in SENSES:
+        raise ValueError(f"sense must be one of {tuple(SENSES)}, got {sense!r}")
+    score = SENSES[sense]
 
     def profile(x):
         if delta is None:
@@ -449,19 +471,36 @@ def sine_error_maximum(
 
     grid = np.linspace(0.0, 1.0, grid_points)
     values = profile(grid)
-    i = int(np.argmax(np.abs(values)))
+    i = int(np.argmax(score(values)))
     x_best, eps_best = float(grid[i]), float(values[i])
     if 0 < i < grid_points - 1:
         found = minimize_scalar(
-            lambda x: -abs(float(profile(np.array([x]))[0])),
+            lambda x: -float(score(profile(np.array([x])))[0]),
             bounds=(grid[i - 1], grid[i + 1]),
             method="bounded",
             options={"xatol": 1e-10},
         )
-        if found.success and -found.fun > abs(eps_best):
+        if found.success and -found.fun > float(score(np.array([eps_best]))[0]):
             x_best = float(found.x)
             eps_best = float(profile(np.array([x_best]))[0])
     return ErrorMaximum(x_best, eps_best)
+
+
+def sine_peak_search(
+    support: str, delta: float, half_waves: int, grid_points: int = 201
+) -> dict[str, ErrorMaximum]:
+    """Where the sinusoid's error peaks, under each reading of "the maximum displacement error".
+
+    Keys: ``first_order_abs`` (largest |eps| of the first-order term, the thesis's method),
+    ``first_order_max`` and ``first_order_min`` (the extremes of the signed first-order error),
+    ``exact_abs`` (largest |eps| of the exact solution at ``delta``).
+    """
+    out = {
+        f"first_order_{sense}": sine_error_maximum(support, None, half_waves, grid_points, sense)
+        for sense in SENSES
+    }
+    out["exact_abs"] = sine_error_maximum(support, delta, half_waves, grid_points)
+    return out
 
 
 # --------------------------------------------------------------------------------------------

@@ -15,6 +15,19 @@ from pipeline import figures, io, latex, scoring
 
 SS, CL = "simply_supported", "clamped"
 LABEL = {SS: "simply supported", CL: "clamped"}
+# The two mechanically posed sets of step conditions compared for both supports; the thesis's
+# printed clamped condition (Eq A.12f, continuity "a12f") is solved for the clamped beam alone.
+COMPARED = ("beam", "thesis")
+# Readings of "the maximum displacement error" searched for the sinusoid's peak (Figs A-7 to
+# A-10), keys of lss.imperfection.sine_peak_search; eps = w0 - w, so the thesis's Eq A.21 sign
+# (eps = delta w1 = w - w0) has its signed maximum where eps has its minimum.
+PEAK_READINGS = {
+    "first_order_abs": "largest |eps|, first order (the thesis's method)",
+    "first_order_min": "largest signed delta w1 = w - w0 (Eq A.21's sign), first order",
+    "first_order_max": "largest signed w0 - w, first order",
+    "exact_abs": "largest |eps| of the exact solution",
+}
+AT_CENTRE = 5e-3  # |x/L - 1| below which a peak rounds to the printed x/L = 1.00
 
 
 def step_normalised(support, delta, alpha, continuity, x):
@@ -38,9 +51,15 @@ def main(published_path, out, cfg):
     ratio = delta / (1 + delta)
 
     # --- step: worst case over alpha, both supports and both sets of continuity conditions
-    worst = {
-        (s, c): imp.worst_step(s, delta, c, grid) for s in imp.SUPPORTS for c in imp.CONTINUITIES
-    }
+    worst = {(s, c): imp.worst_step(s, delta, c, grid) for s in imp.SUPPORTS for c in COMPARED}
+    # Eq A.15 the thesis's way: the clamped step solved with Eq A.12f's B1 = B2, worst over alpha
+    worst[(CL, "a12f")] = imp.worst_step(CL, delta, "a12f", grid)
+    a12f_centre = sym.normalized_centre_error(CL, "a12f")
+    a12f_crit = [
+        r for r in sp.solve(sp.diff(a12f_centre, sym.ALPHA), sym.ALPHA) if r.is_real and 0 < r < 1
+    ]
+    a12f_alpha_exact = max(a12f_crit, key=lambda r: a12f_centre.subs(sym.ALPHA, r))
+    a12f_peak_exact = a12f_centre.subs(sym.ALPHA, a12f_alpha_exact)
     w0_centre = {s: float(imp.uniform_deflection(s, 1.0)) for s in imp.SUPPORTS}
 
     # printed Eq A.14b at x = L, maximised over alpha: where the thesis's 152/125 comes from
@@ -68,11 +87,15 @@ def main(published_path, out, cfg):
     sweep_alpha = np.linspace(0.0, 1.0, 41)
     sweep = {"alpha": sweep_alpha}
     for s in imp.SUPPORTS:
-        for c in imp.CONTINUITIES:
+        for c in COMPARED:
             sweep[f"{s}_{c}"] = [
                 imp.max_error_coefficient(s, delta, a, continuity=c) / (w0_centre[s] * ratio)
                 for a in sweep_alpha
             ]
+    sweep[f"{CL}_a12f"] = [
+        imp.max_error_coefficient(CL, delta, a, continuity="a12f") / (w0_centre[CL] * ratio)
+        for a in sweep_alpha
+    ]
     f_printed = sp.lambdify(sym.ALPHA, printed_centre, "numpy")
     sweep["clamped_printed_A14b"] = f_printed(sweep_alpha) + 0 * sweep_alpha
     sweep = pd.DataFrame(sweep)
@@ -90,7 +113,7 @@ def main(published_path, out, cfg):
     for a in alphas:
         row = {"alpha": a}
         for s in imp.SUPPORTS:
-            for c in imp.CONTINUITIES:
+            for c in COMPARED:
                 peak = imp.step_error_maximum(imp.solve_step(s, delta, a, c))
                 row[f"{s}_{c}"] = peak.magnitude / (w0_centre[s] * ratio)
                 row[f"{s}_{c}_x"] = peak.x_over_l
@@ -148,6 +171,8 @@ def main(published_path, out, cfg):
         exact = imp.sine_error_maximum(CL, delta, n, int(cfg["profile_points"]))
         symbolic_centre = -float(sym.sine_first_order_deflection().subs({sym.N: n, sym.X: 1}))
         printed_centre_n = -float(sym.printed_sine_first_order().subs({sym.N: n, sym.X: 1}))
+        # where the peak lies under each reading of "the maximum displacement error"
+        peaks = imp.sine_peak_search(CL, delta, n, int(cfg["profile_points"]))
         sine_rows.append(
             {
                 "n": n,
@@ -159,6 +184,7 @@ def main(published_path, out, cfg):
                 "exact_max_per_delta": exact.magnitude / delta,
                 "exact_x": exact.x_over_l,
                 "exact_over_first": exact.magnitude / delta / first.magnitude,
+                **{f"x_{reading}": peaks[reading].x_over_l for reading in PEAK_READINGS},
             }
         )
     sine = pd.DataFrame(sine_rows)
@@ -381,9 +407,15 @@ def main(published_path, out, cfg):
     # --- scorecard rows
     ss_beam, cl_beam = worst[(SS, "beam")], worst[(CL, "beam")]
     cl_thesis = worst[(CL, "thesis")]
+    cl_a12f = worst[(CL, "a12f")]
     by_n = {int(r["n"]): r for r in sine_rows}
     largest_n = int(sine.loc[sine["first_order_max"].idxmax(), "n"])
     x_at = {n: by_n[n]["first_order_x"] for n in waves}
+    centre_by_reading = {
+        reading: [n for n in waves if abs(by_n[n][f"x_{reading}"] - 1.0) <= AT_CENTRE]
+        for reading in PEAK_READINGS
+    }
+    any_reading = any(set(ns) == set(waves) for ns in centre_by_reading.values())
     ss_poly, cl_poly = imp.uniform_coefficients(SS), imp.uniform_coefficients(CL)
     uniform_rows = [
         ("imperfection_a03c_A", 6 * ss_poly[3], "A = 6 x (coefficient of x^3)"),
@@ -432,18 +464,23 @@ def main(published_path, out, cfg):
         },
         {
             "id": "imperfection_a15_factor",
-            "reproduced": cl_beam.error / ratio / w0_centre[CL],
+            "reproduced": cl_a12f.error / ratio / w0_centre[CL],
             "ledger": "imperfection-a15-clamped-step",
-            "note": "worst step over alpha, beam theory; Eqs 2.3 give "
-            f"{cl_thesis.error / ratio / w0_centre[CL]:.6g}",
+            "note": "worst step over alpha solved with Eq A.12f's B1 = B2 (the thesis's "
+            f"procedure); beam theory gives {cl_beam.error / ratio / w0_centre[CL]:.6g}",
         },
         {
             "id": "imperfection_a15_alpha",
-            "reproduced": cl_beam.alpha,
+            "reproduced": cl_a12f.alpha,
             "ledger": "imperfection-a15-clamped-step",
-            "note": f"beam theory; Eqs 2.3 give {cl_thesis.alpha:.6g}",
+            "note": "worst step over alpha with Eq A.12f's B1 = B2; beam theory gives "
+            f"{cl_beam.alpha:.6g}",
         },
-        {"id": "imperfection_a15_x", "reproduced": cl_beam.x_over_l, "note": "beam theory"},
+        {
+            "id": "imperfection_a15_x",
+            "reproduced": cl_a12f.x_over_l,
+            "note": f"with Eq A.12f's B1 = B2; beam theory gives {cl_beam.x_over_l:.6g}",
+        },
         {
             "id": "imperfection_a22_coefficient",
             "reproduced": float(n1["first_order_max"]),
@@ -463,7 +500,9 @@ def main(published_path, out, cfg):
     ]
     for n in waves:
         if n in x_at:
-            ledger = "imperfection-sine-peak-location" if abs(x_at[n] - 1.0) > 5e-3 else ""
+            # named only if no reading of the error puts every peak at x = L as the text says
+            off_centre = abs(x_at[n] - 1.0) > AT_CENTRE
+            ledger = "imperfection-sine-peak-location" if off_centre and not any_reading else ""
             reproduced.append(
                 {
                     "id": f"imperfection_a22_x_n{n}",
@@ -485,10 +524,10 @@ def main(published_path, out, cfg):
     def norm_max(s, c, a):
         return imp.max_error_coefficient(s, delta, a, continuity=c) / (w0_centre[s] * ratio)
 
-    show = {f"{s}_{c}": norm_max(s, c, a_show) for s in imp.SUPPORTS for c in imp.CONTINUITIES}
+    show = {f"{s}_{c}": norm_max(s, c, a_show) for s in imp.SUPPORTS for c in COMPARED}
     clamped_local_peak = norm_max(CL, "beam", 0.5)
     j_ss, j_cl = jumps[(SS, a_show)], jumps[(CL, a_show)]
-    inner_x = [n for n in waves if abs(x_at[n] - 1.0) > 5e-3]
+    inner_x = [n for n in waves if abs(x_at[n] - 1.0) > AT_CENTRE]
     ss_w, ss_t = worst[(SS, "beam")], worst[(SS, "thesis")]
     cl_w, cl_t = worst[(CL, "beam")], worst[(CL, "thesis")]
     centre_n = [n for n in waves if n not in inner_x]
@@ -531,7 +570,14 @@ def main(published_path, out, cfg):
             "Constants of Eqs A.12 that differ from the solve under Eqs 2.3 (units Q0 L^k/(E0 I0)):",
             constants_text(cl_bad) + ".",
             "Solving with B1 = B2 (Eq A.12f) in place of w'' continuity reproduces all eight",
-            f"printed constants of Eqs A.12: {a12f_reproduces_print}.",
+            f"printed constants of Eqs A.12: {a12f_reproduces_print}. With that condition the",
+            f"normalised centre error is {sp.sstr(a12f_centre)}, largest at alpha =",
+            f"{sp.sstr(a12f_alpha_exact)} with {sp.sstr(a12f_peak_exact)} (symbolic); the",
+            f"numerical worst-step search gives alpha = {cl_a12f.alpha:.10g} and",
+            f"{cl_a12f.error / ratio / w0_centre[CL]:.10g} at x/L = {cl_a12f.x_over_l:.6g};",
+            "it leaves a moment jump of",
+            f"{imp.solve_step(CL, delta, cl_a12f.alpha, 'a12f').interface_jumps()['moment']:.5g}",
+            "Q0 L^2 at the step.",
             f"Exact worst step, clamped, delta = {delta:g}: alpha = {cl_w.alpha:g},",
             f"x/L = {cl_w.x_over_l:g}, max eps / (w0(L) delta/(1+delta)) =",
             f"{cl_w.error / ratio / w0_centre[CL]:.9f} (beam theory) and",
@@ -570,17 +616,18 @@ def main(published_path, out, cfg):
             "source_says": "The error of the clamped step beam is largest for alpha = "
             f"{printed['imperfection_a15_alpha']}, max eps = {printed['imperfection_a15_factor']} "
             "(152/125) delta/(1+delta) w0(L).",
-            "finding": "Neither set of continuity conditions gives this: solved exactly, the "
-            f"largest error of the clamped beam is at alpha = {cl_w.alpha:g} and equals "
-            f"{cl_w.error / ratio / w0_centre[CL]:.6g} delta/(1+delta) w0(L). The printed "
-            "Eqs A.12/A.14 do not satisfy the thesis's own conditions: A.12f sets B1 = B2, "
-            "which drops the jump of the x^2/(2 EI) + A x terms of w'' at the step, and "
-            f"{', '.join(cl_bad)} follow from it wrong (w'' then jumps at the step; with "
-            "B1 = B2 in place of w'' continuity the solve gives exactly the printed constants); "
-            "maximising the printed A.14b at x = L over alpha gives "
-            f"alpha = {printed_alpha:.6g} and {printed_peak:.6g}, the printed numbers. Eq A.15 "
-            f"overstates the clamped sensitivity by {100 * (printed_peak - 1):.3g} % "
-            "(conservative for sizing).",
+            "finding": "Eq A.15 is the worst step of the clamped beam solved with the printed "
+            "Eq A.12f, B1 = B2, in place of w'' continuity: so solved (numerically, worst "
+            f"over alpha and x) the largest error is at alpha = {cl_a12f.alpha:.6g}, "
+            f"x/L = {cl_a12f.x_over_l:.6g} and equals "
+            f"{cl_a12f.error / ratio / w0_centre[CL]:.6g} delta/(1+delta) w0(L), the printed "
+            "numbers. B1 = B2 drops the jump of the x^2/(2 EI) + A x terms of w'' at the step, "
+            f"and {', '.join(cl_bad)} follow from it wrong (w'' then jumps at the step). Solved "
+            "exactly (beam theory, or the thesis's Eqs 2.3), the largest error of the clamped "
+            f"beam is at alpha = {cl_w.alpha:g} and equals "
+            f"{cl_w.error / ratio / w0_centre[CL]:.6g} delta/(1+delta) w0(L): Eq A.15 "
+            "overstates the clamped sensitivity by "
+            f"{100 * (cl_a12f.error / cl_w.error - 1):.3g} % (conservative for sizing).",
             "evidence": a15_evidence,
         },
         {
@@ -622,14 +669,31 @@ def main(published_path, out, cfg):
             "displacement error always occurs at x = L; it is greatest for n = 1.",
             "finding": f"The peak is at x = L for n = {centre_n}, but inside the half-span for "
             f"n = {inner_x}; the centre error has the opposite sign for n = {opposite_n}. The "
-            f"largest error is for n = {largest_n}, so Eq A.22 stands.",
+            f"largest error is for n = {largest_n}, so Eq A.22 stands. "
+            + (
+                "One of the readings searched puts every peak at x = L"
+                if any_reading
+                else "None of the readings searched (below) puts the peak at x = L for every n"
+            )
+            + "; the printed Eq A.20 "
+            "is the first-order solution itself (equal to it symbolically), so it peaks where "
+            "the first-order solve does.",
             "evidence": "; ".join(
                 f"n = {r['n']}: max |eps|/delta = {r['first_order_max']:.5f} at x/L = "
                 f"{r['first_order_x']:.4f}, eps(L)/delta = {r['first_order_centre']:.5f} "
                 f"(symbolic {r['symbolic_centre']:.5f}, printed Eq A.20 "
                 f"{r['printed_A20_centre']:.5f})"
                 for r in sine_rows
-            ),
+            )
+            + ". Peak x/L by reading (exact at delta = "
+            + f"{delta:g}): "
+            + "; ".join(
+                f"{label}: "
+                + ", ".join(f"n = {r['n']} {r[f'x_{reading}']:.4f}" for r in sine_rows)
+                + f" (at x = L for n = {centre_by_reading[reading]})"
+                for reading, label in PEAK_READINGS.items()
+            )
+            + ".",
         },
         {
             "id": "imperfection-sine-first-order",
@@ -709,6 +773,9 @@ def main(published_path, out, cfg):
         "ClCoefficient": num(cl_beam.error, 5),
         "ClThesisWorstFactorWzero": num(cl_thesis.error / ratio / w0_centre[CL], 6),
         "ClThesisWorstAlpha": num(cl_thesis.alpha, 3),
+        "ClAtwelvefAlpha": num(cl_a12f.alpha, 4),
+        "ClAtwelvefX": num(cl_a12f.x_over_l, 4),
+        "ClAtwelvefFactor": num(cl_a12f.error / ratio / w0_centre[CL], 5),
         "PrintedPeakAlpha": num(printed_alpha, 4),
         "PrintedPeakFactor": num(printed_peak, 5),
         "PrintedOverstatePct": num(100 * (printed_peak - 1), 3),
