@@ -189,3 +189,37 @@ def test_mass_budget_adds_up():
     assert sum(ln.mass_kg for ln in lines) == pytest.approx(
         3 * 100 * 1.15 + 3 * 820 + 9 * 146.6 + 6 * 207.8 + 6
     )
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    bays=st.floats(min_value=50.0, max_value=3000.0),
+    phi=st.floats(min_value=10.0, max_value=70.0),
+)
+def test_mass_rolled_up_from_a_designs_radii_is_the_designs_mass(bays, phi):
+    # Eq 4.6 gives m_d from the diagonal load, Eq 4.7 r_d from m_d: rolling the mass up again
+    # from the radii (m = rho pi r^2 l for each rod) must return Eq 4.8's mass.
+    d = truss.design(DIAGONAL, bays, phi)
+    m = truss.rolled_up_mass(
+        DIAGONAL.length_m,
+        bays,
+        phi,
+        d.longeron_radius_m,
+        d.diagonal_radius_m,
+        DIAGONAL.density_kg_per_m3,
+        DIAGONAL.joint_mass_fraction,
+    )
+    assert m == pytest.approx(d.mass_kg, rel=1e-12)
+
+
+def test_rolled_up_mass_grows_with_the_radii_and_refuses_bad_inputs():
+    args = (1118.0, 1050, 30.0)
+    masses = truss.rolled_up_mass(*args, np.array([2.9e-3, 3.0e-3]), 0.8e-3, RHO, JOINTS)
+    assert masses[1] > masses[0]
+    # uniform rods: three longerons of length l plus 6 b diagonals of l/(b sin phi)
+    one = truss.rolled_up_mass(*args, 1e-3, 1e-3, RHO, 0.0)
+    assert one == pytest.approx(RHO * math.pi * 1e-6 * (3 * 1118.0 + 6 * 1118.0 / 0.5))
+    with pytest.raises(DesignError):
+        truss.rolled_up_mass(*args, -1e-3, 1e-3, RHO, JOINTS)
+    with pytest.raises(DesignError):
+        truss.rolled_up_mass(1118.0, 1050, 90.0, 1e-3, 1e-3, RHO, JOINTS)

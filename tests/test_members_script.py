@@ -116,6 +116,7 @@ def run(tmp_path, cfg=None, with_alternative=False, stick=None, loads=None, draw
             loads=tmp_path / "loads.json",
             stick=tmp_path / "stick.json",
             published=ROOT / "workflow/resources/published/members.csv",
+            published_loads=ROOT / "workflow/resources/published/loads.csv",
         ),
         output=SimpleNamespace(**{k: tmp_path / "out" / v for k, v in OUTPUTS.items()}),
         params=SimpleNamespace(cfg=cfg or config["members"]),
@@ -148,9 +149,42 @@ def test_every_published_value_is_reproduced_or_explained(outputs):
         "members",
     )
     assert (card.status != "mismatch").all(), card[card.status == "mismatch"]
-    # Only the diagonal member's design is explained rather than matched.
+    # Only the diagonal member's radii and load are explained rather than matched: its mass is
+    # the roll-up of the printed radii, the cross member follows its printed load.
     explained = set(card.loc[card.status == "explained", "id"])
-    assert explained <= {"s443_rl_diagonal", "s443_rd_diagonal", "s443_mass_diagonal"}
+    assert explained <= {"s443_rl_diagonal", "s443_rd_diagonal", "s443_load_diagonal"}
+    status = card.set_index("id").status
+    assert status["s443_mass_diagonal"] == "match"
+    for rid in ("s442_load_cross", "s442_rl_cross", "s442_rd_cross", "s442_mass_cross"):
+        assert status[rid] == "match"
+
+
+def test_diagonal_mass_is_the_roll_up_of_the_printed_radii(outputs):
+    rep = pd.read_csv(outputs / "reproduced.csv").set_index("id")
+    pub = published("members")
+    got = rep.loc["s443_mass_diagonal", "reproduced"]
+    from lss import members_truss as truss
+
+    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())["members"]
+    args = (
+        pub["s443_length_diagonal"]["value"],
+        pub["s443_bays_diagonal"]["value"],
+        pub["s443_phi_diagonal"]["value"],
+    )
+    rods = (config["truss_density_kg_per_m3"], config["joint_mass_fraction_1"])
+    radii = (pub["s443_rl_diagonal"]["value"] * 1e-3, pub["s443_rd_diagonal"]["value"] * 1e-3)
+    # reproduced.csv carries ten significant digits
+    assert got == pytest.approx(truss.rolled_up_mass(*args, *radii, *rods), rel=1e-9)
+    # The tolerance is what the radii's printed digits (half a unit of 0.001 mm) leave the mass.
+    lo = truss.rolled_up_mass(*args, *(r - 0.5e-6 for r in radii), *rods)
+    hi = truss.rolled_up_mass(*args, *(r + 0.5e-6 for r in radii), *rods)
+    half_width = max(hi - got, got - lo) / got
+    tol = pub["s443_mass_diagonal"]["tol"]
+    assert half_width <= tol < 1.01 * half_width
+    assert lo <= pub["s443_mass_diagonal"]["value"] <= hi
+    ledger = {e["id"]: e for e in json.loads((outputs / "ledger.json").read_text())}
+    assert rep.loc["s443_mass_diagonal", "ledger"] == "members-diagonal-mass-from-radii"
+    assert "209.49 kg" in ledger["members-diagonal-mass-from-radii"]["finding"]
 
 
 def test_members_json_follows_the_contract(outputs):
@@ -256,3 +290,25 @@ def test_ledger_is_named_only_where_its_evidence_holds(tmp_path):
         if e["id"] == "members-diagonal-inputs"
     )
     assert "attainable" in finding
+
+
+def test_design_loads_follow_the_thesis_procedure_where_its_printed_numbers_allow(outputs):
+    """3 x the printed sec. 4.3.2 compression (loads.csv) gives the printed cross load; for the
+    diagonal it gives 17.25 N, not the printed 17.26 N, which is 3 x an unprinted compression
+    that rounds to the printed 5.75 N: explained, with the band in the ledger."""
+    rep = pd.read_csv(outputs / "reproduced.csv", dtype={"ledger": str}, keep_default_na=False)
+    rep = rep.set_index("id")
+    loads_pub = published("loads")
+    assert rep.loc["s442_load_cross", "reproduced"] == pytest.approx(
+        3 * loads_pub["S432_cross"]["value"], rel=1e-12
+    )
+    assert rep.loc["s443_load_diagonal", "reproduced"] == pytest.approx(
+        3 * loads_pub["S432_diag"]["value"], rel=1e-12
+    )
+    assert rep.loc["s443_load_diagonal", "ledger"] == "members-design-loads"
+    finding = next(
+        e["finding"]
+        for e in json.loads((outputs / "ledger.json").read_text())
+        if e["id"] == "members-design-loads"
+    )
+    assert "between 5.7517 and 5.7550 N" in finding

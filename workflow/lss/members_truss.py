@@ -200,6 +200,40 @@ def design(spec: TrussColumnSpec, bays, phi_deg, reading: str = "derived"):
     )
 
 
+def rolled_up_mass(
+    length_m: float,
+    bays: float,
+    phi_deg: float,
+    longeron_radius_m,
+    diagonal_radius_m,
+    density_kg_per_m3: float,
+    joint_mass_fraction: float,
+):
+    """Column mass (Eq 4.8) rolled up from given rod radii: the mass a design's radii stand for.
+
+    Three longerons of length ``l`` (Eq 4.3, m_l = rho pi r_l^2 l) and 6 b diagonals of length
+    l_d = l / (b sin phi) (Eq 4.7 inverted, m_d = rho pi r_d^2 l_d), plus the joint fraction.
+    The radii may be arrays (e.g. the ends of their rounding intervals); the mass grows with
+    both, so the ends of the radii's intervals bound the mass.
+    """
+    if not (length_m > 0 and bays > 0 and density_kg_per_m3 > 0 and joint_mass_fraction >= 0):
+        raise DesignError(
+            "rolled-up column mass: need l > 0, b > 0, rho > 0 and a joint fraction >= 0, got "
+            f"l={length_m}, b={bays}, rho={density_kg_per_m3}, fraction={joint_mass_fraction}"
+        )
+    if not 0.0 < phi_deg < 90.0:
+        raise DesignError(f"rolled-up column mass: phi must lie in (0, 90) deg, got {phi_deg}")
+    r_l = np.asarray(longeron_radius_m, dtype=float)
+    r_d = np.asarray(diagonal_radius_m, dtype=float)
+    if np.any(r_l <= 0) or np.any(r_d <= 0):
+        raise DesignError("rolled-up column mass: rod radii must be positive")
+    l_d = length_m / (bays * math.sin(math.radians(phi_deg)))
+    m_l = density_kg_per_m3 * math.pi * r_l**2 * length_m
+    m_d = density_kg_per_m3 * math.pi * r_d**2 * l_d
+    mass = (1.0 + joint_mass_fraction) * (LONGERONS * m_l + DIAGONALS_PER_BAY * bays * m_d)
+    return float(mass) if np.ndim(mass) == 0 else mass
+
+
 def best_integer_bays(spec: TrussColumnSpec, phi_deg: float, bays_max: int) -> int:
     """The integer b in [1, bays_max] of least column mass (exhaustive: the curve is cheap)."""
     bays = np.arange(1, int(bays_max) + 1)

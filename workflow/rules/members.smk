@@ -7,6 +7,8 @@ rule members:
         loads="results/loads/design_loads.json",
         stick="results/sizing/stick_design.json",
         published="workflow/resources/published/members.csv",
+        # the printed sec. 4.3.2 compressions that sec. 4.4 multiplies by its load factor
+        published_loads="workflow/resources/published/loads.csv",
         lib=lib_sources("lss/members.py", "lss/members_truss.py"),
     output:
         members="results/members/members.json",

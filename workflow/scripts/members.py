@@ -31,6 +31,21 @@ def load_sets(loads: dict) -> dict[str, dict[str, float]]:
     return sets
 
 
+def thesis_factor(loads: dict) -> float:
+    """The load factor of the loads stage's "thesis" convention (3 in sec. 4.4)."""
+    if "variants" in loads and "thesis" in loads["variants"]:
+        return float(loads["variants"]["thesis"]["factor"])
+    if str(loads["convention"]) == "thesis":
+        return float(loads["factor"])
+    raise DesignError("design_loads.json carries no 'thesis' convention and so no thesis factor")
+
+
+def half_unit(printed: str) -> float:
+    """Half a unit of the printed number's last digit: how far rounding may have moved it."""
+    exponent = scoring.printed_decimal(printed).as_tuple().exponent
+    return 0.5 * 10.0**exponent
+
+
 def spec_for(cfg, load_n, length_m, imperfection_ratio=None):
     return truss.TrussColumnSpec(
         load_n=load_n,
@@ -163,6 +178,9 @@ def main(sm):
     loads = io.read_json(sm.input.loads)
     stick = io.read_json(sm.input.stick)
     published = scoring.read_published(sm.input.published).set_index("id")["published"]
+    # The thesis's printed worst compressions of sec. 4.3.2, which sec. 4.4 multiplies by its
+    # load factor (seed 000: P = 3*(4.44 N), 3*(5.75 N)); transcribed in the loads stage's file.
+    published_loads = scoring.read_published(sm.input.published_loads).set_index("id")["published"]
     out = sm.output
 
     def pub(i):
@@ -690,46 +708,133 @@ def main(sm):
 
     run_values = {k: design_values(chosen[k]) for k in TYPES}
     thesis_values = {k: design_values(at_thesis[k]) for k in TYPES}
-    loads_differ = {k: not printed_ok(k, "load", specs[k].load_n) for k in TYPES}
-    if any(loads_differ.values()):
-        ledger.append(
-            {
-                "id": "members-design-loads",
-                "topic": "design loads of the truss columns (sec. 4.4.2, 4.4.3)",
-                "source_says": (
-                    f"P = {said('s442_load_cross')} N for the cross member and "
-                    f"{said('s443_load_diagonal')} N for the diagonal member (3 times the "
-                    "printed worst-case compression)"
-                ),
-                "finding": (
-                    f"The loads stage (convention {in_force}) hands on "
-                    f"{specs['cross'].load_n:.4f} N and {specs['diagonal'].load_n:.4f} N, not the "
-                    "printed loads (why is the loads stage's finding). The member designs "
-                    "follow the loads in force; at the thesis's printed loads the cross member "
-                    "reproduces "
-                    f"{sum(printed_ok('cross', q, v) for q, v in thesis_values['cross'].items())}"
-                    " of its 4 printed design values, at the loads in force "
-                    f"{sum(printed_ok('cross', q, v) for q, v in run_values['cross'].items())}."
-                ),
-                "evidence": "; ".join(
-                    f"{k}: P = {specs[k].load_n:.4f} N gives r_l = "
-                    f"{run_values[k]['rl']:.4f} mm, r_d = {run_values[k]['rd']:.4f} mm, m = "
-                    f"{run_values[k]['mass']:.3f} kg; P = {thesis_specs[k].load_n:.4g} N gives "
-                    f"r_l = {thesis_values[k]['rl']:.4f} mm, r_d = {thesis_values[k]['rd']:.4f} "
-                    f"mm, m = {thesis_values[k]['mass']:.3f} kg"
-                    for k in TYPES
-                ),
-            }
+    # The thesis's procedure for its design loads: factor x the printed sec. 4.3.2 compression.
+    factor = thesis_factor(loads)
+    compression_id = {"cross": "S432_cross", "diagonal": "S432_diag"}
+    compression = {k: published_loads[compression_id[k]] for k in TYPES}
+    procedure_load = {k: factor * float(scoring.printed_decimal(compression[k])) for k in TYPES}
+    procedure_ok = {k: printed_ok(k, "load", procedure_load[k]) for k in TYPES}
+    verdict = {k: "the printed load" if procedure_ok[k] else "not the printed load" for k in TYPES}
+    # What unrounded compression the printed load stands for (its half-unit band over factor).
+    printed_load = {k: pub(f"{sec_of[k]}_load_{k}") for k in TYPES}
+    load_band = {
+        k: tuple(
+            (printed_load[k] + sign * half_unit(published[f"{sec_of[k]}_load_{k}"])) / factor
+            for sign in (-1, 1)
         )
+        for k in TYPES
+    }
+    in_force_compression = {k: specs[k].load_n / float(loads["factor"]) for k in TYPES}
+    # The load row is explained when neither procedure reproduces it but the printed load is the
+    # factor times a compression that prints as the printed one (the thesis's own unrounded
+    # value): the gap is then the last digit of a compression the thesis does not print.
+    load_explained = {
+        k: not procedure_ok[k]
+        and scoring.rounds_to_printed(printed_load[k] / factor, compression[k])
+        for k in TYPES
+    }
+    ledger.append(
+        {
+            "id": "members-design-loads",
+            "topic": "design loads of the truss columns (sec. 4.4.2, 4.4.3)",
+            "source_says": (
+                f"P = {said('s442_load_cross')} N for the cross member and "
+                f"{said('s443_load_diagonal')} N for the diagonal member (3 times the "
+                f"printed worst-case compression, {compression['cross']} N and "
+                f"{compression['diagonal']} N, sec. 4.3.2)"
+            ),
+            "finding": (
+                f"The thesis's procedure, {factor:g} x its printed compression, gives "
+                + "; ".join(
+                    f"{factor:g} x {compression[k]} N = {procedure_load[k]:.4f} N for the "
+                    f"{k} member ({verdict[k]})"
+                    for k in TYPES
+                )
+                + ". "
+                + " ".join(
+                    f"The printed {k} load {said(f'{sec_of[k]}_load_{k}')} N is {factor:g} x "
+                    f"a compression between {load_band[k][0]:.4f} and {load_band[k][1]:.4f} N, "
+                    f"which the thesis prints as {compression[k]} N; the loads stage's "
+                    f"{in_force}-convention compression is {in_force_compression[k]:.4f} N "
+                    f"(why it differs from the thesis's FE value is the loads stage's finding)."
+                    for k in TYPES
+                    if not procedure_ok[k]
+                )
+                + f" The loads in force (convention {in_force}) are "
+                + " and ".join(
+                    f"{specs[k].load_n:.4f} N ({100 * (specs[k].load_n / printed_load[k] - 1):+.2f}"
+                    f" % on the printed {k} load)"
+                    for k in TYPES
+                )
+                + "; the structure's members follow them, and the rows of the printed designs "
+                "are computed at the printed loads."
+            ),
+            "evidence": "; ".join(
+                f"{k}: P = {specs[k].load_n:.4f} N gives r_l = "
+                f"{run_values[k]['rl']:.4f} mm, r_d = {run_values[k]['rd']:.4f} mm, m = "
+                f"{run_values[k]['mass']:.3f} kg; P = {thesis_specs[k].load_n:.4g} N gives "
+                f"r_l = {thesis_values[k]['rl']:.4f} mm, r_d = {thesis_values[k]['rd']:.4f} "
+                f"mm, m = {thesis_values[k]['mass']:.3f} kg; {factor:g} x the printed "
+                f"compression gives {procedure_load[k]:.4f} N"
+                for k in TYPES
+            )
+            + ". Printed cross-member design values reproduced at the printed load: "
+            f"{sum(printed_ok('cross', q, v) for q, v in thesis_values['cross'].items())} of 4,"
+            " at the loads in force: "
+            f"{sum(printed_ok('cross', q, v) for q, v in run_values['cross'].items())} of 4.",
+        }
+    )
+
+    # The diagonal's printed mass rolled up from its printed radii (Eqs 4.3, 4.7, 4.8), and
+    # the band that the radii's last printed digits leave it.
+    rl_id, rd_id = "s443_rl_diagonal", "s443_rd_diagonal"
+    radii_band = [
+        truss.rolled_up_mass(
+            pub("s443_length_diagonal"),
+            b_d,
+            phi_d,
+            (pub(rl_id) + sign * half_unit(published[rl_id])) * 1e-3,
+            (pub(rd_id) + sign * half_unit(published[rd_id])) * 1e-3,
+            cfg["truss_density_kg_per_m3"],
+            cfg["joint_mass_fraction_1"],
+        )
+        for sign in (-1, 0, 1)
+    ]
+    radii_mass = radii_band[1]
+    ledger.append(
+        {
+            "id": "members-diagonal-mass-from-radii",
+            "topic": "diagonal member mass from its printed rod radii (sec. 4.4.3)",
+            "source_says": (
+                f"r_l = {said(rl_id)} mm, r_d = {said(rd_id)} mm, b = {said('s443_bays_diagonal')}"
+                f", l = {said('s443_length_diagonal')} m: m_dm = {said('s443_mass_diagonal')} kg."
+            ),
+            "finding": (
+                "The printed mass is the mass of the printed rods: Eqs 4.3, 4.7 and 4.8 rolled "
+                f"up from the printed radii give {radii_mass:.2f} kg, and the radii's last "
+                f"printed digits leave it between {radii_band[0]:.2f} and {radii_band[2]:.2f} "
+                f"kg, which holds the printed {said('s443_mass_diagonal')} kg. The unrounded "
+                "chain at the stated inputs (the same equations from P, l, a/l, b, phi) gives "
+                f"{at_stated.mass_kg:.2f} kg, {100 * (at_stated.mass_kg / m_d - 1):+.2f} % on "
+                f"the printed mass and {100 * (at_stated.mass_kg / radii_mass - 1):+.2f} % on "
+                "the rolled-up one (see members-diagonal-inputs for the radii)."
+            ),
+            "evidence": (
+                f"rolled-up mass {radii_band[1]:.4f} kg (radii at the low ends of their "
+                f"rounding: {radii_band[0]:.4f} kg, high ends: {radii_band[2]:.4f} kg; "
+                f"relative half-width {max(radii_band[2] - radii_mass, radii_mass - radii_band[0]) / radii_mass:.2e}); "
+                f"stated inputs: r_l = {at_stated.longeron_radius_m * 1e3:.4f} mm, r_d = "
+                f"{at_stated.diagonal_radius_m * 1e3:.4f} mm, m = {at_stated.mass_kg:.4f} kg."
+            ),
+        }
+    )
     # A ledger entry is named only where it explains the difference, which the evidence shows.
 
     def explanation(k, q):
-        if printed_ok(k, q, run_values[k][q]):
+        if printed_ok(k, q, thesis_values[k][q]):
             return ""
         if k == "diagonal" and diagonal_explained:
             return "members-diagonal-inputs"
-        if loads_differ[k] and printed_ok(k, q, thesis_values[k][q]):
-            return "members-design-loads"
         return ""
 
     scoring.write_ledger(ledger, out.ledger)
@@ -737,17 +842,15 @@ def main(sm):
     # --- reproduced values
     rep = [
         {
-            "id": "s442_load_cross",
-            "reproduced": specs["cross"].load_n,
-            "ledger": "members-design-loads" if loads_differ["cross"] else "",
-            "note": f"design_loads.json, convention {in_force}",
-        },
-        {
-            "id": "s443_load_diagonal",
-            "reproduced": specs["diagonal"].load_n,
-            "ledger": "members-design-loads" if loads_differ["diagonal"] else "",
-            "note": f"design_loads.json, convention {in_force}",
-        },
+            "id": f"{sec_of[k]}_load_{k}",
+            "reproduced": procedure_load[k],
+            "ledger": "members-design-loads" if procedure_ok[k] or load_explained[k] else "",
+            "note": f"the thesis's procedure: {factor:g} x the printed sec. 4.3.2 compression "
+            f"{compression[k]} N (loads.csv {compression_id[k]}); loads in force "
+            f"({in_force}): {specs[k].load_n:.6g} N",
+        }
+        for k in TYPES
+    ] + [
         {"id": "s442_length_cross", "reproduced": lengths["cross"], "note": "from the geometry"},
         {
             "id": "s443_length_diagonal",
@@ -772,15 +875,25 @@ def main(sm):
             },
         ]
         notes = {"rl": "Eq 4.2 as derived (members-eq42)"}
-        for q, v in run_values[k].items():
-            rep.append(
-                {
-                    "id": f"{sec}_{q}_{k}",
-                    "reproduced": v,
-                    "ledger": explanation(k, q),
-                    "note": notes.get(q, ""),
-                }
-            )
+        for q, v in thesis_values[k].items():
+            row = {
+                "id": f"{sec}_{q}_{k}",
+                "reproduced": v,
+                "ledger": explanation(k, q),
+                "note": f"at the printed inputs (P = {thesis_specs[k].load_n:.4g} N); "
+                + (notes[q] + "; " if q in notes else "")
+                + f"at the loads in force {run_values[k][q]:.6g}",
+            }
+            if k == "diagonal" and q == "mass":
+                row.update(
+                    reproduced=radii_mass,
+                    ledger="members-diagonal-mass-from-radii"
+                    if radii_band[0] <= m_d <= radii_band[2]
+                    else "",
+                    note="Eqs 4.3, 4.7, 4.8 rolled up from the printed radii (members.csv "
+                    f"{rl_id}, {rd_id}); at the printed inputs {v:.6g}",
+                )
+            rep.append(row)
     rep += [
         {"id": "s444_stick_mass", "reproduced": m_s, "note": "stick_mass_kg from the sizing stage"},
         {"id": "s444_tension_load", "reproduced": p_to, "note": "equal shares over the levels"},
@@ -1017,6 +1130,18 @@ def main(sm):
         "CordStrengthMPa": cfg["cord_tensile_strength_pa"] / 1e6,
         "CordDensity": cfg["cord_density_kg_per_m3"],
         "TribShare": max(tributary.values()),
+        "RadiiMass": round(radii_mass, 2),
+        "RadiiMassLow": round(radii_band[0], 2),
+        "RadiiMassHigh": round(radii_band[2], 2),
+        "ThesisDiagonalRd": pub(rd_id),
+        "StatedMass": round(at_stated.mass_kg, 2),
+        "StatedOverRadiiPct": round(100 * (at_stated.mass_kg / radii_mass - 1), 2),
+        "LoadFactor": factor,
+        "CrossCompression": compression["cross"],
+        "DiagonalCompression": compression["diagonal"],
+        "DiagonalProcedureLoad": procedure_load["diagonal"],
+        "DiagonalBandLow": round(load_band["diagonal"][0], 4),
+        "DiagonalBandHigh": round(load_band["diagonal"][1], 4),
     }
     latex.write_macros(out.macros, "Members", macros)
 
