@@ -263,3 +263,22 @@ def test_no_load_is_a_design_error_not_a_crash():
     with pytest.raises(DesignError, match="zero stiffness"):
         sizing.truss_design(BASIS, 0.0, 250.0, PHI)
     assert sizing.design_tube(BASIS, 0.0, 250.0, "none").mass_kg == 0.0
+
+
+def test_nominal_deflection_widths_follow_the_closed_form_scalings():
+    # With m_r = 0 the tube diameter is sqrt(8 I/A) with I/A proportional to margin Omega^2 L^4,
+    # so H scales with Omega, with (2L)^2 and with sqrt(margin): exact, not fitted.
+    spins = [rev_per_hr_to_rad_s(r) for r in (1.0, 2.0)]
+    rows = sizing.nominal_deflection_widths(BASIS, spins, [250.0, 500.0], [1.5, 1.0], ["none"])
+    assert len(rows) == 8
+    h = {(r["segment_length_m"], r["load_margin"], r["spin_rad_s"]): r["H_m"] for r in rows}
+    w1, w2 = spins
+    assert h[250.0, 1.5, w2] == pytest.approx(2 * h[250.0, 1.5, w1], rel=1e-12)
+    assert h[500.0, 1.5, w1] == pytest.approx(4 * h[250.0, 1.5, w1], rel=1e-12)
+    assert h[250.0, 1.5, w1] == pytest.approx(math.sqrt(1.5) * h[250.0, 1.0, w1], rel=1e-12)
+    # and the configured procedure is the nominal-deflection tube of design_tube
+    nominal = sizing.nominal_deflection_basis(BASIS)
+    row = sizing.nominal_deflection_widths(
+        BASIS, [w1], [250.0], [BASIS.load_margin], ["single_update"]
+    )
+    assert row[0]["H_m"] == sizing.design_tube(nominal, w1, 250.0, "single_update").H_m

@@ -103,3 +103,39 @@ def test_variant_study_singles_out_the_configured_inputs(outputs):
     best = variants.loc["found", "matched"]
     assert best == variants["matched"].max()
     assert (variants.drop(index="found")["matched"] < best).all()
+
+
+def test_explained_rows_carry_their_ledger_only_with_the_search_behind_it(outputs):
+    """The nominal-deflection example, the printed E0/rho_s and the boundary cells are named in
+    the ledger only because the computed searches find no reading that reproduces them."""
+    reproduced = pd.read_csv(outputs / "reproduced.csv", keep_default_na=False).set_index("id")
+    ledger = {e["id"]: e for e in json.loads((outputs / "ledger.json").read_text())}
+    assert reproduced.loc["ch2_nominal_H", "ledger"] == "sizing-nominal-deflection"
+    assert "Readings searched: 120" in ledger["sizing-nominal-deflection"]["evidence"]
+    assert "0 give the printed 80 m" in ledger["sizing-nominal-deflection"]["evidence"]
+    assert reproduced.loc["s22_specific_stiffness", "ledger"] == "sizing-specific-stiffness"
+    assert "rho_s = 1426.7 kg/m3" in ledger["sizing-specific-stiffness"]["evidence"]
+    boundary = reproduced[reproduced["ledger"] == "sizing-rounding-boundary"].index
+    assert set(boundary) == {"t22_ms_200_08", "t22_ms_250_01"}
+    assert "the best reproduces 43 of the 45" in ledger["sizing-rounding-boundary"]["finding"]
+
+
+def test_intermediate_roundings_move_the_boundary_cells_but_lose_others():
+    module = runpy.run_path(str(ROOT / "workflow" / "scripts" / "sizing.py"), run_name="sizing")
+    from lss import sizing
+
+    cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["sizing"]
+    published = pd.read_csv(ROOT / "workflow" / "resources" / "published" / "sizing.csv")
+    printed = dict(zip(published["id"], published["published"].astype(str), strict=True))
+    masses, matched = module["intermediate_rounding_study"](
+        cfg, sizing.basis_from_config(cfg), printed
+    )
+    assert set(masses) == set(module["INTERMEDIATE_ROUNDINGS"])
+    assert all(n == 45 for _, n in matched.values())
+    # each boundary cell is carried to its printed kilogram by some rounding ...
+    from pipeline.scoring import rounds_to_printed
+
+    for cid in ("t22_ms_200_08", "t22_ms_250_01"):
+        assert any(rounds_to_printed(m[cid], printed[cid]) for m in masses.values())
+    # ... but none reproduces every mass cell of Table 2-2
+    assert max(m for m, _ in matched.values()) < 45

@@ -26,7 +26,7 @@ API for other stages:
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 from lss.errors import DesignError, SolverError
@@ -475,6 +475,34 @@ def design_truss(
         basis,
         mode,
     )
+
+
+def nominal_deflection_widths(
+    basis: StickBasis,
+    spins_rad_s: Sequence[float],
+    segment_lengths_m: Sequence[float],
+    load_margins: Sequence[float],
+    modes: Sequence[str],
+) -> list[dict]:
+    """Tube diameters sized on the whole deflection w0(L) (:func:`nominal_deflection_basis`)
+    over every combination of spin rate, segment length 2L, load margin and m_r mode.
+
+    A search over the readings of an example that states no spin rate or margin: one dict per
+    combination with the inputs and ``H_m``, in the order of the arguments."""
+    nominal = nominal_deflection_basis(basis)
+    return [
+        {
+            "spin_rad_s": float(spin),
+            "segment_length_m": float(length),
+            "load_margin": float(margin),
+            "mode": mode,
+            "H_m": design_tube(replace(nominal, load_margin=margin), spin, length, mode).H_m,
+        }
+        for length in segment_lengths_m
+        for margin in load_margins
+        for mode in modes
+        for spin in spins_rad_s
+    ]
 
 
 def achieved_margin(basis: StickBasis, design: Design) -> float:

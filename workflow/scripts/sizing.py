@@ -171,6 +171,47 @@ def variant_study(cfg, basis, printed):
     return pd.DataFrame(rows)
 
 
+def significant(value, digits):
+    """``value`` rounded to ``digits`` significant digits."""
+    return float(f"{value:.{digits}g}")
+
+
+# Intermediate roundings a hand or calculator computation of the tables might have made, each
+# applied alone to the tables' procedure (m_r by a single update): name -> (description, spin
+# rate rounding, m_r rounding).
+INTERMEDIATE_ROUNDINGS = {
+    "spin-4-digits": ("Omega (rad/s) to 4 significant digits", lambda w: significant(w, 4), None),
+    "spin-5-digits": ("Omega (rad/s) to 5 significant digits", lambda w: significant(w, 5), None),
+    "mass-ratio-3-digits": ("m_r to 3 significant digits", None, lambda m: significant(m, 3)),
+    "mass-ratio-4-digits": ("m_r to 4 significant digits", None, lambda m: significant(m, 4)),
+    "mass-ratio-3-decimals": ("m_r to 3 decimals", None, lambda m: round(m, 3)),
+}
+
+
+def intermediate_rounding_study(cfg, basis, printed):
+    """Table 2-2 masses with one intermediate value rounded: {name: {cell id: mass}}, and the
+    number of the table's mass cells each reproduces."""
+    phi = cfg["diagonal_angle_deg"]
+    masses, matched = {}, {}
+    for name, (_, spin_rounding, ratio_rounding) in INTERMEDIATE_ROUNDINGS.items():
+        cells = {}
+        for rate in cfg["spin_rates_rev_per_hr"]:
+            spin = rev_per_hr_to_rad_s(rate)
+            spin = spin_rounding(spin) if spin_rounding else spin
+            for length in cfg["segment_lengths_m"]:
+                try:
+                    first = sizing.truss_design(basis, spin, length, phi, 0.0)
+                    ratio = basis.element_mass_kg / first.mass_kg
+                    ratio = ratio_rounding(ratio) if ratio_rounding else ratio
+                    mass = sizing.truss_design(basis, spin, length, phi, ratio).mass_kg
+                except DesignError:
+                    mass = math.nan
+                cells[cell_id("truss", "ms", length, rate)] = mass
+        masses[name] = cells
+        matched[name] = count_matches(cells, printed, "t22")
+    return masses, matched
+
+
 def identify_angle(cfg, basis, printed):
     """The integer diagonal angle that reproduces the most Table 2-2 cells."""
     low, high = cfg["diagonal_angle_search_deg"]
@@ -479,6 +520,25 @@ def main(snakemake):
     variants = variant_study(cfg, basis, printed)
     found = variants.iloc[0]
     by_name = variants.set_index("variant")
+    rounding_masses, rounding_matched = intermediate_rounding_study(cfg, basis, printed)
+
+    # the nominal-deflection tube under each reading of the chapter-2 introduction's example
+    nominal_readings = sizing.nominal_deflection_widths(
+        basis,
+        [rev_per_hr_to_rad_s(r) for r in cfg["spin_rates_rev_per_hr"]],
+        [design_length, 2 * design_length],
+        [basis.load_margin, 1.0],
+        [mode, "none"],
+    )
+    nominal_hits = [
+        r for r in nominal_readings if rounds_to_printed(r["H_m"], printed["ch2_nominal_H"])
+    ]
+    nominal_nearest = min(nominal_readings, key=lambda r: abs(r["H_m"] - target_width))
+    # the inputs that would give the printed E0/rho_s, each with the other as stated
+    printed_ratio = float(printed_decimal(printed["s22_specific_stiffness"]))
+    density_for_printed = cfg["youngs_modulus_pa"] / printed_ratio
+    modulus_for_printed = printed_ratio * cfg["density_kg_per_m3"]
+    ratio_explained = by_name.loc["specific-stiffness-as-printed"].matched < found.matched
 
     # --- reproduced rows
     rows = []
@@ -489,8 +549,13 @@ def main(snakemake):
         ledger = ""
         if not rounds_to_printed(value, printed[cid]):
             unit = printed_unit(printed[cid])
-            if abs(value - float(printed_decimal(printed[cid]))) <= unit:
-                ledger = "sizing-rounding-boundary"
+            gap = abs(abs(value - float(printed_decimal(printed[cid]))) - 0.5 * unit)
+            # explained when one intermediate rounding moves the cell by more than its distance
+            # from the rounding boundary (the last digit then rests on arithmetic detail)
+            shifts = [abs(m[cid] - value) for m in rounding_masses.values() if cid in m]
+            if abs(value - float(printed_decimal(printed[cid]))) <= unit and shifts:
+                if max(shifts) >= gap:
+                    ledger = "sizing-rounding-boundary"
                 boundary_cells.append((cid, value, printed[cid], unit))
         rows.append({"id": cid, "reproduced": value, "ledger": ledger, "note": f"m_r: {mode}"})
     to_cm = 100.0
@@ -522,13 +587,13 @@ def main(snakemake):
         {
             "id": "ch2_nominal_H",
             "reproduced": nominal_sel.H_m,
-            "ledger": "sizing-nominal-deflection",
+            "ledger": "" if nominal_hits else "sizing-nominal-deflection",
             "note": "at the selected spin rate",
         },
         {
             "id": "s22_specific_stiffness",
             "reproduced": unrounded_ratio,
-            "ledger": "sizing-specific-stiffness",
+            "ledger": "sizing-specific-stiffness" if ratio_explained else "",
             "note": "E0/rho_s computed",
         },
         {
@@ -576,7 +641,7 @@ def main(snakemake):
             # A quotation of the source: its inputs as printed, its result from the CSV.
             "source_says": f"E0/rho_s = {printed['s22_specific_stiffness']} m2/s2 for E0 = 110.2 "
             "GPa and rho_s = 1522 kg/m3.",
-            "finding": "The printed ratio is a digit transposition of "
+            "finding": "The printed ratio is a misprint of "
             f"{basis.specific_stiffness_m2_per_s2:.3e}: {cfg['youngs_modulus_pa'] / 1e9:g} GPa / "
             f"{cfg['density_kg_per_m3']:g} kg/m3 = "
             f"{unrounded_ratio:.5e} m2/s2, and the tables were computed with this ratio rounded to "
@@ -587,7 +652,10 @@ def main(snakemake):
             f"{basis.specific_stiffness_m2_per_s2:.4e}; {cells('specific-stiffness-unrounded')} "
             "with the unrounded "
             f"{unrounded_ratio:.5e}; {cells('specific-stiffness-as-printed')} with the printed "
-            "value. The unrounded "
+            "value. The printed ratio would need rho_s = "
+            f"{density_for_printed:.1f} kg/m3 at the stated E0, or E0 = "
+            f"{modulus_for_printed / 1e9:.2f} GPa at the stated rho_s; neither is stated in the "
+            "source, and the tables follow the stated pair. The unrounded "
             "ratio changes the bay count of the truss cells "
             + (", ".join(bay_flips) or "(none)")
             + ".",
@@ -645,9 +713,14 @@ def main(snakemake):
                 if boundary_cells
                 else "--"
             )
-            + " kg of the half-kilogram boundary, so the last printed digit depends on arithmetic detail that the thesis does "
-            "not give; "
-            "all other cells agree to the printed digit with the same inputs.",
+            + " kg of the half-kilogram boundary, so the last printed digit depends on arithmetic "
+            "detail that the thesis does not give; all other cells agree to the printed digit "
+            "with the same inputs. Rounding one intermediate value as a hand computation might "
+            "(Omega or m_r to 3-5 digits) moves each of these cells by more than its distance "
+            "from the boundary, but no such rounding reproduces the whole table: the best "
+            f"reproduces {max(m for m, _ in rounding_matched.values())} of the "
+            f"{max(n for _, n in rounding_matched.values())} mass cells of Table 2-2, against "
+            f"{count_matches(values, printed, 't22_ms')[0]} unrounded.",
             "evidence": "; ".join(
                 f"{cid}: computed {v:.3f}, printed {p}, "
                 f"{abs(abs(v - float(printed_decimal(p))) - 0.5 * u):.3f} "
@@ -655,7 +728,15 @@ def main(snakemake):
                 f"{abs(abs(v - float(printed_decimal(p))) - 0.5 * u) / v:.1e})"
                 for cid, v, p, u in boundary_cells
             )
-            or "no cell of this run lies on a rounding boundary",
+            + ". Intermediate roundings (Table 2-2 mass cells reproduced; the cells above): "
+            + "; ".join(
+                f"{INTERMEDIATE_ROUNDINGS[name][0]}: {rounding_matched[name][0]}/"
+                f"{rounding_matched[name][1]}, "
+                + ", ".join(f"{cid} {rounding_masses[name][cid]:.3f}" for cid, *_ in boundary_cells)
+                for name in INTERMEDIATE_ROUNDINGS
+            )
+            if boundary_cells
+            else "no cell of this run lies on a rounding boundary",
         },
         {
             "id": "sizing-nominal-deflection",
@@ -666,19 +747,42 @@ def main(snakemake):
             "update) and "
             f"g(delta) replaced by 1, the {design_length:g} m tube needs far less than "
             f"{printed['ch2_nominal_H']} m at {selection['spin_rate_rev_per_hr']:g} rev/hr; "
-            f"{printed['ch2_nominal_H']} m follows "
-            "for the same stick at a much higher spin rate, or at 12 rev/hr for a 500 m segment (L "
-            "= 250 m "
-            "read as the segment length). The statement is qualitative either way: the "
-            "deflection-based size is "
-            "unreasonably large.",
+            f"{printed['ch2_nominal_H']} m follows for the same stick only at "
+            f"{rate_for_target_rev_hr:.1f} rev/hr, beyond the tables' spin rates. Searched over "
+            "the readings the example leaves open (2L or L = 250 m, with or without the load "
+            "margin, m_r updated or not, every spin rate of the tables), "
+            + (
+                f"{len(nominal_hits)} give the printed number"
+                if nominal_hits
+                else f"none gives the printed number; the nearest is {nominal_nearest['H_m']:.1f} m"
+            )
+            + ". The statement is qualitative: the deflection-based size is unreasonably large.",
             "evidence": f"Nominal-deflection tube, 2L = {design_length:g} m: {nominal_min.H_m:.2f} "
             "m at "
             f"{cfg['minimum_spin_rate_rev_per_hr']:g} rev/hr, {nominal_sel.H_m:.2f} m at "
             f"{selection['spin_rate_rev_per_hr']:g} rev/hr; "
             f"{target_width:g} m needs {rate_for_target_rev_hr:.1f} rev/hr. For 2L = "
             f"{2 * design_length:g} m at "
-            f"{selection['spin_rate_rev_per_hr']:g} rev/hr: {nominal_double.H_m:.1f} m.",
+            f"{selection['spin_rate_rev_per_hr']:g} rev/hr: {nominal_double.H_m:.1f} m. "
+            f"Readings searched: {len(nominal_readings)} (2L = {design_length:g} or "
+            f"{2 * design_length:g} m, margin {basis.load_margin:g} or 1, m_r {mode} or none, "
+            f"the tables' {len(cfg['spin_rates_rev_per_hr'])} spin rates); "
+            f"{len(nominal_hits)} give the printed {printed['ch2_nominal_H']} m"
+            + (
+                " ("
+                + "; ".join(
+                    f"2L = {r['segment_length_m']:g} m, margin {r['load_margin']:g}, m_r "
+                    f"{r['mode']}, {r['spin_rad_s'] / rev_per_hr_to_rad_s(1.0):.3g} rev/hr"
+                    for r in nominal_hits
+                )
+                + ")"
+                if nominal_hits
+                else ""
+            )
+            + f"; nearest {nominal_nearest['H_m']:.2f} m at 2L = "
+            f"{nominal_nearest['segment_length_m']:g} m, margin "
+            f"{nominal_nearest['load_margin']:g}, m_r {nominal_nearest['mode']}, "
+            f"{nominal_nearest['spin_rad_s'] / rev_per_hr_to_rad_s(1.0):.3g} rev/hr.",
         },
         {
             "id": "sizing-s42-bays",
@@ -1115,6 +1219,9 @@ def main(snakemake):
         "ConsistentChangeMin": num(min(consistent_change), "{:.1f}"),
         "ConsistentChangeMax": num(max(consistent_change), "{:.1f}"),
     }
+    macros["NominalNearest"] = number_tex(f"{nominal_nearest['H_m']:.1f}")
+    macros["RoundingBestCells"] = str(max(m for m, _ in rounding_matched.values()))
+    macros["RoundingCells"] = str(max(n for _, n in rounding_matched.values()))
     write_macros(out.macros, "Sizing", macros)
 
 
