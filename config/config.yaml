@@ -477,6 +477,17 @@ meteoroids:
   sensitivity_gamma_range: [1.0, 1.5]
   sensitivity_k_range_cgs: [0.2, 0.8]
   sensitivity_density_range_kg_per_m3: [250.0, 3000.0]
+  # The chapter's own arithmetic, redone as printed: the significant digits at which each step
+  # of the rate law is carried into the later ones (seed 003 ch. 4, "Application to earth orbit")
+  source_rate_law_digits:
+    rms_speed_m_s: 3                 # "U = 21.7 km/s", into Eqs 5, 13 and 16
+    number_density_constant: 3       # "K = 5.97 x 10^-19", into Eq 16
+    swept_area_ratio: 2              # "= 0.59", into Eq 16
+    critical_mass_coefficient_g: 2   # "m*(U) = 0.0067 d^2.84", into Eq 16
+    critical_mass_exponent: 3        # the 2.84 of "d^(-2.84 x 1.213)", into the exponent
+  # The printed law N_f = c d^e (coefficient and exponent: published rows ch4-rate-per-second and
+  # ch4-rate-exponent) is written with d "in centimeters", seed 003 ch. 4
+  printed_law_diameter_unit_m: 0.01
   # Pointing error of a reflector, seed 003 ch. 1 App. C (Eqs C-1 to C-22) and ch. 1 sec. 3.4
   reflector:
     particle_density_kg_per_m3: 500.0      # "a standard assumption", App. C
@@ -491,6 +502,16 @@ meteoroids:
     particle_to_sheet_ratio: 0.3333333333333333   # d_p = t_s / 3, Eq C-1
     small_particle_factor: 2.0             # smaller particles double H, Eq C-16
     allowed_error_rad: 1.0e-5              # smallest allowable pointing error, ch. 1 Table 1
+    # App. C goes on with its printed numbers: the significant digits of each carried step
+    source_carried_digits:
+      particle_momentum_ns: 2              # Eq C-8 divides 3.6e-5 (printed 3.64e-5 just before)
+      single_impact_error_times_omega: 3   # 1.08e-10, into Eqs C-18 and C-21
+      impact_rate_per_s: 3                 # .785e-3, into Eqs C-17 and C-20
+      impacts_in_life: 3                   # N_p = 2.47e5, Eq C-17
+      life_amplification: 4                # 2 sqrt(N_p) = 994.0, Eq C-17 (994 in Eq C-18)
+      undamped_error_times_omega: 3        # 1.07e-7 / omega_c, Eq C-18
+      damped_impacts: 3                    # N_p g = 1.57, Eq C-20
+      damped_error_coefficient: 2          # 2.7e-7 / sqrt(g), into Eq C-22
 
 pointing:
   # --- physical constants ---

@@ -50,6 +50,15 @@ def test_flux_and_hit_factors_match_eqs_4_and_7():
         math.pi * u / math.sqrt(6 * math.pi), rel=1e-8
     )
     assert met.average_speed_numeric(u) == pytest.approx(20000.0, rel=1e-9)
+    # the coefficients as printed (closed forms, transcribed to eight decimals)
+    assert round(met.one_sided_flux_factor_numeric(u) / u, 8) == printed("ch4-flux-factor")
+    assert round(met.cylinder_hit_factor_numeric(u) / u, 8) == printed("ch4-cylinder-factor")
+    assert round(met.average_speed_numeric(u) / u, 8) == printed("ch4-average-speed-factor")
+    assert printed("ch4-flux-factor") == pytest.approx(1 / math.sqrt(6 * math.pi), abs=5e-9)
+    assert printed("ch4-cylinder-factor") == pytest.approx(math.sqrt(math.pi / 6), abs=5e-9)
+    assert printed("ch4-average-speed-factor") == pytest.approx(
+        math.sqrt(8 / (3 * math.pi)), abs=5e-9
+    )
 
 
 def test_chapter_4_numbers():
@@ -111,6 +120,55 @@ def test_worked_probabilities():
     assert round(rate_1mm, 1) == printed("ch4-probability-1mm")
 
 
+CHAPTER_DIGITS = {
+    "rms_speed_m_s": 3,
+    "number_density_constant": 3,
+    "swept_area_ratio": 2,
+    "critical_mass_coefficient_g": 2,
+    "critical_mass_exponent": 3,
+}
+
+
+@pytest.mark.parametrize("diameter", [0.0005, 0.001, 0.01, 0.05])
+def test_rate_law_from_exact_factors_is_the_closed_form(diameter):
+    chain = met.rate_law_chain(ENV)
+    coefficient, exponent = chain["rate_coefficient_per_m_s"], chain["rate_exponent"]
+    law_s, _, law_exponent = met.fracture_rate_law(ENV, YEAR)
+    assert coefficient == pytest.approx(law_s, rel=1e-12, abs=0.0)
+    assert exponent == pytest.approx(law_exponent, rel=1e-12, abs=0.0)
+    # the law evaluated at a diameter and length is the closed-form rate (Eqs 16, 17)
+    expected = met.power_law_fractures(coefficient, exponent, diameter, 250.0, YEAR, 0.01)
+    assert float(expected) == pytest.approx(
+        float(met.fracture_rate(ENV, diameter, 250.0)) * YEAR, rel=1e-12, abs=0.0
+    )
+
+
+def test_chapter_4_carried_chain_reproduces_the_printed_law():
+    chain = met.rate_law_chain(ENV, CHAPTER_DIGITS)
+    # the printed product of Eq 16 with the printed factors
+    coefficient = 0.59 * math.sqrt(math.pi / 6) / 100 * 21700 * 5.97e-19 * 0.0067**-1.213
+    assert chain["rate_coefficient_per_m_s"] == pytest.approx(coefficient, rel=1e-12, abs=0.0)
+    assert chain["rate_exponent"] == pytest.approx(1 - 2.84 * 1.213, rel=1e-12, abs=0.0)
+    assert float(f"{chain['number_density_constant']:.2e}") == printed("ch4-density-constant")
+    assert round(chain["rate_exponent"], 2) == printed("ch4-rate-exponent")
+    assert float(f"{chain['rate_coefficient_per_m_s']:.1e}") == printed("ch4-rate-per-second")
+    assert float(f"{chain['rate_coefficient_per_m_s'] * YEAR:.1e}") == printed("ch4-rate-per-year")
+    exact = met.rate_law_chain(ENV)
+    assert round(exact["rate_exponent"], 2) != printed("ch4-rate-exponent")
+    with pytest.raises(ValueError, match="no intermediate"):
+        met.rate_law_chain(ENV, {"U": 3})
+
+
+def test_printed_law_gives_the_worked_probabilities():
+    c, e = printed("ch4-rate-per-second"), printed("ch4-rate-exponent")
+    one_cm = float(met.power_law_fractures(c, e, 0.01, 1000.0, 10 * YEAR, 0.01))
+    one_mm = float(met.power_law_fractures(c, e, 0.001, 1000.0, YEAR, 0.01))
+    assert one_cm == pytest.approx(c * 1000 * 10 * YEAR, rel=1e-12, abs=0.0)  # d = 1 cm: d^e = 1
+    assert one_mm == pytest.approx(c * 0.1**e * 1000 * YEAR, rel=1e-12, abs=0.0)
+    assert round(one_cm, 3) == printed("ch4-probability-1cm")
+    assert round(one_mm, 1) == printed("ch4-probability-1mm")
+
+
 def test_probability_limits():
     assert float(met.fracture_probability(0.0)) == 0.0
     assert float(met.fracture_probability(1e-9)) == pytest.approx(1e-9, rel=1e-6, abs=0.0)
@@ -144,19 +202,68 @@ def test_appendix_c_chain():
     assert float(f"{p['damped_error_coefficient']:.1e}") == printed("c-damped-coefficient")
 
 
-def test_appendix_c_rounded_chain_reproduces_the_source():
+# The digits at which Appendix C carries each step into the next (as it prints them).
+APPENDIX_DIGITS = {
+    "particle_momentum_ns": 2,
+    "single_impact_error_times_omega": 3,
+    "impact_rate_per_s": 3,
+    "impacts_in_life": 3,
+    "life_amplification": 4,
+    "undamped_error_times_omega": 3,
+    "damped_impacts": 3,
+    "damped_error_coefficient": 2,
+}
+
+
+def test_significant_digits():
+    assert met.significant(3.6361e-5, 2) == 3.6e-5
+    assert met.significant(993.98, 4) == 994.0
+    assert met.significant(-2.44492, 3) == -2.44
+    assert met.significant(0.1234, None) == 0.1234
+    with pytest.raises(ValueError):
+        met.significant(1.0, 0)
+
+
+def test_carried_chain_without_rounding_is_the_exact_chain():
     exact = met.reflector_pointing(IMPACT)
-    # the source used m_p V_p = 3.6e-5 from Eq C-8 on
-    speed = 3.6e-5 / exact["particle_mass_kg"]
-    rounded = met.reflector_pointing(
-        met.ReflectorImpact(**(IMPACT.__dict__ | {"particle_speed": speed}))
+    assert met.reflector_pointing(IMPACT, {}) == exact
+    # 17 significant digits round-trip a double: the limit of carrying every step
+    full = met.reflector_pointing(IMPACT, dict.fromkeys(met.REFLECTOR_STEPS, 17))
+    for key, value in exact.items():
+        assert full[key] == pytest.approx(value, rel=1e-15, abs=0.0), key
+    assert met.reflector_damping(IMPACT, 1e-5) == met.damping_for_error(
+        exact["damped_error_coefficient"], 1e-5
     )
-    assert float(f"{rounded['single_impact_error_times_omega']:.2e}") == printed("c-single-impact")
-    g = met.damping_for_error(rounded["damped_error_coefficient"], 1e-5)
+    with pytest.raises(ValueError, match="no intermediate"):
+        met.reflector_pointing(IMPACT, {"momentum": 2})
+
+
+def test_appendix_c_carried_chain_reproduces_the_source():
+    chain = met.reflector_pointing(IMPACT, APPENDIX_DIGITS)
+    # the printed arithmetic, Eqs C-8 and C-17 to C-22, written out with the printed factors
+    single = 3.6e-5 / (0.15 * math.pi / math.sqrt(2) * 1.0 * 100.0**3)
+    assert chain["single_impact_error_times_omega"] == pytest.approx(single, rel=1e-12, abs=0.0)
+    assert chain["life_amplification"] == pytest.approx(2 * math.sqrt(2.47e5), rel=1e-12, abs=0.0)
+    assert chain["undamped_error_times_omega"] == pytest.approx(
+        994.0 * 1.08e-10, rel=1e-12, abs=0.0
+    )
+    assert chain["damped_error_coefficient"] == pytest.approx(
+        2 * math.sqrt(1.57) * 1.08e-10 / 1e-3, rel=1e-12, abs=0.0
+    )
+    g = met.reflector_damping(IMPACT, 1e-5, APPENDIX_DIGITS)
+    assert g == pytest.approx((2.7e-7 / 1e-5) ** 2, rel=1e-12, abs=0.0)
+    assert float(f"{chain['single_impact_error_times_omega']:.2e}") == printed("c-single-impact")
+    assert float(f"{chain['undamped_error_times_omega']:.2e}") == printed("c-undamped-coefficient")
+    assert float(f"{chain['undamped_error_rad']:.2e}") == printed("c-undamped-error")
+    assert float(f"{chain['life_amplification']:.4g}") == printed("c-amplification")
+    assert float(f"{g:.2e}") == printed("c-damping-appendix")
     assert float(f"{g:.1e}") == printed("c-damping-chapter")
-    g_appendix = met.damping_for_error(2.7e-7, 1e-5)
-    assert float(f"{g_appendix:.2e}") == printed("c-damping-appendix")
+    # the unrounded chain misses the printed digits, 1-3 % higher
+    exact = met.reflector_pointing(IMPACT)
     assert float(f"{exact['single_impact_error_times_omega']:.2e}") != printed("c-single-impact")
+    g_exact = met.reflector_damping(IMPACT, 1e-5)
+    assert 0.01 < g_exact / g - 1 < 0.03
+    assert 0.01 < exact["undamped_error_rad"] / chain["undamped_error_rad"] - 1 < 0.03
 
 
 def test_eq_8_scaling():

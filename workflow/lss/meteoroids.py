@@ -32,9 +32,19 @@ def rms_from_average_speed(average_speed):
     return average_speed / math.sqrt(8.0 / (3.0 * math.pi))
 
 
+# Quadrature tolerances: the closed forms of Eqs 4, 7 and 9 are scored to eight decimals.
+_QUAD_EPSREL = 1e-12
+
+
 def average_speed_numeric(rms_speed):
     """Mean speed by quadrature over the speed density (checks Eq 9)."""
-    value, _ = integrate.quad(lambda v: v * speed_density(v, rms_speed), 0, 12 * rms_speed)
+    value, _ = integrate.quad(
+        lambda v: v * speed_density(v, rms_speed),
+        0,
+        12 * rms_speed,
+        epsabs=0.0,
+        epsrel=_QUAD_EPSREL,
+    )
     return value
 
 
@@ -59,7 +69,9 @@ def one_sided_flux_factor_numeric(rms_speed):
             * np.exp(-scale * speed**2)
         )
 
-    value, _ = integrate.dblquad(integrand, 0, 12 * rms_speed, 0, np.pi / 2)
+    value, _ = integrate.dblquad(
+        integrand, 0, 12 * rms_speed, 0, np.pi / 2, epsabs=0.0, epsrel=_QUAD_EPSREL
+    )
     return value
 
 
@@ -74,12 +86,44 @@ def cylinder_hit_factor_numeric(rms_speed):
     def integrand(theta, speed):
         return 2 * np.pi * speed * np.sin(theta) ** 2 * speed**2 * norm * np.exp(-scale * speed**2)
 
-    value, _ = integrate.dblquad(integrand, 0, 12 * rms_speed, 0, np.pi)
+    value, _ = integrate.dblquad(
+        integrand, 0, 12 * rms_speed, 0, np.pi, epsabs=0.0, epsrel=_QUAD_EPSREL
+    )
     return value
 
 
 # ---------------------------------------------------------------------------------------------
+# Intermediate values carried at a printed number of significant digits
+
+
+def significant(value: float, digits: int | None) -> float:
+    """``value`` rounded to ``digits`` significant digits; ``None`` keeps it unrounded.
+
+    A hand calculation that prints an intermediate at a few digits and goes on with the printed
+    number is redone by passing each intermediate through this function.
+    """
+    if digits is None:
+        return float(value)
+    if digits < 1:
+        raise ValueError(f"significant digits must be at least 1, got {digits}")
+    return float(f"{float(value):.{digits - 1}e}")
+
+
+def _carrier(names, carried_digits):
+    digits = dict(carried_digits or {})
+    unknown = sorted(set(digits) - set(names))
+    if unknown:
+        raise ValueError(f"no intermediate named {unknown}; known: {sorted(names)}")
+    return lambda name, value: significant(value, digits.get(name))
+
+
+# ---------------------------------------------------------------------------------------------
 # Environment and penetration (Eqs 5, 6, 10, 13)
+
+
+def number_density_constant(flux_coefficient: float, eta: float, rms_speed_m_s: float) -> float:
+    """K of N(m) = K m^-gamma (per m^3, m in grams), from Eq 5: N = sqrt(6 pi) Phi / U."""
+    return flux_coefficient * eta * math.sqrt(6 * math.pi) / rms_speed_m_s
 
 
 @dataclass(frozen=True)
@@ -107,7 +151,7 @@ class Environment:
     @property
     def number_density_constant(self) -> float:
         """K of N(m) = K m^-gamma (per m^3, m in grams), from Eq 5: N = sqrt(6 pi) Phi / U."""
-        return self.flux_coefficient * self.eta * math.sqrt(6 * math.pi) / self.rms_speed_m_s
+        return number_density_constant(self.flux_coefficient, self.eta, self.rms_speed_m_s)
 
     def penetration_cm(self, mass_g, speed_m_s):
         speed_km_s = np.asarray(speed_m_s) / 1000.0
@@ -125,9 +169,13 @@ class Environment:
         reach = reach * speed_km_s**self.velocity_exponent
         return (np.asarray(diameter_cm) / (2.0 * reach)) ** (1.0 / self.mass_exponent)
 
-    def critical_mass_law(self):
-        """(coefficient, exponent) of m*(U) = c d^e with d in cm, the form the source prints."""
-        coefficient = float(self.critical_mass_g(1.0, self.rms_speed_m_s))
+    def critical_mass_law(self, speed_m_s: float | None = None):
+        """(coefficient, exponent) of m*(V) = c d^e with d in cm, the form the source prints.
+
+        At the rms speed U unless ``speed_m_s`` is given.
+        """
+        speed = self.rms_speed_m_s if speed_m_s is None else speed_m_s
+        coefficient = float(self.critical_mass_g(1.0, speed))
         return coefficient, 1.0 / self.mass_exponent
 
 
@@ -204,6 +252,91 @@ def fracture_rate_law(env: Environment, seconds_per_year: float):
     return per_second, per_second * seconds_per_year, exponent
 
 
+def rate_law_from_factors(
+    ratio: float,
+    rms_speed_m_s: float,
+    density_constant: float,
+    critical_mass_coefficient_g: float,
+    critical_mass_exponent: float,
+    gamma: float,
+) -> tuple[float, float]:
+    """(coefficient per m per s, exponent) of N_f = c d^e, d in cm, from the factors of Eq 16.
+
+    N_f = ratio sqrt(pi/6) d U K m*(U)^-gamma per metre of rod (Eqs 16, 17) with the critical
+    mass written as m*(U) = c_m d^e_m (d in cm, m* in grams); the diameter factor d is in
+    metres, d_cm / 100. With the exact factors this is :func:`fracture_rate_law`; with the
+    factors rounded as a hand calculation prints them it is that calculation's law.
+    """
+    coefficient = (
+        ratio
+        * math.sqrt(math.pi / 6.0)
+        / 100.0
+        * rms_speed_m_s
+        * density_constant
+        * critical_mass_coefficient_g ** (-gamma)
+    )
+    return coefficient, 1.0 - critical_mass_exponent * gamma
+
+
+RATE_LAW_STEPS = (
+    "rms_speed_m_s",
+    "number_density_constant",
+    "swept_area_ratio",
+    "critical_mass_coefficient_g",
+    "critical_mass_exponent",
+)
+
+
+def rate_law_chain(env: Environment, carried_digits=None) -> dict[str, float]:
+    """The fracture-rate law worked out step by step (Eqs 9, 5, 17, 13, 16).
+
+    ``carried_digits`` maps a step of :data:`RATE_LAW_STEPS` to the significant digits at
+    which the calculation carries it into the later steps. Each returned value is what its step
+    computes from the carried earlier values (before its own rounding); without rounding the
+    law is :func:`fracture_rate_law`'s.
+    """
+    carry = _carrier(RATE_LAW_STEPS, carried_digits)
+    speed = env.rms_speed_m_s
+    u = carry("rms_speed_m_s", speed)
+    k = number_density_constant(env.flux_coefficient, env.eta, u)
+    ratio = swept_area_ratio(env.gamma, env.mass_exponent, env.velocity_exponent)
+    coefficient_g, exponent_d = env.critical_mass_law(u)
+    law = rate_law_from_factors(
+        carry("swept_area_ratio", ratio),
+        u,
+        carry("number_density_constant", k),
+        carry("critical_mass_coefficient_g", coefficient_g),
+        carry("critical_mass_exponent", exponent_d),
+        env.gamma,
+    )
+    return {
+        "rms_speed_m_s": speed,
+        "number_density_constant": k,
+        "swept_area_ratio": ratio,
+        "critical_mass_coefficient_g": coefficient_g,
+        "critical_mass_exponent": exponent_d,
+        "rate_coefficient_per_m_s": law[0],
+        "rate_exponent": law[1],
+    }
+
+
+def power_law_fractures(
+    coefficient_per_m_s: float,
+    exponent: float,
+    diameter_m,
+    length_m,
+    duration_s,
+    diameter_unit_m: float,
+):
+    """Expected fractures of a rod from a law N_f = c (d / d_unit)^e per metre per second.
+
+    Evaluates a fracture-rate law given as data (a coefficient, an exponent and the unit of d
+    the law is written in) for rods of the given diameter and length over ``duration_s``.
+    """
+    diameter = np.asarray(diameter_m, dtype=float) / diameter_unit_m
+    return coefficient_per_m_s * diameter**exponent * np.asarray(length_m) * np.asarray(duration_s)
+
+
 def fracture_probability(expected_fractures):
     """Probability of at least one fracture for a Poisson count with the given mean."""
     return -np.expm1(-np.asarray(expected_fractures, dtype=float))
@@ -228,24 +361,54 @@ class ReflectorImpact:
     small_particle_factor: float  # Eq C-16: smaller particles double H
 
 
-def reflector_pointing(p: ReflectorImpact) -> dict[str, float]:
-    """Every intermediate of Appendix C, computed from the inputs (Eqs C-1 to C-22)."""
+REFLECTOR_STEPS = (
+    "sheet_thickness_m",
+    "particle_diameter_m",
+    "particle_mass_kg",
+    "particle_momentum_ns",
+    "inertia_kg_m2",
+    "single_impact_error_times_omega",
+    "impact_rate_per_s",
+    "impacts_in_life",
+    "life_amplification",
+    "undamped_error_times_omega",
+    "damped_impacts",
+    "damped_error_coefficient",
+)
+
+
+def reflector_pointing(p: ReflectorImpact, carried_digits=None) -> dict[str, float]:
+    """Every intermediate of Appendix C, computed from the inputs (Eqs C-1 to C-22).
+
+    ``carried_digits`` maps a step of :data:`REFLECTOR_STEPS` to the significant digits at
+    which the calculation carries it into the later steps (as a hand calculation that goes on
+    with its printed numbers). Each returned value is what its step computes from the carried
+    earlier values, before its own rounding; ``undamped_error_rad`` and
+    ``minutes_between_impacts`` follow from the carried values. Without rounding every value is
+    the exact chain's.
+    """
+    carry = _carrier(REFLECTOR_STEPS, carried_digits)
     sheet = p.areal_mass / p.sheet_density
-    particle_d = p.particle_to_sheet * sheet
-    particle_m = math.pi / 6.0 * p.particle_density * particle_d**3
-    momentum = particle_m * p.particle_speed
+    particle_d = p.particle_to_sheet * carry("sheet_thickness_m", sheet)
+    particle_m = math.pi / 6.0 * p.particle_density * carry("particle_diameter_m", particle_d) ** 3
+    momentum = carry("particle_mass_kg", particle_m) * p.particle_speed
     inertia = p.inertia_shape_factor * math.pi / 4.0 * p.areal_mass * p.diameter**4
     arm = p.diameter / (2.0 * math.sqrt(2.0))
-    single_per_omega = arm * momentum / inertia  # theta^(1) * omega_c, Eq C-7/C-8
+    # theta^(1) * omega_c, Eq C-7/C-8
+    single = arm * carry("particle_momentum_ns", momentum) / carry("inertia_kg_m2", inertia)
+    single_c = carry("single_impact_error_times_omega", single)
     rate = math.pi / 4.0 * p.diameter**2 * p.penetrating_flux
-    impacts_life = rate * p.life
-    amplification_life = p.small_particle_factor * math.sqrt(impacts_life)
-    undamped = amplification_life * single_per_omega / p.control_frequency
-    # Damped: N_p counts the impacts within one time constant 2 / (omega_c g), Eq C-19
+    rate_c = carry("impact_rate_per_s", rate)
+    impacts_life = rate_c * p.life
+    amplification = p.small_particle_factor * math.sqrt(carry("impacts_in_life", impacts_life))
+    undamped = carry("life_amplification", amplification) * single_c
+    # Damped: N_p counts the impacts within one time constant 2 / (omega_c g), Eq C-19;
+    # damped_impacts is N_p g (Eq C-20)
+    damped_impacts = rate_c * 2.0 / p.control_frequency
     damped_coefficient = (
         p.small_particle_factor
-        * math.sqrt(rate * 2.0 / p.control_frequency)
-        * single_per_omega
+        * math.sqrt(carry("damped_impacts", damped_impacts))
+        * single_c
         / p.control_frequency
     )
     return {
@@ -254,13 +417,14 @@ def reflector_pointing(p: ReflectorImpact) -> dict[str, float]:
         "particle_mass_kg": particle_m,
         "particle_momentum_ns": momentum,
         "inertia_kg_m2": inertia,
-        "single_impact_error_times_omega": single_per_omega,
+        "single_impact_error_times_omega": single,
         "impact_rate_per_s": rate,
-        "minutes_between_impacts": 1.0 / rate / 60.0,
+        "minutes_between_impacts": 1.0 / rate_c / 60.0,
         "impacts_in_life": impacts_life,
-        "life_amplification": amplification_life,
-        "undamped_error_times_omega": amplification_life * single_per_omega,
-        "undamped_error_rad": undamped,
+        "life_amplification": amplification,
+        "undamped_error_times_omega": undamped,
+        "undamped_error_rad": carry("undamped_error_times_omega", undamped) / p.control_frequency,
+        "damped_impacts": damped_impacts,
         "damped_error_coefficient": damped_coefficient,  # theta_max = this / sqrt(g)
     }
 
@@ -268,6 +432,14 @@ def reflector_pointing(p: ReflectorImpact) -> dict[str, float]:
 def damping_for_error(damped_coefficient: float, allowed_error: float) -> float:
     """g that holds the damped error to ``allowed_error`` (Eq C-22): g = (coefficient/error)^2."""
     return (damped_coefficient / allowed_error) ** 2
+
+
+def reflector_damping(p: ReflectorImpact, allowed_error: float, carried_digits=None) -> float:
+    """Eq C-22 at the end of :func:`reflector_pointing`'s chain, from the carried coefficient."""
+    chain = reflector_pointing(p, carried_digits)
+    carry = _carrier(REFLECTOR_STEPS, carried_digits)
+    coefficient = carry("damped_error_coefficient", chain["damped_error_coefficient"])
+    return damping_for_error(coefficient, allowed_error)
 
 
 # ---------------------------------------------------------------------------------------------

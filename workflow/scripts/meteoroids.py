@@ -22,7 +22,8 @@ sm = snakemake  # noqa: F821  (injected by Snakemake)
 cfg = sm.params.cfg
 out = sm.output
 year = cfg["seconds_per_year_s"]
-# The source's printed values, quoted in the ledger (never used in a computation).
+# The source's printed values, quoted in the ledger. One of them is data of the source: the
+# printed rate law (coefficient and exponent), evaluated where the chapter evaluates it.
 printed = read_published(sm.input.published).set_index("id")["published"].to_dict()
 
 
@@ -47,6 +48,9 @@ ratio = met.swept_area_ratio(env.gamma, env.mass_exponent, env.velocity_exponent
 q = env.gamma * env.velocity_exponent / (2 * env.mass_exponent)
 mstar_coef, mstar_exp = env.critical_mass_law()
 rate_s, rate_yr, rate_exp = met.fracture_rate_law(env, year)
+# The chapter's own arithmetic: each step carried at the digits it prints.
+source_law = met.rate_law_chain(env, cfg["source_rate_law_digits"])
+exact_law = met.rate_law_chain(env)
 
 # Derivation checks: each closed form of the chapter against direct quadrature.
 checks = pd.DataFrame(
@@ -93,6 +97,17 @@ for case in cfg["examples"]:
     expected = (
         float(met.fracture_rate(env, case["diameter_m"], case["length_m"])) * case["years"] * year
     )
+    # the printed law, evaluated as the chapter does for its worked probabilities
+    printed_law = float(
+        met.power_law_fractures(
+            float(printed["ch4-rate-per-second"]),
+            float(printed["ch4-rate-exponent"]),
+            case["diameter_m"],
+            case["length_m"],
+            case["years"] * year,
+            cfg["printed_law_diameter_unit_m"],
+        )
+    )
     examples.append(
         {
             "diameter_m": case["diameter_m"],
@@ -101,6 +116,7 @@ for case in cfg["examples"]:
             "expected_fractures": expected,
             "poisson_probability": float(met.fracture_probability(expected)),
             "poisson_probability_10x_period": float(met.fracture_probability(10 * expected)),
+            "printed_law_expected": printed_law,
         }
     )
 examples = pd.DataFrame(examples)
@@ -115,9 +131,10 @@ latex.write_table(
         "expected_fractures": "expected (linear)",
         "poisson_probability": r"$P$ (Poisson)",
         "poisson_probability_10x_period": r"$P$, ten times the period",
+        "printed_law_expected": "printed law (expected)",
     },
     formats={c: "{:.3g}" for c in examples.columns},
-    caption="Worked fracture probabilities: the linear estimate (expected number) and the Poisson probability of at least one fracture.",
+    caption="Worked fracture probabilities: the linear estimate (expected number) and the Poisson probability of at least one fracture, and the expected number from the chapter's printed law.",
     label="tab:meteoroids-examples",
 )
 
@@ -140,24 +157,18 @@ pointing = met.reflector_pointing(impact)
 damping = met.damping_for_error(pointing["damped_error_coefficient"], r["allowed_error_rad"])
 
 
-def rounded(value, digits=2):
-    return float(f"{value:.{digits - 1}e}")
+# The appendix's own arithmetic: each step carried into the next at the digits it prints.
+carried = r["source_carried_digits"]
+source_chain = met.reflector_pointing(impact, carried)
+source_damping = met.reflector_damping(impact, r["allowed_error_rad"], carried)
+# Only the momentum rounded (the step the source rounds hardest), for the ledger.
+momentum_only = {"particle_momentum_ns": carried["particle_momentum_ns"]}
+momentum_chain = met.reflector_pointing(impact, momentum_only)
+momentum_damping = met.reflector_damping(impact, r["allowed_error_rad"], momentum_only)
 
 
-# The source carried the momentum at two digits (3.6e-5) from Eq C-8 on; redo its chain so.
-as_printed = dataclasses.replace(
-    impact, particle_speed=rounded(pointing["particle_momentum_ns"]) / pointing["particle_mass_kg"]
-)
-printed_chain = met.reflector_pointing(as_printed)
-printed_damping = met.damping_for_error(
-    printed_chain["damped_error_coefficient"], r["allowed_error_rad"]
-)
-rounded_coefficient_damping = met.damping_for_error(
-    rounded(printed_chain["damped_error_coefficient"]), r["allowed_error_rad"]
-)
-amplification_rounded_np = impact.small_particle_factor * math.sqrt(
-    rounded(pointing["impacts_in_life"], 3)
-)
+def excess(exact, source):
+    return f"{100 * (exact / source - 1):+.2f} %"
 
 
 def log_slope(field, step=1.01, **change):
@@ -323,13 +334,18 @@ ax.legend(fontsize=8)
 figures.save(fig, out.fig_reflector)
 
 # Scorecard -----------------------------------------------------------------------------------
-k_rounded_u = env.number_density_constant * u / (rounded(u / 1000, 3) * 1000)
+SOURCE_CHAIN = "the chapter's arithmetic, each step carried at its printed digits"
+law_digits = cfg["source_rate_law_digits"]
+carried_u = met.significant(u, law_digits["rms_speed_m_s"])
+carried_e = met.significant(mstar_exp, law_digits["critical_mass_exponent"])
+APPENDIX_CHAIN = "the appendix's arithmetic, each step carried at its printed digits"
 reproduced = [
     {"id": "ch4-rms-speed", "reproduced": u / 1000},
     {
         "id": "ch4-density-constant",
-        "reproduced": env.number_density_constant,
+        "reproduced": source_law["number_density_constant"],
         "ledger": "met-k-rounded-speed",
+        "note": f"{SOURCE_CHAIN} (U = {carried_u / 1000:g} km/s)",
     },
     {"id": "ch4-ratio-exponent", "reproduced": q},
     {"id": "ch4-ratio-denominator", "reproduced": env.gamma / env.mass_exponent - 1},
@@ -337,18 +353,50 @@ reproduced = [
     {"id": "ch4-ratio", "reproduced": ratio},
     {"id": "ch4-critical-mass-coefficient", "reproduced": mstar_coef},
     {"id": "ch4-critical-mass-exponent", "reproduced": mstar_exp},
-    {"id": "ch4-rate-per-second", "reproduced": rate_s},
-    {"id": "ch4-rate-per-year", "reproduced": rate_yr},
-    {"id": "ch4-rate-exponent", "reproduced": rate_exp, "ledger": "met-rate-exponent"},
+    {
+        "id": "ch4-rate-per-second",
+        "reproduced": source_law["rate_coefficient_per_m_s"],
+        "ledger": "met-rate-exponent",
+        "note": SOURCE_CHAIN,
+    },
+    {
+        "id": "ch4-rate-per-year",
+        "reproduced": source_law["rate_coefficient_per_m_s"] * year,
+        "ledger": "met-rate-exponent",
+        "note": SOURCE_CHAIN,
+    },
+    {
+        "id": "ch4-rate-exponent",
+        "reproduced": source_law["rate_exponent"],
+        "ledger": "met-rate-exponent",
+        "note": f"{SOURCE_CHAIN} (1 - {carried_e:g} gamma)",
+    },
     {
         "id": "ch4-probability-1cm",
-        "reproduced": examples.loc[0, "poisson_probability"],
-        "note": "Poisson; linear estimate identical to the printed digit",
+        "reproduced": examples.loc[0, "printed_law_expected"],
+        "ledger": "met-probability-period",
+        "note": f"the printed law, expected fractures in {examples.loc[0, 'years']:g} years",
     },
     {
         "id": "ch4-probability-1mm",
-        "reproduced": examples.loc[1, "poisson_probability"],
-        "note": "Poisson, one year",
+        "reproduced": examples.loc[1, "printed_law_expected"],
+        "ledger": "met-probability-period",
+        "note": f"the printed law, expected fractures in {examples.loc[1, 'years']:g} year",
+    },
+    {
+        "id": "ch4-flux-factor",
+        "reproduced": checks.loc[0, "quadrature"] / u,
+        "note": "quadrature of Eq 3 over the Gaussian velocity distribution",
+    },
+    {
+        "id": "ch4-cylinder-factor",
+        "reproduced": checks.loc[1, "quadrature"] / u,
+        "note": "quadrature of the hit integral over the Gaussian velocity distribution",
+    },
+    {
+        "id": "ch4-average-speed-factor",
+        "reproduced": checks.loc[2, "quadrature"] / u,
+        "note": "quadrature of the mean speed over the Gaussian velocity distribution",
     },
     {"id": "c-sheet-thickness", "reproduced": pointing["sheet_thickness_m"]},
     {"id": "c-particle-diameter", "reproduced": pointing["particle_diameter_m"]},
@@ -356,39 +404,61 @@ reproduced = [
     {"id": "c-particle-momentum", "reproduced": pointing["particle_momentum_ns"]},
     {
         "id": "c-momentum-as-used",
-        "reproduced": pointing["particle_momentum_ns"],
-        "note": "the same momentum, as Eq C-8 carries it at two digits",
+        "reproduced": met.significant(
+            source_chain["particle_momentum_ns"], carried["particle_momentum_ns"]
+        ),
+        "note": "the momentum carried at two digits from Eq C-8 on",
     },
     {
         "id": "c-single-impact",
-        "reproduced": pointing["single_impact_error_times_omega"],
+        "reproduced": source_chain["single_impact_error_times_omega"],
         "ledger": "met-c8-rounded-momentum",
+        "note": APPENDIX_CHAIN,
     },
-    {"id": "c-impact-rate", "reproduced": pointing["impact_rate_per_s"]},
-    {"id": "c-minutes-between-impacts", "reproduced": pointing["minutes_between_impacts"]},
-    {"id": "c-impacts-in-life", "reproduced": pointing["impacts_in_life"]},
+    {"id": "c-impact-rate", "reproduced": source_chain["impact_rate_per_s"]},
+    {
+        "id": "c-minutes-between-impacts",
+        "reproduced": source_chain["minutes_between_impacts"],
+        "note": APPENDIX_CHAIN,
+    },
+    {"id": "c-impacts-in-life", "reproduced": source_chain["impacts_in_life"]},
     {
         "id": "c-amplification",
-        "reproduced": pointing["life_amplification"],
+        "reproduced": source_chain["life_amplification"],
         "ledger": "met-c17-rounded-impacts",
+        "note": APPENDIX_CHAIN,
     },
     {
         "id": "c-undamped-coefficient",
-        "reproduced": pointing["undamped_error_times_omega"],
+        "reproduced": source_chain["undamped_error_times_omega"],
         "ledger": "met-c8-rounded-momentum",
+        "note": APPENDIX_CHAIN,
     },
     {
         "id": "c-undamped-error",
-        "reproduced": pointing["undamped_error_rad"],
+        "reproduced": source_chain["undamped_error_rad"],
         "ledger": "met-c8-rounded-momentum",
+        "note": APPENDIX_CHAIN,
+    },
+    {"id": "c-damped-impacts", "reproduced": source_chain["damped_impacts"]},
+    {
+        "id": "c-damped-coefficient",
+        "reproduced": source_chain["damped_error_coefficient"],
+        "ledger": "met-c8-rounded-momentum",
+        "note": APPENDIX_CHAIN,
     },
     {
-        "id": "c-damped-impacts",
-        "reproduced": pointing["impact_rate_per_s"] * 2 / impact.control_frequency,
+        "id": "c-damping-appendix",
+        "reproduced": source_damping,
+        "ledger": "met-c8-rounded-momentum",
+        "note": APPENDIX_CHAIN,
     },
-    {"id": "c-damped-coefficient", "reproduced": pointing["damped_error_coefficient"]},
-    {"id": "c-damping-appendix", "reproduced": damping, "ledger": "met-c8-rounded-momentum"},
-    {"id": "c-damping-chapter", "reproduced": damping, "ledger": "met-c8-rounded-momentum"},
+    {
+        "id": "c-damping-chapter",
+        "reproduced": source_damping,
+        "ledger": "met-c8-rounded-momentum",
+        "note": APPENDIX_CHAIN,
+    },
 ]
 scoring.write_reproduced(reproduced, out.reproduced)
 
@@ -401,37 +471,73 @@ ledger = [
         "id": "met-k-rounded-speed",
         "topic": "Number-density constant K computed with a rounded U",
         "source_says": f"K = {printed['ch4-density-constant']} particles/m^3, from Eq 5 with U = {printed['ch4-rms-speed']} km/s.",
-        "finding": "With U unrounded (from V_ave = 20 km/s by Eq 9) K rounds to a different last digit; the source divided by U rounded to 21.7 km/s.",
-        "evidence": f"U = {u / 1000:.5f} km/s gives K = {env.number_density_constant:.4e}; U rounded to {rounded(u / 1000, 3):g} km/s gives K = {k_rounded_u:.4e}.",
+        "finding": (
+            f"The source divided by U rounded to {law_digits['rms_speed_m_s']} digits; that reproduces its K (the row is scored so). "
+            f"U unrounded (from V_ave = {env.average_speed_m_s / 1000:g} km/s by Eq 9) gives a K "
+            + (
+                "lower"
+                if exact_law["number_density_constant"] < source_law["number_density_constant"]
+                else "higher"
+            )
+            + " by the amount in the evidence."
+        ),
+        "evidence": f"U = {carried_u / 1000:g} km/s: K = {source_law['number_density_constant']:.4e}; U = {u / 1000:.5f} km/s: K = {exact_law['number_density_constant']:.4e} ({excess(exact_law['number_density_constant'], source_law['number_density_constant'])}).",
     },
     {
         "id": "met-rate-exponent",
-        "topic": "Exponent of the fracture-rate law rounded through 2.84",
+        "topic": "Fracture-rate law multiplied out from the chapter's rounded factors",
         "source_says": f"N_f = {printed['ch4-rate-per-second']} d^{printed['ch4-rate-exponent']} fractures/m/s (d in cm), with the exponent 1 - {printed['ch4-critical-mass-exponent']} gamma.",
-        "finding": "The exact exponent is 1 - gamma/0.352; the source used the rounded 1/0.352 = 2.84, which moves the second decimal.",
-        "evidence": f"1 - gamma/a = {rate_exp:.4f}; 1 - 2.84 gamma = {1 - round(mstar_exp, 2) * env.gamma:.4f}. The coefficient is unaffected ({rate_s:.3e}).",
+        "finding": (
+            f"The chapter multiplies out U, K, the ratio {printed['ch4-ratio']} and m*(U) = {printed['ch4-critical-mass-coefficient']} d^{printed['ch4-critical-mass-exponent']} as it prints them; "
+            f"redone so (the rows are scored so) its coefficients and exponent follow. The exact exponent is 1 - gamma/{env.mass_exponent:g}: "
+            f"the rounded 1/{env.mass_exponent:g} = {printed['ch4-critical-mass-exponent']} moves its second decimal; the coefficients move far below their printed digits."
+        ),
+        "evidence": (
+            f"Carried digits: coefficient {source_law['rate_coefficient_per_m_s']:.4e} /m/s ({source_law['rate_coefficient_per_m_s'] * year:.4e} /m/yr), exponent {source_law['rate_exponent']:.4f}. "
+            f"Exact: coefficient {exact_law['rate_coefficient_per_m_s']:.4e} /m/s ({excess(exact_law['rate_coefficient_per_m_s'], source_law['rate_coefficient_per_m_s'])}), exponent {exact_law['rate_exponent']:.4f}; "
+            f"Eq 17 in closed form {rate_s:.4e} /m/s."
+        ),
     },
     {
         "id": "met-c8-rounded-momentum",
-        "topic": "Appendix C carries the particle momentum at two digits",
+        "topic": "Appendix C carries its intermediate values at their printed digits",
         "source_says": (
             f"m_p V_p = {printed['c-particle-momentum']} N s, then Eq C-8 uses {printed['c-momentum-as-used']}, giving "
-            f"{printed['c-single-impact']}/omega_c, {printed['c-undamped-error']} rad undamped and g = "
+            f"{printed['c-single-impact']}/omega_c, {printed['c-undamped-error']} rad undamped, {printed['c-damped-coefficient']}/sqrt(g) damped and g = "
             f"{printed['c-damping-appendix']} ({printed['c-damping-chapter']} in sec. 3.4)."
         ),
-        "finding": "The unrounded chain gives values about 1 % (error) and 2.6 % (damping) higher; redoing the source's chain with the momentum rounded to two digits reproduces its numbers.",
+        "finding": (
+            "The appendix goes on with each number as it prints it ("
+            + ", ".join(
+                printed[k]
+                for k in (
+                    "c-momentum-as-used",
+                    "c-single-impact",
+                    "c-impact-rate",
+                    "c-impacts-in-life",
+                    "c-damped-impacts",
+                    "c-damped-coefficient",
+                )
+            )
+            + "); redone so, its chain reproduces every printed value (the rows are scored so). "
+            "The unrounded chain gives the higher values in the evidence; the design keeps the unrounded chain."
+        ),
         "evidence": (
-            f"Unrounded: theta1 omega = {pointing['single_impact_error_times_omega']:.4e}, undamped error {pointing['undamped_error_rad']:.4e} rad, g = {damping:.4e}. "
-            f"Momentum rounded to {rounded(pointing['particle_momentum_ns']):.1e}: theta1 omega = {printed_chain['single_impact_error_times_omega']:.4e}, "
-            f"undamped error {printed_chain['undamped_error_rad']:.4e} rad, g = {printed_damping:.4e}; with the damped coefficient also rounded to two digits, g = {rounded_coefficient_damping:.4e}."
+            f"Carried digits: theta1 omega = {source_chain['single_impact_error_times_omega']:.4e}, undamped {source_chain['undamped_error_rad']:.4e} rad, "
+            f"damped {source_chain['damped_error_coefficient']:.4e}/sqrt(g), g = {source_damping:.4e}. "
+            f"Unrounded: theta1 omega = {pointing['single_impact_error_times_omega']:.4e} ({excess(pointing['single_impact_error_times_omega'], source_chain['single_impact_error_times_omega'])}), "
+            f"undamped {pointing['undamped_error_rad']:.4e} rad ({excess(pointing['undamped_error_rad'], source_chain['undamped_error_rad'])}), "
+            f"damped {pointing['damped_error_coefficient']:.4e}/sqrt(g) ({excess(pointing['damped_error_coefficient'], source_chain['damped_error_coefficient'])}), "
+            f"g = {damping:.4e} ({excess(damping, source_damping)}). "
+            f"Only the momentum rounded: theta1 omega = {momentum_chain['single_impact_error_times_omega']:.4e}, g = {momentum_damping:.4e}."
         ),
     },
     {
         "id": "met-c17-rounded-impacts",
         "topic": "2 sqrt(N_p) from the rounded impact count",
         "source_says": f"N_p = {printed['c-impacts-in-life']} impacts in 10 years, 2 sqrt(N_p) = {printed['c-amplification']}.",
-        "finding": "The printed amplification is 2 sqrt of the impact count rounded to three digits; the unrounded count gives a slightly larger value.",
-        "evidence": f"N_p = {pointing['impacts_in_life']:.5g}: 2 sqrt(N_p) = {pointing['life_amplification']:.2f}; with N_p rounded to 3 digits: {amplification_rounded_np:.2f}.",
+        "finding": "The printed amplification is 2 sqrt of the impact count as printed (three digits), which the row is scored with; the unrounded count gives a slightly larger value.",
+        "evidence": f"N_p = {source_chain['impacts_in_life']:.5g} carried as {met.significant(source_chain['impacts_in_life'], carried['impacts_in_life']):.3g}: 2 sqrt(N_p) = {source_chain['life_amplification']:.2f}; unrounded N_p = {pointing['impacts_in_life']:.5g}: {pointing['life_amplification']:.2f} ({excess(pointing['life_amplification'], source_chain['life_amplification'])}).",
     },
     {
         "id": "met-c7-misprint",
@@ -444,8 +550,8 @@ ledger = [
         "id": "met-probability-period",
         "topic": "Which period and which estimate the 1 mm probability means",
         "source_says": f"For 1 mm rods and 1 km, the probability of a fracture in one year is about {printed['ch4-probability-1mm']}.",
-        "finding": "The figure holds for one year, as the text says; the linear estimate and the Poisson probability both round to the printed digit. Over ten years a fracture is almost certain.",
-        "evidence": f"One year: expected {examples.loc[1, 'expected_fractures']:.3f}, Poisson {examples.loc[1, 'poisson_probability']:.3f}; ten years: Poisson {one_mm_ten_years:.3f}. For 1 cm, 1 km, 10 years: expected {examples.loc[0, 'expected_fractures']:.4f}, Poisson {examples.loc[0, 'poisson_probability']:.4f}.",
+        "finding": "The chapter evaluates its printed law (the expected number stands for the probability while it is small); the rows are scored so. The figure holds for one year, as the text says; the exact law and its Poisson probability also round to the printed digits. Over ten years a fracture is almost certain.",
+        "evidence": f"1 mm, 1 km, one year: printed law {examples.loc[1, 'printed_law_expected']:.3f}, exact law expected {examples.loc[1, 'expected_fractures']:.3f}, Poisson {examples.loc[1, 'poisson_probability']:.3f}; ten years: Poisson {one_mm_ten_years:.3f}. 1 cm, 1 km, 10 years: printed law {examples.loc[0, 'printed_law_expected']:.4f}, exact law expected {examples.loc[0, 'expected_fractures']:.4f}, Poisson {examples.loc[0, 'poisson_probability']:.4f}.",
     },
     {
         "id": "met-eq8-scaling",
@@ -498,6 +604,9 @@ latex.write_macros(
         else "--",
         "WorstExpected": float(worst["expected_fractures"]) if worst is not None else 0.0,
         "Damping": damping,
+        "SourceDamping": source_damping,
+        "PrintedLawOneCm": examples.loc[0, "printed_law_expected"],
+        "PrintedLawOneMm": examples.loc[1, "printed_law_expected"],
         "UndampedError": pointing["undamped_error_rad"],
         "SingleImpact": pointing["single_impact_error_times_omega"],
         "ImpactMinutes": pointing["minutes_between_impacts"],
