@@ -160,8 +160,14 @@ booms:
     distinct_ft: 1.0  # tips closer than this count as the same equilibrium
   # Round figure the note quotes for case a, used to find the altitude that would give it.
   statement_search_altitude_km: [3000.0, 6000.0]  # assumption: bracket for that search
+  # assumption: "about 150 feet" is a round figure to the nearest 50 ft (the note's round
+  # figures; the nearest reading of the computed deflection must lie within half this step)
+  statement_round_step_ft: 50.0
   # The note's weight-to-mass conversion in Appendix A (compared with standard gravity above).
   note_gravity_ft_per_s2: 32.16  # seed 001 App. A: B = (3/2)(0.017/32.16)(omega^2)(0.707)
+  # seed 001 App. A: A = 4.50e-9 lb/ft, B = 1.18e-10 lb/ft^2, C = 4.43e-4 per foot, multiplied out
+  # in Eq A8 as printed (three significant digits)
+  note_constant_digits: 3
   # The number of the RESULTS text's "2000-foot altitude", solved both as km and as ft.
   low_altitude_statement: 2000.0  # seed 001 RESULTS: "e.g., a 2000-foot altitude"
   # Overstatement of the elastica tip deflection at which the linear analysis stops being

@@ -110,8 +110,42 @@ def test_linear_constants_and_terms_match_appendix_a():
     close_to_printed(to_si(lin.gravity_load_gradient_n_per_m2, "N/m**2", "lbf/ft**2"), "booms_B")
     close_to_printed(to_si(lin.thermal_curvature_per_m, "1/m", "1/ft"), "booms_C")
     close_to_printed(lin.solar_term_m * FT_PER_M, "booms_lin_sp")
-    close_to_printed(lin.gravity_term_m * FT_PER_M, "booms_lin_gg")
-    close_to_printed(lin.thermal_term_m * FT_PER_M, "booms_lin_th")
+    # unrounded constants: within the note's three-digit rounding of B and C (0.5 %)
+    close_to_printed(lin.gravity_term_m * FT_PER_M, "booms_lin_gg", rel=0.005)
+    close_to_printed(lin.thermal_term_m * FT_PER_M, "booms_lin_th", rel=0.005)
+
+
+def test_eq_a8_from_the_constants_is_linear_tip():
+    lin = booms.linear_tip(design().boom, env("b"), theta1())
+    again = booms.linear_tip_from_constants(
+        design().boom,
+        lin.solar_load_n_per_m,
+        lin.gravity_load_gradient_n_per_m2,
+        lin.thermal_curvature_per_m,
+    )
+    assert again == lin
+
+
+def test_the_notes_rounded_constants_give_its_printed_terms():
+    c = cfg()
+    boom = design().boom
+    a, b, cc = (PUB[k]["value"] for k in ("booms_A", "booms_B", "booms_C"))
+    note = booms.linear_tip_from_constants(
+        boom, to_si(a, "lbf/ft", "N/m"), to_si(b, "lbf/ft**2", "N/m**2"), to_si(cc, "1/ft", "1/m")
+    )
+    # Eq A8 written out in the note's units with its printed constants
+    length, ei = c["length_ft"], c["bending_stiffness_lbf_ft2"]
+    assert note.solar_term_m * FT_PER_M == pytest.approx(-a * length**4 / (8 * ei), rel=1e-12)
+    assert note.gravity_term_m * FT_PER_M == pytest.approx(
+        -11 * b * length**5 / (120 * ei), rel=1e-12
+    )
+    assert note.thermal_term_m * FT_PER_M == pytest.approx(-cc * length**2 / 2, rel=1e-12)
+    close_to_printed(note.solar_term_m * FT_PER_M, "booms_lin_sp", rel=0.0)
+    close_to_printed(note.gravity_term_m * FT_PER_M, "booms_lin_gg", rel=0.0)
+    close_to_printed(note.thermal_term_m * FT_PER_M, "booms_lin_th", rel=0.0)
+    # the printed total is the magnitude of the negative sum
+    assert note.total_m < 0.0
+    close_to_printed(-note.total_m * FT_PER_M, "booms_lin_total", rel=0.0)
 
 
 def test_printed_linear_total_has_lost_its_sign():
@@ -356,3 +390,23 @@ def test_the_collocation_solver_is_given_the_exact_jacobians(monkeypatch):
     params = booms._scaled(design().boom, e, 1.0)
     assert np.array_equal(calls[0]["fun_jac"](sigma, state), _rhs_jacobian(params, state))
     assert calls[0]["bc_jac"] is _bc_jacobian
+
+
+def test_tip_readings_of_case_a():
+    readings = booms_study.tip_readings_m(design(), case("a"), 1, SETTINGS)
+    normal = abs(solved("a").solutions[1].tip_deflection_m()[0])
+    assert readings["elastica, normal"] == pytest.approx(normal, rel=1e-6, abs=0.0)
+    assert readings["elastica, whole displacement"] > readings["elastica, normal"]
+    # the linear analysis drops the tension stiffening: it overstates the deflection
+    assert readings["linear analysis (App. A)"] > 1.5 * readings["elastica, normal"]
+
+
+def test_tip_readings_agree_in_the_small_load_limit():
+    # altitude 100 times the design's: gravity-gradient loads ~1e-5 of it, so the linear
+    # analysis is exact to that order and every reading tends to it
+    far = replace(design(), altitude_m=100 * design().altitude_m)
+    readings = booms_study.tip_readings_m(far, case("a"), 1, SETTINGS)
+    linear = readings["linear analysis (App. A)"]
+    assert linear > 0.0
+    for key, value in readings.items():
+        assert value == pytest.approx(linear, rel=1e-3, abs=0.0), key

@@ -7,7 +7,8 @@ required: [length_ft, v_half_angle_deg, altitude_km, bending_stiffness_lbf_ft2,
   solar_pressure_lbf_per_ft2, earth_surface_gravity_km_per_s2, earth_radius_km,
   standard_gravity_m_per_s2, gravity_field, cases, linear_example_case,
   opposite_sun_angle_deg, solver, sweeps, equilibrium_search, statement_search_altitude_km,
-  note_gravity_ft_per_s2, low_altitude_statement, linear_error_threshold_1]
+  note_gravity_ft_per_s2, low_altitude_statement, linear_error_threshold_1,
+  statement_round_step_ft, note_constant_digits]
 # Shared shapes (YAML anchors, so the file stays self-contained after $ref inlining).
 x-shapes:
   range: &range
@@ -99,5 +100,7 @@ properties:
       distinct_ft: {type: number, exclusiveMinimum: 0}
   statement_search_altitude_km: *range
   note_gravity_ft_per_s2: {type: number, exclusiveMinimum: 0}
+  statement_round_step_ft: {type: number, exclusiveMinimum: 0}
+  note_constant_digits: {type: integer, minimum: 1, maximum: 17}
   low_altitude_statement: {type: number, exclusiveMinimum: 0}
   linear_error_threshold_1: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}

@@ -533,6 +533,15 @@ def linear_tip(boom: Boom, env: Environment, theta0_rad: float) -> LinearTip:
     a = 4.0 / 3.0 * env.solar_pressure_pa * boom.diameter_m * sun * abs(sun)
     b = 1.5 * boom.mass_per_length_kg_per_m * env.orbit_rate_rad_s**2 * math.sin(2.0 * theta0_rad)
     c = boom.thermal_expansion_per_k * env.delta_t_max_k / boom.diameter_m * sun
+    return linear_tip_from_constants(boom, a, b, c)
+
+
+def linear_tip_from_constants(boom: Boom, a: float, b: float, c: float) -> LinearTip:
+    """Eq A8 from given load constants: A (N/m), B (N/m^2) and C (1/m).
+
+    :func:`linear_tip` computes the constants from the boom and its environment; given the
+    constants as a hand calculation rounds them, this is that calculation's tip deflection.
+    """
     length, stiffness = boom.length_m, boom.bending_stiffness_n_m2
     return LinearTip(
         solar_load_n_per_m=a,

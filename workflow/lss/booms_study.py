@@ -254,3 +254,31 @@ def altitude_for_deflection(design, case, boom_number, target_m, bracket_m, sett
             f"for boom {boom_number}, case {case.name}"
         )
     return brentq(gap, lo, hi, xtol=1.0)
+
+
+def tip_readings_m(
+    design: Design, case: SunCase, boom_number: int, settings: SolverSettings
+) -> dict[str, float]:
+    """Plausible readings of a quoted "tip deflection" of one boom: magnitudes in metres.
+
+    The elastica's normal deflection (the note's eta), its whole tip displacement, the arc the
+    root-to-tip chord sweeps (length times the chord's rotation), the elastica under the
+    unexpanded field of Eq 16, and Appendix A's linear answer in the same case: the
+    formulations a quoted figure is searched over.
+    """
+    theta0 = booms.root_angles_rad(design.half_angle_rad)[boom_number]
+    env = environment(design, case)
+    sol = booms.solve_boom(design.boom, env, theta0, **settings.bvp_kwargs())
+    normal, axial = sol.tip_deflection_m()
+    other = "exact" if design.field == "linear" else "linear"
+    sol_other = booms.solve_boom(
+        design.boom, replace(env, field=other), theta0, **settings.bvp_kwargs()
+    )
+    linear = booms.linear_tip(design.boom, env, theta0)
+    return {
+        "elastica, normal": abs(normal),
+        "elastica, whole displacement": math.hypot(normal, axial),
+        "elastica, chord arc": design.boom.length_m * abs(sol.chord_angle_rad() - theta0),
+        f"elastica, {other} field": abs(sol_other.tip_deflection_m()[0]),
+        "linear analysis (App. A)": abs(linear.total_m),
+    }

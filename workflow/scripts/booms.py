@@ -413,6 +413,7 @@ def main(snk):
         [to_si(v, "km", "m") for v in cfg["statement_search_altitude_km"]],
         settings,
     )
+    tasks["readings of case a"] = partial(study.tip_readings_m, design, cases["a"], 1, settings)
     # The "2000-foot altitude" of the RESULTS text, read literally and as 2000 km.
     for label in ("km", "ft"):
         env_low = study.environment(
@@ -446,12 +447,15 @@ def main(snk):
     a_src = to_si(lin.solar_load_n_per_m, "N/m", "lbf/ft")
     b_src = to_si(lin.gravity_load_gradient_n_per_m2, "N/m**2", "lbf/ft**2")
     c_src = to_si(lin.thermal_curvature_per_m, "1/m", "1/ft")
-    length_ft = ft(design.boom.length_m)
-    ei_src = cfg["bending_stiffness_lbf_ft2"]
-    # The note's arithmetic: the three terms from the constants rounded as it prints them.
-    b_rounded, c_rounded = float(f"{b_src:.3g}"), float(f"{c_src:.3g}")
-    gravity_term_rounded = -11.0 * b_rounded * length_ft**5 / (120.0 * ei_src)
-    thermal_term_rounded = -c_rounded * length_ft**2 / 2.0
+    # The note's arithmetic: Eq A8 from A, B and C rounded as it prints them (source units).
+    digits = cfg["note_constant_digits"]
+    a_note, b_note, c_note = (float(f"{v:.{digits - 1}e}") for v in (a_src, b_src, c_src))
+    lin_note = booms.linear_tip_from_constants(
+        design.boom,
+        to_si(a_note, "lbf/ft", "N/m"),
+        to_si(b_note, "lbf/ft**2", "N/m**2"),
+        to_si(c_note, "1/ft", "1/m"),
+    )
     appendix = pd.DataFrame(
         [
             {"quantity": "omega^2 (Eq A9)", "unit": "1/s^2", "value": omega_sq},
@@ -462,6 +466,11 @@ def main(snk):
             {"quantity": "gravity-gradient term", "unit": "ft", "value": ft(lin.gravity_term_m)},
             {"quantity": "thermal term", "unit": "ft", "value": ft(lin.thermal_term_m)},
             {"quantity": "linear tip deflection eta(l)", "unit": "ft", "value": ft(lin.total_m)},
+            {
+                "quantity": "eta(l) with A, B, C as the note rounds them",
+                "unit": "ft",
+                "value": ft(lin_note.total_m),
+            },
             {
                 "quantity": "elastica tip deflection (same case)",
                 "unit": "ft",
@@ -481,6 +490,16 @@ def main(snk):
     case_a = results["a"].solutions[1]
     a_normal, a_axial = case_a.tip_deflection_m()
     altitude_150 = done["altitude of the 150 ft statement"]
+    # The quoted figure against every plausible reading of "tip deflection"; the entry explains
+    # the row only while the nearest reading lies within the round figure's half step.
+    readings_ft = {k: ft(v) for k, v in done["readings of case a"].items()}
+    nearest = min(readings_ft, key=lambda k: abs(readings_ft[k] - statement_ft))
+    nearest_gap_ft = readings_ft[nearest] - statement_ft
+    round_step_ft = cfg["statement_round_step_ft"]
+    within_round_figure = abs(nearest_gap_ft) <= round_step_ft / 2
+    reproducing = [
+        k for k, v in readings_ft.items() if scoring.rounds_to_printed(v, printed("booms_a_tip"))
+    ]
     low = {}
     for label in ("km", "ft"):
         alt = to_si(low_number, label, "m")
@@ -526,36 +545,51 @@ def main(snk):
             f"- {printed('booms_lin_th')[1:]} = {printed('booms_lin_total')} feet",
             "finding": "The three terms of Eq A8 are all negative for boom 1 (the loads swing it "
             "clockwise, toward the x-axis), so the total is negative; the printed total drops "
-            "the minus sign. Its magnitude agrees.",
-            "evidence": f"terms {ft(lin.solar_term_m):.2f}, {ft(lin.gravity_term_m):.2f}, "
-            f"{ft(lin.thermal_term_m):.2f} ft; total {ft(lin.total_m):.2f} ft; the elastica "
-            f"solution of the same boom has eta = {ft(exact_ex):.2f} ft (same sign).",
+            "the minus sign. Its magnitude is the sum of the note's terms (constants rounded as "
+            "it prints them), which the row is scored with; the unrounded constants move it by "
+            "the amount in the evidence.",
+            "evidence": f"note's constants: terms {ft(lin_note.solar_term_m):.2f}, "
+            f"{ft(lin_note.gravity_term_m):.2f}, {ft(lin_note.thermal_term_m):.2f} ft, total "
+            f"{ft(lin_note.total_m):.2f} ft; unrounded: total {ft(lin.total_m):.2f} ft "
+            f"({100 * (lin.total_m / lin_note.total_m - 1):+.3f} %); the elastica solution of "
+            f"the same boom has eta = {ft(exact_ex):.2f} ft (same sign).",
         },
         {
             "id": "booms-appA-rounding",
             "topic": "Appendix A: terms evaluated with rounded constants",
             "source_says": f"B = {printed('booms_B')} lb/ft^2, C = {printed('booms_C')} per foot; "
             f"terms {printed('booms_lin_gg')} and {printed('booms_lin_th')} ft",
-            "finding": "The note multiplies out the constants after rounding them to three "
-            "digits; with unrounded constants the gravity-gradient and thermal terms move in "
-            "the fourth digit. Scored with a 0.5% tolerance (three-digit rounding).",
-            "evidence": f"unrounded B = {b_src:.5g}, C = {c_src:.5g}: terms "
-            f"{ft(lin.gravity_term_m):.2f} and {ft(lin.thermal_term_m):.2f} ft; with B and C "
-            f"rounded to 3 digits: {gravity_term_rounded:.2f} and {thermal_term_rounded:.2f} ft.",
+            "finding": f"The note multiplies out the constants after rounding them to {digits} "
+            "digits; redone so, its terms follow (the rows are scored so). With unrounded "
+            "constants the gravity-gradient and thermal terms move in the fourth digit.",
+            "evidence": f"A, B, C rounded to {digits} digits ({a_note:g}, {b_note:g}, "
+            f"{c_note:g}): terms {ft(lin_note.gravity_term_m):.2f} and "
+            f"{ft(lin_note.thermal_term_m):.2f} ft; unrounded B = {b_src:.5g}, C = {c_src:.5g}: "
+            f"{ft(lin.gravity_term_m):.2f} and {ft(lin.thermal_term_m):.2f} ft "
+            f"({100 * (lin.gravity_term_m / lin_note.gravity_term_m - 1):+.2f} %, "
+            f"{100 * (lin.thermal_term_m / lin_note.thermal_term_m - 1):+.2f} %).",
         },
         {
             "id": "booms-case-a-150ft",
             "topic": "Figure 23a: 'tip deflection of about 150 feet'",
             "source_says": f"significant tip deflection of about {printed('booms_a_tip')} feet "
             "(no solar effects)",
-            "finding": "The exact elastica gives a "
+            "finding": ("No reading" if not reproducing else f"Only {', '.join(reproducing)}")
+            + " of the tip deflection reproduces the figure (search in the "
+            "evidence: the elastica's normal, whole and chord-arc deflections, the other "
+            "gravity field, the linear analysis); the exact elastica gives a "
             + ("smaller" if abs(ft(a_normal)) < statement_ft else "larger")
-            + " deflection than the note's round figure, read from the analog plotter; "
-            "the note's figure corresponds to a "
+            + " deflection than the note's round figure, read from the analog plotter, and "
+            "the figure corresponds to a "
             + ("lower" if abs(ft(a_normal)) < statement_ft else "higher")
-            + " orbit than the design's.",
-            "evidence": f"boom 1 normal deflection {ft(a_normal):.1f} ft, axial "
-            f"{ft(a_axial):.1f} ft, total {ft(math.hypot(a_normal, a_axial)):.1f} ft; "
+            + f" orbit than the design's. The entry explains the row while the nearest reading "
+            f"lies within half the round figure's step ({round_step_ft:g} ft, an assumption): "
+            + ("it does." if within_round_figure else "it does not, so the row stays open."),
+            "evidence": "readings: "
+            + "; ".join(f"{k} {v:.1f} ft" for k, v in readings_ft.items())
+            + f"; nearest: {nearest}, {nearest_gap_ft:+.1f} ft "
+            f"({100 * nearest_gap_ft / statement_ft:+.1f} %); boom 1 axial "
+            f"{ft(a_axial):.1f} ft; "
             f"V half-angle {deg(geo['a'].upper_half_angle_rad):.2f} deg (from {nominal:.1f}); "
             + (
                 f"{statement_ft:.0f} ft would need an altitude of "
@@ -643,23 +677,36 @@ def main(snk):
         },
     ]
 
+    note_constants = f"A, B, C rounded to {digits} digits as the note prints them"
     reproduced = [
         {"id": "booms_omega_sq", "reproduced": omega_sq, "note": "Eq A9 at the design altitude"},
         {"id": "booms_A", "reproduced": a_src},
         {"id": "booms_B", "reproduced": b_src, "note": "standard gravity for weight to mass"},
         {"id": "booms_C", "reproduced": c_src},
-        {"id": "booms_lin_sp", "reproduced": ft(lin.solar_term_m)},
+        {
+            "id": "booms_lin_sp",
+            "reproduced": ft(lin_note.solar_term_m),
+            "note": note_constants,
+        },
         {
             "id": "booms_lin_gg",
-            "reproduced": ft(lin.gravity_term_m),
-            "note": "unrounded constants",
+            "reproduced": ft(lin_note.gravity_term_m),
+            "ledger": "booms-appA-rounding",
+            "note": note_constants,
         },
         {
             "id": "booms_lin_th",
-            "reproduced": ft(lin.thermal_term_m),
-            "note": "unrounded constants",
+            "reproduced": ft(lin_note.thermal_term_m),
+            "ledger": "booms-appA-rounding",
+            "note": note_constants,
         },
-        {"id": "booms_lin_total", "reproduced": ft(lin.total_m), "ledger": "booms-appA-sign"},
+        {
+            "id": "booms_lin_total",
+            "reproduced": abs(ft(lin_note.total_m)),
+            "ledger": "booms-appA-sign",
+            "note": f"magnitude of the sum of Eq A8, {note_constants} (the printed total drops "
+            "the minus sign)",
+        },
         {
             "id": "booms_lin_ratio",
             "reproduced": lin.total_m / exact_ex,
@@ -668,7 +715,7 @@ def main(snk):
         {
             "id": "booms_a_tip",
             "reproduced": abs(ft(a_normal)),
-            "ledger": "booms-case-a-150ft",
+            "ledger": "booms-case-a-150ft" if within_round_figure else "",
             "note": "boom 1 normal tip deflection, elastica",
         },
     ]
@@ -858,6 +905,8 @@ def main(snk):
         "OmegaSq": omega_sq,
         "GravityParameter": lam_nominal,
         "LinearTotal": ft(lin.total_m),
+        "NoteTotal": abs(ft(lin_note.total_m)),
+        "CaseANearestGap": abs(nearest_gap_ft),
         "LinearSolar": ft(lin.solar_term_m),
         "LinearGravity": ft(lin.gravity_term_m),
         "LinearThermal": ft(lin.thermal_term_m),
