@@ -185,6 +185,9 @@ phase:
   harmonic_tol: 1.0e-10  # numerics: angular harmonics of exp(i delta) below this fraction are dropped
   zero_search_u_max: 30.0  # numerics: Table I zero search range in u (covers two zeros for p <= 4)
   zero_search_step: 0.05  # numerics: bracketing step of the zero search in u
+  # Ways the source could have worked out Table I's half-power widths, searched against it:
+  hpw_search_level_db: 3.0  # assumption: "half power" read as 3 dB below the peak
+  hpw_search_table_step_u: 0.1  # assumption: a hand table of the pattern at steps of 0.1 in u
   pattern_u_max: 20.0  # seed 003 ch. 2 Appendix A: patterns computed for u = 1 ... 20
   pattern_points: 101  # numerics: points per pattern curve (Figures 2-6)
   expansion_rms_rad: [0.125, 0.25, 0.5]  # seed 003 ch. 2 Figs. 2-4: 0.125, 0.25; 0.5 added to show the breakdown

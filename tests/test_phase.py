@@ -51,6 +51,43 @@ def test_table_one_against_published(p):
         assert rounds_to_printed(hpw, PUB[f"t1-hpw-p{p}"]["published"])
 
 
+@pytest.mark.parametrize("level", [0.5, 10**-0.3, 0.25])
+def test_beam_width_at_a_power_level_is_the_airy_crossing(level):
+    # uniform aperture: the power pattern is (2 J1(u)/u)^2
+    u = optimize.brentq(lambda x: (2 * special.j1(x) / x) ** 2 - level, 0.1, 3.8, xtol=1e-14)
+    row = pa.table_one_row(0, 48, half_power_level=level)
+    assert row.half_power_u == pytest.approx(u, rel=1e-10)
+
+
+@pytest.mark.parametrize("p", [0, 2, 4])
+def test_tabulated_half_power_point(p):
+    exact = pa.table_one_row(p, 48).half_power_u
+    for step in (0.1, 0.05):
+        nearest = pa.tabulated_half_power_u(p, step, 48)
+        assert abs(nearest - exact) <= step / 2 + 1e-12
+        assert nearest / step == pytest.approx(round(nearest / step), abs=1e-9)
+    # linear interpolation: the crossing moves by at most step^2/8 |g''|/|g'|, and near the
+    # half-power point (close to the pattern's inflection) |g''| < |g'|
+    for step in (0.1, 0.05):
+        interpolated = pa.tabulated_half_power_u(p, step, 48, interpolate=True)
+        assert abs(interpolated - exact) < step**2 / 8
+
+
+def test_no_searched_formulation_gives_the_whole_printed_width_column(cfg):
+    rows = ps.half_power_width_search(cfg)
+    names = {r["formulation"] for r in rows}
+    assert len(names) == 4
+    for name in names:
+        widths = {r["p"]: r["width_lambda_over_d"] for r in rows if r["formulation"] == name}
+        rounded = all(
+            rounds_to_printed(w, PUB[f"t1-hpw-p{p}"]["published"]) for p, w in widths.items()
+        )
+        cut = all(
+            math.floor(100 * w) / 100 == PUB[f"t1-hpw-p{p}"]["value"] for p, w in widths.items()
+        )
+        assert not rounded and not cut, name
+
+
 @pytest.mark.parametrize("p", [0, 1, 2, 3, 4])
 def test_table_one_zeros_are_bessel_zeros(p):
     # Eq. 9: the pattern is J_{p+1}(u)/u^{p+1}, so its zeros are those of J_{p+1}

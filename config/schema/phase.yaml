@@ -4,6 +4,7 @@ type: object
 additionalProperties: false
 required: [surface_path_factor, surface_rms_over_wavelength, table_illumination_p, radial_nodes,
   azimuth_nodes, scallop_azimuth_nodes, harmonic_tol, zero_search_u_max, zero_search_step,
+  hpw_search_level_db, hpw_search_table_step_u,
   pattern_u_max, pattern_points, expansion_rms_rad, spherical_rms_rad, spherical_focal_ratio,
   spherical_diameter_over_wavelength, scallop_rms_rad,
   scallop_order, cases, gain_curve_rms_max_rad, gain_curve_points, sidelobe_curve_points,
@@ -28,6 +29,8 @@ properties:
   harmonic_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-6}
   zero_search_u_max: {type: number, minimum: 15.0, maximum: 100.0}
   zero_search_step: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+  hpw_search_level_db: {type: number, exclusiveMinimum: 0, maximum: 10}
+  hpw_search_table_step_u: {type: number, exclusiveMinimum: 0, maximum: 0.5}
   pattern_u_max: {type: number, minimum: 5.0, maximum: 60.0}
   pattern_points: {type: integer, minimum: 11, maximum: 5001}
   expansion_rms_rad: &rms_list

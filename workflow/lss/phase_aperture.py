@@ -451,10 +451,17 @@ def pattern_zeros(
 
 
 def table_one_row(
-    p: int, n_rho: int = 64, u_max: float = 30.0, step: float = 0.05
+    p: int,
+    n_rho: int = 64,
+    u_max: float = 30.0,
+    step: float = 0.05,
+    half_power_level: float = 0.5,
 ) -> PatternCharacteristics:
     """Gain factor, half-power point, first zero and first side lobe of the (1-rho^2)^p taper,
-    from numerical integration of Eq. (4) (not from the Lambda-function formula)."""
+    from numerical integration of Eq. (4) (not from the Lambda-function formula).
+
+    ``half_power_level`` is the relative power at which the beam width is taken (1/2: half
+    power; 10^-0.3 for a width read 3 dB down)."""
     f = illumination(p, normalised=False)
     rho, w = radial_nodes(n_rho)
     weight = 2.0 * w * rho * f(rho)
@@ -468,7 +475,7 @@ def table_one_row(
         raise SolverError(f"table_one_row: fewer than two pattern zeros below u={u_max} for p={p}")
     z1, z2 = zeros[0], zeros[1]
     half = optimize.brentq(
-        lambda x: (field(np.array([x]))[0] / e_axis) ** 2 - 0.5, 1e-9, z1, xtol=1e-13
+        lambda x: (field(np.array([x]))[0] / e_axis) ** 2 - half_power_level, 1e-9, z1, xtol=1e-13
     )
     lobe = optimize.minimize_scalar(
         lambda x: -((field(np.array([x]))[0] / e_axis) ** 2),
@@ -487,6 +494,35 @@ def table_one_row(
         first_sidelobe_u=float(lobe.x),
         first_sidelobe_db=float(10.0 * np.log10(-1.0 / lobe.fun)),
     )
+
+
+def tabulated_half_power_u(
+    p: int, table_step: float, n_rho: int = 64, interpolate: bool = False, level: float = 0.5
+) -> float:
+    """The half-power point of the (1-rho^2)^p taper read from a table of its power pattern.
+
+    The table holds the relative power at u = 0, table_step, 2 table_step, ... . Without
+    ``interpolate`` the entry nearest to the crossing of ``level`` is taken (a reading
+    accurate to half a step); with it, the power is interpolated linearly between the two
+    entries that bracket the crossing.
+    """
+    f = illumination(p, normalised=False)
+    rho, w = radial_nodes(n_rho)
+    weight = 2.0 * w * rho * f(rho)
+
+    def power(u: np.ndarray) -> np.ndarray:
+        e = special.j0(np.asarray(u)[:, None] * rho[None, :]) @ weight
+        return (e / weight.sum()) ** 2
+
+    u = table_step * np.arange(int(np.ceil(10.0 / table_step)) + 1)
+    g = power(u)
+    below = np.flatnonzero(g < level)
+    if below.size == 0:
+        raise SolverError(f"tabulated_half_power_u: power stays above {level} for u <= {u[-1]}")
+    k = int(below[0])
+    if interpolate:
+        return float(u[k - 1] + (g[k - 1] - level) / (g[k - 1] - g[k]) * table_step)
+    return float(u[k - 1] if g[k - 1] - level < level - g[k] else u[k])
 
 
 def sidelobe_peak(

@@ -67,6 +67,38 @@ def table_one(cfg: Mapping) -> list[dict]:
     return rows
 
 
+def half_power_width_search(cfg: Mapping) -> list[dict]:
+    """Table I's half-power widths (lambda/D) under each plausible way of working them out.
+
+    The exact half-power point; the width read 3 dB down (``hpw_search_level_db``); the
+    half-power point read from a table of the pattern at steps of ``hpw_search_table_step_u``
+    in u, at its nearest entry and by linear interpolation. Rows: formulation, p, width.
+    """
+    level = 10.0 ** (-cfg["hpw_search_level_db"] / 10.0)
+    step = cfg["hpw_search_table_step_u"]
+    n_rho = cfg["radial_nodes"]
+    args = (n_rho, cfg["zero_search_u_max"], cfg["zero_search_step"])
+    rows = []
+    for p in cfg["table_illumination_p"]:
+        u = {
+            "exact half-power point": pa.table_one_row(p, *args).half_power_u,
+            f"{cfg['hpw_search_level_db']:g} dB below the peak": pa.table_one_row(
+                p, *args, half_power_level=level
+            ).half_power_u,
+            f"table at step {step:g} in u, nearest entry": pa.tabulated_half_power_u(
+                p, step, n_rho
+            ),
+            f"table at step {step:g} in u, interpolated": pa.tabulated_half_power_u(
+                p, step, n_rho, interpolate=True
+            ),
+        }
+        rows.extend(
+            {"formulation": name, "p": p, "width_lambda_over_d": 2.0 * value / np.pi}
+            for name, value in u.items()
+        )
+    return rows
+
+
 def sidelobe_position(cfg: Mapping, p: int) -> float:
     """u of the error-free first side-lobe peak of the (1-rho^2)^p taper."""
     r = pa.table_one_row(p, cfg["radial_nodes"], cfg["zero_search_u_max"], cfg["zero_search_step"])

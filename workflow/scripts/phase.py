@@ -4,6 +4,8 @@ Thin adapter: read the config block from snakemake.params, call lss.phase_study,
 figures, macros, the reproduced values and the ledger.
 """
 
+from decimal import ROUND_DOWN, Decimal
+
 import numpy as np
 import pandas as pd
 
@@ -11,7 +13,13 @@ from lss import phase_study as ps
 from pipeline import figures, latex
 from pipeline.io import write_csv, write_json
 from pipeline.phase_labels import case_text
-from pipeline.scoring import read_published, write_ledger, write_reproduced
+from pipeline.scoring import (
+    printed_decimal,
+    read_published,
+    rounds_to_printed,
+    write_ledger,
+    write_reproduced,
+)
 
 # figures are recorded as they are made and written side by side at the end
 figures.defer()
@@ -19,8 +27,16 @@ figures.defer()
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 cfg = sm.params.cfg
 out = sm.output
-# The source's numbers as transcribed, for quoting them in the ledger (never for computing).
+# The source's numbers as transcribed, for quoting them in the ledger and for holding the
+# search over Table I's formulations against them (never for computing).
 printed = read_published(sm.input.published).set_index("id")["published"].to_dict()
+
+
+def truncates_to_printed(value, text):
+    """True when ``value`` cut off (not rounded) at the printed number's last digit equals it."""
+    target = printed_decimal(text)
+    quantum = Decimal(1).scaleb(target.as_tuple().exponent)
+    return Decimal(repr(float(value))).quantize(quantum, rounding=ROUND_DOWN) == target
 
 
 def db(x):
@@ -31,6 +47,29 @@ def db(x):
 # Computation
 # ------------------------------------------------------------------------------------------
 table = pd.DataFrame(ps.table_one(cfg))
+t0 = ps.table_one({**cfg, "table_illumination_p": [0]})[0]  # the uniform aperture, always
+# Table I's half-power widths under each formulation and reading rule, against the printed
+# column: a formulation that gave every printed width would be the source's.
+hpw_search = pd.DataFrame(ps.half_power_width_search(cfg))
+hpw_ids = {p: f"t1-hpw-p{p}" for p in hpw_search["p"].unique() if f"t1-hpw-p{p}" in printed}
+hpw_rules = {"rounded": rounds_to_printed, "truncated": truncates_to_printed}
+hpw_outcomes = []
+for name, group in hpw_search.groupby("formulation", sort=False):
+    for rule, agrees in hpw_rules.items():
+        hits = [
+            int(r["p"])
+            for _, r in group.iterrows()
+            if r["p"] in hpw_ids and agrees(r["width_lambda_over_d"], printed[hpw_ids[r["p"]]])
+        ]
+        hpw_outcomes.append((name, rule, hits))
+hpw_all = [f"{n} ({rule})" for n, rule, hits in hpw_outcomes if len(hits) == len(hpw_ids)]
+hpw_exact_cut = next(
+    hits for n, rule, hits in hpw_outcomes if n == "exact half-power point" and rule == "truncated"
+)
+# The entry explains the p = 0 row while no formulation gives the whole column and the exact
+# width exceeds the printed one by less than a unit of its last digit (a cut-off digit).
+hpw0_truncated = truncates_to_printed(t0["half_power_width_lambda_over_d"], printed["t1-hpw-p0"])
+hpw0_explained = not hpw_all and hpw0_truncated
 patterns = pd.DataFrame(ps.pattern_curves(cfg))
 accuracy = pd.DataFrame(ps.expansion_accuracy(cfg))
 mainlobe = pd.DataFrame(ps.mainlobe_curves(cfg))
@@ -427,7 +466,7 @@ for _, r in table.iterrows():
         {
             "id": f"t1-hpw-p{p}",
             "reproduced": r["half_power_width_lambda_over_d"],
-            "ledger": "phase-table1-hpw-p0" if p == 0 else "",
+            "ledger": "phase-table1-hpw-p0" if p == 0 and hpw0_explained else "",
             "note": "2 u_1/2 / pi, D >> lambda",
         }
     )
@@ -472,7 +511,6 @@ write_reproduced(rows, out.reproduced)
 # ------------------------------------------------------------------------------------------
 # Ledger (evidence from this run)
 # ------------------------------------------------------------------------------------------
-t0 = ps.table_one({**cfg, "table_illumination_p": [0]})[0]  # the uniform aperture, always
 e35 = eqs["eq35"]
 e51, e53 = eqs["eq51"], eqs["eq53"]
 mc = checks["monte_carlo"]
@@ -484,10 +522,25 @@ ledger = [
         "topic": "Table I, half-power width of the uniform aperture",
         "source_says": f"{printed['t1-hpw-p0']} lambda/D for p = 0",
         "finding": "the half-power width of (2 J1(u)/u)^2 is "
-        f"{t0['half_power_width_lambda_over_d']:.3f} lambda/D; the table truncates rather than "
-        "rounds (the other entries round correctly)",
+        f"{t0['half_power_width_lambda_over_d']:.3f} lambda/D, which "
+        + ("cut off at" if hpw0_truncated else "neither rounds nor cuts off to")
+        + " the printed digits gives the printed value; "
+        + (
+            f"{', '.join(hpw_all)} would give the whole printed column"
+            if hpw_all
+            else "no formulation searched gives the whole printed column (cut off, the exact "
+            "widths miss p = "
+            + ", ".join(str(p) for p in hpw_ids if p not in hpw_exact_cut)
+            + "), so this entry alone has a cut-off last digit"
+        ),
         "evidence": f"half-power point u = {t0['half_power_u']:.5f}, width 2u/pi = "
-        f"{t0['half_power_width_lambda_over_d']:.5f} lambda/D",
+        f"{t0['half_power_width_lambda_over_d']:.5f} lambda/D. Printed widths of p = "
+        + ", ".join(str(p) for p in hpw_ids)
+        + " reproduced by: "
+        + "; ".join(
+            f"{n}, {rule}: " + (", ".join(f"p = {p}" for p in hits) if hits else "none")
+            for n, rule, hits in hpw_outcomes
+        ),
     },
     {
         "id": "phase-eq35",
