@@ -410,3 +410,13 @@ def test_tip_readings_agree_in_the_small_load_limit():
     assert linear > 0.0
     for key, value in readings.items():
         assert value == pytest.approx(linear, rel=1e-3, abs=0.0), key
+
+
+def test_no_reading_of_case_a_gives_the_quoted_figure():
+    readings = booms_study.tip_readings_m(design(), case("a"), 1, SETTINGS)
+    quoted = PUB["booms_a_tip"]["value"]
+    gaps = [value * FT_PER_M - quoted for value in readings.values()]
+    # none rounds to "150" ...
+    assert all(abs(gap) > 0.5 for gap in gaps)
+    # ... but the nearest lies within half the round figure's step, which the entry explains
+    assert min(abs(gap) for gap in gaps) <= cfg()["statement_round_step_ft"] / 2

@@ -351,7 +351,11 @@ reproduced = [
     {"id": "ch4-ratio-denominator", "reproduced": env.gamma / env.mass_exponent - 1},
     {"id": "ch4-ratio-gamma-argument", "reproduced": 2 + q},
     {"id": "ch4-ratio", "reproduced": ratio},
-    {"id": "ch4-critical-mass-coefficient", "reproduced": mstar_coef},
+    {
+        "id": "ch4-critical-mass-coefficient",
+        "reproduced": source_law["critical_mass_coefficient_g"],
+        "note": f"{SOURCE_CHAIN} (U = {carried_u / 1000:g} km/s)",
+    },
     {"id": "ch4-critical-mass-exponent", "reproduced": mstar_exp},
     {
         "id": "ch4-rate-per-second",

@@ -747,6 +747,8 @@ macros = {
     "ExpansionLevels": " and ".join(f"{r:g}" for r in sorted(cfg["expansion_rms_rad"])[:-1]),
     "ExpansionLargest": f"{max(cfg['expansion_rms_rad']):g}",
     "PrintedHpwPzero": printed["t1-hpw-p0"],
+    "HpwSearchStep": cfg["hpw_search_table_step_u"],
+    "HpwSearchLevelDb": cfg["hpw_search_level_db"],
     "PhaseFiftyRad": phase50,
     "PhaseSixteenRad": phase16,
     "LossFiftyPct": 100 * (1 - ruze50),
