@@ -160,8 +160,14 @@ booms:
     distinct_ft: 1.0  # tips closer than this count as the same equilibrium
   # Round figure the note quotes for case a, used to find the altitude that would give it.
   statement_search_altitude_km: [3000.0, 6000.0]  # assumption: bracket for that search
+  # assumption: "about 150 feet" is a round figure to the nearest 50 ft (the note's round
+  # figures; the nearest reading of the computed deflection must lie within half this step)
+  statement_round_step_ft: 50.0
   # The note's weight-to-mass conversion in Appendix A (compared with standard gravity above).
   note_gravity_ft_per_s2: 32.16  # seed 001 App. A: B = (3/2)(0.017/32.16)(omega^2)(0.707)
+  # seed 001 App. A: A = 4.50e-9 lb/ft, B = 1.18e-10 lb/ft^2, C = 4.43e-4 per foot, multiplied out
+  # in Eq A8 as printed (three significant digits)
+  note_constant_digits: 3
   # The number of the RESULTS text's "2000-foot altitude", solved both as km and as ft.
   low_altitude_statement: 2000.0  # seed 001 RESULTS: "e.g., a 2000-foot altitude"
   # Overstatement of the elastica tip deflection at which the linear analysis stops being
@@ -179,6 +185,9 @@ phase:
   harmonic_tol: 1.0e-10  # numerics: angular harmonics of exp(i delta) below this fraction are dropped
   zero_search_u_max: 30.0  # numerics: Table I zero search range in u (covers two zeros for p <= 4)
   zero_search_step: 0.05  # numerics: bracketing step of the zero search in u
+  # Ways the source could have worked out Table I's half-power widths, searched against it:
+  hpw_search_level_db: 3.0  # assumption: "half power" read as 3 dB below the peak
+  hpw_search_table_step_u: 0.1  # assumption: a hand table of the pattern at steps of 0.1 in u
   pattern_u_max: 20.0  # seed 003 ch. 2 Appendix A: patterns computed for u = 1 ... 20
   pattern_points: 101  # numerics: points per pattern curve (Figures 2-6)
   expansion_rms_rad: [0.125, 0.25, 0.5]  # seed 003 ch. 2 Figs. 2-4: 0.125, 0.25; 0.5 added to show the breakdown
@@ -477,6 +486,17 @@ meteoroids:
   sensitivity_gamma_range: [1.0, 1.5]
   sensitivity_k_range_cgs: [0.2, 0.8]
   sensitivity_density_range_kg_per_m3: [250.0, 3000.0]
+  # The chapter's own arithmetic, redone as printed: the significant digits at which each step
+  # of the rate law is carried into the later ones (seed 003 ch. 4, "Application to earth orbit")
+  source_rate_law_digits:
+    rms_speed_m_s: 3                 # "U = 21.7 km/s", into Eqs 5, 13 and 16
+    number_density_constant: 3       # "K = 5.97 x 10^-19", into Eq 16
+    swept_area_ratio: 2              # "= 0.59", into Eq 16
+    critical_mass_coefficient_g: 2   # "m*(U) = 0.0067 d^2.84", into Eq 16
+    critical_mass_exponent: 3        # the 2.84 of "d^(-2.84 x 1.213)", into the exponent
+  # The printed law N_f = c d^e (coefficient and exponent: published rows ch4-rate-per-second and
+  # ch4-rate-exponent) is written with d "in centimeters", seed 003 ch. 4
+  printed_law_diameter_unit_m: 0.01
   # Pointing error of a reflector, seed 003 ch. 1 App. C (Eqs C-1 to C-22) and ch. 1 sec. 3.4
   reflector:
     particle_density_kg_per_m3: 500.0      # "a standard assumption", App. C
@@ -491,6 +511,16 @@ meteoroids:
     particle_to_sheet_ratio: 0.3333333333333333   # d_p = t_s / 3, Eq C-1
     small_particle_factor: 2.0             # smaller particles double H, Eq C-16
     allowed_error_rad: 1.0e-5              # smallest allowable pointing error, ch. 1 Table 1
+    # App. C goes on with its printed numbers: the significant digits of each carried step
+    source_carried_digits:
+      particle_momentum_ns: 2              # Eq C-8 divides 3.6e-5 (printed 3.64e-5 just before)
+      single_impact_error_times_omega: 3   # 1.08e-10, into Eqs C-18 and C-21
+      impact_rate_per_s: 3                 # .785e-3, into Eqs C-17 and C-20
+      impacts_in_life: 3                   # N_p = 2.47e5, Eq C-17
+      life_amplification: 4                # 2 sqrt(N_p) = 994.0, Eq C-17 (994 in Eq C-18)
+      undamped_error_times_omega: 3        # 1.07e-7 / omega_c, Eq C-18
+      damped_impacts: 3                    # N_p g = 1.57, Eq C-20
+      damped_error_coefficient: 2          # 2.7e-7 / sqrt(g), into Eq C-22
 
 pointing:
   # --- physical constants ---
