@@ -265,6 +265,16 @@ foil:
   # last printed digit; a larger disagreement is not explained by the slip entries (ledger).
   slip_last_digit_units_1: 3.0
   fold_angle_accuracy_deg: 5.0 # Tables A-4, A-6: "Estimated accuracy +-5 deg" of the fold angles
+  # Table A-2 writes its effective loads to three significant figures (0.187 ... 1.50 ... 151);
+  # 1.130 and 1.310 are 1.13 and 1.31 with a zero appended to align the decimals.
+  a2_effective_load_significant_figures: 3
+  # Table A-2, load cases 19 and 20: the relative contraction printed there is the shortening
+  # over the 1.000 m reference length, not over the loaded extension (the source's slip, found
+  # by redoing the chain; ledger foil-a2-contraction).
+  a2_contraction_over_reference_cases: [19, 20]
+  # Table B-3, load case 14: the OCR's effective load 10.23 is a garble of the first digit
+  # (ledger foil-b3-row14); Table B-6's interpolation uses the chain's value there.
+  b3_garbled_cases: [14]
 
 loads:
   # Thrust of one thruster: "a one-pound thruster load", taken as 4.45 N in seed 000

@@ -1,6 +1,7 @@
 """Foil stage library: Section 2's fold model against analytic limits, the derived-table
 arithmetic against the published tables, and the deployment-law fit."""
 
+import itertools
 import math
 
 import numpy as np
@@ -8,6 +9,7 @@ import pytest
 import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.integrate import quad
 
 from lss import foil_fit, foil_fold, foil_tables
 from lss.errors import SolverError
@@ -188,3 +190,96 @@ def test_power_law_interval_contains_the_estimate_and_needs_points():
     assert law.p_interval(0.95)[0] < 0.85 < law.p_interval(0.95)[1]
     with pytest.raises(SolverError, match="at least 3"):
         foil_fit.fit_power_law([1.0, 2.0], [0.1, 0.05])
+
+
+def test_relative_contraction_over_either_length():
+    loaded, relieved = np.array([0.9660]), np.array([0.9585])  # Table A-1, load case 19
+    over_loaded = foil_tables.relative_contraction_pct(loaded, relieved, loaded)
+    table = foil_tables.strip_first_test(
+        np.array([0.15240]), loaded, relieved, 9.807, 0.1, CFG["strip_folded_length_m"]
+    )
+    assert over_loaded[0] == table["relative_contraction_pct"][0]
+    assert over_loaded[0] == pytest.approx(100 * 0.0075 / 0.9660, rel=1e-12)
+    # Over a 1 m reference the contraction is the shortening in centimetres.
+    assert foil_tables.relative_contraction_pct(loaded, relieved, 1.0)[0] == pytest.approx(
+        0.75, rel=1e-12
+    )
+
+
+def test_round_significant_rounds_half_up_in_decimal():
+    got = foil_tables.round_significant([0.93755, 1.1258, 0.125, 151.25, 0.0, -2.345], 3)
+    assert list(got) == [0.938, 1.13, 0.125, 151.0, 0.0, -2.35]
+    assert float(foil_tables.round_significant(0.125, 2)) == 0.13  # binary 0.125 is exact
+    assert float(foil_tables.round_significant(2.675, 3)) == 2.68  # binary 2.675 is 2.67499...
+    with pytest.raises(ValueError, match="at least 1"):
+        foil_tables.round_significant(1.0, 0)
+
+
+def test_run_shortenings_drop_only_repeats():
+    got = foil_tables.run_shortenings([1, 1, 2, 2, 2, 3], 4)
+    assert got == [(1, 1, 2, 3), (1, 2, 2, 3)]
+    assert foil_tables.run_shortenings([1, 2, 3], 3) == [(1, 2, 3)]
+    assert foil_tables.run_shortenings([1, 2, 3, 4], 3) == []  # no repeat to lose
+    assert foil_tables.run_shortenings([1, 1], 3) == []  # shorter than the table
+
+
+@given(
+    runs=st.lists(st.tuples(st.integers(0, 4), st.integers(1, 4)), min_size=1, max_size=6).map(
+        lambda rs: [(v, n) for k, (v, n) in enumerate(rs) if k == 0 or v != rs[k - 1][0]]
+    ),
+    drop=st.integers(0, 6),
+)
+@settings(max_examples=50, deadline=None)
+def test_run_shortenings_keep_every_run_and_the_count(runs, drop):
+    tokens = [v for v, n in runs for _ in range(n)]
+    count = len(tokens) - drop
+    got = foil_tables.run_shortenings(tokens, count)
+    # Every run can lose all but one value: the number of ways is the number of vectors of
+    # drops, one per run, each at most its length less one, summing to the excess.
+    ways = [1] + [0] * drop
+    for _, n in runs:
+        ways = [sum(ways[j - d] for d in range(min(n - 1, j) + 1)) for j in range(drop + 1)]
+    assert len(got) == ways[drop]
+    for seq in got:
+        assert len(seq) == count
+        assert [v for v, _ in itertools.groupby(seq)] == [v for v, _ in runs]
+
+
+def test_segment_area_rules_against_quadrature_and_limits():
+    chord = 18.0
+    for radius in (9.0, 12.0, 60.0):
+        sag = radius - math.sqrt(radius**2 - chord**2 / 4)
+        by_quadrature, _ = quad(
+            lambda x, r=radius, s=sag: math.sqrt(r**2 - x**2) - (r - s), -chord / 2, chord / 2
+        )
+        exact = foil_tables.segment_area(radius, chord, "exact")
+        assert exact == pytest.approx(by_quadrature, rel=1e-10)
+    assert foil_tables.segment_area(9.0, chord) == pytest.approx(math.pi * 81 / 2, rel=1e-12)
+    # Both approximations tend to the exact area as the arc flattens, the parabola faster.
+    for radius in (1e3, 1e4):
+        exact = foil_tables.segment_area(radius, chord, "exact")
+        assert foil_tables.segment_area(radius, chord, "parabolic") == pytest.approx(
+            exact, rel=(chord / radius) ** 2
+        )
+        assert foil_tables.segment_area(radius, chord, "small_angle") == pytest.approx(
+            exact, rel=(chord / radius) ** 2
+        )
+    with pytest.raises(ValueError, match="cannot span"):
+        foil_tables.segment_area(8.0, chord)
+    with pytest.raises(ValueError, match="unknown"):
+        foil_tables.segment_area(60.0, chord, "cubic")
+
+
+def test_catenary_radius_under_each_rule_has_its_closed_form():
+    side, fraction = 18.0, 0.1
+    cut = fraction * side**2 / 4
+    # Parabolic rule: 2/3 c h = cut, then the circle through the chord ends and the sagitta.
+    h = 3 * cut / (2 * side)
+    assert foil_tables.catenary_radius(side, fraction, "parabolic") == pytest.approx(
+        (side**2 / 4 + h**2) / (2 * h), rel=1e-12
+    )
+    assert foil_tables.catenary_radius(side, fraction, "small_angle") == pytest.approx(
+        side**3 / (12 * cut), rel=1e-12
+    )
+    exact = foil_tables.catenary_radius(side, fraction, "exact")
+    assert 4 * foil_tables.segment_area(exact, side) / side**2 == pytest.approx(fraction, rel=1e-12)

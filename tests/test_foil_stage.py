@@ -3,6 +3,7 @@ findings the ledger reports are the ones the data show, and a wrong constant is 
 
 import copy
 import importlib.util
+import math
 import types
 
 import pytest
@@ -17,6 +18,8 @@ INPUTS = types.SimpleNamespace(
     a3_loads=DATA / "table_a3_second_test_loads.csv",
     a3_heights=DATA / "table_a3_second_test_fold_height_loaded.csv",
     a4_angles=DATA / "table_a4_second_test_fold_angle_loaded.csv",
+    a3_ocr=DATA / "table_a3_ocr_fold_height_columns.csv",
+    a4_ocr=DATA / "table_a4_ocr_fold_angle_columns.csv",
     a8=DATA / "table_a8_third_test_recorded.csv",
     b1=DATA / "table_b1_square_recorded.csv",
     b3=DATA / "table_b3_square_area.csv",
@@ -45,6 +48,7 @@ def run(stage, cfg):
     tolerance = {r["id"]: float(r["tolerance"]) for _, r in published.iterrows() if r["tolerance"]}
     rec = stage.Recorder(published)
     data = stage.derived_tables(INPUTS, cfg, rec)
+    data["ocr_search"] = stage.fill_from_ocr_alignments(INPUTS, rec, tolerance)
     scan = stage.gravity_scan(published, data, cfg)
     model = stage.fold_model(cfg, data)
     ledger = stage.build_ledger(rec, tolerance, scan, model, cfg, data)
@@ -87,3 +91,83 @@ def test_standard_gravity_leaves_rows_unexplained(stage, cfg):
         if not stage.status_of(rec, pid, tolerance) and not row["ledger"]
     ]
     assert any(pid.startswith("a9-") for pid in open_rows)
+
+
+def test_source_procedures_turn_rows_into_matches(stage, baseline):
+    rec, tolerance, _, _, ledger = baseline
+    # Each row below agrees only through the source's own procedure, and its ledger entry keeps
+    # the finding (how far that procedure is from the exact computation).
+    for pid, eid in [
+        ("a2-19-rc", "foil-a2-contraction"),
+        ("a2-20-rc", "foil-a2-contraction"),
+        ("a2-07-eff", "foil-a2-effective-load"),
+        ("a2-08-eff", "foil-a2-effective-load"),
+        ("b2-14-newtons", "foil-b2-grams"),
+        ("b2-16-newtons", "foil-b2-grams"),
+        ("b2-17-newtons", "foil-b2-grams"),
+        ("b3-17-eff", "foil-b3-chain"),
+        ("b6-02-eff", "foil-b6-chain"),
+        ("b6-05-eff", "foil-b6-chain"),
+        ("a7-10-height", "foil-a-ocr-alignment"),
+        ("a7-11-height", "foil-a-ocr-alignment"),
+    ]:
+        assert stage.status_of(rec, pid, tolerance), pid
+        assert rec.rows[pid]["ledger"] == eid, pid
+        assert pid in ledger[eid]["evidence"], pid
+    # The exact computations that the findings compare with do not print as the source did.
+    assert "over the loaded extension 0.7764" in ledger["foil-a2-contraction"]["evidence"]
+    assert "load / width 1.1258" in ledger["foil-a2-effective-load"]["evidence"]
+
+
+def test_rows_that_stay_explained_carry_their_search(stage, baseline):
+    rec, tolerance, _, _, ledger = baseline
+    expected = {
+        "foil-a2-effective-load": ["a2-04-eff", "a2-06-eff", "a2-16-eff", "a2-17-eff", "a2-18-eff"],
+        "foil-a-ocr-alignment": ["a7-13-angle", "a7-14-angle", "a7-15-angle", "a7-16-angle"],
+        "foil-a7-angles": ["a7-05-angle", "a7-07-angle"],
+        "foil-b2-grams": ["b2-14-grams", "b2-16-grams", "b2-17-grams"],
+        "foil-b3-chain": ["b3-16-eff"],
+        "foil-b3-radius": ["b3-orig-radius"],
+        "foil-b4-row5": ["b6-05-lavg-in", "b6-05-lavg-m"],
+    }
+    for eid, ids in expected.items():
+        for pid in ids:
+            assert not stage.status_of(rec, pid, tolerance), pid
+            assert rec.rows[pid]["ledger"] == eid, pid
+    assert "0 of 12 procedures agree" in ledger["foil-a2-effective-load"]["evidence"]
+    assert "(0 of 3 agree)" in ledger["foil-a-ocr-alignment"]["evidence"]
+    assert "rows no statistic reproduces: a7-07-angle" in ledger["foil-a7-angles"]["evidence"]
+    assert "reproduces 13 of 17 B-2 gram values" in ledger["foil-b2-grams"]["evidence"]
+    assert "0 of 6 statistics agree" in ledger["foil-b4-row5"]["evidence"]
+    assert "(closest parabolic)" in ledger["foil-b3-radius"]["evidence"]
+
+
+def test_ocr_alignment_search_reproduces_only_what_every_survivor_gives(stage, cfg):
+    rec, _, _, _, _ = run(stage, cfg)
+    published = read_published(INPUTS.published)
+    tolerance = {r["id"]: float(r["tolerance"]) for _, r in published.iterrows() if r["tolerance"]}
+    heights = stage.ocr_alignment_search(INPUTS.a3_ocr, "ocr_tokens_m", "height", rec, tolerance)
+    angles = stage.ocr_alignment_search(INPUTS.a4_ocr, "ocr_tokens_deg", "angle", rec, tolerance)
+    assert heights["a7-10-height"]["agree"] and heights["a7-11-height"]["agree"]
+    assert set(heights["a7-10-height"]["values"].round(6)) == {0.0034, 0.0036}
+    # Case 13: three of the four surviving alignments print 31, one 30: undetermined.
+    assert angles["a7-13-angle"]["agreeing"] == 3 and not angles["a7-13-angle"]["agree"]
+    assert math.isnan(rec.value("a7-13-angle"))
+    # Case 14's printed 53 deg is beyond every alignment of the OCR's columns.
+    assert max(angles["a7-14-angle"]["values"]) < 53 - cfg["fold_angle_accuracy_deg"]
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "pid"),
+    [
+        ("a2_contraction_over_reference_cases", [], "a2-19-rc"),
+        ("b3_garbled_cases", [], "b6-04-eff"),
+    ],
+)
+def test_without_the_source_procedure_the_row_is_left_unexplained(stage, cfg, key, value, pid):
+    """The scoring can fail: drop a source procedure and its row disagrees with no entry."""
+    changed = copy.deepcopy(cfg)
+    changed[key] = value
+    rec, tolerance, _, _, _ = run(stage, changed)
+    assert not stage.status_of(rec, pid, tolerance)
+    assert not rec.rows[pid]["ledger"]

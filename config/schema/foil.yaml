@@ -6,7 +6,8 @@ required: [gravity_m_per_s2, foil_thickness_m, youngs_modulus_pa, yield_stress_p
   reading_resolution_m, figure5_theta0_deg, figure2_theta0_deg, figure2_tension_parameter_min,
   figure2_tension_parameter_max, square_side_in, square_removed_area_fraction,
   fit_max_undeployed_fraction, fit_target_deployed_fractions, fit_confidence,
-  slip_last_digit_units_1, fold_angle_accuracy_deg]
+  slip_last_digit_units_1, fold_angle_accuracy_deg, a2_effective_load_significant_figures,
+  a2_contraction_over_reference_cases, b3_garbled_cases]
 properties:
   gravity_m_per_s2: {type: number, minimum: 9.7, maximum: 9.9}
   foil_thickness_m: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
@@ -35,3 +36,12 @@ properties:
   fit_confidence: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
   slip_last_digit_units_1: {type: number, exclusiveMinimum: 0, maximum: 100}
   fold_angle_accuracy_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
+  a2_effective_load_significant_figures: {type: integer, minimum: 1, maximum: 6}
+  a2_contraction_over_reference_cases:
+    type: array
+    uniqueItems: true
+    items: {type: integer, minimum: 1}
+  b3_garbled_cases:
+    type: array
+    uniqueItems: true
+    items: {type: integer, minimum: 1}

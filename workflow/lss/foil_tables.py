@@ -7,8 +7,9 @@ gives NaN.
 
 from __future__ import annotations
 
+import itertools
 import math
-from decimal import Decimal
+from decimal import ROUND_HALF_UP, Decimal
 
 import numpy as np
 from scipy.optimize import brentq
@@ -42,10 +43,84 @@ def strip_first_test(
         "load_n": load,
         "extension_loaded_pct": extension,
         # Relative contraction: the share of the loaded extension given back when unloaded.
-        "relative_contraction_pct": 100.0 * (loaded - relieved) / loaded,
+        "relative_contraction_pct": relative_contraction_pct(loaded, relieved, loaded),
         "effective_load_n_per_m": load / width_m,
         "extension_loaded_squared_pct": extension**2 / 100.0,
     }
+
+
+def relative_contraction_pct(loaded_m, relieved_m, denominator_m) -> np.ndarray:
+    """Length given back on unloading, in percent of ``denominator_m``.
+
+    Table A-2 defines it over the loaded extension (``denominator_m = loaded_m``); passing the
+    reference length of the folded section gives the shortening in percent of that length.
+    """
+    loaded = np.asarray(loaded_m, dtype=float)
+    return 100.0 * (loaded - np.asarray(relieved_m, dtype=float)) / np.asarray(denominator_m)
+
+
+def round_significant(value, digits: int) -> np.ndarray:
+    """``value`` rounded half up to ``digits`` significant figures (decimal, as a hand would)."""
+    if digits < 1:
+        raise ValueError(f"digits must be at least 1, got {digits}")
+
+    def one(x: float) -> float:
+        if not math.isfinite(x) or x == 0.0:
+            return x
+        d = Decimal(repr(float(x)))
+        return float(d.quantize(Decimal(1).scaleb(d.adjusted() - digits + 1), ROUND_HALF_UP))
+
+    return np.vectorize(one, otypes=[float])(np.asarray(value, dtype=float))
+
+
+def run_shortenings(tokens, count: int) -> list[tuple]:
+    """Every sequence of ``count`` values left by dropping repeats inside runs of ``tokens``.
+
+    An OCR that repeats a value inside a run of equal readings (``25 25 25`` for ``25 25``)
+    leaves a column longer than its table; each run keeps at least one value, and the order is
+    kept. Returns the distinct sequences, sorted; none when the column is shorter than ``count``
+    or has too few repeats to lose.
+    """
+    runs = [(value, len(list(group))) for value, group in itertools.groupby(tokens)]
+    excess = len(tokens) - count
+    if excess < 0:
+        return []
+    found = set()
+
+    def walk(i: int, left: int, kept: tuple) -> None:
+        if i == len(runs):
+            if left == 0:
+                found.add(kept)
+            return
+        value, length = runs[i]
+        for dropped in range(min(length - 1, left) + 1):
+            walk(i + 1, left - dropped, kept + (value,) * (length - dropped))
+
+    walk(0, excess, ())
+    return sorted(found)
+
+
+SEGMENT_AREA_RULES = ("exact", "parabolic", "small_angle")
+
+
+def segment_area(radius_m: float, chord_m: float, rule: str = "exact") -> float:
+    """Area between a circular arc of ``radius_m`` and its chord.
+
+    ``exact``: R^2 (a - sin a cos a) with sin a = c / 2R. ``parabolic``: 2/3 c h with the exact
+    sagitta h = R - sqrt(R^2 - c^2/4). ``small_angle``: c^3 / (12 R), the leading term of both
+    for R >> c.
+    """
+    half = chord_m / 2.0
+    if not radius_m >= half:
+        raise ValueError(f"an arc of radius {radius_m:g} m cannot span a chord of {chord_m:g} m")
+    if rule == "exact":
+        a = math.asin(half / radius_m)
+        return radius_m**2 * (a - math.sin(a) * math.cos(a))
+    if rule == "parabolic":
+        return 2.0 / 3.0 * chord_m * (radius_m - math.sqrt(radius_m**2 - half**2))
+    if rule == "small_angle":
+        return chord_m**3 / (12.0 * radius_m)
+    raise ValueError(f"unknown segment-area rule {rule!r}; expected one of {SEGMENT_AREA_RULES}")
 
 
 def strip_effective_load(mass_kg, gravity_m_per_s2: float, width_m: float) -> np.ndarray:
@@ -68,16 +143,16 @@ def fold_means(values, not_measurable) -> tuple[np.ndarray, np.ndarray]:
     return means, censored.all(axis=1)
 
 
-def catenary_radius(side_m: float, removed_fraction: float) -> float:
-    """Radius of the four circular edge arcs that cut ``removed_fraction`` of a square's area."""
-    segment_area = removed_fraction * side_m**2 / 4.0
+def catenary_radius(side_m: float, removed_fraction: float, rule: str = "exact") -> float:
+    """Radius of the four circular edge arcs that cut ``removed_fraction`` of a square's area.
+
+    ``rule`` is the segment-area formula (``segment_area``) the cut is computed with.
+    """
+    cut = removed_fraction * side_m**2 / 4.0
     half_chord = side_m / 2.0
 
     def excess(radius):
-        half_angle = math.asin(half_chord / radius)
-        return radius**2 * (half_angle - math.sin(half_angle) * math.cos(half_angle)) - (
-            segment_area
-        )
+        return segment_area(radius, side_m, rule) - cut
 
     # A semicircle (radius = half chord) removes the most; large radii remove almost nothing.
     low, high = half_chord * (1.0 + 1e-12), 1e6 * side_m

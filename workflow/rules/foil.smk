@@ -9,6 +9,8 @@ rule foil:
         a3_loads=f"{FOIL_DATA}/table_a3_second_test_loads.csv",
         a3_heights=f"{FOIL_DATA}/table_a3_second_test_fold_height_loaded.csv",
         a4_angles=f"{FOIL_DATA}/table_a4_second_test_fold_angle_loaded.csv",
+        a3_ocr=f"{FOIL_DATA}/table_a3_ocr_fold_height_columns.csv",
+        a4_ocr=f"{FOIL_DATA}/table_a4_ocr_fold_angle_columns.csv",
         a8=f"{FOIL_DATA}/table_a8_third_test_recorded.csv",
         b1=f"{FOIL_DATA}/table_b1_square_recorded.csv",
         b3=f"{FOIL_DATA}/table_b3_square_area.csv",

@@ -1,6 +1,8 @@
 """Foil stage (seed 003 ch. 3): derived experiment tables, Section 2 fold model, deployment law."""
 
+import itertools
 import math
+from decimal import ROUND_HALF_UP, Decimal
 
 import numpy as np
 import pandas as pd
@@ -26,6 +28,9 @@ IN_TO_M = to_si(1.0, "inch", "m")
 G_TO_KG = to_si(1.0, "gram", "kg")
 STANDARD_GRAVITY = to_si(1.0, "standard_gravity", "m/s^2")
 TESTS = ("first", "second", "third")
+# Roundings of Table B-1's loads tried against Table B-2's gram column (ledger foil-b2-grams).
+GRAM_STEPS = (1.0, 5.0, 10.0, 25.0, 50.0, 100.0)
+GRAM_SIGNIFICANT_FIGURES = (2, 3, 4)
 
 
 def read_table(path) -> pd.DataFrame:
@@ -96,17 +101,40 @@ def derived_tables(inp, cfg, rec: Recorder) -> dict:
         width,
         ref,
     )
+    # The source's own procedure for two columns: the effective load written to a fixed number
+    # of significant figures, and the relative contraction of some cases over the reference
+    # length (ledger foil-a2-contraction, foil-a2-effective-load keep how far that is off).
+    over_reference = foil_tables.relative_contraction_pct(
+        numbers(a1["loaded_extension_m"]), numbers(a1["relieved_extension_m"]), ref
+    )
+    eff_written = foil_tables.round_significant(
+        a2["effective_load_n_per_m"], cfg["a2_effective_load_significant_figures"]
+    )
+    slipped = set(cfg["a2_contraction_over_reference_cases"])
     for i, c in enumerate(a1["load_case"].astype(int)):
         rec.put(f"a2-{c:02d}-load", a2["load_n"][i])
         rec.put(f"a2-{c:02d}-ext", a2["extension_loaded_pct"][i])
-        rec.put(f"a2-{c:02d}-rc", a2["relative_contraction_pct"][i])
-        rec.put(f"a2-{c:02d}-eff", a2["effective_load_n_per_m"][i])
+        if c in slipped:
+            rec.put(
+                f"a2-{c:02d}-rc",
+                over_reference[i],
+                "the source's procedure here: over the reference length, not the loaded extension",
+            )
+        else:
+            rec.put(f"a2-{c:02d}-rc", a2["relative_contraction_pct"][i])
+        rec.put(
+            f"a2-{c:02d}-eff",
+            eff_written[i],
+            "load / width written to the column's significant figures",
+        )
         rec.put(f"a2-{c:02d}-extsq", a2["extension_loaded_squared_pct"][i])
     out["first"] = {
         "effective_load": a2["effective_load_n_per_m"],
         "loaded_m": numbers(a1["loaded_extension_m"]),
         "extension_pct": a2["extension_loaded_pct"],
         "relative_contraction_pct": a2["relative_contraction_pct"],
+        "relative_contraction_over_reference_pct": over_reference,
+        "effective_load_exact": a2["effective_load_n_per_m"],
         "extension_squared_pct": a2["extension_loaded_squared_pct"],
     }
 
@@ -139,6 +167,7 @@ def derived_tables(inp, cfg, rec: Recorder) -> dict:
         "extension_pct": ext7,
         "mean_height_m": mean_h,
         "mean_angle_deg": mean_a,
+        "angles": angles,
     }
 
     a8 = read_table(inp.a8)
@@ -183,10 +212,19 @@ def derived_tables(inp, cfg, rec: Recorder) -> dict:
         [float(b1.loc[b1["load_case"] == str(c), "tension_load_2t_g"].iloc[0]) for c in b1_cases]
     )
     tension_2t = foil_tables.weight_force(grams * G_TO_KG, g)
+    # The source's chain: Table B-2 converts its own gram column (which differs from B-1 in
+    # three cases, ledger foil-b2-grams), and Table B-3 divides half of that load by R.
+    b2_grams = np.array(
+        [
+            rec.printed_value(f"b2-{c:02d}-grams") if f"b2-{c:02d}-grams" in rec.printed else g_
+            for c, g_ in zip(b1_cases, grams, strict=True)
+        ]
+    )
+    tension_b2 = foil_tables.weight_force(b2_grams * G_TO_KG, g)
     mean_len, len_pct = foil_tables.square_length_deployment(lengths * IN_TO_M, corner)
     for i, c in enumerate(b1_cases):
         rec.put(f"b2-{c:02d}-grams", grams[i], "Table B-1 load")
-        rec.put(f"b2-{c:02d}-newtons", tension_2t[i])
+        rec.put(f"b2-{c:02d}-newtons", tension_b2[i], "Table B-2's own grams times g")
         rec.put(f"b2-{c:02d}-lavg", mean_len[i] / IN_TO_M)
         rec.put(f"b2-{c:02d}-pct", len_pct[i])
 
@@ -195,9 +233,10 @@ def derived_tables(inp, cfg, rec: Recorder) -> dict:
     area = numbers(numbered["area_in2"]) * IN_TO_M**2
     radius = numbers(numbered["radius_in"]) * IN_TO_M
     eff_b3, area_pct = foil_tables.square_area_table(tension_2t, area, radius, flat_area)
+    eff_b3_source, _ = foil_tables.square_area_table(tension_b2, area, radius, flat_area)
     for i, c in enumerate(numbered["load_case"].astype(int)):
         if math.isfinite(eff_b3[i]):
-            rec.put(f"b3-{c:02d}-eff", eff_b3[i])
+            rec.put(f"b3-{c:02d}-eff", eff_b3_source[i], "T/R from Table B-2's own grams")
         if math.isfinite(area_pct[i]):
             rec.put(f"b3-{c:02d}-pct", area_pct[i])
     original_row = b3[b3["load_case"] == "original"].iloc[0]
@@ -207,9 +246,19 @@ def derived_tables(inp, cfg, rec: Recorder) -> dict:
         "recorded original area over the square less its catenary cuts",
     )
     flat_row = b3[b3["load_case"] == "rolled_flat"].iloc[0]
+    out["b3_rolled_flat_area_in2"] = float(flat_row["area_in2"])
     rec.put("b3-flat-pct", 100.0 * float(flat_row["area_in2"]) * IN_TO_M**2 / flat_area)
     out["square"].update(
-        {"tension_2t_n": tension_2t, "effective_load": eff_b3, "area_pct": area_pct}
+        {
+            "tension_2t_n": tension_2t,
+            "effective_load": eff_b3,
+            "area_pct": area_pct,
+            "b2_grams": b2_grams,
+            "tension_b2_n": tension_b2,
+            "effective_load_source": eff_b3_source,
+            "area_m2": area,
+            "radius_m": radius,
+        }
     )
     out["square"]["length_pct"] = len_pct
 
@@ -230,20 +279,41 @@ def derived_tables(inp, cfg, rec: Recorder) -> dict:
     mean_h4 = h5.mean(axis=1) * IN_TO_M
     pct6 = foil_tables.interpolate_in_load(tension4, tension_2t, area_pct)
     eff6 = foil_tables.interpolate_in_load(tension4, tension_2t, eff_b3)
+    # The source's Table B-6: the same interpolation, in Table B-2's loads, of the columns that
+    # Table B-3 prints; where the OCR garbled a B-3 value the chain's value, written to the
+    # printed digits, stands in (ledger foil-b3-row14).
+    printed_eff3, printed_pct3 = [], []
+    garbled = set(cfg["b3_garbled_cases"])
+    for i, c in enumerate(numbered["load_case"].astype(int)):
+        pid = f"b3-{c:02d}-eff"
+        if pid not in rec.printed:
+            printed_eff3.append(math.nan)
+        elif c in garbled:
+            printed_eff3.append(written_like(eff_b3_source[i], rec.printed[pid]))
+        else:
+            printed_eff3.append(rec.printed_value(pid))
+        pct_id = f"b3-{c:02d}-pct"
+        printed_pct3.append(rec.printed_value(pct_id) if pct_id in rec.printed else math.nan)
+    pct6_source = foil_tables.interpolate_in_load(tension4, tension_b2, printed_pct3)
+    eff6_source = foil_tables.interpolate_in_load(tension4, tension_b2, printed_eff3)
     for i, c in enumerate(b4_cases):
         rec.put(f"b6-{c:02d}-newtons", tension4[i])
         rec.put(f"b6-{c:02d}-lavg-in", mean_len4[i] / IN_TO_M)
         rec.put(f"b6-{c:02d}-lavg-m", mean_len4[i])
         rec.put(f"b6-{c:02d}-h-in", mean_h4[i] / IN_TO_M)
         rec.put(f"b6-{c:02d}-h-m", mean_h4[i])
-        rec.put(f"b6-{c:02d}-pct", pct6[i], "interpolated in our Table B-3")
-        rec.put(f"b6-{c:02d}-eff", eff6[i], "interpolated in our Table B-3")
+        rec.put(f"b6-{c:02d}-pct", pct6_source[i], "interpolated in the printed Table B-3")
+        rec.put(f"b6-{c:02d}-eff", eff6_source[i], "interpolated in the printed Table B-3")
     out["wrinkle"] = {
         "tension_2t_n": tension4,
         "height_m": mean_h4,
         "effective_load": eff6,
     }
     out["wrinkle"]["area_pct"] = pct6
+    out["wrinkle"]["effective_load_source"] = eff6_source
+    out["wrinkle"]["area_pct_source"] = pct6_source
+    out["wrinkle"]["printed_b3_eff"] = np.array(printed_eff3)
+    out["wrinkle"]["lengths_in"] = len4
 
     rec.put("s3-folded-length", cfg["strip_fold_count"] * cfg["fold_spacing_m"])
     rec.put("a-flat-shortening", ref - cfg["strip_rolled_flat_length_m"])
@@ -254,11 +324,107 @@ def derived_tables(inp, cfg, rec: Recorder) -> dict:
     return out
 
 
+def agrees_value(rec: Recorder, pid: str, value: float, tolerance: dict) -> bool:
+    """Whether ``value`` would score as ``pid``'s printed number (digits or stated tolerance)."""
+    if not math.isfinite(value):
+        return False
+    if rounds_to_printed(value, rec.printed[pid]):
+        return True
+    tol = tolerance.get(pid)
+    return tol is not None and abs(value / rec.printed_value(pid) - 1.0) <= tol
+
+
+def ocr_alignment_search(path, token_column: str, suffix: str, rec, tolerance) -> dict:
+    """Five-fold means of Table A-7 from every alignment of the OCR's fold columns.
+
+    Each column of Table A-3 or A-4 is kept as the OCR prints it; an alignment drops repeats
+    inside runs until the column has one value per load case (``run_shortenings``). For each
+    A-7 row (``a7-<case>-<suffix>``) the alignments that reproduce the most of the *other*
+    printed rows survive; the row is reproduced when every survivor's mean agrees with it.
+    Returns, per row, the alignment count, the survivors' means and whether they agree.
+    """
+    table = read_table(path)
+    cases = {int(n) for n in table["load_cases"]}
+    if len(cases) != 1:
+        raise ValueError(f"{path}: the fold columns cover different numbers of load cases")
+    count = cases.pop()
+    per_fold = [
+        foil_tables.run_shortenings([float(t) for t in row[token_column].split()], count)
+        for _, row in table.iterrows()
+    ]
+    if not all(per_fold):
+        raise ValueError(f"{path}: a fold column cannot be shortened to {count} values")
+    means = np.array([np.mean(combo, axis=0) for combo in itertools.product(*per_fold)])
+    ids = [f"a7-{c:02d}-{suffix}" for c in range(1, count + 1)]
+    hits = np.array(
+        [
+            [
+                pid in rec.printed and agrees_value(rec, pid, m[k], tolerance)
+                for k, pid in enumerate(ids)
+            ]
+            for m in means
+        ]
+    )
+    out = {}
+    for k, pid in enumerate(ids):
+        if pid not in rec.printed:
+            continue
+        others = np.delete(hits, k, axis=1).sum(axis=1)
+        survivors = others == others.max()
+        values = means[survivors, k]
+        out[pid] = {
+            "alignments": len(means),
+            "survivors": int(survivors.sum()),
+            "others_reproduced": int(others.max()),
+            "others": count - 1,
+            "values": values,
+            "agree": bool(hits[survivors, k].all()),
+            "agreeing": int(hits[survivors, k].sum()),
+            "best": float(values[np.argmin(np.abs(values - rec.printed_value(pid)))]),
+        }
+    return out
+
+
+def fill_from_ocr_alignments(inp, rec, tolerance) -> dict:
+    """A-7 means that the transcribed per-fold tables leave open, from the OCR alignment search."""
+    searches = {
+        "height": ocr_alignment_search(inp.a3_ocr, "ocr_tokens_m", "height", rec, tolerance),
+        "angle": ocr_alignment_search(inp.a4_ocr, "ocr_tokens_deg", "angle", rec, tolerance),
+    }
+    found = {}
+    for results in searches.values():
+        for pid, res in results.items():
+            if pid in rec.rows:
+                continue  # the transcribed per-fold tables give this mean
+            found[pid] = res
+            if res["agree"]:
+                rec.put(
+                    pid,
+                    float(np.mean(res["values"])),
+                    f"mean over the {res['survivors']} OCR alignments that reproduce the most "
+                    "other rows; all of them agree",
+                )
+            else:
+                rec.put(
+                    pid,
+                    math.nan,
+                    f"the {res['survivors']} OCR alignments that reproduce the most other rows "
+                    "do not all agree (ledger foil-a-ocr-alignment)",
+                )
+    return found
+
+
+def written_like(value: float, printed: str) -> float:
+    """``value`` rounded half up to the decimals of ``printed``."""
+    quantum = Decimal(1).scaleb(printed_decimal(printed).as_tuple().exponent)
+    return float(Decimal(repr(float(value))).quantize(quantum, rounding=ROUND_HALF_UP))
+
+
 def gravity_scan(published: pd.DataFrame, data: dict, cfg) -> dict:
     """Which g reproduces the printed load columns, and how many rows standard gravity misses.
 
     Uses every column that is weight times g (A-2 load; A-7, A-9 effective load times the
-    strip width; B-2, B-6 newtons) where the printed grams agree with the recorded ones.
+    strip width; B-2 newtons with B-2's own grams, B-6 newtons).
     """
     pub = dict(zip(published["id"], published["published"], strict=True))
     width = cfg["strip_width_m"]
@@ -268,11 +434,9 @@ def gravity_scan(published: pd.DataFrame, data: dict, cfg) -> dict:
     for key, masses in (("a7", data["a3_weights_kg"]), ("a9", data["a8_weights_kg"])):
         for i, mass in enumerate(masses):
             pairs.append((mass / width, pub.get(f"{key}-{i + 1:02d}-eff")))
-    for key, grams in (("b2", data["b1_grams"]), ("b6", data["b4_grams"])):
+    # Table B-2's newtons follow its own gram column (ledger foil-b2-grams).
+    for key, grams in (("b2", data["square"]["b2_grams"]), ("b6", data["b4_grams"])):
         for i, gram in enumerate(grams):
-            printed_grams = pub.get(f"{key}-{i + 1:02d}-grams")
-            if printed_grams is not None and float(printed_grams) != gram:
-                continue  # the derived table used other grams (ledger foil-b2-grams)
             pairs.append((gram * G_TO_KG, pub.get(f"{key}-{i + 1:02d}-newtons")))
     pairs = [(m, p) for m, p in pairs if p is not None and m > 0]
     masses, printed = [m for m, _ in pairs], [p for _, p in pairs]
@@ -463,6 +627,13 @@ def status_of(rec: Recorder, pid: str, tolerance: dict) -> bool:
     return tol is not None and abs(rec.rel(pid)) <= tol
 
 
+def last_digit_units(rec: Recorder, pid: str, value: float | None = None) -> float:
+    """How many units of the printed last digit ``value`` (default: the row's) is off."""
+    printed = printed_decimal(rec.printed[pid])
+    value = rec.value(pid) if value is None else value
+    return abs(value - float(printed)) / 10.0 ** printed.as_tuple().exponent
+
+
 def _pairs(rec: Recorder, ids) -> str:
     return "; ".join(f"{pid}: printed {rec.printed[pid]}, ours {rec.value(pid):.5g}" for pid in ids)
 
@@ -501,50 +672,108 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
         f"{scan['configured_rows']}",
         always=True,
     )
-    ids = disagreeing({"a2"}, ("-rc",))
-    ref = cfg["strip_folded_length_m"]
-    a1 = data["first"]["loaded_m"]
-    alt = {pid: a1[int(pid.split("-")[1]) - 1] * rec.value(pid) / ref for pid in ids}
+    # Table A-2, relative contraction: the configured cases are reproduced by the source's own
+    # procedure (over the reference length); the entry keeps how far that is from the definition,
+    # and which procedure each of the other cases follows.
+    first = data["first"]
+    rc_ids = [
+        f"a2-{c:02d}-rc"
+        for c in cfg["a2_contraction_over_reference_cases"]
+        if f"a2-{c:02d}-rc" in rec.rows
+    ]
+    definition = first["relative_contraction_pct"]
+    over_ref = first["relative_contraction_over_reference_pct"]
+    others = [
+        (pid, int(pid.split("-")[1]) - 1)
+        for pid in sorted(rec.rows)
+        if pid.startswith("a2-") and pid.endswith("-rc") and pid not in rc_ids
+    ]
+    follow_definition = sum(agrees_value(rec, pid, definition[i], tolerance) for pid, i in others)
+    follow_reference = sum(agrees_value(rec, pid, over_ref[i], tolerance) for pid, i in others)
     entry(
         "foil-a2-contraction",
-        "Table A-2 relative contraction, load cases 19 and 20",
+        "Table A-2 relative contraction, load cases "
+        + ", ".join(str(c) for c in cfg["a2_contraction_over_reference_cases"]),
         "relative contraction = (loaded - relieved extension) / loaded extension",
-        "for these rows the source divided by the 1.000 m reference length instead of the loaded "
-        "extension",
-        "dividing by the reference length gives "
-        + "; ".join(f"{pid}: {v:.4g} (printed {rec.printed[pid]})" for pid, v in alt.items())
-        + "; by the loaded extension: "
-        + _pairs(rec, ids),
-        ids,
-    )
-    ids = disagreeing({"a2"}, ("-eff",))
-    from_printed = []
-    for pid in ids:
-        load_id = pid.replace("-eff", "-load")
-        if load_id in rec.printed:
-            from_printed.append(
-                f"{pid}: printed load {rec.printed[load_id]} N / width = "
-                f"{rec.printed_value(load_id) / cfg['strip_width_m']:.4g}"
-            )
-    rels = [abs(rec.rel(pid)) for pid in ids] or [math.nan]
-    explained_by_rounded = sum(
-        1
-        for pid in ids
-        if pid.replace("-eff", "-load") in rec.printed
-        and rounds_to_printed(
-            rec.printed_value(pid.replace("-eff", "-load")) / cfg["strip_width_m"],
-            rec.printed[pid],
+        "for these rows the source divided by the reference length of the folded section instead "
+        "of the loaded extension; the rows are reproduced that way, and the printed values "
+        "understate the defined contraction by the amounts below",
+        "; ".join(
+            f"{pid}: printed {rec.printed[pid]}, over the reference length "
+            f"{over_ref[int(pid.split('-')[1]) - 1]:.4g}, over the loaded extension "
+            f"{definition[int(pid.split('-')[1]) - 1]:.4g} "
+            f"({100 * (over_ref[int(pid.split('-')[1]) - 1] / definition[int(pid.split('-')[1]) - 1] - 1):.2f} %)"
+            for pid in rc_ids
         )
+        + f". Of the other {len(others)} cases, {follow_definition} agree with the definition "
+        f"and {follow_reference} with the reference-length division",
+        [pid for pid in rc_ids if status_of(rec, pid, tolerance)],
     )
+    # Table A-2, effective load: the column is written to the configured significant figures
+    # (the source's rounding); the entry keeps the rows where that rounding is what makes them
+    # agree, and searches the remaining ones.
+    width = cfg["strip_width_m"]
+    exact_eff = first["effective_load_exact"]
+    eff_ids = sorted(p for p in rec.rows if p.startswith("a2-") and p.endswith("-eff"))
+    by_rounding = [
+        pid
+        for pid in eff_ids
+        if status_of(rec, pid, tolerance)
+        and not agrees_value(rec, pid, exact_eff[int(pid.split("-")[1]) - 1], tolerance)
+    ]
+    weights = data["a2_weights_kg"]
+    open_eff = [pid for pid in eff_ids if not status_of(rec, pid, tolerance)]
+    search = {}
+    for pid in open_eff:
+        i = int(pid.split("-")[1]) - 1
+        load_id = pid.replace("-eff", "-load")
+        candidates = {
+            "configured g": weights[i] * cfg["gravity_m_per_s2"] / width,
+            "standard gravity": weights[i] * STANDARD_GRAVITY / width,
+        }
+        if load_id in rec.printed:
+            candidates["printed load / width"] = rec.printed_value(load_id) / width
+        procedures = {}
+        for name, value in candidates.items():
+            for digits in (2, 3, 4):
+                procedures[f"{name}, {digits} s.f."] = float(
+                    foil_tables.round_significant(value, digits)
+                )
+            procedures[name] = value
+        hits = [name for name, v in procedures.items() if agrees_value(rec, pid, v, tolerance)]
+        best = min(procedures.items(), key=lambda kv: abs(kv[1] - rec.printed_value(pid)))
+        search[pid] = (len(procedures), hits, best)
+    slips_eff = [
+        pid for pid in open_eff if last_digit_units(rec, pid) <= cfg["slip_last_digit_units_1"]
+    ]
     entry(
         "foil-a2-effective-load",
         "Table A-2 effective load",
         "effective load = load / strip width",
-        f"{len(ids)} printed effective loads differ from load/width by "
-        f"{100 * min(rels):.2f}-{100 * max(rels):.2f} %: arithmetic slips in the source "
-        f"({explained_by_rounded} of them follow from the rounded load column)",
-        _pairs(rec, ids) + ". From the printed load column: " + "; ".join(from_printed),
-        ids,
+        f"the column is written to {cfg['a2_effective_load_significant_figures']} significant "
+        f"figures; {len(by_rounding)} rows agree only that way (a zero appended to align the "
+        f"decimals), and {len(slips_eff)} printed values follow none of the column's procedure "
+        "(some another rounding that the column uses nowhere else): arithmetic or rounding "
+        f"slips in the source of at most {cfg['slip_last_digit_units_1']:g} units of the last "
+        "printed digit",
+        "written to the column's figures: "
+        + "; ".join(
+            f"{pid}: printed {rec.printed[pid]}, written {rec.value(pid):.4g}, load / width "
+            f"{exact_eff[int(pid.split('-')[1]) - 1]:.5g} "
+            f"({100 * (rec.printed_value(pid) / exact_eff[int(pid.split('-')[1]) - 1] - 1):.2f} % "
+            "printed over exact)"
+            for pid in by_rounding
+        )
+        + ". Search (configured g, standard gravity, the printed load column; unrounded and at "
+        "2, 3, 4 significant figures): "
+        + "; ".join(
+            f"{pid}: printed {rec.printed[pid]}, {len(hits)} of {n} procedures agree"
+            + (f" ({', '.join(hits)})" if hits else "")
+            + f", closest {best[0]} = {best[1]:.4g} "
+            f"({last_digit_units(rec, pid, best[1]):.2f} last-digit units off)"
+            for pid, (n, hits, best) in search.items()
+        ),
+        by_rounding + slips_eff,
     )
     # The entry explains only a case-5 value that duplicates the printed case 4 while the
     # recomputed value lies between its neighbours; any other disagreement stays unexplained.
@@ -595,15 +824,40 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
         _pairs(rec, ids)
         + "; the printed value is the rounded five-fold mean of: "
         + "; ".join(f"{pid} -> {cases_printing_as(pid)}" for pid in ids),
-        ids,
+        # only a value that another case's mean prints as shows the shifted column
+        [pid for pid in ids if cases_printing_as(pid) != "no case"],
     )
-    # Only means within the stated reading accuracy of the angles; larger gaps stay open.
+    # Table A-7 angles: which statistic of the five folds, written to whole degrees, the column
+    # follows (cases whose five readings are all transcribed); the two outliers are attached
+    # only when no statistic reproduces them and they lie within the stated reading accuracy.
     accuracy = cfg["fold_angle_accuracy_deg"]
-    ids = [
+    angles = data["second"]["angles"]
+    statistics = {
+        "mean": lambda r: float(np.mean(r)),
+        "median": lambda r: float(np.median(r)),
+        "midrange": lambda r: float((np.min(r) + np.max(r)) / 2.0),
+        "mean without the highest and lowest": lambda r: float(np.mean(np.sort(r)[1:-1])),
+    }
+    full = [
+        (f"a7-{i + 1:02d}-angle", row)
+        for i, row in enumerate(angles)
+        if np.isfinite(row).all() and f"a7-{i + 1:02d}-angle" in rec.printed
+    ]
+    stat_hits = {
+        name: [pid for pid, row in full if agrees_value(rec, pid, f(row), tolerance)]
+        for name, f in statistics.items()
+    }
+    outliers = [
         pid
         for pid in disagreeing({"a7"}, ("-angle",))
-        if math.isfinite(rec.value(pid))
-        and abs(rec.value(pid) - rec.printed_value(pid)) <= accuracy
+        if math.isfinite(rec.value(pid)) and any(pid == p for p, _ in full)
+    ]
+    unreached = [pid for pid in outliers if not any(pid in hits for hits in stat_hits.values())]
+    ids = [
+        pid
+        for pid in outliers
+        if abs(rec.value(pid) - rec.printed_value(pid)) <= accuracy
+        and not all(pid in hits for hits in stat_hits.values())
     ]
     gaps = [abs(rec.value(pid) - rec.printed_value(pid)) for pid in ids] or [math.nan]
     entry(
@@ -611,130 +865,292 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
         "Table A-7 average fold angle",
         "average of the five folds of Table A-4 (estimated accuracy +-5 deg)",
         f"{len(ids)} printed means differ from the mean of the printed folds by "
-        f"{min(gaps):g}-{max(gaps):g} deg, inside the stated reading accuracy",
-        _pairs(rec, ids),
+        f"{min(gaps):g}-{max(gaps):g} deg, inside the stated reading accuracy; no single "
+        "statistic of the five folds reproduces the whole column",
+        _pairs(rec, ids)
+        + f". Of the {len(full)} cases with five readings: "
+        + "; ".join(
+            f"{name} reproduces {len(hits)}"
+            + (
+                f" (of these rows {', '.join(p for p in ids if p in hits)})"
+                if set(ids) & set(hits)
+                else ""
+            )
+            for name, hits in stat_hits.items()
+        )
+        + f"; rows no statistic reproduces: {', '.join(unreached) or 'none'}",
         ids,
     )
-    unknown = [pid for pid in sorted(rec.printed) if pid.startswith("a7-") and pid not in rec.rows]
-    for pid in unknown:
-        rec.put(pid, math.nan, "inputs unreadable in the OCR (README)")
+    # Table A-7 means that the transcribed per-fold tables leave open: every alignment of the
+    # OCR's columns was tried (fill_from_ocr_alignments).
+    searched = data.get("ocr_search", {})
+    ocr_ids = sorted(searched)
     entry(
         "foil-a-ocr-alignment",
         "Tables A-3 and A-4 per-fold readings, later load cases",
         "five columns of readings, one value per load case",
-        "the OCR gives some columns more values than load cases; where shortening repeated runs "
-        "does not make the column agree with Table A-7 the readings are left empty, so these "
-        "means cannot be recomputed",
-        "rows without all five readings: " + ", ".join(unknown),
-        unknown,
+        "the OCR gives some columns more values than load cases. Every way of dropping repeats "
+        "inside runs of equal readings was tried; where the alignments that reproduce the most "
+        "other A-7 rows all agree with a row it is reproduced, otherwise the OCR leaves the mean "
+        "undetermined (the columns of folds #29 and #3 hold long runs that no printed value "
+        "breaks)",
+        "; ".join(
+            f"{pid}: {res['alignments']} alignments, {res['survivors']} reproduce "
+            f"{res['others_reproduced']} of the other {res['others']} rows; their means "
+            + ", ".join(f"{v:.4g}" for v in sorted(set(np.round(res["values"], 10))))
+            + f" against printed {rec.printed[pid]} ({res['agreeing']} of {res['survivors']} "
+            "agree)"
+            for pid, res in searched.items()
+        ),
+        ocr_ids,
     )
-    regrammed = [pid.split("-")[1] for pid in disagreeing({"b2"}, ("-grams",))]
-    b2_ids = [
-        pid for pid in disagreeing({"b2"}, ("-grams", "-newtons")) if pid.split("-")[1] in regrammed
-    ]
-    b3_chain = []
-    for pid in disagreeing({"b3"}, ("-eff",)):
-        case = pid.split("-")[1]
-        newtons = f"b2-{case}-newtons"
-        if newtons in b2_ids:
-            b3_chain.append(pid)
-    radius_in = {}
-    b3 = data["square"]
-    for pid in b3_chain:
-        i = int(pid.split("-")[1]) - 1
-        radius_in[pid] = (b3["tension_2t_n"][i] / 2.0) / rec.value(pid)
-    with_b2 = "; ".join(
-        f"{pid}: printed B-2 newtons / 2 / radius = "
-        f"{rec.printed_value(pid.replace('b3', 'b2').replace('-eff', '-newtons')) / 2 / r:.4g}"
-        for pid, r in radius_in.items()
-    )
+
+    def slips(ids):
+        # Only disagreements of the size a last-digit slip accounts for; larger ones stay open.
+        return [pid for pid in ids if last_digit_units(rec, pid) <= cfg["slip_last_digit_units_1"]]
+
+    sq, wr = data["square"], data["wrinkle"]
+    cases_b = list(range(1, len(sq["b2_grams"]) + 1))
+    # Table B-2's gram column against B-1's: does any rounding of the recorded loads give it?
+    b1_grams = data["b1_grams"]
+    gram_ids = [f"b2-{c:02d}-grams" for c in cases_b if f"b2-{c:02d}-grams" in rec.printed]
+    roundings = {f"nearest {step:g} g": np.round(b1_grams / step) * step for step in GRAM_STEPS}
+    roundings |= {
+        f"{d} significant figures": foil_tables.round_significant(b1_grams, d)
+        for d in GRAM_SIGNIFICANT_FIGURES
+    }
+    rounding_hits = {
+        name: sum(
+            agrees_value(rec, f"b2-{c:02d}-grams", float(v), tolerance)
+            for c, v in zip(cases_b, values, strict=True)
+            if f"b2-{c:02d}-grams" in rec.printed
+        )
+        for name, values in roundings.items()
+    }
+    best_rounding = max(rounding_hits.items(), key=lambda kv: kv[1])
+    grams_open = [pid for pid in gram_ids if not status_of(rec, pid, tolerance)]
+    newton_ids = [pid.replace("-grams", "-newtons") for pid in grams_open]
     entry(
         "foil-b2-grams",
-        "Table B-2 loads against Table B-1, load cases 14, 16, 17",
+        "Table B-2 loads against Table B-1",
         "B-2 lists the loads of B-1",
-        "B-2 lists rounded or differing loads for some cases (its newtons follow its own grams), "
-        "and B-3 inherits them. The run computes from the recorded B-1 loads",
-        _pairs(rec, b2_ids) + ". " + with_b2,
-        b2_ids + [pid for pid in b3_chain if pid != "b3-14-eff"],
+        "B-2 lists other grams than B-1 for some cases, and no rounding of the recorded loads "
+        "gives its column: a transcription slip in the source. Its newtons (and Table B-3) follow "
+        "its own grams, which the run uses to reproduce them; the recorded B-1 loads differ by the "
+        "amounts below",
+        _pairs(rec, grams_open)
+        + f". Roundings of the B-1 loads tried ({len(roundings)}): best {best_rounding[0]} "
+        f"reproduces {best_rounding[1]} of {len(gram_ids)} B-2 gram values. Newtons from B-2's "
+        "grams against B-1's: "
+        + "; ".join(
+            f"{pid}: printed {rec.printed[pid]}, B-2 grams {rec.value(pid):.5g}, B-1 grams "
+            f"{sq['tension_2t_n'][int(pid.split('-')[1]) - 1]:.5g} "
+            f"({100 * (rec.value(pid) / sq['tension_2t_n'][int(pid.split('-')[1]) - 1] - 1):+.2f} %)"
+            for pid in newton_ids
+        ),
+        # the gram rows are explained by B-2's newtons following them
+        [pid for pid in grams_open if status_of(rec, pid.replace("-grams", "-newtons"), tolerance)]
+        + [pid for pid in newton_ids if status_of(rec, pid, tolerance)],
     )
-    row14 = "b3-14-eff"
-    if row14 in rec.rows and not status_of(rec, row14, tolerance):
-        i = 13
-        r14 = (b3["tension_2t_n"][i] / 2.0) / rec.value(row14)
-        b2_value = rec.printed_value("b2-14-newtons") / 2.0 / r14
-        entry(
-            "foil-b3-row14",
-            "Table B-3 effective load, load case 14",
-            f"{rec.printed[row14]} N/m",
-            "a garble of the first digit: T/R with the printed B-2 load and radius restores it, "
-            "and Table B-6 interpolates its effective loads in a column that has the restored "
-            "value there",
-            f"{_pairs(rec, [row14])}; printed B-2 newtons / 2 / radius = {b2_value:.4g}; B-6 "
-            f"row 4 printed {rec.printed.get('b6-04-eff')}, ours interpolated "
-            f"{rec.value('b6-04-eff'):.4g}",
-            [row14],
+    # Table B-3's effective load: the chains the source may have used, per case.
+    radius = sq["radius_m"]
+    chains = {
+        "B-1 grams": sq["tension_2t_n"] / 2.0 / radius,
+        "B-2 grams": sq["tension_b2_n"] / 2.0 / radius,
+        "B-2 printed newtons": np.array(
+            [
+                rec.printed_value(f"b2-{c:02d}-newtons")
+                if f"b2-{c:02d}-newtons" in rec.printed
+                else math.nan
+                for c in cases_b
+            ]
         )
+        / 2.0
+        / radius,
+    }
+    eff3_ids = [f"b3-{c:02d}-eff" for c in cases_b if f"b3-{c:02d}-eff" in rec.printed]
+    garbled = {f"b3-{c:02d}-eff" for c in cfg["b3_garbled_cases"]}
+    chain_hits = {
+        name: [
+            pid
+            for pid in eff3_ids
+            if pid not in garbled
+            and agrees_value(rec, pid, float(values[int(pid.split("-")[1]) - 1]), tolerance)
+        ]
+        for name, values in chains.items()
+    }
+
+    def chain_report(pid):
+        i = int(pid.split("-")[1]) - 1
+        return f"{pid} printed {rec.printed[pid]}: " + ", ".join(
+            f"{name} {values[i]:.4f}" for name, values in chains.items()
+        )
+
+    eff3_open = [
+        pid for pid in eff3_ids if pid not in garbled and not status_of(rec, pid, tolerance)
+    ]
+    chain_open = [pid for pid in eff3_open if any(pid in hits for hits in chain_hits.values())]
+    by_b2_grams = [
+        pid
+        for pid in eff3_ids
+        if status_of(rec, pid, tolerance) and pid not in chain_hits["B-1 grams"]
+    ]
+    entry(
+        "foil-b3-chain",
+        "Table B-3 effective load N = T/R: which load the source divided",
+        "N = T/R with T half the applied 2T of Table B-2",
+        "the column follows T from Table B-2's own grams, which the run uses; no single chain "
+        "reproduces every case: the cases listed open follow B-2's rounded newtons instead",
+        f"cases reproduced by each chain (of {len(eff3_ids) - len(garbled & set(eff3_ids))}): "
+        + "; ".join(f"{name} {len(hits)}" for name, hits in chain_hits.items())
+        + ". Open: "
+        + ("; ".join(chain_report(pid) for pid in chain_open) or "none")
+        + ". Reproduced through B-2's grams only: "
+        + ("; ".join(chain_report(pid) for pid in by_b2_grams) or "none"),
+        slips(chain_open) + by_b2_grams,
+    )
+    for pid in sorted(garbled):
+        if pid not in rec.rows or status_of(rec, pid, tolerance):
+            continue
+        i = int(pid.split("-")[1]) - 1
+        # The Table B-6 rows interpolated across this case: with the OCR's value and with the
+        # chain's, in the same procedure that reproduces B-6.
+        as_ocr = wr["printed_b3_eff"].copy()
+        as_ocr[i] = rec.printed_value(pid)
+        with_ocr = foil_tables.interpolate_in_load(wr["tension_2t_n"], sq["tension_b2_n"], as_ocr)
+        across = [
+            k
+            for k, load in enumerate(wr["tension_2t_n"])
+            if sq["tension_b2_n"][max(i - 1, 0)]
+            < load
+            <= sq["tension_b2_n"][min(i + 1, len(cases_b) - 1)]
+            and f"b6-{k + 1:02d}-eff" in rec.rows
+        ]
+        entry(
+            f"foil-b3-row{i + 1}",
+            f"Table B-3 effective load, load case {i + 1}",
+            f"{rec.printed[pid]} N/m",
+            "an OCR garble of the first digit: T/R of the chain gives the value below, and Table "
+            "B-6, which interpolates across this case, is reproduced with that value and not with "
+            "the OCR's",
+            f"{_pairs(rec, [pid])} (written {written_like(rec.value(pid), rec.printed[pid])}); "
+            "Table B-6 rows interpolated across this case: "
+            + "; ".join(
+                f"b6-{k + 1:02d}-eff printed {rec.printed[f'b6-{k + 1:02d}-eff']}: interpolated "
+                f"with the chain's value {rec.value(f'b6-{k + 1:02d}-eff'):.4g}, with the OCR's "
+                f"{with_ocr[k]:.4g}"
+                for k in across
+            ),
+            [pid],
+        )
+    # Table B-3's original radius: the segment-area rules a hand computation may have used.
+    side = sq["side_m"]
+    fraction = cfg["square_removed_area_fraction"]
+    radii = {
+        rule: foil_tables.catenary_radius(side, fraction, rule) / IN_TO_M
+        for rule in foil_tables.SEGMENT_AREA_RULES
+    }
     r0 = rec.printed_value("b3-orig-radius") * IN_TO_M
-    side = b3["side_m"]
-    half = math.asin(side / 2.0 / r0)
-    removed = 4.0 * r0**2 * (half - math.sin(half) * math.cos(half)) / side**2
+    removed = {
+        rule: 4.0 * foil_tables.segment_area(r0, side, rule) / side**2
+        for rule in foil_tables.SEGMENT_AREA_RULES
+    }
+    best_rule = min(radii.items(), key=lambda kv: abs(kv[1] - rec.printed_value("b3-orig-radius")))
     entry(
         "foil-b3-radius",
         "Table B-3 original catenary radius",
         f"{rec.printed['b3-orig-radius']} in for catenaries that cut about "
-        f"{100 * cfg['square_removed_area_fraction']:g} % of the square",
-        "circular arcs cutting exactly the configured fraction have a larger radius; "
-        f"{rec.printed['b3-orig-radius']} in cuts a little more",
-        f"{_pairs(rec, ['b3-orig-radius'])}; the printed radius removes {100 * removed:.3f} % of "
-        f"the square (configured {100 * cfg['square_removed_area_fraction']:g} %)",
+        f"{100 * fraction:g} % of the square",
+        "circular arcs cutting exactly the configured fraction have a larger radius; no segment "
+        f"rule tried gives {rec.printed['b3-orig-radius']} in, which cuts a little more",
+        f"{_pairs(rec, ['b3-orig-radius'])}; radius by segment rule: "
+        + ", ".join(f"{rule} {r:.4g} in" for rule, r in radii.items())
+        + f" (closest {best_rule[0]}); the printed radius removes "
+        + ", ".join(f"{100 * v:.3f} % ({rule})" for rule, v in removed.items())
+        + f" of the square (configured {100 * fraction:g} %)",
         disagreeing({"b3"}, ("orig-radius",)),
     )
+    # Table B-6 average length against the B-4 readings: statistics, and single readings off.
     ids = disagreeing({"b6"}, ("-lavg-in", "-lavg-m"))
+    length_search = []
+    for pid in [p for p in ids if p.endswith("-in")]:
+        row = wr["lengths_in"][int(pid.split("-")[1]) - 1]
+        stats = {
+            "mean": float(np.mean(row)),
+            "median": float(np.median(row)),
+            **{
+                f"mean without L{j + 1}": float(np.mean(np.delete(row, j))) for j in range(len(row))
+            },
+        }
+        stat_hits = [n for n, v in stats.items() if agrees_value(rec, pid, v, tolerance)]
+        needed = rec.printed_value(pid) * len(row) - row.sum()
+        length_search.append(
+            f"{pid}: {len(stat_hits)} of {len(stats)} statistics agree; a single reading "
+            f"{needed:+.3f} in off (any of L1-L{len(row)}) would give the printed mean"
+        )
     entry(
         "foil-b4-row5",
-        "Table B-6 average length, load case 5, against Table B-4",
+        "Table B-6 average length against Table B-4",
         "average of the four centre-to-corner lengths of B-4",
-        "the B-4 row 5 readings sum to more than B-6's average implies: one reading (L2 or L4 "
-        "print the same value) is probably lower by about the excess below; the run keeps B-4 as "
-        "printed",
-        _pairs(rec, ids)
-        + (
-            f"; excess of the four-reading sum {4 * (rec.value(ids[0]) - rec.printed_value(ids[0])):.3f} in"
-            if ids and ids[0].endswith("-in")
-            else ""
-        ),
+        "the B-4 readings of this case sum to more than B-6's average implies; no statistic of "
+        "the four readings gives it, one reading must be off, and which cannot be told; the run "
+        "keeps B-4 as printed",
+        _pairs(rec, ids) + "; " + "; ".join(length_search),
         ids,
     )
-
-    def last_digit_units(pid):
-        printed = printed_decimal(rec.printed[pid])
-        return abs(rec.value(pid) - float(printed)) / 10.0 ** printed.as_tuple().exponent
-
-    def slips(ids):
-        # Only disagreements of the size a last-digit slip accounts for; larger ones stay open.
-        return [pid for pid in ids if last_digit_units(pid) <= cfg["slip_last_digit_units_1"]]
-
-    ids = slips(disagreeing({"b6"}, ("-eff", "-pct")))
+    # Table B-6 "based on load": the source interpolates, in B-2's loads, the columns B-3 prints.
+    b6_ids = sorted(p for p in rec.rows if p.startswith("b6-") and p.endswith(("-eff", "-pct")))
+    exact = {"eff": wr["effective_load"], "pct": wr["area_pct"]}
     entry(
         "foil-b6-chain",
         "Table B-6 area deployment and effective load 'based on load'",
         "percent area deployment and effective load based on load",
-        "the source interpolates linearly in load within its own rounded B-2/B-3 columns; the "
-        "run interpolates in its unrounded recomputation, which moves the last digit",
-        _pairs(rec, ids),
-        ids,
+        "the source interpolates linearly, in Table B-2's loads, the columns that Table B-3 "
+        "prints (its own rounded values and slips included); the run reproduces it that way. "
+        "Interpolated in the exact recomputation from the recorded B-1 loads the values differ "
+        "by the amounts below",
+        "; ".join(
+            f"{pid}: printed {rec.printed[pid]}, source procedure {rec.value(pid):.4g}, exact "
+            f"{exact[pid.split('-')[-1]][int(pid.split('-')[1]) - 1]:.4g}"
+            for pid in b6_ids
+        ),
+        [pid for pid in b6_ids if status_of(rec, pid, tolerance)],
     )
+    # Last-digit slips of Tables B-2 and B-3, each with the procedures tried.
     ids = disagreeing({"b2", "b3"}, ("-newtons", "-pct", "-eff"))
     ids = slips([pid for pid in ids if not rec.rows[pid]["ledger"]])
+    tried = []
+    areas = {
+        "flat area (square less the cuts)": sq["flat_area_m2"],
+        "rolled-flat area": float(data["b3_rolled_flat_area_in2"]) * IN_TO_M**2,
+        "full square": side**2,
+    }
+    for pid in ids:
+        i = int(pid.split("-")[1]) - 1
+        if pid.endswith("-newtons"):
+            one = foil_tables.consistent_scale([sq["b2_grams"][i] * G_TO_KG], [rec.printed[pid]])
+            tried.append(
+                f"{pid}: g admitted by this row alone [{one['low']:.5f}, {one['high']:.5f}] "
+                f"m/s^2, outside the common [{scan['low']:.5f}, {scan['high']:.5f}]"
+            )
+        elif pid.endswith("-pct"):
+            tried.append(
+                f"{pid}: printed area over "
+                + ", ".join(f"{name} {100 * sq['area_m2'][i] / a:.4g}" for name, a in areas.items())
+            )
+        else:
+            tried.append(chain_report(pid))
     entry(
         "foil-b-slips",
         "last-digit slips in Tables B-2 and B-3",
         "values computed from the recorded data",
-        "isolated rows disagree in the last printed digit with every consistent constant "
-        "(arithmetic or rounding slips in the source)",
+        "isolated rows disagree in the last printed digit with every consistent constant and "
+        "every procedure tried (arithmetic or rounding slips in the source)",
         _pairs(rec, ids)
         + "; units of the last printed digit: "
-        + ", ".join(f"{pid} {last_digit_units(pid):.2f}" for pid in ids),
+        + ", ".join(f"{pid} {last_digit_units(rec, pid):.2f}" for pid in ids)
+        + ". Tried: "
+        + "; ".join(tried),
         ids,
     )
     entry(
@@ -1254,6 +1670,7 @@ def main(inp, out, cfg) -> None:
     tolerance = {r["id"]: float(r["tolerance"]) for _, r in published.iterrows() if r["tolerance"]}
     rec = Recorder(published)
     data = derived_tables(inp, cfg, rec)
+    data["ocr_search"] = fill_from_ocr_alignments(inp, rec, tolerance)
     scan = gravity_scan(published, data, cfg)
     model = fold_model(cfg, data)
     law = deployment_law(cfg, data)
