@@ -216,8 +216,8 @@ def derived_tables(inp, cfg, rec: Recorder) -> dict:
     # three cases, ledger foil-b2-grams), and Table B-3 divides half of that load by R.
     b2_grams = np.array(
         [
-            rec.printed_value(f"b2-{c:02d}-grams") if f"b2-{c:02d}-grams" in rec.printed else g_
-            for c, g_ in zip(b1_cases, grams, strict=True)
+            rec.printed_value(f"b2-{c:02d}-grams") if f"b2-{c:02d}-grams" in rec.printed else b1
+            for c, b1 in zip(b1_cases, grams, strict=True)
         ]
     )
     tension_b2 = foil_tables.weight_force(b2_grams * G_TO_KG, g)
