@@ -48,7 +48,9 @@ def run(stage, cfg):
     tolerance = {r["id"]: float(r["tolerance"]) for _, r in published.iterrows() if r["tolerance"]}
     rec = stage.Recorder(published)
     data = stage.derived_tables(INPUTS, cfg, rec)
-    data["ocr_search"] = stage.fill_from_ocr_alignments(INPUTS, rec, tolerance)
+    data["ocr_search"], data["ocr_search_all"] = stage.fill_from_ocr_alignments(
+        INPUTS, rec, tolerance
+    )
     scan = stage.gravity_scan(published, data, cfg)
     model = stage.fold_model(cfg, data)
     ledger = stage.build_ledger(rec, tolerance, scan, model, cfg, data)
@@ -137,6 +139,9 @@ def test_rows_that_stay_explained_carry_their_search(stage, baseline):
     assert "0 of 12 procedures agree" in ledger["foil-a2-effective-load"]["evidence"]
     assert "(0 of 3 agree)" in ledger["foil-a-ocr-alignment"]["evidence"]
     assert "rows no statistic reproduces: a7-07-angle" in ledger["foil-a7-angles"]["evidence"]
+    # Neither the A-7 outliers nor the shifted heights come from any alignment of the OCR.
+    assert "a7-05-angle 0 of 24, a7-07-angle 0 of 24" in ledger["foil-a7-angles"]["evidence"]
+    assert "a7-06-height 0 of 12, a7-07-height 0 of 12" in ledger["foil-a7-heights"]["evidence"]
     assert "reproduces 13 of 17 B-2 gram values" in ledger["foil-b2-grams"]["evidence"]
     assert "0 of 6 statistics agree" in ledger["foil-b4-row5"]["evidence"]
     assert "(closest parabolic)" in ledger["foil-b3-radius"]["evidence"]

@@ -380,13 +380,17 @@ def ocr_alignment_search(path, token_column: str, suffix: str, rec, tolerance) -
             "values": values,
             "agree": bool(hits[survivors, k].all()),
             "agreeing": int(hits[survivors, k].sum()),
+            "agreeing_anywhere": int(hits[:, k].sum()),
             "best": float(values[np.argmin(np.abs(values - rec.printed_value(pid)))]),
         }
     return out
 
 
-def fill_from_ocr_alignments(inp, rec, tolerance) -> dict:
-    """A-7 means that the transcribed per-fold tables leave open, from the OCR alignment search."""
+def fill_from_ocr_alignments(inp, rec, tolerance) -> tuple[dict, dict]:
+    """A-7 means that the transcribed per-fold tables leave open, from the OCR alignment search.
+
+    Returns the rows filled and the searches of every row (by quantity).
+    """
     searches = {
         "height": ocr_alignment_search(inp.a3_ocr, "ocr_tokens_m", "height", rec, tolerance),
         "angle": ocr_alignment_search(inp.a4_ocr, "ocr_tokens_deg", "angle", rec, tolerance),
@@ -411,7 +415,7 @@ def fill_from_ocr_alignments(inp, rec, tolerance) -> dict:
                     f"the {res['survivors']} OCR alignments that reproduce the most other rows "
                     "do not all agree (ledger foil-a-ocr-alignment)",
                 )
-    return found
+    return found, searches
 
 
 def written_like(value: float, printed: str) -> float:
@@ -659,6 +663,20 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
             rec.cite(pid, eid)
         entries.append(ledger_entry(eid, topic, source_says, finding, evidence))
 
+    def ocr_note(ids, quantity):
+        """How many alignments of the OCR's per-fold columns would print each row as printed."""
+        search = data.get("ocr_search_all", {}).get(quantity, {})
+        found = [pid for pid in ids if pid in search]
+        if not found:
+            return ""
+        return (
+            "; alignments of the OCR's per-fold columns that give the printed value: "
+            + ", ".join(
+                f"{pid} {search[pid]['agreeing_anywhere']} of {search[pid]['alignments']}"
+                for pid in found
+            )
+        )
+
     g = cfg["gravity_m_per_s2"]
     entry(
         "foil-gravity",
@@ -781,17 +799,24 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
     neighbours = ("a7-04-eff", "a7-05-eff", "a7-06-eff")
     if case5 and all(pid in rec.rows and pid in rec.printed for pid in neighbours):
         duplicate = rec.printed["a7-05-eff"] == rec.printed["a7-04-eff"]
+        a7_eff_others = [
+            p for p in rec.rows if p.startswith("a7-") and p.endswith("-eff") and p != "a7-05-eff"
+        ]
+        a7_eff_agree = sum(status_of(rec, p, tolerance) for p in a7_eff_others)
         between = rec.value("a7-04-eff") < rec.value("a7-05-eff") < rec.value("a7-06-eff")
         entry(
             "foil-a7-case5-load",
             "Table A-7 effective load, load case 5",
             f"{rec.printed['a7-05-eff']} N/m for load case 5",
-            "the printed value repeats case 4 (an OCR or typing duplicate); the recorded load "
-            "gives a value that continues the monotone column",
+            "an OCR artefact, not a source slip: the printed value repeats case 4 (the OCR "
+            "repeats a value of the extension column on the same lines), and the recorded load "
+            "gives a value that continues the monotone column, whose other rows all follow "
+            "weight x g / width",
             _pairs(rec, case5)
             + f"; printed cases 4, 5, 6: {rec.printed['a7-04-eff']}, {rec.printed['a7-05-eff']}, "
             f"{rec.printed['a7-06-eff']}; ours {rec.value('a7-04-eff'):.4g}, "
-            f"{rec.value('a7-05-eff'):.4g}, {rec.value('a7-06-eff'):.4g}",
+            f"{rec.value('a7-05-eff'):.4g}, {rec.value('a7-06-eff'):.4g}; the other A-7 "
+            f"effective loads agree in {a7_eff_agree} of {len(a7_eff_others)}",
             case5 if duplicate and between else [],
         )
     ids = [pid for pid in disagreeing({"a7"}, ("-height",)) if math.isfinite(rec.value(pid))]
@@ -817,13 +842,15 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
         "foil-a7-heights",
         "Table A-7 average fold height",
         "average of the five folds of Table A-3",
-        "printed values that are the mean of no load case where they stand: the column breaks "
-        "its monotone decrease there, and a printed value that is the rounded mean of a "
-        "neighbouring case shows the column shifted by a row; the five-fold means are those of "
-        "the transcribed folds",
+        "an OCR artefact of Table A-7's column, not a source slip: printed values that are the "
+        "mean of no load case where they stand (nor under any alignment of the per-fold "
+        "columns); the column breaks its monotone decrease there, and a printed value that is "
+        "the rounded mean of a neighbouring case shows it shifted by a row; the five-fold means "
+        "are those of the transcribed folds",
         _pairs(rec, ids)
         + "; the printed value is the rounded five-fold mean of: "
-        + "; ".join(f"{pid} -> {cases_printing_as(pid)}" for pid in ids),
+        + "; ".join(f"{pid} -> {cases_printing_as(pid)}" for pid in ids)
+        + ocr_note(ids, "height"),
         # only a value that another case's mean prints as shows the shifted column
         [pid for pid in ids if cases_printing_as(pid) != "no case"],
     )
@@ -878,7 +905,8 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
             )
             for name, hits in stat_hits.items()
         )
-        + f"; rows no statistic reproduces: {', '.join(unreached) or 'none'}",
+        + f"; rows no statistic reproduces: {', '.join(unreached) or 'none'}"
+        + ocr_note(ids, "angle"),
         ids,
     )
     # Table A-7 means that the transcribed per-fold tables leave open: every alignment of the
@@ -1670,7 +1698,7 @@ def main(inp, out, cfg) -> None:
     tolerance = {r["id"]: float(r["tolerance"]) for _, r in published.iterrows() if r["tolerance"]}
     rec = Recorder(published)
     data = derived_tables(inp, cfg, rec)
-    data["ocr_search"] = fill_from_ocr_alignments(inp, rec, tolerance)
+    data["ocr_search"], data["ocr_search_all"] = fill_from_ocr_alignments(inp, rec, tolerance)
     scan = gravity_scan(published, data, cfg)
     model = fold_model(cfg, data)
     law = deployment_law(cfg, data)
