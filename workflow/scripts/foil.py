@@ -770,10 +770,10 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
         "effective load = load / strip width",
         f"the column is written to {cfg['a2_effective_load_significant_figures']} significant "
         f"figures; {len(by_rounding)} rows agree only that way (a zero appended to align the "
-        f"decimals), and {len(slips_eff)} printed values follow none of the column's procedure "
-        "(some another rounding that the column uses nowhere else): arithmetic or rounding "
-        f"slips in the source of at most {cfg['slip_last_digit_units_1']:g} units of the last "
-        "printed digit",
+        f"decimals), and {len(slips_eff)} printed values do not follow the column's rounding "
+        f"({sum(1 for p in slips_eff if search[p][1])} of them follow a rounding the column uses "
+        "nowhere else): arithmetic or rounding slips in the source of at most "
+        f"{cfg['slip_last_digit_units_1']:g} units of the last printed digit",
         "written to the column's figures: "
         + "; ".join(
             f"{pid}: printed {rec.printed[pid]}, written {rec.value(pid):.4g}, load / width "
