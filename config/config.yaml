@@ -95,6 +95,7 @@ spin:
   integration_rtol_1: 1.0e-10  # numerical: relative tolerance of the adaptive integrator
   history_samples: 97  # numerical: output samples over the run (every 15 min for 24 h)
   aliasing_phases: 64  # study: spin phases at which a 40-step-per-revolution sampling of the torque starts
+  precession_model_gap_factor_min_1: 100.0  # assumption: ledger spin-precession-model explains a printed precession only while it exceeds the first-principles model's by at least this factor (the entry accounts for a model orders of magnitude smaller, not for a near miss)
   # --- studies beyond the source ---
   study_budgets_deg_per_week: [0.5, 0.6, 0.7, 0.75, 0.8, 0.8333333333333334, 0.9, 1.0, 1.2]  # assumption: budgets to test
   study_uncertainties_1: [0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 1.0]  # assumption: relative uncertainty of the precession

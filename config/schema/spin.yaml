@@ -34,6 +34,7 @@ required:
   - integration_rtol_1
   - history_samples
   - aliasing_phases
+  - precession_model_gap_factor_min_1
   - study_budgets_deg_per_week
   - study_uncertainties_1
   - study_declinations_deg
@@ -73,6 +74,7 @@ properties:
   integration_rtol_1: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
   history_samples: {type: integer, minimum: 3, maximum: 100000}
   aliasing_phases: {type: integer, minimum: 1, maximum: 10000}
+  precession_model_gap_factor_min_1: {type: number, minimum: 1, maximum: 1.0e+12}
   study_budgets_deg_per_week:
     type: array
     minItems: 1

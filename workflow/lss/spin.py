@@ -16,6 +16,7 @@ ends. The variant that reproduces its columns (found by this stage, see the repo
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -245,3 +246,115 @@ def designed_structure_inertia(
     joint_total = joint_1 * 3 * float(stick["mass_per_length_kg_per_m"]) * float(stick["length_m"])
     parts["joints"] = structure_inertia_kg_m2([], joint_total / len(hinges), hinges)
     return sum(parts.values()), parts
+
+
+# --- reading Appendix B's printed columns ------------------------------------------------------
+
+STEP_ROUNDING_RULES = ("floor", "ceil", "half_up", "half_even")
+
+
+def rounded_step_s(spin_rad_s, steps_per_spin_period: int, rule: str):
+    """The spin period over ``steps_per_spin_period`` made a whole number of seconds by ``rule``:
+    ``floor`` (cut, as :func:`integration_step_s`), ``ceil``, ``half_up`` or ``half_even``."""
+    period = 2.0 * np.pi / np.asarray(spin_rad_s, dtype=float)
+    quotient = period / steps_per_spin_period
+    # the same relative guard as integration_step_s: whole quotients stay whole
+    if rule == "floor":
+        return np.floor(quotient * (1.0 + 1e-9))
+    if rule == "ceil":
+        return np.ceil(quotient * (1.0 - 1e-9))
+    if rule == "half_up":
+        return np.floor(quotient + 0.5 + 1e-9 * quotient)
+    if rule == "half_even":
+        return np.round(quotient)
+    raise ValueError(f"unknown step rounding rule {rule!r}; expected one of {STEP_ROUNDING_RULES}")
+
+
+def step_rounding_search(spin_rad_s, steps_per_spin_period: int, printed_steps_s) -> dict:
+    """For each rounding rule, the indices of the rows whose printed step it does not give."""
+    printed = np.asarray(printed_steps_s, dtype=float)
+    return {
+        rule: [
+            int(i)
+            for i in np.flatnonzero(
+                rounded_step_s(spin_rad_s, steps_per_spin_period, rule) != printed
+            )
+        ]
+        for rule in STEP_ROUNDING_RULES
+    }
+
+
+def adjacent_digit_swaps(printed: str) -> list[float]:
+    """Every number obtained from ``printed`` by exchanging two neighbouring, different digits
+    (the typist's transposition), in order of the position of the swap."""
+    text = str(printed).strip()
+    digits = [i for i, ch in enumerate(text) if ch.isdigit()]
+    swaps = []
+    for a, b in itertools.pairwise(digits):
+        if text[a] == text[b]:
+            continue
+        chars = list(text)
+        chars[a], chars[b] = chars[b], chars[a]
+        swaps.append(float("".join(chars)))
+    return swaps
+
+
+@dataclass(frozen=True)
+class ScalingFit:
+    """How well ``coefficient * basis`` reproduces a printed column.
+
+    ``coefficient`` is the least-squares fit of log(printed / basis); ``max_abs_rel_err`` the
+    largest relative error with it. ``rows_within_rounding`` is the most rows that any single
+    coefficient puts within half a unit of the printed last digit, reached at
+    ``coefficient_for_most_rows``: no member of the family does better on the printed digits.
+    """
+
+    family: str
+    coefficient: float
+    max_abs_rel_err: float
+    rms_rel_err: float
+    rows_within_rounding: int
+    coefficient_for_most_rows: float
+
+
+def most_rows_within_rounding(basis, printed, half_unit) -> tuple[int, float]:
+    """The largest number of rows i with |c basis_i - printed_i| <= half_unit_i over all c > 0,
+    and a c that reaches it (exact: a sweep over the rows' admissible intervals of c)."""
+    basis = np.asarray(basis, dtype=float)
+    printed = np.asarray(printed, dtype=float)
+    half = np.broadcast_to(np.asarray(half_unit, dtype=float), printed.shape)
+    if np.any(basis <= 0) or np.any(printed - half <= 0):
+        raise ValueError("the basis and the printed values less half a unit must be positive")
+    lows = (printed - half) / basis
+    highs = (printed + half) / basis
+    # closed intervals: at equal positions an opening is counted before a closing
+    events = sorted([(lo, 0) for lo in lows] + [(hi, 1) for hi in highs])
+    best, best_at, open_now = 0, float(lows[0]), 0
+    for position, kind in events:
+        open_now += 1 if kind == 0 else -1
+        if kind == 0 and open_now > best:
+            best, best_at = open_now, float(position)
+    return best, best_at
+
+
+def scaling_search(families: dict, printed, half_unit) -> list[ScalingFit]:
+    """Fit each one-parameter family (name -> basis array, the column at coefficient 1) to the
+    printed column; see :class:`ScalingFit`."""
+    printed = np.asarray(printed, dtype=float)
+    fits = []
+    for name, basis in families.items():
+        basis = np.asarray(basis, dtype=float)
+        coefficient = float(np.exp(np.mean(np.log(printed / basis))))
+        rel = coefficient * basis / printed - 1.0
+        count, at = most_rows_within_rounding(basis, printed, half_unit)
+        fits.append(
+            ScalingFit(
+                name,
+                coefficient,
+                float(np.max(np.abs(rel))),
+                float(np.sqrt(np.mean(rel**2))),
+                count,
+                at,
+            )
+        )
+    return fits

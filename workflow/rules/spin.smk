@@ -40,6 +40,7 @@ rule spin:
         precession="results/spin/precession.csv",
         appendix_b_tex="results/spin/appendix_b.tex",
         variants="results/spin/variants.csv",
+        precession_search="results/spin/precession_search.csv",
         variants_tex="results/spin/variants.tex",
         study="results/spin/selection_study.csv",
         study_tex="results/spin/selection_study.tex",

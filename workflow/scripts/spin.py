@@ -14,7 +14,13 @@ from lss.units import to_si
 from pipeline import figures, unit_factors
 from pipeline.io import write_csv, write_json
 from pipeline.latex import fmt, write_macros, write_table
-from pipeline.scoring import read_published, write_ledger, write_reproduced
+from pipeline.scoring import (
+    printed_decimal,
+    read_published,
+    rounds_to_printed,
+    write_ledger,
+    write_reproduced,
+)
 
 # figures are recorded as they are made and written side by side at the end
 figures.defer()
@@ -213,6 +219,44 @@ published_daily = np.array(
 implied = sp.implied_torque_n_m(published_daily, angular_momentum, DAY_S)
 solar_force = np.linalg.norm(table.force_n[:, 0, :], axis=-1)
 
+# --- which procedure could Appendix B's precession column follow? -------------------------------
+# One-parameter families, each the column at coefficient 1 (small-angle: angle = torque x day / H):
+# the first-principles model scaled; the solar force times a constant lever (a torque that grows
+# with the projected area, as D); a shadow-like torque (D^2); gravity gradient on the inertia
+# difference at a constant tilt; the solar force times the centre-of-mass excursion it drives
+# (F / (M n^2)). For each, the best coefficient and the most rows any coefficient brings to the
+# printed digits.
+mean_motion = 2.0 * np.pi / cfg["orbit_period_s"]
+to_deg_per_day = np.degrees(DAY_S / angular_momentum)
+diameter = 2.0 * model.cylinder_radius_m
+families = {
+    "first-principles model, scaled": model_daily,
+    "solar force x constant lever": solar_force * to_deg_per_day,
+    "shadow-like, D^2": diameter**2 * to_deg_per_day,
+    "gravity gradient, (I_zz - I_xx) n^2 at a constant tilt": (
+        (model.inertia_zz_kg_m2 - model.inertia_xx_kg_m2) * mean_motion**2 * to_deg_per_day
+    ),
+    "solar force x centre-of-mass excursion F/(M n^2)": (
+        solar_force**2 / (model.total_mass_kg * mean_motion**2) * to_deg_per_day
+    ),
+}
+precess_half_unit = np.array(
+    [
+        0.5
+        * 10.0 ** printed_decimal(published.loc[f"b-precess-{k}", "published"]).as_tuple().exponent
+        for k in appendix_b_rows
+    ]
+)
+scaling = sp.scaling_search(
+    {name: basis[in_b] for name, basis in families.items()},
+    published_daily[in_b],
+    precess_half_unit,
+)
+scaling_frame = pd.DataFrame([vars(f) for f in scaling])
+best_family = max(scaling, key=lambda f: (f.rows_within_rounding, -f.rms_rel_err))
+lever_fit = next(f for f in scaling if f.family == "solar force x constant lever")
+gap_factor = published_daily / model_daily
+
 # --- selection ------------------------------------------------------------------------------------
 budget = sp.precession_budget_deg(
     cfg["pointing_requirement_deg"], cfg["other_sources_allowance_1"], cfg["budget_rule"]
@@ -387,6 +431,7 @@ write_table(
     label="tab:spin-appendix-b",
 )
 write_csv(variants, out.variants)
+write_csv(scaling_frame, out.precession_search)
 write_table(
     variants,
     out.variants_tex,
@@ -488,13 +533,38 @@ write_json(
 )
 
 LEDGER_MODEL = "spin-precession-model"
+# Steps: which whole-second rounding of the spin period / 40 gives the printed column.
+step_exact = 2.0 * np.pi / spin / cfg["steps_per_spin_period"]
+printed_steps = np.array([pub(f"b-dt-{k}") for k in appendix_b_rows])
+step_search = sp.step_rounding_search(spin[in_b], cfg["steps_per_spin_period"], printed_steps)
+# I_xx: each printed row against the table's own rule I_xx = (I_xx / I_zz of the rigid model)
+# x printed I_zz; where a row breaks it, is the printed value that rule with two digits swapped?
+ixx_ratio = model.inertia_xx_kg_m2 / model.inertia_zz_kg_m2
+ixx_rule = {k: float(ixx_ratio[rate_keys.index(k)]) * pub(f"b-izz-{k}") for k in appendix_b_rows}
+ixx_broken = [
+    k
+    for k in appendix_b_rows
+    if not rounds_to_printed(ixx_rule[k], published.loc[f"b-ixx-{k}", "published"])
+]
+ixx_transposed = {}
+for k in ixx_broken:
+    text = published.loc[f"b-ixx-{k}", "published"]
+    for swapped in sp.adjacent_digit_swaps(text):
+        exponent = printed_decimal(text).as_tuple().exponent
+        if rounds_to_printed(ixx_rule[k], f"{swapped:.{-exponent}f}"):
+            ixx_transposed[k] = swapped
 LEDGER_STEP = "spin-appendix-b-step"
 LEDGER_IXX = "spin-appendix-b-ixx-11"
 reproduced = []
 for i, k in enumerate(rate_keys):
     if k not in appendix_b_rows:
         continue
-    step_ledger = LEDGER_STEP if float(pub(f"b-dt-{k}")) != steps[i] else ""
+    # explained only where the printed step is the other whole-second rounding of period / 40
+    step_ledger = (
+        LEDGER_STEP
+        if float(pub(f"b-dt-{k}")) != steps[i] and abs(pub(f"b-dt-{k}") - step_exact[i]) < 1.0
+        else ""
+    )
     reproduced += [
         {
             "id": f"b-dt-{k}",
@@ -515,7 +585,7 @@ for i, k in enumerate(rate_keys):
         {
             "id": f"b-ixx-{k}",
             "reproduced": model.inertia_xx_kg_m2[i] / SLUG_FT2 / 1e9,
-            "ledger": LEDGER_IXX if k == "11" else "",
+            "ledger": LEDGER_IXX if k in ixx_transposed else "",
             "note": "M (s^2/3 + R^2/2) = M s^2",
         },
         {
@@ -526,7 +596,9 @@ for i, k in enumerate(rate_keys):
         {
             "id": f"b-precess-{k}",
             "reproduced": model_daily[i],
-            "ledger": LEDGER_MODEL,
+            "ledger": LEDGER_MODEL
+            if gap_factor[i] >= cfg["precession_model_gap_factor_min_1"]
+            else "",
             "note": "first-principles model, closed cylinders"
             if cfg["closed_ends"]
             else "model, lateral surfaces",
@@ -562,17 +634,31 @@ step_mismatch = [
     for i, k in enumerate(rate_keys)
     if k in appendix_b_rows and float(pub(f"b-dt-{k}")) != steps[i]
 ]
-k11 = rate_keys.index("11") if "11" in rate_keys else None
-printed_ixx_11 = published.loc["b-ixx-11", "published"]
-transposed_ixx_11 = float(
-    printed_ixx_11[:3] + printed_ixx_11[4] + printed_ixx_11[3] + printed_ixx_11[5:]
+step_rules_text = "; ".join(
+    f"{rule}: {', '.join(appendix_b_rows[i] for i in rows) or 'none'}"
+    for rule, rows in step_search.items()
+)
+ixx_rows_text = ", ".join(
+    f"{k} rev/hr: rule {fmt(ixx_rule[k], 4)}, printed {published.loc[f'b-ixx-{k}', 'published']}"
+    + (f" (with two digits swapped: {ixx_transposed[k]:g})" if k in ixx_transposed else "")
+    for k in ixx_broken
+)
+scaling_text = "; ".join(
+    f"{f.family}: least-squares rms {fmt(100 * f.rms_rel_err, 2)} % (max {fmt(100 * f.max_abs_rel_err, 2)} %), "
+    f"at most {f.rows_within_rounding} of {len(appendix_b_rows)} rows to the printed digits"
+    for f in scaling
 )
 ledger = [
     {
         "id": LEDGER_MODEL,
         "topic": "Appendix B precession against a first-principles model",
         "source_says": "24-hour precession from 0.806 deg (1 rev/hr) to 0.102 deg (15 rev/hr), from an unpublished FORTRAN program; solar pressure moves the centre of mass out of the equatorial plane and gravity gradient then increases precession (sec. 3.2)",
-        "finding": "Confirmed: first-principles torques are far smaller. Three identical unshaded cylinders carry equal forces whose moments cancel about the centre, so only shadows (a fraction of a degree of spin phase, six times a revolution) and gravity gradient remain; mirror-image shadow events cancel all but a small reflected-light torque. The model cannot reproduce Appendix B, and none of the variants computed here (closed or open cylinders, gravity gradient alone, a fixed 40-step-per-revolution sampling) comes near it.",
+        "finding": (
+            "Confirmed: first-principles torques are far smaller. Three identical unshaded cylinders carry equal forces whose moments cancel about the centre, so only shadows (a fraction of a degree of spin phase, six times a revolution) and gravity gradient remain; mirror-image shadow events cancel all but a small reflected-light torque. "
+            "The printed column's own consistency says what kind of torque the unpublished program applied: one proportional to the solar force (as D) with a nearly constant lever, not a shadow torque (as D^2) nor gravity gradient; "
+            f"but no member of any family tried reproduces the printed digits on more than {best_family.rows_within_rounding} of the {len(appendix_b_rows)} rows "
+            f"(best: {best_family.family}), so the procedure cannot be recovered from what Appendix B prints. The rows stay explained; the design uses the first-principles model only as this comparison, and the published column for the selection."
+        ),
         "evidence": (
             f"At {rates[chosen]:g} rev/hr the model's spin-averaged solar torque is {fmt(exact_chosen, 3)} N m and its 24-h "
             f"precession {fmt(model_daily[chosen], 3)} deg (analytic constant-torque check {fmt(analytic_daily[chosen], 3)} deg); "
@@ -587,15 +673,18 @@ ledger = [
             f"projected area (as D), whereas a shadow torque grows as D^2 (shadow width times window length). "
             f"Sampling the torque 40 times a revolution (a fixed step of the spin period / 40) gives, over {cfg['aliasing_phases']} start phases, "
             f"{fmt(sampled_norm.min(), 2)}-{fmt(sampled_norm.max(), 3)} N m instead of {fmt(exact_chosen, 3)} N m: aliasing distorts but cannot reach Appendix B. "
-            f"With the model's precession the least acceptable rate would be {fmt(model_rate, 3)} rev/hr."
+            f"With the model's precession the least acceptable rate would be {fmt(model_rate, 3)} rev/hr. "
+            f"Search over one-parameter families fitted to the printed column (half a unit of the last digit {fmt(float(precess_half_unit.max()), 2)} deg): {scaling_text}. "
+            f"The constant lever fits best at {fmt(lever_fit.coefficient, 3)} m; its best count is reached at {fmt(lever_fit.coefficient_for_most_rows, 4)} m."
         ),
     },
     {
         "id": LEDGER_STEP,
         "topic": "Appendix B integration step",
         "source_says": "step = spin period / 40 (approximately), printed in whole seconds",
-        "finding": "The printed steps are the spin period / 40 cut to whole seconds except where listed, which is rounded up; the table mixes two rounding rules.",
+        "finding": "The printed steps are the spin period / 40 cut to whole seconds except where listed, which is rounded up; no single whole-second rounding gives the whole column (search below), so the table mixes two rounding rules.",
         "evidence": (
+            f"Rows each rounding rule of period / 40 misses (rev/hr): {step_rules_text}. "
             f"floor(period / 40) differs from the printed step at {', '.join(step_mismatch) or 'no'} rev/hr; "
             + "; ".join(
                 f"{k} rev/hr: period/40 = {fmt(2 * np.pi / spin[rate_keys.index(k)] / cfg['steps_per_spin_period'], 4)} s, printed {published.loc[f'b-dt-{k}', 'published']} s"
@@ -607,16 +696,13 @@ ledger = [
         "id": LEDGER_IXX,
         "topic": "Appendix B I_xx at 11 rev/hr",
         "source_says": "I_xx = 4.169e9 slug ft^2 at 11 rev/hr",
-        "finding": "A digit transposition in the printed value: every other row follows I_xx = 3 I_zz / 4 (= M s^2), and at 11 rev/hr that rule gives the printed value with two digits swapped.",
+        "finding": "A digit transposition in the printed value: every other row follows I_xx = 3 I_zz / 4 (= M s^2) to the printed digits, and where a row breaks that rule the rule gives the printed value with two neighbouring digits swapped; no computation from the printed inputs gives the printed digits.",
         "evidence": (
-            f"Derived I_xx at 11 rev/hr = {fmt(model.inertia_xx_kg_m2[k11] / SLUG_FT2 / 1e9, 4)}e9 slug ft^2, "
-            f"{fmt(100 * abs(model.inertia_xx_kg_m2[k11] / SLUG_FT2 / 1e9 / transposed_ixx_11 - 1), 2)} % from the printed "
-            f"value with its 3rd and 4th digits swapped ({transposed_ixx_11:g}) and "
-            f"{fmt(100 * abs(model.inertia_xx_kg_m2[k11] / SLUG_FT2 / 1e9 / pub('b-ixx-11') - 1), 2)} % from the printed value; "
-            f"published I_zz/I_xx there = {fmt(pub('b-izz-11') / pub('b-ixx-11'), 4)} against "
-            f"{fmt(model.inertia_zz_kg_m2[k11] / model.inertia_xx_kg_m2[k11], 4)} on every row of the derivation"
+            f"Rows whose printed I_xx is not (I_xx / I_zz = {fmt(float(ixx_ratio[0]), 4)}) x printed I_zz: {ixx_rows_text or 'none'}. "
+            f"Derived from the sizing at 11 rev/hr: {fmt(model.inertia_xx_kg_m2[rate_keys.index('11')] / SLUG_FT2 / 1e9, 4)}e9 slug ft^2; "
+            f"printed I_zz / I_xx there = {fmt(pub('b-izz-11') / pub('b-ixx-11'), 4)} against {fmt(1.0 / float(ixx_ratio[0]), 4)} on every row of the derivation"
         )
-        if k11 is not None
+        if "11" in appendix_b_rows
         else "11 rev/hr not in the configured rates",
     },
     {
