@@ -333,6 +333,35 @@ loads:
   # to this relative tolerance, or the stage stops (assumption: sizing's R = 577.35 m is rounded
   # to 0.01 m; a user who changes the stick in one block must change it in the other).
   geometry_rel_tolerance_1: 1.0e-3
+  # Readings of the thesis's hand arithmetic tried against Tables C-5, C-6 (conventional column)
+  # and C-9, to see whether one reproduces the entries that the exact loads miss (assumption: the
+  # habits of a calculator computation): each term of a linear form rounded half up
+  # ("decimals"), cut ("truncate") or kept to "significant" digits before the sum, or sqrt(3)
+  # taken as a short decimal (null: exact); term_rule none with sqrt3 null is the exact value.
+  hand_readings:
+    - {name: exact, term_rule: none, digits: 0, sqrt3: null}
+    - {name: terms to 5 decimals, term_rule: decimals, digits: 5, sqrt3: null}
+    - {name: terms to 6 decimals, term_rule: decimals, digits: 6, sqrt3: null}
+    - {name: terms cut to 5 decimals, term_rule: truncate, digits: 5, sqrt3: null}
+    - {name: terms cut to 6 decimals, term_rule: truncate, digits: 6, sqrt3: null}
+    - {name: terms to 5 significant digits, term_rule: significant, digits: 5, sqrt3: null}
+    - {name: terms to 6 significant digits, term_rule: significant, digits: 6, sqrt3: null}
+    - {name: sqrt(3) = 1.732, term_rule: none, digits: 0, sqrt3: 1.732}
+    - {name: sqrt(3) = 1.7321, term_rule: none, digits: 0, sqrt3: 1.7321}
+    - {name: sqrt(3) = 1.73205, term_rule: none, digits: 0, sqrt3: 1.73205}
+  # Readings of Table C-11 tried (assumption): App. C sums single-thruster FE runs, so each
+  # single-thruster member load may have been rounded half up ("decimals"), cut ("truncate") or
+  # kept to "significant" digits (part_rule, part_digits) before the sum, and the sum cut
+  # rather than rounded to the printed digits (total_rule truncate); thrust_n is the thrust
+  # (4.45 N as the thesis takes it, or exactly 1 lbf = 4.4482216152605 N).
+  c11_readings:
+    - {name: exact superposition, part_rule: none, part_digits: 0, total_rule: none, thrust_n: 4.45}
+    - {name: parts to 2 decimals, part_rule: decimals, part_digits: 2, total_rule: none, thrust_n: 4.45}
+    - {name: parts cut to 2 decimals, part_rule: truncate, part_digits: 2, total_rule: none, thrust_n: 4.45}
+    - {name: parts to 3 decimals, part_rule: decimals, part_digits: 3, total_rule: none, thrust_n: 4.45}
+    - {name: parts to 3 significant digits, part_rule: significant, part_digits: 3, total_rule: none, thrust_n: 4.45}
+    - {name: sum cut to the printed digits, part_rule: none, part_digits: 0, total_rule: truncate, thrust_n: 4.45}
+    - {name: thrust exactly 1 lbf, part_rule: none, part_digits: 0, total_rule: none, thrust_n: 4.4482216152605}
 
 members:
   # seed 000 sec. 4.4.2: straightness imperfection a/l, "a recommended value in civil engineering"

@@ -18,6 +18,8 @@ required:
   - slip_last_digit_units_1
   - fe_listing_gap_n
   - geometry_rel_tolerance_1
+  - hand_readings
+  - c11_readings
 $defs:
   signs:
     type: array
@@ -127,3 +129,30 @@ properties:
     type: number
     exclusiveMinimum: 0
     maximum: 0.1
+  hand_readings:
+    description: readings of the hand arithmetic tried against Tables C-5, C-6 and C-9
+    type: array
+    minItems: 1
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, term_rule, digits, sqrt3]
+      properties:
+        name: {type: string, minLength: 1}
+        term_rule: {enum: [none, decimals, truncate, significant]}
+        digits: {type: integer, minimum: 0, maximum: 15}
+        sqrt3: {type: [number, "null"], minimum: 1.5, maximum: 2.0}
+  c11_readings:
+    description: readings of the Table C-11 superposition tried
+    type: array
+    minItems: 1
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, part_rule, part_digits, total_rule, thrust_n]
+      properties:
+        name: {type: string, minLength: 1}
+        part_rule: {enum: [none, decimals, truncate, significant]}
+        part_digits: {type: integer, minimum: 0, maximum: 15}
+        total_rule: {enum: [none, truncate]}
+        thrust_n: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
+from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
 
 import numpy as np
 
@@ -424,3 +425,50 @@ def figure_angles_deg(s: float, radius: float) -> dict[int, float]:
         3: float(np.degrees(np.arctan2(s, 2.0 * half_side))),
         4: float(np.degrees(np.arctan2(half_side, s))),
     }
+
+
+# --- how a hand computation may have rounded (reading the thesis's printed tables) ------------
+
+ROUNDING_RULES = ("none", "decimals", "truncate", "significant")
+
+
+def round_value(value: float, rule: str, digits: int) -> float:
+    """``value`` rounded half away from zero to ``digits`` decimals (``decimals``), cut toward
+    zero to ``digits`` decimals (``truncate``), rounded to ``digits`` significant digits
+    (``significant``), or left alone (``none``). Decimal arithmetic on the shortest repr, so that
+    a printed tie (0.9575 to 3 decimals) rounds as on paper."""
+    if rule == "none":
+        return float(value)
+    if rule not in ROUNDING_RULES:
+        raise ValueError(f"unknown rounding rule {rule!r}; expected one of {ROUNDING_RULES}")
+    if value == 0:
+        return 0.0
+    exact = Decimal(repr(float(value)))
+    if rule == "significant":
+        if digits < 1:
+            raise ValueError(f"significant digits must be at least 1, got {digits}")
+        exponent = exact.adjusted() - digits + 1
+    else:
+        exponent = -int(digits)
+    mode = ROUND_DOWN if rule == "truncate" else ROUND_HALF_UP
+    return float(exact.quantize(Decimal(1).scaleb(exponent), rounding=mode))
+
+
+def superposed_member_force(
+    influence: np.ndarray,
+    member: int,
+    thrusters: dict[int, tuple[float, float, float]],
+    part_rule: str = "none",
+    part_digits: int = 0,
+) -> float:
+    """Force in ``member`` (1-based) for ``thrusters`` ``{node: (Fx, Fy, Fz)}`` as Appendix C
+    describes the combined case: the load of each single thruster (influence coefficient times
+    its thrust), each first rounded by ``part_rule`` to ``part_digits`` (see
+    :func:`round_value`), then summed. With ``part_rule="none"`` it is the exact superposition."""
+    total = 0.0
+    for node, force in thrusters.items():
+        for k, value in enumerate(force):
+            if value:
+                part = float(influence[member - 1, 3 * (node - 1) + k]) * float(value)
+                total += round_value(part, part_rule, part_digits)
+    return total

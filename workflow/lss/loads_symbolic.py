@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from lss.errors import SolverError
-from lss.loads import MEMBERS, N_MEMBERS, N_NODES
+from lss.loads import MEMBERS, N_MEMBERS, N_NODES, round_value
 
 TX, TY, TZ, W = sp.symbols("T_x T_y T_z W", real=True)
 LOAD_SYMBOLS = (TX, TY, TZ, W)
@@ -178,3 +178,36 @@ def one_way_compression(forces: sp.Matrix) -> dict[int, dict[str, sp.Expr]]:
         c = coefficients(forces[j])
         out[j + 1] = {n: (v if v < 0 else sp.Integer(0)) for n, v in c.items() if n != "W"}
     return out
+
+
+@dataclass(frozen=True)
+class HandReading:
+    """One way a hand computation may have evaluated a linear form at given thrusts: each term
+    (coefficient times thrust) rounded by ``term_rule`` to ``digits`` (see
+    :func:`lss.loads.round_value`) before the sum, and sqrt(3) taken as ``sqrt3`` when given."""
+
+    name: str
+    term_rule: str = "none"
+    digits: int = 0
+    sqrt3: float | None = None
+
+
+def evaluate_reading(
+    form: dict[str, sp.Expr],
+    thrusts_n: tuple[float, float, float],
+    reading: HandReading,
+    spin_load_n: float = 0.0,
+) -> float:
+    """A linear form, given by its :func:`coefficients` (T_x, T_y, T_z, W), evaluated at the
+    thrusts and spin load as ``reading`` says. Only sqrt(3) itself is replaced by the short
+    decimal (a coefficient in sqrt(15) keeps its exact value)."""
+    values = dict(zip(LOAD_NAMES, (*thrusts_n, spin_load_n), strict=True))
+    total = 0.0
+    for name, coefficient in form.items():
+        if coefficient == 0:
+            continue
+        if reading.sqrt3 is not None:
+            coefficient = coefficient.subs(sp.sqrt(3), sp.Float(reading.sqrt3, 30))
+        term = float(coefficient) * float(values[name])
+        total += round_value(term, reading.term_rule, reading.digits)
+    return total

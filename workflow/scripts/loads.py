@@ -206,6 +206,48 @@ for j in range(L.N_MEMBERS):
     put(f"C10_P{j + 1}", fe3[j], f"stiffness-method solve, thrust signs {signs3} at point 3")
 
 
+# --- readings of the thesis's hand arithmetic (Tables C-5, C-6 conventional, C-9) -------------
+# Does some habit of the hand computation (terms rounded or cut, a short sqrt(3)) reproduce the
+# entries that the exact loads miss? A reading that gives every entry would replace the exact
+# values; otherwise the misses stay explained (ledger loads-c5-last-digit, loads-c6-p5).
+hand_readings = [
+    S.HandReading(r["name"], r["term_rule"], int(r["digits"]), r["sqrt3"])
+    for r in cfg["hand_readings"]
+]
+spin_load_table = m_s * omega_table**2 * R
+hand_forms = [
+    (f"C5_n{i + 1}_F{a}", S.coefficients(case6.loads[i, k]))
+    for i in range(L.N_NODES)
+    for k, a in enumerate(L.AXES)
+]
+hand_forms += [(f"C6_conv_P{j + 1}", S.coefficients(case6.forces[j])) for j in range(L.N_MEMBERS)]
+hand_forms += [
+    (f"C9_n{i + 1}_F{a}", S.coefficients(case3.loads[i, k]))
+    for i in range(L.N_NODES)
+    for k, a in enumerate(L.AXES)
+]
+hand_values = {
+    reading.name: {
+        rid: S.evaluate_reading(form, (T, T, T), reading, spin_load_table)
+        for rid, form in hand_forms
+    }
+    for reading in hand_readings
+}
+hand_misses = {
+    name: [
+        rid
+        for rid, v in values.items()
+        if not scoring.rounds_to_printed(v, printed[rid]["published"])
+    ]
+    for name, values in hand_values.items()
+}
+hand_best = min(hand_readings, key=lambda r: len(hand_misses[r.name]))
+hand_reproduces_all = not hand_misses[hand_best.name]
+if hand_reproduces_all:
+    for rid, value in hand_values[hand_best.name].items():
+        put(rid, value, f"hand reading: {hand_best.name}")
+
+
 def clean(values):
     """Exact zeros of the model come out as round-off of either sign: print them as 0."""
     values = np.asarray(values, dtype=float)
@@ -314,15 +356,50 @@ def combo_text(case):
 
 
 cases_by_row = {case["row"]: case for case in cfg["table_c11_cases"]}
+
+# Readings of the Table C-11 superposition: single-thruster loads rounded or cut before the sum,
+# the sum cut, or the thrust taken as exactly 1 lbf. One that gives every row replaces the exact
+# superposition; otherwise the rows it misses stay explained (ledger loads-c11-*).
+c11_rows = {f"C11_{case['row']}": case for case in cfg["table_c11_cases"]}
+c11_reading_values = {}
+for reading in cfg["c11_readings"]:
+    values = {}
+    for rid, case in c11_rows.items():
+        combo = L.combination(
+            {3: case["point3_signs"], 6: case["point6_signs"]}, float(reading["thrust_n"])
+        )
+        value = L.superposed_member_force(
+            G, int(case["member"]), combo, reading["part_rule"], int(reading["part_digits"])
+        )
+        if reading["total_rule"] == "truncate":
+            exponent = scoring.printed_decimal(printed[rid]["published"]).as_tuple().exponent
+            value = L.round_value(value, "truncate", -exponent)
+        values[rid] = value
+    c11_reading_values[reading["name"]] = values
+c11_matched = {
+    name: [
+        rid for rid, v in values.items() if scoring.rounds_to_printed(v, printed[rid]["published"])
+    ]
+    for name, values in c11_reading_values.items()
+}
+c11_best = max(c11_matched, key=lambda name: len(c11_matched[name]))
+c11_reproduces_all = len(c11_matched[c11_best]) == len(c11_rows)
 c11_ledger = {
     "cross_min": "loads-c11-cross",
     "diag_min": "loads-c11-diagonal",
 }
 for row, value in c11.items():
     note = f"P{value['member']}, {combo_text(cases_by_row[row])}"
+    if c11_reproduces_all:
+        value["force"] = c11_reading_values[c11_best][f"C11_{row}"]
+        note += f"; reading: {c11_best}"
     put(f"C11_{row}", value["force"], note)
     if row in c11_ledger:
-        explain(f"C11_{row}", c11_ledger[row], abs_gap(f"C11_{row}") <= FE_LISTING_N)
+        explain(
+            f"C11_{row}",
+            c11_ledger[row],
+            abs_gap(f"C11_{row}") <= FE_LISTING_N and not c11_reproduces_all,
+        )
 type_row = {"stick": "stick_min", "cross": "cross_min", "diagonal": "diag_min"}
 s432 = {"stick": "S432_stick", "cross": "S432_cross", "diagonal": "S432_diag"}
 thesis_worst = {}
@@ -332,7 +409,11 @@ for kind, row in type_row.items():
     thesis_worst[kind] = c11[row]["force"]
     put(s432[kind], -c11[row]["force"], f"as Table C-11 row {row}")
     if row in c11_ledger:
-        explain(s432[kind], c11_ledger[row], abs_gap(s432[kind]) <= FE_LISTING_N)
+        explain(
+            s432[kind],
+            c11_ledger[row],
+            abs_gap(s432[kind]) <= FE_LISTING_N and not c11_reproduces_all,
+        )
 
 by_type = {}
 for kind in L.MEMBER_TYPES:
@@ -395,6 +476,29 @@ def t4(value):
     return f"{value:+.4f}"
 
 
+def misses_text(rows):
+    return f"{len(rows)}" + (f" ({', '.join(rows)})" if 0 < len(rows) <= 6 else "")
+
+
+hand_text = (
+    f"Readings of the hand arithmetic tried (entries of Tables C-5, C-6 conventional and C-9 "
+    f"not reproduced, of {len(hand_forms)}): "
+    + "; ".join(f"{name}: {misses_text(m)}" for name, m in hand_misses.items())
+    + f". Best: {hand_best.name}."
+)
+c11_text = (
+    f"Readings of the superposition tried (rows of Table C-11 reproduced, of {len(c11_rows)}; "
+    "cross and diagonal worst compression under each): "
+    + "; ".join(
+        f"{name}: {len(c11_matched[name])} (cross {t4(v['C11_cross_min'])} N, diagonal "
+        f"{t4(v['C11_diag_min'])} N)"
+        for name, v in c11_reading_values.items()
+    )
+    + f". No reading gives every row; best: {c11_best}."
+    if not c11_reproduces_all
+    else f"The reading '{c11_best}' reproduces every row of Table C-11."
+)
+
 c6_follows_exact = all(slip_units(f"C6_conv_P{j}") <= SLIP_UNITS for j in range(1, 22))
 wrong_c4 = disagreeing("C4_")
 if wrong_c4:
@@ -409,12 +513,18 @@ if wrong_c4:
         with_typo = (
             sum(float(c) * load_of[n] for n, c in coeffs.items()) + (typo - exact) * (load_of[name])
         )
+        c6_printed = printed[f"C6_conv_P{member}"]["published"]
         lines.append(
             f"P{member}, {name}: printed {printed_text(rid)}, exact {reproduced[rid]['note']}; "
             f"at T = {T} N the printed form gives {t4(with_typo)} N, the exact one "
-            f"{t4(forces6[member - 1])} N"
+            f"{t4(forces6[member - 1])} N, Table C-6 prints {c6_printed} N"
         )
-        explain(rid, "loads-c4-coefficients", c6_follows_exact)
+        # a misprint only while the thesis's own numbers did not use the printed coefficient
+        explain(
+            rid,
+            "loads-c4-coefficients",
+            c6_follows_exact and not scoring.rounds_to_printed(with_typo, c6_printed),
+        )
     entry(
         "loads-c4-coefficients",
         "Table C-4 symbolic member loads (thrusters at point 6)",
@@ -433,17 +543,35 @@ for table, nodal, lid, topic in (
     if not wrong:
         continue
     lines = []
+    numeric = "C5" if table == "C2" else "C9"
+    numeric_rows = [r for r in reproduced if r.startswith(numeric + "_")]
+    # the numeric entry that the printed coefficients of each symbolic entry would give
+    with_printed = {}
+    for rid in wrong:
+        entry_id = "_".join(rid.split("_")[1:3])
+        node, axis = int(entry_id.split("_")[0][1:]), entry_id.split("_")[1][1]
+        typo_shift = (float(printed[rid]["published"]) - reproduced[rid]["reproduced"]) * T
+        with_printed[entry_id] = (
+            with_printed.get(entry_id, nodal[node - 1, L.AXES.index(axis)]) + typo_shift
+        )
     for rid in wrong:
         node = int(rid.split("_")[1][1:])
         axis = rid.split("_")[2][1]
-        numeric_rows = [r for r in reproduced if r.startswith("C5_" if table == "C2" else "C9_")]
-        explain(rid, lid, all(slip_units(r) <= SLIP_UNITS for r in numeric_rows))
+        entry_id = "_".join(rid.split("_")[1:3])
+        numeric_printed = printed[f"{numeric}_{entry_id}"]["published"]
+        explain(
+            rid,
+            lid,
+            all(slip_units(r) <= SLIP_UNITS for r in numeric_rows)
+            and not scoring.rounds_to_printed(with_printed[entry_id], numeric_printed),
+        )
         k = L.AXES.index(axis)
         lines.append(
             f"node {node} F_{axis}, {rid.split('_')[3]}: printed {printed_text(rid)}, exact "
-            f"{reproduced[rid]['note']} (nodal load at T = {T} N: {t4(nodal[node - 1, k])} N)"
+            f"{reproduced[rid]['note']} (nodal load at T = {T} N: exact {t4(nodal[node - 1, k])} "
+            f"N, with the printed coefficients {t4(with_printed[entry_id])} N, Table "
+            f"{numeric[0]}-{numeric[1:]} prints {numeric_printed} N)"
         )
-    numeric = "C5" if table == "C2" else "C9"
     gap = max(
         abs(reproduced[r]["reproduced"] - float(printed[r]["published"]))
         for r in reproduced
@@ -500,7 +628,9 @@ if c5_wrong:
             f"{rid}: printed {printed_value}, exact {reproduced[rid]['reproduced']:.6f} "
             f"({units:.2f} units of the last printed digit)"
         )
-        explain(rid, "loads-c5-last-digit", slip_units(rid) <= SLIP_UNITS)
+        explain(
+            rid, "loads-c5-last-digit", slip_units(rid) <= SLIP_UNITS and not hand_reproduces_all
+        )
     same = [
         f"C9_n5_Fy exact {loads3_nodal[4, 1]:.6f} N" if "C5_n4_Fy" in c5_wrong else "",
     ]
@@ -508,10 +638,12 @@ if c5_wrong:
         "loads-c5-last-digit",
         "Table C-5 nodal loads, last digits",
         "Table C-5 lists the nodal loads applied to the FE model for thrusters at point 6.",
-        f"{len(c5_wrong)} entries differ by one in the last printed digit (rounding of "
-        "rounded partial sums); the same quantity appears correctly rounded elsewhere (Table "
-        f"C-9 prints the combination sqrt3 T/18 - T/9 as {printed['C9_n5_Fy']['published']} N).",
-        "; ".join(parts) + ("; " + same[0] if same[0] else "") + ".",
+        f"{len(c5_wrong)} entries differ by one in the last printed digit; the same quantity "
+        "appears correctly rounded elsewhere (Table C-9 prints the combination sqrt3 T/18 - T/9 "
+        f"as {printed['C9_n5_Fy']['published']} N), and no reading of the hand arithmetic tried "
+        "(terms rounded or cut before the sum, a short sqrt(3)) gives every entry: slips in the "
+        "table's last digit.",
+        "; ".join(parts) + ("; " + same[0] if same[0] else "") + ". " + hand_text,
     )
 
 p5_printed_form = (
@@ -519,7 +651,11 @@ p5_printed_form = (
     * 1.0
 )
 if not agrees("C6_conv_P5"):
-    explain("C6_conv_P5", "loads-c6-p5", slip_units("C6_conv_P5") <= SLIP_UNITS)
+    explain(
+        "C6_conv_P5",
+        "loads-c6-p5",
+        slip_units("C6_conv_P5") <= SLIP_UNITS and not hand_reproduces_all,
+    )
     entry(
         "loads-c6-p5",
         "Table C-6, conventional column, P5",
@@ -528,7 +664,10 @@ if not agrees("C6_conv_P5"):
         f"evaluated at T = {T} N; its FE column ({printed['C6_fe_P5']['published']} N) agrees "
         "with both. A last-digit slip in the table.",
         f"P5 exact {forces6[4]:.5f} N; stiffness solve {fe6[4]:.5f} N; Table C-4's printed form "
-        f"at T = {T} N: {p5_printed_form:.5f} N.",
+        f"at T = {T} N: {p5_printed_form:.5f} N; P5 under each hand reading: "
+        + ", ".join(f"{name} {values['C6_conv_P5']:.5f} N" for name, values in hand_values.items())
+        + ". "
+        + hand_text,
     )
 
 fe_rows = [f"C6_fe_P{j + 1}" for j in range(21)] + [f"C10_P{j + 1}" for j in range(21)]
@@ -617,10 +756,13 @@ entry(
     f"{t4(c11['cross_min']['force'])} N at T = {T} N, and the state of the thrusters at points 3 "
     f"and 6 closest to the printed value gives {t4(cross_closest)} N. The printed value is the "
     "thesis's FE value of this superposition (its FE listing is off by up to "
-    f"{fe_listing_max:.3f} N, ledger loads-fe-listing) or a truncation.",
+    f"{fe_listing_max:.3f} N, ledger loads-fe-listing): of the readings of the superposition "
+    "tried, "
+    + (", ".join(f"'{n}'" for n, rows in c11_matched.items() if "C11_cross_min" in rows) or "none")
+    + " gives the printed digits here, and no reading gives every row of Table C-11.",
     f"P12 for this combination at T = {T} N: {t4(c11['cross_min']['force'])} N; at exactly "
     f"1 lbf = {lbf:.5f} N: {t4(c11['cross_min']['force'] * lbf / T)} N. With +Tx at point 6 "
-    f"alone: {t4(printed_eval['cross_min'][1])} N.",
+    f"alone: {t4(printed_eval['cross_min'][1])} N. " + c11_text,
 )
 entry(
     "loads-c11-diagonal",
@@ -635,7 +777,7 @@ entry(
     f"Table C-6 is {abs_gap('C6_fe_P18'):.4f} N off, ledger loads-fe-listing).",
     f"P{c11['diag_min']['member']} = {t4(c11['diag_min']['force'])} N for "
     f"{combo_text(cases_by_row['diag_min'])} at T = {T} N; at exactly 1 lbf = {lbf:.5f} N: "
-    f"{t4(c11['diag_min']['force'] * lbf / T)} N.",
+    f"{t4(c11['diag_min']['force'] * lbf / T)} N. " + c11_text,
 )
 search_text = ", ".join(
     f"{k} {t4(v['search'])} N (Table C-11 {t4(v['thesis'])} N)" for k, v in by_type.items()
