@@ -333,6 +333,13 @@ loads:
   # to this relative tolerance, or the stage stops (assumption: sizing's R = 577.35 m is rounded
   # to 0.01 m; a user who changes the stick in one block must change it in the other).
   geometry_rel_tolerance_1: 1.0e-3
+  # Beam sections for the rigid-jointed frame reading of the thesis's FE model (Tables C-6 and
+  # C-10 come from SDRC SUPERB beam elements): the properties the thesis gives its beam elements
+  # in seed 000 Table 5-2 (27-DOF model; E, density, Poisson's ratio, A, I, shear area ratio).
+  fe_frame_sections:
+    stick: {youngs_modulus_pa: 1.102e+11, density_kg_per_m3: 1522.0, poissons_ratio_1: 0.36, area_m2: 7.72e-3, inertia_m4: 4.019e-2, shear_area_ratio_1: 2.0}
+    cross: {youngs_modulus_pa: 1.102e+11, density_kg_per_m3: 1522.0, poissons_ratio_1: 0.36, area_m2: 6.649e-5, inertia_m4: 2.959e-5, shear_area_ratio_1: 2.0}
+    diagonal: {youngs_modulus_pa: 1.102e+11, density_kg_per_m3: 1522.0, poissons_ratio_1: 0.36, area_m2: 8.710e-5, inertia_m4: 5.120e-5, shear_area_ratio_1: 2.0}
   # Readings of the thesis's hand arithmetic tried against Tables C-5, C-6 (conventional column)
   # and C-9, to see whether one reproduces the entries that the exact loads miss (assumption: the
   # habits of a calculator computation): each term of a linear form rounded half up

@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 
 from lss import loads as L
 from lss import loads_symbolic as S
+from lss.errors import SolverError
 from pipeline.scoring import rounds_to_printed
 from tests.published import published
 
@@ -152,3 +153,43 @@ def test_no_configured_c11_reading_reproduces_every_row(model):
     assert "cross_min" in matched["parts cut to 2 decimals"]
     assert max(len(rows) for rows in matched.values()) < len(LOADS_CFG["table_c11_cases"])
     assert np.all([len(rows) >= 1 for rows in matched.values()])
+
+
+def sections(inertia_scale):
+    from lss import femodal
+
+    return {
+        kind: femodal.Section.from_material(1.102e11, 1522.0, 0.36, area, inertia * inertia_scale)
+        for kind, area, inertia in (
+            ("stick", 7.72e-3, 4.019e-2),
+            ("cross", 6.649e-5, 2.959e-5),
+            ("diagonal", 8.710e-5, 5.120e-5),
+        )
+    }
+
+
+RESTRAINTS = {7: (1, 2), 8: (1, 2), 9: (0, 2)}
+
+
+def test_frame_tends_to_the_pin_jointed_truss_as_bending_stiffness_vanishes(model):
+    """Rigid joints redistribute load through bending in proportion to EI/L^2 against EA: with
+    the Table 5-2 inertias scaled by 1e-3 and 1e-6 the frame's axial forces approach the
+    determinate truss's, the gap shrinking with the scale."""
+    loads = L.external_loads(model, L.thrust_array(L.combination({6: (-1, 1, -1)}, T_N)), 0.0)
+    truss, _ = L.stiffness_member_forces(model, loads, RESTRAINTS)
+    gaps = [
+        np.max(np.abs(L.frame_member_forces(model, loads, RESTRAINTS, sections(k)) - truss))
+        for k in (1.0, 1e-3, 1e-6)
+    ]
+    assert gaps[0] > 0.1  # the thesis's own sections: far from the truss
+    assert gaps[1] < gaps[0] / 10 and gaps[2] < gaps[1] / 10
+    assert gaps[2] < 1e-4 * T_N
+
+
+def test_frame_forces_are_linear_and_need_the_supports(model):
+    loads = L.external_loads(model, L.thrust_array(L.combination({3: (-1, 1, -1)}, T_N)), 0.0)
+    one = L.frame_member_forces(model, loads, RESTRAINTS, sections(1.0), "timoshenko")
+    two = L.frame_member_forces(model, 2.0 * loads, RESTRAINTS, sections(1.0), "timoshenko")
+    np.testing.assert_allclose(two, 2.0 * one, rtol=1e-10, atol=1e-12)
+    with pytest.raises(SolverError, match="frame stiffness matrix is singular"):
+        L.frame_member_forces(model, loads, {7: (1, 2)}, sections(1.0))

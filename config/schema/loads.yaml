@@ -18,9 +18,21 @@ required:
   - slip_last_digit_units_1
   - fe_listing_gap_n
   - geometry_rel_tolerance_1
+  - fe_frame_sections
   - hand_readings
   - c11_readings
 $defs:
+  beam_section:
+    type: object
+    additionalProperties: false
+    required: [youngs_modulus_pa, density_kg_per_m3, poissons_ratio_1, area_m2, inertia_m4, shear_area_ratio_1]
+    properties:
+      youngs_modulus_pa: {type: number, exclusiveMinimum: 0, maximum: 1.0e+13}
+      density_kg_per_m3: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5}
+      poissons_ratio_1: {type: number, minimum: 0, exclusiveMaximum: 0.5}
+      area_m2: {type: number, exclusiveMinimum: 0, maximum: 100}
+      inertia_m4: {type: number, exclusiveMinimum: 0, maximum: 100}
+      shear_area_ratio_1: {type: number, exclusiveMinimum: 0, maximum: 100}
   signs:
     type: array
     minItems: 3
@@ -156,3 +168,12 @@ properties:
         part_digits: {type: integer, minimum: 0, maximum: 15}
         total_rule: {enum: [none, truncate]}
         thrust_n: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+  fe_frame_sections:
+    description: beam sections (seed 000 Table 5-2) of the rigid-jointed frame reading of the FE model
+    type: object
+    additionalProperties: false
+    required: [stick, cross, diagonal]
+    properties:
+      stick: {$ref: "#/$defs/beam_section"}
+      cross: {$ref: "#/$defs/beam_section"}
+      diagonal: {$ref: "#/$defs/beam_section"}

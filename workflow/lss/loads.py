@@ -472,3 +472,50 @@ def superposed_member_force(
                 part = float(influence[member - 1, 3 * (node - 1) + k]) * float(value)
                 total += round_value(part, part_rule, part_digits)
     return total
+
+
+def frame_member_forces(
+    model: NineMassModel,
+    loads: np.ndarray,
+    restraints: dict[int, tuple[int, ...]],
+    sections: dict,
+    theory: str = "euler_bernoulli",
+) -> np.ndarray:
+    """Axial member forces (N, tension +) when the 21 members are beams rigidly joined at the
+    nodes (6 degrees of freedom a node), a reading of the thesis's beam-element FE model.
+
+    ``sections`` maps a member type (stick, cross, diagonal) to a :class:`lss.femodal.Section`;
+    ``restraints`` and ``loads`` are as in :func:`stiffness_member_forces` (forces only, no
+    applied moments). The joint rotations are free; the six translational restraints hold the
+    rigid body. With vanishing bending stiffness the forces tend to the pin-jointed truss's.
+    """
+    # imported here: only this reading needs the beam element (and scipy)
+    from lss import femodal
+
+    positions = model.positions()
+    size = 6 * N_NODES
+    stiffness = np.zeros((size, size))
+    elements = []
+    for a, b, kind in MEMBERS:
+        axis = positions[b - 1] - positions[a - 1]
+        local = femodal.local_stiffness(sections[kind], float(np.linalg.norm(axis)), "beam", theory)
+        transform = np.kron(np.eye(4), femodal.rotation_matrix(axis))
+        dofs = [6 * (a - 1) + i for i in range(6)] + [6 * (b - 1) + i for i in range(6)]
+        stiffness[np.ix_(dofs, dofs)] += transform.T @ local @ transform
+        elements.append((dofs, transform, local))
+    force = np.zeros(size)
+    for i in range(N_NODES):
+        force[6 * i : 6 * i + 3] = loads[i]
+    fixed = {6 * (node - 1) + axis for node, axes in restraints.items() for axis in axes}
+    free = [i for i in range(size) if i not in fixed]
+    k_ff = stiffness[np.ix_(free, free)]
+    cond = np.linalg.cond(k_ff)
+    if not np.isfinite(cond) or cond > 1e15:
+        raise SolverError(
+            f"frame stiffness matrix is singular (condition {cond:.3e}) with restraints "
+            f"{restraints} for s={model.half_stick_length_m} m, R={model.circumradius_m} m"
+        )
+    u = np.zeros(size)
+    u[free] = np.linalg.solve(k_ff, force[free])
+    # end forces in local axes; the axial force is minus the first node's local x force
+    return np.array([-(local @ (transform @ u[dofs]))[0] for dofs, transform, local in elements])

@@ -7,6 +7,7 @@ import numpy as np
 import pandas as pd
 import sympy as sp
 
+from lss import femodal
 from lss import loads as L
 from lss import loads_symbolic as S
 from lss.units import to_si
@@ -200,10 +201,96 @@ reaction_gap = float(
         max(abs(reactions3[i, a] - loads3[i, a]) for i, a in fixed),
     )
 )
+
+
+# --- readings of the thesis's FE model (Table C-6 FE column, Table C-10) ----------------------
+# Does another model of the FE run reproduce the FE listing where the truss solve misses it: the
+# nodal loads as printed (Tables C-5, C-9), rigidly jointed beams with the thesis's Table 5-2
+# sections, or the direction of each T_x nodal load at point 3 chosen entry by entry (the FE
+# supports take up any imbalance)? One that gives every FE entry replaces the truss solve.
+def printed_nodal(table):
+    return np.array(
+        [[float(printed[f"{table}_n{i + 1}_F{a}"]["published"]) for a in L.AXES] for i in range(9)]
+    )
+
+
+frame_sections = {
+    kind: femodal.Section.from_material(
+        sec["youngs_modulus_pa"],
+        sec["density_kg_per_m3"],
+        sec["poissons_ratio_1"],
+        sec["area_m2"],
+        sec["inertia_m4"],
+        sec["shear_area_ratio_1"],
+    )
+    for kind, sec in cfg["fe_frame_sections"].items()
+}
+fe_formulations = {
+    "pin-jointed truss, exact nodal loads": (fe6, fe3),
+    "pin-jointed truss, nodal loads as printed (Tables C-5, C-9)": (
+        L.stiffness_member_forces(model, printed_nodal("C5"), restraints)[0],
+        L.stiffness_member_forces(model, printed_nodal("C9"), restraints)[0],
+    ),
+}
+for theory in ("euler_bernoulli", "timoshenko"):
+    fe_formulations[f"rigid-jointed frame, Table 5-2 sections, {theory.replace('_', '-')}"] = (
+        L.frame_member_forces(model, loads6, restraints, frame_sections, theory),
+        L.frame_member_forces(model, loads3, restraints, frame_sections, theory),
+    )
+# T_x direction entry by entry at point 3: member forces are linear in the nodal loads, so the
+# 2^n states are one matrix product over the n applied entries that T_x loads.
+thrust3_yz = L.thrust_array(L.combination({3: (0, signs3[1], signs3[2])}, T))
+thrust3_x = L.thrust_array(L.combination({3: (1, 0, 0)}, T))
+loads3_yz = L.external_loads(model, thrust3_yz, omega_table)
+loads3_x = L.external_loads(model, thrust3_x, 0.0)
+x_entries = [
+    (i, k)
+    for i in range(L.N_NODES)
+    for k in range(3)
+    if abs(loads3_x[i, k]) > 1e-12 and k not in restraints.get(i + 1, ())
+]
+entry_forces = []
+for i, k in x_entries:
+    single = np.zeros((L.N_NODES, 3))
+    single[i, k] = loads3_x[i, k]
+    entry_forces.append(L.stiffness_member_forces(model, single, restraints)[0])
+entry_forces = np.array(entry_forces)
+base3 = L.stiffness_member_forces(model, loads3_yz, restraints)[0]
+x_states = np.array(list(itertools.product((-1.0, 1.0), repeat=len(x_entries))))
+state_forces = base3 + x_states @ entry_forces
+c10_printed = [printed[f"C10_P{j + 1}"]["published"] for j in range(L.N_MEMBERS)]
+# count with |force - printed| < half a unit of the last printed digit (vectorised; it differs
+# from rounds_to_printed only at exact ties, and the chosen state is re-scored below)
+c10_value = np.array([float(p) for p in c10_printed])
+c10_half = np.array(
+    [0.5 * 10.0 ** scoring.printed_decimal(p).as_tuple().exponent for p in c10_printed]
+)
+state_misses = np.sum(np.abs(state_forces - c10_value) >= c10_half, axis=1)
+best_state = int(np.argmin(state_misses))
+fe_formulations[f"T_x direction entry by entry at point 3 (best of {len(x_states)} states)"] = (
+    fe6,
+    state_forces[best_state],
+)
+fe_misses = {}
+for name, (f6, f3) in fe_formulations.items():
+    fe_misses[name] = [
+        f"C6_fe_P{j + 1}"
+        for j in range(L.N_MEMBERS)
+        if not scoring.rounds_to_printed(f6[j], printed[f"C6_fe_P{j + 1}"]["published"])
+    ] + [
+        f"C10_P{j + 1}"
+        for j in range(L.N_MEMBERS)
+        if not scoring.rounds_to_printed(f3[j], c10_printed[j])
+    ]
+fe_best = min(fe_misses, key=lambda name: len(fe_misses[name]))
+fe_reproduces_all = not fe_misses[fe_best]
+fe_used = fe_formulations[fe_best] if fe_reproduces_all else (fe6, fe3)
+fe_note = f"FE reading: {fe_best}" if fe_reproduces_all else "stiffness-method solve"
+
 for j in range(L.N_MEMBERS):
     put(f"C6_conv_P{j + 1}", forces6[j], "equilibrium solve")
-    put(f"C6_fe_P{j + 1}", fe6[j], "stiffness-method solve")
-    put(f"C10_P{j + 1}", fe3[j], f"stiffness-method solve, thrust signs {signs3} at point 3")
+    put(f"C6_fe_P{j + 1}", fe_used[0][j], fe_note)
+    put(f"C10_P{j + 1}", fe_used[1][j], f"{fe_note}, thrust signs {signs3} at point 3")
 
 
 # --- readings of the thesis's hand arithmetic (Tables C-5, C-6 conventional, C-9) -------------
@@ -674,7 +761,7 @@ fe_rows = [f"C6_fe_P{j + 1}" for j in range(21)] + [f"C10_P{j + 1}" for j in ran
 fe_wrong = [rid for rid in fe_rows if not agrees(rid)]
 if fe_wrong:
     for rid in fe_wrong:
-        explain(rid, "loads-fe-listing", abs_gap(rid) <= FE_LISTING_N)
+        explain(rid, "loads-fe-listing", abs_gap(rid) <= FE_LISTING_N and not fe_reproduces_all)
     diffs = [
         f"{rid.replace('C6_fe_', 'C-6 FE ').replace('C10_', 'C-10 ')}: printed "
         f"{printed[rid]['published']}, exact {reproduced[rid]['reproduced']:.4f}"
@@ -690,10 +777,26 @@ if fe_wrong:
         "analysis to three significant digits' (Table C-6) and gives Table C-10.",
         f"{len(fe_wrong)} FE values differ from the exact member loads in the last printed "
         f"digit, by at most {worst_fe:.4f} N: the thesis's FE listing carries small numerical "
-        "errors (its beam elements and output rounding). Our stiffness-method truss solve "
-        "agrees with the equilibrium solve to round-off.",
+        "errors (its output rounding or its run). Our stiffness-method truss solve agrees with "
+        "the equilibrium solve to round-off, and no other reading of the FE model tried (the "
+        "printed nodal loads, rigid joints with the thesis's beam sections, the T_x directions "
+        "entry by entry) gives the listing: rigid joints move the loads much further away.",
         "; ".join(diffs) + f". Our stiffness vs equilibrium solve: max difference "
-        f"{fe_gap:.1e} N; support reactions vs the unapplied nodal loads: {reaction_gap:.1e} N.",
+        f"{fe_gap:.1e} N; support reactions vs the unapplied nodal loads: {reaction_gap:.1e} N. "
+        f"Readings of the FE model tried (entries of the two FE columns not reproduced, of "
+        f"{2 * L.N_MEMBERS}): "
+        + "; ".join(
+            f"{name}: C-6 {misses_text([r for r in m if r.startswith('C6')])}, C-10 "
+            f"{misses_text([r for r in m if r.startswith('C10')])}"
+            for name, m in fe_misses.items()
+        )
+        + f". Best: {fe_best}; the frame moves P16 to "
+        + ", ".join(
+            f"{t4(fe_formulations[n][0][15])} N ({n.split(', ')[-1]})"
+            for n in fe_formulations
+            if n.startswith("rigid")
+        )
+        + f" against the printed {printed['C6_fe_P16']['published']} N.",
     )
 
 # Table C-11: the printed combinations, evaluated.
