@@ -1096,6 +1096,18 @@ macros = {
     "PrintedDiag": latex.number_tex(f"{printed['C11_diag_min']['published']}"),
     "SpinRevPerHr": float(spin["spin_rate_rev_per_hr"]),
     "Convention": design["convention"],
+    "HandReadings": len(hand_readings),
+    "HandEntries": len(hand_forms),
+    "HandBestMisses": len(hand_misses[hand_best.name]),
+    "ElevenReadings": len(c11_reading_values),
+    "ElevenRows": len(c11_rows),
+    "ElevenBestRows": len(c11_matched[c11_best]),
+    "FeReadings": len(fe_formulations),
+    "FeBestMisses": len(fe_misses[fe_best]),
+    "FrameSixteen": float(
+        fe_formulations["rigid-jointed frame, Table 5-2 sections, euler-bernoulli"][0][15]
+    ),
+    "PrintedFeSixteen": latex.number_tex(f"{printed['C6_fe_P16']['published']}"),
 }
 for kind, short in (("stick", "Stick"), ("cross", "Cross"), ("diagonal", "Diag")):
     v = by_type[kind]

@@ -814,6 +814,12 @@ macros = {
     "DecLowTorque": float(dec_torque[0]),
     "DecLow": float(np.degrees(study_dec[0])),
     "DecYearMaxAt": float(np.degrees(study_dec[in_year][np.argmax(dec_torque[in_year])])),
+    "Families": len(scaling),
+    "BestFamilyRows": best_family.rows_within_rounding,
+    "PrecessRows": len(appendix_b_rows),
+    "LeverFit": lever_fit.coefficient,
+    "LeverFitRmsPct": 100 * lever_fit.rms_rel_err,
+    "ShadowRows": next(f for f in scaling if f.family == "shadow-like, D^2").rows_within_rounding,
 }
 write_macros(out.macros, "Spin", macros)
 figures.write_deferred()
