@@ -68,7 +68,9 @@ def test_printed_ixx_at_11_is_the_three_quarter_rule_with_two_digits_swapped():
 def brute_force_most_rows(basis, printed, half):
     """Every candidate coefficient that can be optimal is an interval end: try them all."""
     ends = np.concatenate([(printed - half) / basis, (printed + half) / basis])
-    return max(int(np.sum(np.abs(c * basis - printed) <= half * (1 + 1e-12))) for c in ends)
+    # an interval end lies on the boundary: allow the round-off of c * basis there
+    slack = half + 1e-12 * np.abs(printed)
+    return max(int(np.sum(np.abs(c * basis - printed) <= slack)) for c in ends)
 
 
 @settings(max_examples=60, deadline=None)
@@ -83,7 +85,7 @@ def test_most_rows_within_rounding_equals_brute_force(basis, factors, half):
     count, at = sp.most_rows_within_rounding(basis, printed, half)
     assert count == brute_force_most_rows(basis, printed, half)
     # the coefficient returned reaches the count
-    assert np.sum(np.abs(at * basis - printed) <= half * (1 + 1e-9)) == count
+    assert np.sum(np.abs(at * basis - printed) <= half + 1e-12 * np.abs(printed)) == count
 
 
 def test_scaling_search_exact_family_and_a_wrong_one():
