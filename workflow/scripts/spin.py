@@ -256,6 +256,10 @@ scaling_frame = pd.DataFrame([vars(f) for f in scaling])
 best_family = max(scaling, key=lambda f: (f.rows_within_rounding, -f.rms_rel_err))
 lever_fit = next(f for f in scaling if f.family == "solar force x constant lever")
 gap_factor = published_daily / model_daily
+# each row against the line of the median lever (robust to the outlying rows): the scatter
+lever_per_row = published_daily[in_b] / families["solar force x constant lever"][in_b]
+median_lever = float(np.median(lever_per_row))
+lever_scatter = lever_per_row / median_lever - 1.0
 
 # --- selection ------------------------------------------------------------------------------------
 budget = sp.precession_budget_deg(
@@ -675,7 +679,15 @@ ledger = [
             f"{fmt(sampled_norm.min(), 2)}-{fmt(sampled_norm.max(), 3)} N m instead of {fmt(exact_chosen, 3)} N m: aliasing distorts but cannot reach Appendix B. "
             f"With the model's precession the least acceptable rate would be {fmt(model_rate, 3)} rev/hr. "
             f"Search over one-parameter families fitted to the printed column (half a unit of the last digit {fmt(float(precess_half_unit.max()), 2)} deg): {scaling_text}. "
-            f"The constant lever fits best at {fmt(lever_fit.coefficient, 3)} m; its best count is reached at {fmt(lever_fit.coefficient_for_most_rows, 4)} m."
+            f"The constant lever fits best at {fmt(lever_fit.coefficient, 3)} m; its best count is reached at {fmt(lever_fit.coefficient_for_most_rows, 4)} m. "
+            f"Each printed value against the line of the median lever ({fmt(median_lever, 4)} m): "
+            + ", ".join(
+                f"{k} rev/hr {100 * r:+.2f} %"
+                for k, r in zip(appendix_b_rows, lever_scatter, strict=True)
+            )
+            + ": a scatter of several per cent on some rows between rows within a fraction of a "
+            "per cent, which no smooth function of the printed inputs (radius, mass and inertias "
+            "all vary smoothly with the spin rate) can follow."
         ),
     },
     {
