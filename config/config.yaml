@@ -95,6 +95,7 @@ spin:
   integration_rtol_1: 1.0e-10  # numerical: relative tolerance of the adaptive integrator
   history_samples: 97  # numerical: output samples over the run (every 15 min for 24 h)
   aliasing_phases: 64  # study: spin phases at which a 40-step-per-revolution sampling of the torque starts
+  precession_model_gap_factor_min_1: 100.0  # assumption: ledger spin-precession-model explains a printed precession only while it exceeds the first-principles model's by at least this factor (the entry accounts for a model orders of magnitude smaller, not for a near miss)
   # --- studies beyond the source ---
   study_budgets_deg_per_week: [0.5, 0.6, 0.7, 0.75, 0.8, 0.8333333333333334, 0.9, 1.0, 1.2]  # assumption: budgets to test
   study_uncertainties_1: [0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 1.0]  # assumption: relative uncertainty of the precession
@@ -351,6 +352,42 @@ loads:
   # to this relative tolerance, or the stage stops (assumption: sizing's R = 577.35 m is rounded
   # to 0.01 m; a user who changes the stick in one block must change it in the other).
   geometry_rel_tolerance_1: 1.0e-3
+  # Beam sections for the rigid-jointed frame reading of the thesis's FE model (Tables C-6 and
+  # C-10 come from SDRC SUPERB beam elements): the properties the thesis gives its beam elements
+  # in seed 000 Table 5-2 (27-DOF model; E, density, Poisson's ratio, A, I, shear area ratio).
+  fe_frame_sections:
+    stick: {youngs_modulus_pa: 1.102e+11, density_kg_per_m3: 1522.0, poissons_ratio_1: 0.36, area_m2: 7.72e-3, inertia_m4: 4.019e-2, shear_area_ratio_1: 2.0}
+    cross: {youngs_modulus_pa: 1.102e+11, density_kg_per_m3: 1522.0, poissons_ratio_1: 0.36, area_m2: 6.649e-5, inertia_m4: 2.959e-5, shear_area_ratio_1: 2.0}
+    diagonal: {youngs_modulus_pa: 1.102e+11, density_kg_per_m3: 1522.0, poissons_ratio_1: 0.36, area_m2: 8.710e-5, inertia_m4: 5.120e-5, shear_area_ratio_1: 2.0}
+  # Readings of the thesis's hand arithmetic tried against Tables C-5, C-6 (conventional column)
+  # and C-9, to see whether one reproduces the entries that the exact loads miss (assumption: the
+  # habits of a calculator computation): each term of a linear form rounded half up
+  # ("decimals"), cut ("truncate") or kept to "significant" digits before the sum, or sqrt(3)
+  # taken as a short decimal (null: exact); term_rule none with sqrt3 null is the exact value.
+  hand_readings:
+    - {name: exact, term_rule: none, digits: 0, sqrt3: null}
+    - {name: terms to 5 decimals, term_rule: decimals, digits: 5, sqrt3: null}
+    - {name: terms to 6 decimals, term_rule: decimals, digits: 6, sqrt3: null}
+    - {name: terms cut to 5 decimals, term_rule: truncate, digits: 5, sqrt3: null}
+    - {name: terms cut to 6 decimals, term_rule: truncate, digits: 6, sqrt3: null}
+    - {name: terms to 5 significant digits, term_rule: significant, digits: 5, sqrt3: null}
+    - {name: terms to 6 significant digits, term_rule: significant, digits: 6, sqrt3: null}
+    - {name: sqrt(3) = 1.732, term_rule: none, digits: 0, sqrt3: 1.732}
+    - {name: sqrt(3) = 1.7321, term_rule: none, digits: 0, sqrt3: 1.7321}
+    - {name: sqrt(3) = 1.73205, term_rule: none, digits: 0, sqrt3: 1.73205}
+  # Readings of Table C-11 tried (assumption): App. C sums single-thruster FE runs, so each
+  # single-thruster member load may have been rounded half up ("decimals"), cut ("truncate") or
+  # kept to "significant" digits (part_rule, part_digits) before the sum, and the sum cut
+  # rather than rounded to the printed digits (total_rule truncate); thrust_n is the thrust
+  # (4.45 N as the thesis takes it, or exactly 1 lbf = 4.4482216152605 N).
+  c11_readings:
+    - {name: exact superposition, part_rule: none, part_digits: 0, total_rule: none, thrust_n: 4.45}
+    - {name: parts to 2 decimals, part_rule: decimals, part_digits: 2, total_rule: none, thrust_n: 4.45}
+    - {name: parts cut to 2 decimals, part_rule: truncate, part_digits: 2, total_rule: none, thrust_n: 4.45}
+    - {name: parts to 3 decimals, part_rule: decimals, part_digits: 3, total_rule: none, thrust_n: 4.45}
+    - {name: parts to 3 significant digits, part_rule: significant, part_digits: 3, total_rule: none, thrust_n: 4.45}
+    - {name: sum cut to the printed digits, part_rule: none, part_digits: 0, total_rule: truncate, thrust_n: 4.45}
+    - {name: thrust exactly 1 lbf, part_rule: none, part_digits: 0, total_rule: none, thrust_n: 4.4482216152605}
 
 members:
   # seed 000 sec. 4.4.2: straightness imperfection a/l, "a recommended value in civil engineering"

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
+from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
 
 import numpy as np
 
@@ -424,3 +425,97 @@ def figure_angles_deg(s: float, radius: float) -> dict[int, float]:
         3: float(np.degrees(np.arctan2(s, 2.0 * half_side))),
         4: float(np.degrees(np.arctan2(half_side, s))),
     }
+
+
+# --- how a hand computation may have rounded (reading the thesis's printed tables) ------------
+
+ROUNDING_RULES = ("none", "decimals", "truncate", "significant")
+
+
+def round_value(value: float, rule: str, digits: int) -> float:
+    """``value`` rounded half away from zero to ``digits`` decimals (``decimals``), cut toward
+    zero to ``digits`` decimals (``truncate``), rounded to ``digits`` significant digits
+    (``significant``), or left alone (``none``). Decimal arithmetic on the shortest repr, so that
+    a printed tie (0.9575 to 3 decimals) rounds as on paper."""
+    if rule == "none":
+        return float(value)
+    if rule not in ROUNDING_RULES:
+        raise ValueError(f"unknown rounding rule {rule!r}; expected one of {ROUNDING_RULES}")
+    if value == 0:
+        return 0.0
+    exact = Decimal(repr(float(value)))
+    if rule == "significant":
+        if digits < 1:
+            raise ValueError(f"significant digits must be at least 1, got {digits}")
+        exponent = exact.adjusted() - digits + 1
+    else:
+        exponent = -int(digits)
+    mode = ROUND_DOWN if rule == "truncate" else ROUND_HALF_UP
+    return float(exact.quantize(Decimal(1).scaleb(exponent), rounding=mode))
+
+
+def superposed_member_force(
+    influence: np.ndarray,
+    member: int,
+    thrusters: dict[int, tuple[float, float, float]],
+    part_rule: str = "none",
+    part_digits: int = 0,
+) -> float:
+    """Force in ``member`` (1-based) for ``thrusters`` ``{node: (Fx, Fy, Fz)}`` as Appendix C
+    describes the combined case: the load of each single thruster (influence coefficient times
+    its thrust), each first rounded by ``part_rule`` to ``part_digits`` (see
+    :func:`round_value`), then summed. With ``part_rule="none"`` it is the exact superposition."""
+    total = 0.0
+    for node, force in thrusters.items():
+        for k, value in enumerate(force):
+            if value:
+                part = float(influence[member - 1, 3 * (node - 1) + k]) * float(value)
+                total += round_value(part, part_rule, part_digits)
+    return total
+
+
+def frame_member_forces(
+    model: NineMassModel,
+    loads: np.ndarray,
+    restraints: dict[int, tuple[int, ...]],
+    sections: dict,
+    theory: str = "euler_bernoulli",
+) -> np.ndarray:
+    """Axial member forces (N, tension +) when the 21 members are beams rigidly joined at the
+    nodes (6 degrees of freedom a node), a reading of the thesis's beam-element FE model.
+
+    ``sections`` maps a member type (stick, cross, diagonal) to a :class:`lss.femodal.Section`;
+    ``restraints`` and ``loads`` are as in :func:`stiffness_member_forces` (forces only, no
+    applied moments). The joint rotations are free; the six translational restraints hold the
+    rigid body. With vanishing bending stiffness the forces tend to the pin-jointed truss's.
+    """
+    # imported here: only this reading needs the beam element (and scipy)
+    from lss import femodal
+
+    positions = model.positions()
+    size = 6 * N_NODES
+    stiffness = np.zeros((size, size))
+    elements = []
+    for a, b, kind in MEMBERS:
+        axis = positions[b - 1] - positions[a - 1]
+        local = femodal.local_stiffness(sections[kind], float(np.linalg.norm(axis)), "beam", theory)
+        transform = np.kron(np.eye(4), femodal.rotation_matrix(axis))
+        dofs = [6 * (a - 1) + i for i in range(6)] + [6 * (b - 1) + i for i in range(6)]
+        stiffness[np.ix_(dofs, dofs)] += transform.T @ local @ transform
+        elements.append((dofs, transform, local))
+    force = np.zeros(size)
+    for i in range(N_NODES):
+        force[6 * i : 6 * i + 3] = loads[i]
+    fixed = {6 * (node - 1) + axis for node, axes in restraints.items() for axis in axes}
+    free = [i for i in range(size) if i not in fixed]
+    k_ff = stiffness[np.ix_(free, free)]
+    cond = np.linalg.cond(k_ff)
+    if not np.isfinite(cond) or cond > 1e15:
+        raise SolverError(
+            f"frame stiffness matrix is singular (condition {cond:.3e}) with restraints "
+            f"{restraints} for s={model.half_stick_length_m} m, R={model.circumradius_m} m"
+        )
+    u = np.zeros(size)
+    u[free] = np.linalg.solve(k_ff, force[free])
+    # end forces in local axes; the axial force is minus the first node's local x force
+    return np.array([-(local @ (transform @ u[dofs]))[0] for dofs, transform, local in elements])
