@@ -499,6 +499,8 @@ pointing:
   earth_radius_m: 6.371e+6
   sidereal_day_s: 86164.0905  # IERS: the geosynchronous orbit turns once per sidereal day
   standard_gravity_m_per_s2: 9.81  # seed 003 Eqs 12 and 15: G = 9.81 m/s2
+  # 3rd CGPM (1901): standard acceleration of gravity, a reading searched for ledger pointing-eq19
+  standard_gravity_exact_m_per_s2: 9.80665
   year_s: 3.1536e+7  # 365 days; seed 003 Sec. 4.1 writes 10 years = 3.15e8 s
   speed_of_light_m_per_s: 2.99792458e+8  # SI definition
   solar_constant_w_per_m2: 1361.0  # Kopp and Lean 2011 (total solar irradiance at 1 au)
@@ -517,7 +519,23 @@ pointing:
   focal_ratios_1: [0.5, 1.0, 2.0]  # seed 003 tables of Secs. 3.2, 3.3, 3.5, App. A, App. B
   diameters_m: [100.0, 300.0, 1000.0]  # seed 003 Sec. 3.2 moment table
   moment_table_altitude_km: 500.0  # seed 003 Sec. 3.2 moment table
+  # seed 003 App. B table: the f/D whose printed C_m is the leading term(s) of Eq B-8's series
+  # in theta_D (finding, ledger pointing-cm: 0.000672 at f/D = 2 is 6.4 theta^5)
+  moment_series_focal_ratios_1: [2.0]
+  moment_series_terms: 1  # seed 003 App. B: the leading term 6.4 theta^5 (ledger pointing-cm)
+  # numerical: significant digits tried when Eq B-8's closed form is evaluated with too few
+  # (the search behind ledger pointing-cm)
+  moment_search_digits: [3, 4, 5, 6]
+  # seed 003 Sec. 3.2 moment table: the f/D rows computed with App. B's printed C_m (the
+  # f/D = 0.5 row carries Eq B-8's unrounded value; ledger pointing-moment-table)
+  moment_table_printed_cm_focal_ratios_1: [1.0, 2.0]
+  # assumption: the hand table's arithmetic slips that ledger pointing-moment-table accounts for
+  # (besides one unit of the last digit): within 1 % of Eq 2 with a C_m of the chapter
+  moment_table_relative_slip_1: 0.01
   penumbra_altitude_km: 500.0  # seed 003 Secs. 3.1 and 3.3
+  # perihelion and aphelion distances of the Earth (IAU: a (1 -/+ e), e = 0.0167): the range of
+  # the Sun's angular diameter searched for ledger pointing-penumbra-fraction
+  sun_distance_range_m: [1.47098e+11, 1.52098e+11]
   # Figure 1: gravity gradient on a mass unbalance (mass per area times offset) at 45 deg;
   # assumption: the figure's unbalances are not legible; these span Table 1's m' range x 1 m
   unbalances_kg_per_m: [0.01, 0.1, 1.0]
@@ -558,7 +576,16 @@ pointing:
   # Eq 53's C_i = .2502 and I_zz/I_xx = 4.98 (see ledger pointing-feed-mass)
   reflector_shape: paraboloid
   reflector_mass_distribution: surface
+  # seed 003 Secs. 3.5 and 5.1 feed table: the reflector of App. B, a sphere of radius 2f with
+  # its mass uniform per unit surface area (it gives the table's 0.50 and 0.07)
+  feed_table_reflector_shape: sphere
+  feed_table_mass_distribution: surface
   example_feed_ratio_1: 0.5  # seed 003 Sec. 5.1 example: feed mass = 1/2 reflector mass
+  # the Sec. 5.1 Omega^2 table's formula, G R^2/(R + h)^3 (ledger pointing-omega-table):
+  omega_table_gravity_m_per_s2: 9.81  # seed 003 Eqs 12 and 15: G = 9.81 m/s2
+  # assumption: R = 2e7/pi m (the metre's quarter meridian of 1e7 m); the table's h = 0 entry,
+  # G/R = 1.541e-6 1/s2, puts R at 6366 km, and this R reproduces every entry of the table
+  omega_table_earth_radius_m: 6.3662e+6
   example_altitude_km: 500.0  # seed 003 Sec. 5.1 example
   # the example's own stated inputs (seed 003 Eq 53), kept so that its arithmetic is checked;
   # the consistent chain (App. B C_m, Omega^2 from mu) is computed beside them
@@ -585,7 +612,15 @@ pointing:
   # --- Appendix E ---
   participation_alpha_1: 10.0  # seed 003 App. E.3 table
   participation_harness_ratios_1: [0.1, 0.5]  # seed 003 App. E.3 table: l/l_a
+  # the l/l_a at which each column's P_1 entry follows Eq E-11 as printed (finding, ledger
+  # pointing-participation: the column headed 0.1 carries the l/l_a = 0.01 value of P_1)
+  participation_first_mode_ratios_1: [0.01, 0.5]
   damping_cases_1: [[3.0, 0.01], [3.0, 0.1], [10.0, 0.01], [10.0, 0.1], [10.0, 0.5]]  # seed 003 App. E.4: (alpha, l/l_a)
+  # numerical: significant digits of omega/Omega tried for the App. E.4 table (ledger pointing-damping)
+  damping_search_digits: [2, 3, 4, 5]
+  # assumption: the App. E.4 hand table's slips that ledger pointing-damping accounts for: within
+  # 1.5 % of the nearest reading of Eq E-18
+  damping_table_slip_1: 0.015
   figure_e4_alpha_1: 10.0  # seed 003 Figure E-4
   figure_harness_ratios_1: [0.01, 0.1, 0.5]  # seed 003 Figures E-2 to E-4 (extremes of l/l_a)
   alpha_range_1: [0.1, 1000.0]  # seed 003 Sec. 5.4: practical alpha from 2 to 200 (figure spans it)

@@ -26,17 +26,27 @@ def printed(key):
 
 
 # ------------------------------------------------------------------- orbit and environment
-def test_omega_squared_table_rounds_except_the_two_truncated_entries():
-    truncated = {"500", "2000"}
+def test_omega_squared_table_is_g_r2_over_r3_with_the_chapters_g_and_a_round_radius():
+    g, r = CFG["omega_table_gravity_m_per_s2"], CFG["omega_table_earth_radius_m"]
+    missed_by_the_exact_orbit = set()
     for key in [k for k in PUB if k.startswith("s51_omega2_") and not k.endswith("geo")]:
-        h = float(key.rsplit("_", 1)[1])
-        got = pt.orbital_rate_squared(MU, RE, h * 1e3) * 1e6
-        if key.rsplit("_", 1)[1] in truncated:
-            assert math.floor(got * 1000) / 1000 == pytest.approx(value("pointing", key))
-        else:
-            assert rounds_to_printed(got, printed(key)), key
+        h = float(key.rsplit("_", 1)[1]) * 1e3
+        assert rounds_to_printed(pt.orbital_rate_squared_from_gravity(g, r, h) * 1e6, printed(key))
+        if not rounds_to_printed(pt.orbital_rate_squared(MU, RE, h) * 1e6, printed(key)):
+            missed_by_the_exact_orbit.add(key)
+    # mu/(R + h)^3 with the mean radius misses two entries by one unit of the last digit
+    assert missed_by_the_exact_orbit == {"s51_omega2_500", "s51_omega2_2000"}
+    # the h = 0 entry is G/R: it puts the radius within a few km of 2e7/pi m
+    assert g / (value("pointing", "s51_omega2_0") * 1e-6) == pytest.approx(2e7 / math.pi, rel=1e-3)
     geo = pt.synchronous_rate_squared(CFG["sidereal_day_s"]) * 1e6
     assert rounds_to_printed(geo, printed("s51_omega2_geo"))
+
+
+@given(st.floats(3.0, 30.0), st.floats(1e6, 1e7), st.floats(0.0, 4e7))
+def test_the_gravity_form_of_the_orbit_is_mu_over_r3_with_mu_g_r2(g, radius, altitude):
+    assert pt.orbital_rate_squared_from_gravity(g, radius, altitude) == pytest.approx(
+        pt.orbital_rate_squared(g * radius**2, radius, altitude), rel=1e-13, abs=0.0
+    )
 
 
 def test_penumbra_crossing_is_about_eight_seconds_at_500_km():
@@ -81,6 +91,60 @@ def test_cm_for_f_over_d_half_matches_print_and_larger_ratios_are_lower():
     assert pt.drag_moment_coefficient(2.0) < value("pointing", "appB_cm_20")
 
 
+@pytest.mark.parametrize("fd", [0.3, 0.5, 1.0, 2.0, 10.0])
+def test_eq_b8_series_cut_short_tends_to_the_exact_value(fd):
+    theta = pt.cap_half_angle(fd)
+    leading = 4 / (3 * math.pi) * fd**3 * 6.4 * theta**5
+    assert pt.drag_moment_coefficient_series(fd, 1) == pytest.approx(leading, rel=1e-14)
+    errors = [
+        abs(pt.drag_moment_coefficient_series(fd, n) / pt.drag_moment_coefficient(fd) - 1)
+        for n in (1, 2, 3, 4)
+    ]
+    # an alternating series of decreasing terms: each cut is nearer, and the 4th-order cut is
+    # within the first omitted term (theta^13 relative to theta^5, times its coefficient)
+    assert errors == sorted(errors, reverse=True)
+    assert errors[-1] < 0.02 * theta**8
+    with pytest.raises(ValueError):
+        pt.drag_moment_coefficient_series(fd, 0)
+
+
+def test_app_b_f_over_d_2_entry_is_the_leading_term_and_f_over_d_1_is_no_cut_of_eq_b8():
+    assert rounds_to_printed(pt.drag_moment_coefficient_series(2.0, 1), printed("appB_cm_20"))
+    assert not rounds_to_printed(pt.drag_moment_coefficient(2.0), printed("appB_cm_20"))
+    # f/D = 1 lies between the exact value and the leading term, and no way of keeping too few
+    # digits in the closed form reaches it
+    lead, exact = pt.drag_moment_coefficient_series(1.0, 1), pt.drag_moment_coefficient(1.0)
+    assert exact < value("pointing", "appB_cm_10") < lead
+    for what in ("angle", "sines", "terms"):
+        for digits in range(2, 9):
+            got = pt.drag_moment_coefficient_rounded(1.0, digits, what)
+            assert not rounds_to_printed(got, printed("appB_cm_10")), (what, digits)
+    # App. B's C_d column is Eq B-10 of its printed C_m: at f/D = 1 a tie, printed rounded down
+    for tag, fd in (("05", 0.5), ("20", 2.0)):
+        cd = pt.drag_coefficient_from_moment(fd, value("pointing", f"appB_cm_{tag}"))
+        assert rounds_to_printed(cd, printed(f"appB_cd_{tag}"))
+    tie = pt.drag_coefficient_from_moment(1.0, value("pointing", "appB_cm_10"))
+    assert tie - value("pointing", "appB_cd_10") == pytest.approx(0.5e-5, rel=1e-9)
+
+
+@pytest.mark.parametrize("fd", [0.5, 1.0, 2.0])
+def test_eq_b8_with_every_digit_kept_is_the_exact_value(fd):
+    for what in ("angle", "sines", "terms"):
+        got = pt.drag_moment_coefficient_rounded(fd, 17, what)
+        assert got == pytest.approx(pt.drag_moment_coefficient(fd), rel=1e-9)
+    with pytest.raises(ValueError):
+        pt.drag_moment_coefficient_rounded(fd, 5, "cosines")
+
+
+def test_sec_3_2_moments_with_the_printed_c_m():
+    p500 = CFG["drag_table_pressures_pa"][CFG["drag_table_altitudes_km"].index(500.0)]
+    for key, fd_tag, d in (("s32_md_10_300", "10", 300.0), ("s32_md_20_300", "20", 300.0)):
+        got = pt.drag_moment(value("pointing", f"appB_cm_{fd_tag}"), p500, d)
+        assert rounds_to_printed(got, printed(key))
+        exact = pt.drag_moment(pt.drag_moment_coefficient(float(fd_tag) / 10), p500, d)
+        assert not rounds_to_printed(exact, printed(key))
+
+
 @given(st.floats(min_value=0.26, max_value=50.0))
 def test_cap_integral_series_and_leading_term(fd):
     theta = pt.cap_half_angle(fd)
@@ -122,6 +186,48 @@ def test_gyrostabilizer_chain():
     assert rounds_to_printed(gyro.roll_with_fraction * 1000**3 / 0.01, printed("eq30_roll"))
 
 
+def test_eqs_31_32_from_the_printed_coefficients_in_decimal_arithmetic():
+    from decimal import Decimal
+
+    from pipeline.scoring import printed_decimal
+
+    coefficient = pt.yaw_rate_coefficient(
+        value("pointing", "eq22_coefficient"), value("pointing", "eq23_coefficient")
+    )
+    assert rounds_to_printed(coefficient, printed("eq31_coefficient"))
+    args = (
+        printed_decimal(printed("eq31_coefficient")),
+        Decimal("100"),
+        printed_decimal(printed("s41_mission_s")),
+        Decimal("0.1"),
+    )
+    exact = pt.yaw_drift(*args)
+    # the printed numbers multiply to a tie, exactly, that the print rounds up; binary floats
+    # land just below it
+    assert exact == Decimal("43.155")
+    assert rounds_to_printed(float(exact), printed("eq32_yaw"))
+    assert float(exact) == pytest.approx(pt.yaw_drift(*map(float, args)), rel=1e-15)
+    # the gyrostabilizer's own coefficient is yaw_rate_coefficient of its own M_x and H
+    gyro = pt.gyrostabilizer(1 / 48, 0.75e-5, 2.0, 573.0, 0.1)
+    assert gyro.yaw_rate_per_area == pytest.approx(
+        pt.yaw_rate_coefficient(gyro.moment_per_d3, gyro.momentum_per_wheel_mass),
+        rel=1e-15,
+        abs=0.0,
+    )
+
+
+def test_eq_12_from_the_printed_eq_10_coefficient_and_mission_time():
+    got = pt.expelled_mass_per_area_solar(
+        value("pointing", "eq10_coefficient"),
+        CFG["solar_pressure_design_pa"],
+        value("pointing", "s41_mission_s"),
+        CFG["standard_gravity_m_per_s2"],
+        CFG["specific_impulse_s"],
+    )
+    assert rounds_to_printed(got, printed("eq12_example"))
+    assert rounds_to_printed(4 * value("pointing", "eq10_coefficient"), printed("eq12_coefficient"))
+
+
 def test_control_surface_optimum():
     alpha, best = pt.best_control_surface_angle()
     assert best == pytest.approx(2 / (3 * math.sqrt(3)))
@@ -153,6 +259,30 @@ def test_feed_mass_model_reproduces_the_worked_example():
     assert rounds_to_printed(pt.minimum_feed_ratio(1.0), printed("s51_feed_10"))
     at_min = pt.reflector_feed_inertia(1.0, pt.minimum_feed_ratio(1.0))
     assert at_min.izz == pytest.approx(at_min.ixx, rel=1e-9)
+
+
+@pytest.mark.parametrize("fd", [0.4, 0.5, 1.0, 2.0, 5.0])
+def test_feed_ratio_of_a_spherical_shell_cap_has_a_closed_form(fd):
+    # a sphere's area is uniform in depth (Archimedes): z uniform on [0, h] below the vertex,
+    # x^2 + y^2 = 2 a z - z^2; I_zz = I_xx is linear in the feed mass
+    a = 2 * fd
+    h = a - math.sqrt(a * a - 0.25)
+    z2, x2 = h * h / 3, (a * h - h * h / 3) / 2
+    closed = (x2 + h * h / 4 - z2) / (z2 - x2 + fd * fd - h * fd)
+    assert pt.minimum_feed_ratio(fd, "sphere", "surface") == pytest.approx(closed, rel=1e-9)
+
+
+def test_feed_table_follows_app_b_sphere():
+    # at f/D = 0.5 the spherical cap needs exactly half its mass at the focus
+    assert pt.minimum_feed_ratio(0.5, "sphere", "surface") == pytest.approx(0.5, rel=1e-10)
+    for tag, fd in (("05", 0.5), ("10", 1.0)):
+        for sec in ("s35", "s51"):
+            got = pt.minimum_feed_ratio(fd, "sphere", "surface")
+            assert rounds_to_printed(got, printed(f"{sec}_feed_{tag}"))
+    # no model gives the f/D = 2 entry: each needs more feed
+    for shape in pt.SHAPES:
+        for dist in pt.MASS_DISTRIBUTIONS:
+            assert pt.minimum_feed_ratio(2.0, shape, dist) > value("pointing", "s51_feed_20")
 
 
 def test_flat_disc_limit_of_the_reflector_moments():
@@ -207,7 +337,9 @@ def test_eq_d2_roots_do_not_change_when_every_inertia_is_scaled(ixx, iyy, izz, f
 
     base = ordered(pt.rigid_body_eigenvalues(ixx, iyy, izz))
     scaled = ordered(pt.rigid_body_eigenvalues(factor * ixx, factor * iyy, factor * izz))
-    assert scaled == pytest.approx(base, rel=1e-6, abs=1e-8)
+    # where I_zz = I_yy the yaw root at zero is double and defective: round-off of size eps
+    # moves it by about sqrt(eps) = 1.5e-8, in either matrix
+    assert scaled == pytest.approx(base, rel=1e-6, abs=10 * math.sqrt(np.finfo(float).eps))
 
 
 def test_the_stability_map_in_one_call_is_the_map_point_by_point():
@@ -299,6 +431,42 @@ def test_printed_participation_formula_reproduces_the_half_column_only():
     assert rounds_to_printed(p2, printed("appE_p2_05"))
     direct = dyn.participation_factors(dyn.CableSystem(10.0, 1.5))
     assert direct[0] < p1 and direct[1] > 10 * p2
+
+
+def test_the_participation_column_headed_0_1_holds_p1_at_0_01():
+    at_01 = dyn.participation_factors_as_printed(10.0, 1.1)
+    at_001 = dyn.participation_factors_as_printed(10.0, 1.01)
+    assert rounds_to_printed(at_001[0], printed("appE_p1_01"))
+    assert not rounds_to_printed(at_01[0], printed("appE_p1_01"))
+    # P_2 follows neither reading; it is Eq E-11 at 0.1 with theta_a/theta of two digits
+    assert not any(rounds_to_printed(p[1], printed("appE_p2_01")) for p in (at_01, at_001))
+    implied = dyn.mode_ratio_for_participation(10.0, 1.1, value("pointing", "appE_p2_01"))
+    assert implied == pytest.approx(0.12, abs=5e-5)
+    exact = dyn.mode_ratio(dyn.pitch_mode_frequencies(10.0, 1.1)[1], 1.1)
+    assert abs(exact) == pytest.approx(0.11, abs=0.005)
+
+
+@given(st.floats(0.1, 500.0), st.floats(1.001, 3.0), st.floats(-5.0, 5.0))
+def test_mode_ratio_for_participation_inverts_eq_e11(alpha, beta, ratio):
+    p = dyn.participation_factor_as_printed(alpha, beta, ratio)
+    assert dyn.mode_ratio_for_participation(alpha, beta, p) == pytest.approx(
+        abs(ratio), rel=1e-6, abs=1e-6
+    )
+
+
+def test_mode_ratio_for_participation_refuses_factors_out_of_reach():
+    with pytest.raises(ValueError):
+        dyn.mode_ratio_for_participation(10.0, 1.1, 0.0)
+    with pytest.raises(ValueError):
+        dyn.mode_ratio_for_participation(10.0, 1.1, 0.999)  # above 1/(1 + alpha l/l_a)
+
+
+@pytest.mark.parametrize("alpha, beta", [(3.0, 1.01), (10.0, 1.1), (10.0, 1.5)])
+def test_damping_amplification_with_rounded_roots(alpha, beta):
+    exact = dyn.damping_amplification(alpha, beta)
+    assert dyn.damping_amplification(alpha, beta, 17) == pytest.approx(exact, rel=1e-12)
+    coarse = dyn.damping_amplification(alpha, beta, 2)
+    assert coarse != pytest.approx(exact, rel=1e-4)
 
 
 def test_damping_table_close_to_eq_e18():

@@ -260,8 +260,10 @@ def test_rerun_is_byte_identical_and_follows_a_changed_parameter(outputs, tmp_pa
     before = pd.read_csv(outputs / "omega.csv")
     after = pd.read_csv(other / "omega.csv")
     mu = CFG["earth_gravitational_parameter_m3_per_s2"]
-    assert after.omega2_e6.iloc[0] == pytest.approx(mu / 6.378137e6**3 * 1e6)
-    assert (after.omega2_e6.iloc[:-1] < before.omega2_e6.iloc[:-1]).all()
+    assert after.omega2_exact_e6.iloc[0] == pytest.approx(mu / 6.378137e6**3 * 1e6)
+    assert (after.omega2_exact_e6.iloc[:-1] < before.omega2_exact_e6.iloc[:-1]).all()
+    # the source's table formula has a radius of its own: the Earth's radius leaves it alone
+    assert (after.omega2_e6 == before.omega2_e6).all()
 
 
 @pytest.mark.slow
@@ -271,6 +273,7 @@ def test_other_inputs_run_and_leave_unreachable_rows_uncomputed(tmp_path):
         focal_ratios_1=[0.5, 1.5],
         diameters_m=[200.0],
         participation_harness_ratios_1=[0.2],
+        participation_first_mode_ratios_1=[0.2],
         damping_cases_1=[[5.0, 0.05]],
     )
     out = run(changed, tmp_path)
@@ -280,3 +283,52 @@ def test_other_inputs_run_and_leave_unreachable_rows_uncomputed(tmp_path):
     assert "appB_cm_05" not in set(missing.id)
     coefficients = pd.read_csv(out / "coefficients.csv")
     assert list(coefficients.f_over_d) == [0.5, 1.5]
+
+
+# rows that the source's own procedure (its printed tables, coefficients and roundings)
+# reproduces, with the procedure each row's note names
+SOURCE_PROCEDURE_ROWS = {
+    "s32_cm_20": "series cut after 1 term",
+    "appB_cm_20": "series cut after 1 term",
+    "appB_cd_20": "printed C_m",
+    "s32_md_10_300": "printed C_m",
+    "s32_md_20_300": "printed C_m",
+    "s35_feed_05": "sphere",
+    "s51_feed_05": "sphere",
+    "s51_omega2_500": "G R^2",
+    "s51_omega2_2000": "G R^2",
+    "eq69_length": "printed",
+    "eq12_coefficient": "printed Eq 10",
+    "eq12_example": "printed Eq 12",
+    "eq31_coefficient": "printed Eq 22 and 23",
+    "eq32_yaw": "decimal arithmetic",
+    "appE_p1_01": "l/l_a = 0.01",
+}
+
+
+def test_rows_that_the_sources_procedure_reproduces_match_and_say_how(outputs):
+    scored = card(outputs).set_index("id")
+    for key, procedure in SOURCE_PROCEDURE_ROWS.items():
+        assert scored.status[key] == "match", key
+        assert procedure in scored.note[key], (key, scored.note[key])
+    # the findings keep the distance from the exact computation, and the searches behind the
+    # rows that stay explained
+    ledger = {e["id"]: e for part in SCORED_PARTS for e in read_json(outputs / part[1])}
+    assert "ways searched" in ledger["pointing-cm"]["evidence"]
+    assert "readings give" in ledger["pointing-crossover"]["evidence"]
+    assert "readings give" in ledger["pointing-anchor"]["evidence"]
+    assert "perihelion" in ledger["pointing-penumbra-fraction"]["evidence"]
+    assert "implied by the printed P_2" in ledger["pointing-participation"]["evidence"]
+
+
+@pytest.mark.slow
+def test_an_explanation_lapses_when_the_gap_outgrows_it(tmp_path):
+    """The ledger names a row only while the gap has the size its entry accounts for: with no
+    room for the hand tables' slips, the rows that need it become mismatches, the rest stay."""
+    changed = copy.deepcopy(CFG)
+    changed.update(moment_table_relative_slip_1=0.0, damping_table_slip_1=0.0)
+    scored = card(run(changed, tmp_path)).set_index("id")
+    assert scored.status["s32_md_10_1000"] == "mismatch"  # 0.14 % off, 6 units of its last digit
+    assert scored.status["s32_md_10_100"] == "explained"  # within one unit of its last digit
+    assert scored.status["appE_ad2_a10_l01"] == "mismatch"
+    assert scored.status["s32_cm_10"] == "explained"

@@ -6,6 +6,7 @@ required:
   - earth_radius_m
   - sidereal_day_s
   - standard_gravity_m_per_s2
+  - standard_gravity_exact_m_per_s2
   - year_s
   - speed_of_light_m_per_s
   - solar_constant_w_per_m2
@@ -22,6 +23,12 @@ required:
   - diameters_m
   - moment_table_altitude_km
   - penumbra_altitude_km
+  - sun_distance_range_m
+  - moment_series_focal_ratios_1
+  - moment_series_terms
+  - moment_search_digits
+  - moment_table_printed_cm_focal_ratios_1
+  - moment_table_relative_slip_1
   - unbalances_kg_per_m
   - diameter_range_m
   - mass_per_area_range_kg_per_m2
@@ -51,6 +58,10 @@ required:
   - panel_area_per_mass_m2_per_kg
   - reflector_shape
   - reflector_mass_distribution
+  - feed_table_reflector_shape
+  - feed_table_mass_distribution
+  - omega_table_gravity_m_per_s2
+  - omega_table_earth_radius_m
   - example_feed_ratio_1
   - example_altitude_km
   - example_moment_coefficient_1
@@ -74,7 +85,10 @@ required:
   - second_harmonic_amplification_1
   - participation_alpha_1
   - participation_harness_ratios_1
+  - participation_first_mode_ratios_1
   - damping_cases_1
+  - damping_search_digits
+  - damping_table_slip_1
   - figure_e4_alpha_1
   - figure_harness_ratios_1
   - alpha_range_1
@@ -107,6 +121,7 @@ properties:
   earth_radius_m: {type: number, exclusiveMinimum: 0}
   sidereal_day_s: {type: number, exclusiveMinimum: 0}
   standard_gravity_m_per_s2: {type: number, exclusiveMinimum: 0}
+  standard_gravity_exact_m_per_s2: {type: number, exclusiveMinimum: 0}
   year_s: {type: number, exclusiveMinimum: 0}
   speed_of_light_m_per_s: {type: number, exclusiveMinimum: 0}
   solar_constant_w_per_m2: {type: number, exclusiveMinimum: 0}
@@ -135,6 +150,22 @@ properties:
     items: {type: number, exclusiveMinimum: 0}
   moment_table_altitude_km: {type: number, exclusiveMinimum: 0}
   penumbra_altitude_km: {type: number, exclusiveMinimum: 0}
+  sun_distance_range_m:
+    type: array
+    minItems: 1
+    items: {type: number, exclusiveMinimum: 0}
+  moment_series_focal_ratios_1:
+    type: array
+    items: {type: number, exclusiveMinimum: 0.25}
+  moment_series_terms: {type: integer, minimum: 1, maximum: 20}
+  moment_search_digits:
+    type: array
+    minItems: 1
+    items: {type: integer, minimum: 1, maximum: 15}
+  moment_table_printed_cm_focal_ratios_1:
+    type: array
+    items: {type: number, exclusiveMinimum: 0.25}
+  moment_table_relative_slip_1: {type: number, minimum: 0, maximum: 1}
   unbalances_kg_per_m:
     type: array
     minItems: 1
@@ -175,6 +206,10 @@ properties:
   panel_area_per_mass_m2_per_kg: {type: number, exclusiveMinimum: 0}
   reflector_shape: {type: string, enum: [paraboloid, sphere]}
   reflector_mass_distribution: {type: string, enum: [surface, aperture]}
+  feed_table_reflector_shape: {type: string, enum: [paraboloid, sphere]}
+  feed_table_mass_distribution: {type: string, enum: [surface, aperture]}
+  omega_table_gravity_m_per_s2: {type: number, exclusiveMinimum: 0}
+  omega_table_earth_radius_m: {type: number, exclusiveMinimum: 0}
   example_feed_ratio_1: {type: number, minimum: 0, maximum: 100}
   example_altitude_km: {type: number, exclusiveMinimum: 0}
   example_moment_coefficient_1: {type: number, exclusiveMinimum: 0}
@@ -215,6 +250,10 @@ properties:
     type: array
     minItems: 1
     items: {type: number, exclusiveMinimum: 0}
+  participation_first_mode_ratios_1:
+    type: array
+    minItems: 1
+    items: {type: number, exclusiveMinimum: 0}
   damping_cases_1:
     type: array
     minItems: 1
@@ -223,6 +262,11 @@ properties:
       minItems: 2
       maxItems: 2
       items: {type: number, exclusiveMinimum: 0}
+  damping_search_digits:
+    type: array
+    minItems: 1
+    items: {type: integer, minimum: 1, maximum: 15}
+  damping_table_slip_1: {type: number, minimum: 0, maximum: 1}
   figure_e4_alpha_1: {type: number, exclusiveMinimum: 0}
   figure_harness_ratios_1:
     type: array

@@ -37,6 +37,16 @@ def orbital_rate_squared(mu_m3_s2: float, earth_radius_m: float, altitude_m: flo
     return mu_m3_s2 / orbital_radius(earth_radius_m, altitude_m) ** 3
 
 
+def orbital_rate_squared_from_gravity(
+    surface_gravity_m_s2: float, earth_radius_m: float, altitude_m: float
+) -> float:
+    """Omega^2 = g R^2 / (R + h)^3: the circular orbit with mu written as g R^2, as a table
+    computed from the surface gravity and a radius is."""
+    return (
+        surface_gravity_m_s2 * earth_radius_m**2 / orbital_radius(earth_radius_m, altitude_m) ** 3
+    )
+
+
 def synchronous_rate_squared(sidereal_day_s: float) -> float:
     """Omega^2 of the geosynchronous orbit: one revolution per sidereal day."""
     return (2.0 * math.pi / sidereal_day_s) ** 2
@@ -133,7 +143,7 @@ def _cap_integral(theta: float) -> float:
     # sum over odd n >= 5 of (-1)^((n-1)/2) (4^n - 8 2^n) theta^n / n!
     total, n = 0.0, 5
     while True:
-        term = (-1) ** ((n - 1) // 2) * (4.0**n - 8.0 * 2.0**n) * theta**n / math.factorial(n)
+        term = _cap_series_term(theta, n)
         total += term
         if abs(term) < 1e-18 * abs(total):
             return total
@@ -143,6 +153,45 @@ def _cap_integral(theta: float) -> float:
 def drag_moment_coefficient(focal_ratio: float) -> float:
     """C_m = 4 M_d / (pi p_d D^3) of a smooth spherical cap, arm 2f (Eq B-8)."""
     return 4.0 / (3.0 * math.pi) * focal_ratio**3 * _cap_integral(cap_half_angle(focal_ratio))
+
+
+def _cap_series_term(theta: float, n: int) -> float:
+    """The theta^n term (n odd, >= 5) of 12 theta - 8 sin 2theta + sin 4theta."""
+    return (-1) ** ((n - 1) // 2) * (4.0**n - 8.0 * 2.0**n) * theta**n / math.factorial(n)
+
+
+def drag_moment_coefficient_series(focal_ratio: float, terms: int) -> float:
+    """C_m of Eq B-8 with the cap integral cut after ``terms`` terms of its series in theta_D
+    (6.4 theta^5 - 3.048 theta^7 + ...): the leading-order value that a hand computation reaches
+    when it expands the cancelling closed form instead of evaluating it."""
+    if terms < 1:
+        raise ValueError(f"terms must be at least 1, not {terms}")
+    theta = cap_half_angle(focal_ratio)
+    integral = sum(_cap_series_term(theta, 5 + 2 * k) for k in range(terms))
+    return 4.0 / (3.0 * math.pi) * focal_ratio**3 * integral
+
+
+def drag_moment_coefficient_rounded(focal_ratio: float, digits: int, what: str) -> float:
+    """C_m of Eq B-8 in its closed form with ``digits`` significant digits kept: in theta_D
+    (``what="angle"``), in the sines (``"sines"``) or in each of the three cancelling terms
+    (``"terms"``); the ways a table computed by hand can lose the digits the cancellation needs."""
+
+    def keep(x):
+        return float(f"{x:.{digits}g}")
+
+    theta = cap_half_angle(focal_ratio)
+    if what == "angle":
+        t = keep(theta)
+        integral = 12.0 * t - 8.0 * math.sin(2.0 * t) + math.sin(4.0 * t)
+    elif what == "sines":
+        integral = 12.0 * theta - 8.0 * keep(math.sin(2.0 * theta)) + keep(math.sin(4.0 * theta))
+    elif what == "terms":
+        integral = (
+            keep(12.0 * theta) - keep(8.0 * math.sin(2.0 * theta)) + keep(math.sin(4.0 * theta))
+        )
+    else:
+        raise ValueError(f"what must be 'angle', 'sines' or 'terms', not {what!r}")
+    return 4.0 / (3.0 * math.pi) * focal_ratio**3 * integral
 
 
 def drag_coefficient_from_moment(focal_ratio: float, moment_coefficient: float) -> float:
@@ -332,8 +381,20 @@ def gyrostabilizer(
         roll_per_mass=roll_mass,
         roll_per_area=roll_area,
         roll_with_fraction=roll_area / wheel_fraction**2,
-        yaw_rate_per_area=c_m / (h * math.pi / 4.0),
+        yaw_rate_per_area=yaw_rate_coefficient(c_m, h),
     )
+
+
+def yaw_rate_coefficient(moment_per_d3: float, momentum_per_wheel_mass: float) -> float:
+    """psi / (D t / m'_w) = c / (h pi/4) for M_x = c D^3 and H = h m_w, m_w = (pi/4) m'_w D^2
+    (Eqs 21-23, 31)."""
+    return moment_per_d3 / (momentum_per_wheel_mass * math.pi / 4.0)
+
+
+def yaw_drift(coefficient, diameter_m, time_s, wheel_mass_per_area_kg_m2):
+    """psi = c D t / m'_w (Eq 31). Plain products and a quotient, so that decimal inputs (the
+    printed coefficients, say) give the exact decimal result of the source's arithmetic."""
+    return coefficient * diameter_m * time_s / wheel_mass_per_area_kg_m2
 
 
 def best_control_surface_angle() -> tuple[float, float]:

@@ -84,12 +84,29 @@ def participation_factors(system: CableSystem) -> np.ndarray:
 def participation_factors_as_printed(alpha: float, beta: float) -> tuple[float, float]:
     """Eq E-11 as printed, 1/(1 + alpha [l/l_a + (l_a/l)(theta_a/theta)^2]): the generalised
     mass without its cross term 2 m_bar l l_a theta_a/theta."""
+    return tuple(
+        participation_factor_as_printed(alpha, beta, mode_ratio(x, beta))
+        for x in pitch_mode_frequencies(alpha, beta)
+    )
+
+
+def participation_factor_as_printed(alpha: float, beta: float, ratio: float) -> float:
+    """Eq E-11 as printed for a mode of ratio theta_a/theta = ``ratio`` (any value: a rounded
+    or read-off one as well as the root of Eq E-7)."""
     ell = beta - 1
-    out = []
-    for x in pitch_mode_frequencies(alpha, beta):
-        r = mode_ratio(x, beta)
-        out.append(1.0 / (1.0 + alpha * (ell + r * r / ell)))
-    return tuple(out)
+    return 1.0 / (1.0 + alpha * (ell + ratio * ratio / ell))
+
+
+def mode_ratio_for_participation(alpha: float, beta: float, factor: float) -> float:
+    """|theta_a/theta| for which Eq E-11 as printed gives the participation factor ``factor``:
+    the inverse of :func:`participation_factor_as_printed`."""
+    ell = beta - 1
+    # the largest factor, that of a mode with theta_a = 0
+    if not 0.0 < factor <= 1.0 / (1.0 + alpha * ell):
+        raise ValueError(
+            f"no mode ratio gives P = {factor:g} at alpha = {alpha:g}, l/l_a = {ell:g}"
+        )
+    return math.sqrt(max(((1.0 / factor - 1.0) / alpha - ell) * ell, 0.0))
 
 
 def amplification_direct(system: CableSystem, frequency_ratio: float) -> float:
@@ -111,10 +128,16 @@ def amplification_as_printed(alpha: float, beta: float, frequency_ratio: float) 
     return 1.0 / bracket
 
 
-def damping_amplification(alpha: float, beta: float) -> tuple[float, float]:
-    """A_d of both modes (Eq E-18): (omega/Omega)^4 / (9 alpha^2 beta^2 (1 + r^2/(beta - 1)))."""
+def damping_amplification(
+    alpha: float, beta: float, frequency_digits: int | None = None
+) -> tuple[float, float]:
+    """A_d of both modes (Eq E-18): (omega/Omega)^4 / (9 alpha^2 beta^2 (1 + r^2/(beta - 1))),
+    r = theta_a/theta of Eq E-7. With ``frequency_digits``, omega/Omega is first cut to that
+    many significant digits (as a table computed from rounded roots of Eq E-6 would be)."""
     out = []
     for x in pitch_mode_frequencies(alpha, beta):
+        if frequency_digits is not None:
+            x = float(f"{math.sqrt(x):.{frequency_digits}g}") ** 2
         r = mode_ratio(x, beta)
         out.append(x * x / (9 * alpha**2 * beta**2 * (1 + r * r / (beta - 1))))
     return tuple(out)

@@ -4,6 +4,7 @@ config block, and the book of published rows that a script scores against and ex
 from __future__ import annotations
 
 import math
+from decimal import ROUND_DOWN, Decimal
 
 from lss import pointing as pt
 from pipeline.scoring import (
@@ -62,6 +63,42 @@ class Book:
         if key not in self.printed:
             return  # the configured inputs reach beyond the printed rows: nothing to score
         self.rows[key] = {"id": key, "reproduced": float(value), "ledger": ledger, "note": note}
+
+    def explain(self, key, ledger, accounted):
+        """Name ``ledger`` for the row ``key`` when the row disagrees and ``accounted`` (the gap
+        has the size that the entry's explanation accounts for); otherwise it stays as it is."""
+        row = self.rows.get(key)
+        if row is not None and accounted and not self.matches(key, row["reproduced"]):
+            row["ledger"] = ledger
+
+    def slip_units(self, key):
+        """The reproduced row's distance from the printed value, in units of its last digit."""
+        if key not in self.rows:
+            return math.nan
+        target = printed_decimal(self.printed[key])
+        unit = 10.0 ** target.as_tuple().exponent
+        return abs(self.rows[key]["reproduced"] - float(target)) / unit
+
+    def truncates(self, key):
+        """True when the reproduced row cut (not rounded) to the printed digits is the printed
+        value: a tie or a truncation in the source's arithmetic."""
+        if key not in self.rows:
+            return False
+        target = printed_decimal(self.printed[key])
+        quantum = Decimal(1).scaleb(target.as_tuple().exponent)
+        value = Decimal(repr(float(self.rows[key]["reproduced"])))
+        return value.quantize(quantum, rounding=ROUND_DOWN) == target
+
+    def one_digit_apart(self, key):
+        """True when the reproduced row, rounded to the printed digits, differs from the printed
+        value in exactly one digit: a misprinted digit."""
+        if key not in self.rows:
+            return False
+        target = printed_decimal(self.printed[key])
+        quantum = Decimal(1).scaleb(target.as_tuple().exponent)
+        value = Decimal(repr(float(self.rows[key]["reproduced"]))).quantize(quantum)
+        a, b = value.as_tuple().digits, target.as_tuple().digits
+        return len(a) == len(b) and sum(x != y for x, y in zip(a, b, strict=True)) == 1
 
     def finding(self, key, topic, source_says, text, evidence):
         self.ledger.append(ledger_entry(key, topic, source_says, text, evidence))

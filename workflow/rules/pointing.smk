@@ -9,6 +9,7 @@ CONTROL_KEYS = [
     "mission_years",
     "year_s",
     "standard_gravity_m_per_s2",
+    "standard_gravity_exact_m_per_s2",
     "specific_impulse_s",
     "average_to_maximum_moment_1",
     "expellant_per_area_kg_per_m2",
@@ -45,7 +46,10 @@ STABILITY_KEYS = [
     "stability_map_points",
     "participation_alpha_1",
     "participation_harness_ratios_1",
+    "participation_first_mode_ratios_1",
     "damping_cases_1",
+    "damping_search_digits",
+    "damping_table_slip_1",
     "figure_e4_alpha_1",
     "alpha_range_1",
 ]

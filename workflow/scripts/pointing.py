@@ -22,6 +22,11 @@ from pipeline.pointing_common import KM, Book, Environment
 TAGS = {0.5: "05", 1.0: "10", 2.0: "20"}
 
 
+def listed(values):
+    """Numbers as the prose lists them ('none' for an empty list)."""
+    return ", ".join(f"{v:g}" for v in values) or "none"
+
+
 def fd_tag(focal_ratio):
     return TAGS.get(focal_ratio, f"{focal_ratio:g}".replace(".", ""))
 
@@ -47,7 +52,18 @@ def main(snakemake):
     period = pt.orbital_period(env.mu, env.radius, h_pen)
     put("s31_penumbra_time", pen_time, note="Sun's angular diameter / Omega")
     put("s33_penumbra_length", pen_length / KM, note="circular speed x crossing time")
-    put("s33_period_over_penumbra", period / pen_time, "pointing-penumbra-fraction")
+    put("s33_period_over_penumbra", period / pen_time)
+    # the ratio is 2 pi over the Sun's angular diameter at any altitude: its range over the year
+    ratios = [
+        2 * math.pi / pt.sun_angular_diameter(cfg["sun_radius_m"], distance)
+        for distance in cfg["sun_distance_range_m"]
+    ]
+    # the explanation: the stated ratio lies beyond every distance of the Sun
+    book.explain(
+        "s33_period_over_penumbra",
+        "pointing-penumbra-fraction",
+        pub("s33_period_over_penumbra") > max(ratios),
+    )
     finding(
         "pointing-penumbra-fraction",
         "Sec. 3.3: penumbra crossing against the orbital period",
@@ -58,44 +74,67 @@ def main(snakemake):
         "pitch period) is unchanged.",
         f"Crossing {pen_time:.2f} s (Sun {math.degrees(sun_diameter):.3f} deg across, Omega "
         f"{2 * math.pi / period:.4e} rad/s); period {period:.0f} s; ratio {pen_time / period:.2e} "
-        f"= 1/{period / pen_time:.0f}.",
+        f"= 1/{period / pen_time:.0f}; from perihelion to aphelion 1/{min(ratios):.0f} to "
+        f"1/{max(ratios):.0f}, at any altitude.",
     )
     solar_check = 2 * cfg["solar_constant_w_per_m2"] / cfg["speed_of_light_m_per_s"]
     put("s33_ps", solar_check, note="2 S / c, perfect reflection at 1 au")
 
+    # the Sec. 5.1 table: Omega^2 = G R^2/(R + h)^3 with the chapter's G and a round radius
+    g_table = cfg["omega_table_gravity_m_per_s2"]
+    r_table = cfg["omega_table_earth_radius_m"]
     omega_rows = []
     for key in [k for k in printed if k.startswith("s51_omega2_")]:
         tail = key.rsplit("_", 1)[1]
         if tail == "geo":
-            value = pt.synchronous_rate_squared(cfg["sidereal_day_s"])
-            h_km = (env.mu / value) ** (1 / 3) / KM - env.radius / KM
+            exact = pt.synchronous_rate_squared(cfg["sidereal_day_s"])
+            h_km = (env.mu / exact) ** (1 / 3) / KM - env.radius / KM
+            table = exact  # a rate, not a radius: the sidereal day fixes it
         else:
             h_km = float(tail)
-            value = env.rate2(h_km)
+            exact = env.rate2(h_km)
+            table = pt.orbital_rate_squared_from_gravity(g_table, r_table, h_km * KM)
         omega_rows.append(
             {
                 "altitude_km": h_km,
-                "omega2_e6": value * 1e6,
+                "synchronous": tail == "geo",
+                "omega2_e6": table * 1e6,
+                "omega2_exact_e6": exact * 1e6,
                 "printed": pub(key),
-                "rounds": matches(key, value * 1e6),
+                "rounds": matches(key, table * 1e6),
+                "exact_rounds": matches(key, exact * 1e6),
             }
         )
-        led = "" if matches(key, value * 1e6) else "pointing-omega-table"
-        put(key, value * 1e6, led)
+        led = "" if matches(key, table * 1e6) else "pointing-omega-table"
+        how = f"G R^2/(R + h)^3, G = {g_table:g}, R = {r_table / KM:.1f} km"
+        put(key, table * 1e6, led, "(2 pi / sidereal day)^2" if tail == "geo" else how)
     omega_table = pd.DataFrame(omega_rows)
-    slips = omega_table[~omega_table.rounds]
+    finite = omega_table[~omega_table.synchronous]
+    omega_off = 100 * (finite.omega2_e6 / finite.omega2_exact_e6 - 1)
     finding(
         "pointing-omega-table",
         "Sec. 5.1 table of Omega^2 against altitude",
         "Omega^2 x 1e6 = "
         + ", ".join(say(k) for k in printed if k.startswith("s51_omega2_"))
         + " (rad/s)^2 for h = 0 to GEO.",
-        "mu/(R + h)^3 with the Earth's mean radius reproduces the table; the entries listed in "
-        "the evidence are truncated in their last digit instead of rounded.",
-        f"mu = {env.mu:.6e} m3/s2, R = {env.radius / KM:g} km: "
+        f"The table is G R^2/(R + h)^3 with the chapter's G = {g_table:g} m/s2 (Eqs 12 and 15) "
+        f"and R = {r_table / KM:.1f} km (2e7/pi m, the metre's quarter meridian): it reproduces "
+        f"{int(omega_table.rounds.sum())} of the {len(omega_table)} entries, against "
+        f"{int(omega_table.exact_rounds.sum())} for mu/(R + h)^3 with mu = {env.mu:.6e} m3/s2 "
+        f"and the mean radius {env.radius / KM:g} km. The table's h = 0 entry fixes G/R, and so "
+        "R. "
+        "The source's Omega^2 differs from the exact one by the amounts in the evidence; the "
+        "design analysis keeps the exact orbit.",
+        f"R implied by the h = 0 entry, G/Omega^2: {g_table / (pub('s51_omega2_0') * 1e-6) / KM:.1f} "
+        "km. Source formula / exact - 1: "
         + ", ".join(
-            f"{r.altitude_km:.0f} km: {r.omega2_e6:.5f} (printed {r.printed:g})"
-            for r in slips.itertuples()
+            f"{r.altitude_km:.0f} km {d:+.3f} %"
+            for r, d in zip(finite.itertuples(), omega_off, strict=True)
+        )
+        + "; exact at "
+        + ", ".join(
+            f"{r.altitude_km:.0f} km {r.omega2_exact_e6:.5f} (printed {r.printed:g})"
+            for r in omega_table[~omega_table.exact_rounds].itertuples()
         )
         + ".",
     )
@@ -109,7 +148,9 @@ def main(snakemake):
         speed = pt.circular_speed(env.mu, env.radius, h_km * KM)
         model = 0.5 * rho * speed**2 * cn
         if key in printed:
-            put(key, model, "pointing-atmosphere", "1976 Standard Atmosphere, circular speed")
+            put(key, model, note="1976 Standard Atmosphere, circular speed")
+            # the explanation: a denser (hotter) thermosphere than the 1976 standard
+            book.explain(key, "pointing-atmosphere", pub(key) > model)
             pd_rows.append(
                 {
                     "altitude_km": h_km,
@@ -136,8 +177,13 @@ def main(snakemake):
     put("s32_ps_crossover", env.altitude_km(ps), note="log-linear in the Sec. 3.2 table")
 
     # ------------------------------------------------------- aerodynamic coefficients
+    # App. B's table as printed is data of the source: the Sec. 3.2 moments and the C_d column
+    # are computed from it (Eqs 2 and B-10); its own entries from Eq B-8 by the procedure each
+    # one follows (the leading term of the series for the f/D listed in the config)
+    series_fds = cfg["moment_series_focal_ratios_1"]
+    series_terms = cfg["moment_series_terms"]
     coefficient_rows = []
-    cm_of, cd_of = {}, {}
+    cm_of, cd_of, cm_book = {}, {}, {}
     for fd in focal_ratios:
         tag = fd_tag(fd)
         cm = pt.drag_moment_coefficient(fd)
@@ -146,46 +192,91 @@ def main(snakemake):
         ks = pt.solar_moment_coefficient(fd, gamma)
         ks_cap = pt.solar_moment_coefficient_cap(fd, gamma)
         cm_of[fd], cd_of[fd] = cm, cd
-        theta = pt.cap_half_angle(fd)
-        naive = 4 / (3 * math.pi) * fd**3 * 6.4 * theta**5
+        cm_lead = pt.drag_moment_coefficient_series(fd, series_terms)
+        cm_book[fd] = pub(f"appB_cm_{tag}")
+        cd_book = pt.drag_coefficient_from_moment(fd, cm_book[fd])
         coefficient_rows.append(
             {
                 "f_over_d": fd,
                 "cm": cm,
                 "cm_numerical": cm_num,
-                "cm_leading": naive,
+                "cm_leading": cm_lead,
                 "cd": cd,
                 "cd_numerical": cd_num,
+                "cd_from_printed_cm": cd_book,
                 "ks": ks,
                 "ks_cap": ks_cap,
-                "cm_printed": pub(f"appB_cm_{tag}"),
+                "cm_printed": cm_book[fd],
                 "cd_printed": pub(f"appB_cd_{tag}"),
                 "ks_printed": pub(f"s33_ks_{tag}"),
             }
         )
-        led = "" if tag == "05" else "pointing-cm"
-        put(f"appB_cm_{tag}", cm, led, "Eq B-8 (series near theta_D = 0)")
-        put(f"s32_cm_{tag}", cm, led, "Eq B-8")
-        put(f"appB_cd_{tag}", cd, led, "Eq B-10")
+        if fd in series_fds:
+            cm_source, how = cm_lead, f"Eq B-8, series cut after {series_terms} term(s)"
+        else:
+            cm_source, how = cm, "Eq B-8"
+        for key in (f"appB_cm_{tag}", f"s32_cm_{tag}"):
+            put(key, cm_source, note=how)
+            # the explanation: a cancellation done with too few digits, between the exact value
+            # and the leading-order one
+            book.explain(key, "pointing-cm", min(cm, cm_lead) <= pub(key) <= max(cm, cm_lead))
+        put(f"appB_cd_{tag}", cd_book, note="Eq B-10 with App. B's printed C_m")
+        book.explain(f"appB_cd_{tag}", "pointing-cm", book.truncates(f"appB_cd_{tag}"))
         put(f"s33_ks_{tag}", ks, note="Eq 7")
     coefficients = pd.DataFrame(coefficient_rows)
     cm_ctrl = pt.drag_moment_coefficient(fd_ctrl)
     c1 = coefficients.set_index("f_over_d")
+    # the closed form of Eq B-8 evaluated with too few digits, and the series cut short: every
+    # way searched for each printed entry, and the nearest it comes
+    cm_search = {}
+    for fd in focal_ratios:
+        variants = {f"series {n}": pt.drag_moment_coefficient_series(fd, n) for n in (1, 2, 3)}
+        for what in ("angle", "sines", "terms"):
+            for digits in cfg["moment_search_digits"]:
+                variants[f"{what} to {digits} digits"] = pt.drag_moment_coefficient_rounded(
+                    fd, digits, what
+                )
+        hits = [k for k, v in variants.items() if book.matches(f"appB_cm_{fd_tag(fd)}", v)]
+        nearest = min(variants, key=lambda k: abs(variants[k] / cm_book[fd] - 1))
+        cm_search[fd] = (len(variants), hits, nearest, variants[nearest])
+    lead_fds = [
+        fd for fd in focal_ratios if book.matches(f"appB_cm_{fd_tag(fd)}", c1.cm_leading[fd])
+    ]
+    exact_fds = [fd for fd in focal_ratios if book.matches(f"appB_cm_{fd_tag(fd)}", c1.cm[fd])]
+    between_fds = [
+        fd
+        for fd in focal_ratios
+        if fd not in lead_fds + exact_fds
+        and min(c1.cm[fd], c1.cm_leading[fd]) <= cm_book[fd] <= max(c1.cm[fd], c1.cm_leading[fd])
+    ]
+    tie_fds = [
+        fd
+        for fd in focal_ratios
+        if book.truncates(f"appB_cd_{fd_tag(fd)}")
+        and not book.matches(f"appB_cd_{fd_tag(fd)}", c1.cd_from_printed_cm[fd])
+    ]
     finding(
         "pointing-cm",
-        "App. B: drag moment coefficient C_m for f/D = 1 and 2",
-        f"C_m = {say('appB_cm_10')} (f/D = 1) and {say('appB_cm_20')} (f/D = 2); C_d = "
-        f"{say('appB_cd_10')} and {say('appB_cd_20')}.",
+        "App. B: drag moment coefficient C_m and drag coefficient C_d",
+        f"C_m = {say('appB_cm_05')}, {say('appB_cm_10')}, {say('appB_cm_20')} (f/D = 0.5, 1, 2); "
+        f"C_d = {say('appB_cd_05')}, {say('appB_cd_10')}, {say('appB_cd_20')}.",
         "Eq B-8 evaluated exactly, and an independent surface integration of the Newtonian "
         "pressure with the moment taken about the vertex, agree to "
-        f"{max(abs(coefficients.cm_numerical / coefficients.cm - 1)):.0e} and give lower values: "
-        "12 theta - 8 sin 2theta + sin 4theta cancels to about 6.4 theta^5, and the printed values "
-        "look like that cancellation done with too few digits. Everything built on C_m (Sec. 3.2 "
-        "moment table, Eqs 15 and 33-36, Eq 53) inherits the difference.",
+        f"{max(abs(coefficients.cm_numerical / coefficients.cm - 1)):.0e}. 12 theta - 8 sin 2theta "
+        "+ sin 4theta cancels to 6.4 theta^5 - 3.05 theta^7 + ...: the printed entries at "
+        f"f/D = {listed(lead_fds)} are that leading term, at f/D = {listed(exact_fds)} the exact "
+        f"value; at f/D = {listed(between_fds)} they lie between the two, reached by none of the "
+        "searched ways of losing digits (evidence). The C_d column is Eq B-10 of the printed "
+        f"C_m; at f/D = {listed(tie_fds)} that is a tie, printed rounded down. The Sec. 3.2 "
+        "moment table is built on the printed C_m; the design analysis keeps the exact one.",
         "; ".join(
-            f"f/D = {fd:g}: C_m = {c1.cm[fd]:.5g} (surface integral {c1.cm_numerical[fd]:.5g}, "
-            f"printed {c1.cm_printed[fd]:g}, {100 * (c1.cm_printed[fd] / c1.cm[fd] - 1):+.1f} %), "
-            f"C_d = {c1.cd[fd]:.4g}"
+            f"f/D = {fd:g}: exact {c1.cm[fd]:.5g} (surface integral {c1.cm_numerical[fd]:.5g}), "
+            f"leading term {c1.cm_leading[fd]:.5g} ({100 * (c1.cm_leading[fd] / c1.cm[fd] - 1):+.2f} "
+            f"% from exact), printed {c1.cm_printed[fd]:g} "
+            f"({100 * (c1.cm_printed[fd] / c1.cm[fd] - 1):+.2f} %); {cm_search[fd][0]} ways "
+            f"searched, {len(cm_search[fd][1])} give the printed digits, nearest "
+            f"{cm_search[fd][2]} {cm_search[fd][3]:.5g}; C_d of the printed C_m "
+            f"{c1.cd_from_printed_cm[fd]:.6g} (printed {c1.cd_printed[fd]:g}), exact {c1.cd[fd]:.4g}"
             for fd in focal_ratios
         )
         + ".",
@@ -206,18 +297,36 @@ def main(snakemake):
         + f"; ratio to Eq 7 = {ks_ratio:.4f}.",
     )
 
-    # Sec. 3.2 moment table at 500 km with the exact C_m
+    # Sec. 3.2 moment table at 500 km: Eq 2 with App. B's printed C_m where the table used it,
+    # the exact C_m in the design table
     p500 = env.pd(cfg["moment_table_altitude_km"])
-    moment_rows = []
+    printed_cm_fds = cfg["moment_table_printed_cm_focal_ratios_1"]
+    slip = cfg["moment_table_relative_slip_1"]
+    moment_rows, moment_search = [], []
     for fd in focal_ratios:
         row = {"f_over_d": fd}
+        source_cm = cm_book[fd] if fd in printed_cm_fds else cm_of[fd]
+        how = "Eq 2, App. B's printed C_m" if fd in printed_cm_fds else "Eq 2, Eq B-8's C_m"
         for d in cfg["diameters_m"]:
             key = f"s32_md_{fd_tag(fd)}_{d:g}"
-            value = pt.drag_moment(cm_of[fd], p500, d)
-            row[f"m{d:g}"] = value
+            row[f"m{d:g}"] = pt.drag_moment(cm_of[fd], p500, d)
             row[f"p{d:g}"] = pub(key) if key in printed else math.nan
-            if key in printed:
-                put(key, value, "pointing-moment-table")
+            if key not in printed:
+                continue
+            put(key, pt.drag_moment(source_cm, p500, d), note=how)
+            variants = {
+                "exact C_m": pt.drag_moment(cm_of[fd], p500, d),
+                "printed C_m": pt.drag_moment(cm_book[fd], p500, d),
+                "leading-term C_m": pt.drag_moment(c1.cm_leading[fd], p500, d),
+            }
+            nearest = min(variants, key=lambda k: abs(variants[k] - pub(key)))
+            gap = variants[nearest] / pub(key) - 1
+            moment_search.append((key, fd, d, nearest, variants[nearest], gap))
+            # the explanation: a last-digit slip of the hand table, or the arithmetic of a C_m
+            # close to the printed one
+            book.explain(
+                key, "pointing-moment-table", book.slip_units(key) <= 1.0 or abs(gap) <= slip
+            )
         moment_rows.append(row)
     moments = pd.DataFrame(moment_rows)
     back = {
@@ -227,17 +336,30 @@ def main(snakemake):
         ]
         for fd in focal_ratios
     }
+    unexplained = [
+        m for m in moment_search if not book.matches(m[0], book.rows[m[0]]["reproduced"])
+    ]
     finding(
         "pointing-moment-table",
         "Sec. 3.2 table of M_d against D and f/D at 500 km",
         f"M_d = C_m (pi/4) P_d D^3 with P_d = {say('s32_pd_500')} N/m2: "
         f"{say('s32_md_05_100')}, {say('s32_md_05_300')}, {say('s32_md_05_1000')} N m "
         "(f/D = 0.5) ...",
-        "The 300 m and 1000 m columns follow Eq 2 with C_m close to, but not equal to, the "
-        f"tabulated values; the 100 m entries for f/D = 0.5 and 1 ({say('s32_md_05_100')} and "
-        f"{say('s32_md_10_100')}) are too large for any of them. With the exact C_m the table "
-        "is the one printed in this report.",
-        "C_m implied by each printed moment: "
+        "Eq 2 with App. B's printed C_m gives the f/D = "
+        + ", ".join(f"{fd:g}" for fd in printed_cm_fds)
+        + " rows, with Eq B-8's unrounded C_m the others; the entries listed in the evidence "
+        "miss by a unit of their last digit (the 100 m column, rounded up) or by less than "
+        f"{100 * slip:g} % (C_m close to, but not equal to, the printed one), whichever C_m "
+        "is used. The design table uses the exact C_m: the printed one is "
+        + ", ".join(f"{100 * (cm_book[fd] / cm_of[fd] - 1):+.1f} %" for fd in focal_ratios)
+        + f" (f/D = {listed(focal_ratios)}) from it.",
+        "Nearest of the exact, printed and leading-term C_m: "
+        + "; ".join(
+            f"f/D = {fd:g}, D = {d:g} m: {nearest} {value:.4g} (printed {say(key)}, "
+            f"{100 * gap:+.2f} %)"
+            for key, fd, d, nearest, value, gap in unexplained
+        )
+        + "; C_m implied by each printed moment: "
         + "; ".join(
             f"f/D = {fd:g}: " + ", ".join(f"{v:.4g}" for v in back[fd]) for fd in focal_ratios
         )
@@ -250,10 +372,24 @@ def main(snakemake):
     cm_stated = cfg["example_moment_coefficient_1"]
     crossover = env.altitude_km(ks_ctrl * ps_design / cm_stated)
     crossover_exact = env.altitude_km(ks_ctrl * ps_design / cm_ctrl)
-    put("s45_solar_over_drag_km", crossover, "pointing-crossover", "k_s p_s = C_m P_d")
+    put("s45_solar_over_drag_km", crossover, note="k_s p_s = C_m P_d")
     amp2 = cfg["second_harmonic_amplification_1"]
     harmonic_cross = env.altitude_km(ks_ctrl * ps_design * amp2 / cm_stated)
-    put("s54_harmonic_over_steady_km", harmonic_cross, "pointing-crossover", "Eq 59 = Eq 52")
+    put("s54_harmonic_over_steady_km", harmonic_cross, note="Eq 59 = Eq 52")
+    # every reading of the comparison of the maximum (Sec. 4.5) or second-harmonic (Eq 59,
+    # K_p = k_s) solar moment with the drag moment: either solar pressure, either C_m, the table
+    # read log-linearly or linearly
+    crossings = {}
+    for p_name, p_value in (("Eq 3 p_s", ps), ("design p_s", ps_design)):
+        for c_name, c_value in (("printed C_m", cm_stated), ("exact C_m", cm_ctrl)):
+            for law in ("log", "linear"):
+                crossings[(p_name, c_name, law)] = env.altitude_km(
+                    ks_ctrl * p_value * amp2 / c_value, law
+                )
+    highest = max(crossings.values())
+    for key in ("s45_solar_over_drag_km", "s54_harmonic_over_steady_km"):
+        # the explanation: the threshold lies above every reading of the comparison
+        book.explain(key, "pointing-crossover", pub(key) > highest)
     finding(
         "pointing-crossover",
         "Secs. 4.5 and 5.4: where solar pressure overtakes drag",
@@ -262,14 +398,19 @@ def main(snakemake):
         f"response above {say('s54_harmonic_over_steady_km')} km (Sec. 5.4).",
         "Both statements compare k_s p_s with C_m P_d (Eq 59 with amplification 1 against Eq 52), "
         "so they share one crossover, and it is lower than either: both statements hold, but "
-        "the thresholds are not where the text puts them.",
+        "the thresholds are not where the text puts them. No reading of the comparison reaches "
+        "them (evidence: p_s of Eq 3 or the design value, printed or exact C_m, the table read "
+        "log-linearly or linearly).",
         f"k_s p_s = {ks_ctrl * ps_design:.3e} N/m2 equals C_m P_d at {crossover:.0f} km "
         f"(C_m = {cm_stated:g}) or {crossover_exact:.0f} km (exact C_m), log-linear in the "
-        "Sec. 3.2 table.",
+        f"Sec. 3.2 table; the {len(crossings)} readings give {min(crossings.values()):.0f} to "
+        f"{highest:.0f} km (highest: {', '.join(max(crossings, key=crossings.get))}).",
     )
 
     # ------------------------------------------------------ gravity gradient, rigid
     shape, dist = cfg["reflector_shape"], cfg["reflector_mass_distribution"]
+    # the feed table follows App. B's reflector (a sphere of radius 2f), Eq 53 the paraboloid
+    feed_shape, feed_dist = cfg["feed_table_reflector_shape"], cfg["feed_table_mass_distribution"]
     feed_rows = []
     for fd in focal_ratios:
         tag = fd_tag(fd)
@@ -277,12 +418,14 @@ def main(snakemake):
         for s in pt.SHAPES:
             for m in pt.MASS_DISTRIBUTIONS:
                 row[f"{s}_{m}"] = pt.minimum_feed_ratio(fd, s, m)
-        chosen = row[f"{shape}_{dist}"]
+        chosen = row[f"{feed_shape}_{feed_dist}"]
+        models = [row[f"{s}_{m}"] for s in pt.SHAPES for m in pt.MASS_DISTRIBUTIONS]
         feed_rows.append(row)
         for sec in ("s35", "s51"):
             key = f"{sec}_feed_{tag}"
-            led = "" if matches(key, chosen) else "pointing-feed-mass"
-            put(key, chosen, led, f"{shape}, mass per unit {dist} area")
+            put(key, chosen, note=f"{feed_shape}, mass per unit {feed_dist} area")
+            # the explanation: a loose rounding below every reflector model
+            book.explain(key, "pointing-feed-mass", pub(key) < min(models))
     feeds = pd.DataFrame(feed_rows)
     example = pt.reflector_feed_inertia(fd_ctrl, cfg["example_feed_ratio_1"], shape, dist)
     variants = {
@@ -299,10 +442,11 @@ def main(snakemake):
         f"m_feed/m_refl of about {say('s51_feed_05')}, {say('s51_feed_10')} and "
         f"{say('s51_feed_20')} for f/D = 0.5, 1 and 2 (reflector mass uniform, supports "
         "massless).",
-        f"The reflector model that reproduces Eq 53 to four digits ({shape}, mass uniform per "
-        f"unit {dist} area, point feed at the focus) gives the f/D = 1 entry; the table's "
-        f"{say('s51_feed_05')} and {say('s51_feed_20')} are rounded loosely ('approximate'), "
-        f"{say('s51_feed_20')} on the unsafe side.",
+        f"The table follows App. B's reflector: a {feed_shape} of radius 2f, mass uniform per "
+        f"unit {feed_dist} area, point feed at the focus, gives its f/D = 0.5 and 1 entries; Eq "
+        f"53's C_i follows the {shape} (mass per unit {dist} area). No reflector model gives "
+        f"{say('s51_feed_20')} at f/D = 2: every one needs more feed (evidence), so the entry is "
+        "rounded loosely ('approximate'), on the unsafe side.",
         "Minimum feed ratio by model (f/D = 0.5, 1, 2): "
         + "; ".join(
             f"{s}/{m}: " + ", ".join(f"{v:.4f}" for v in feeds[f"{s}_{m}"])
@@ -316,7 +460,12 @@ def main(snakemake):
 
     omega2_stated = cfg["example_omega_squared_rad2_per_s2"]
     rate_ex = env.rate2(cfg["example_altitude_km"])
-    put("eq53_omega2", rate_ex, "pointing-eq53-omega")
+    rate_table_ex = pt.orbital_rate_squared_from_gravity(
+        g_table, r_table, cfg["example_altitude_km"] * KM
+    )
+    put("eq53_omega2", rate_table_ex, note="the Sec. 5.1 table's formula at 500 km")
+    # the explanation: one misprinted digit of the table's value
+    book.explain("eq53_omega2", "pointing-eq53-omega", book.one_digit_apart("eq53_omega2"))
     p_ex = env.pd(cfg["example_altitude_km"])
     theta0 = pt.steady_pitch_error(cm_stated, p_ex, example.coefficient, omega2_stated, 1.0)
     theta0_consistent = pt.steady_pitch_error(cm_ctrl, p_ex, example.coefficient, rate_ex, 1.0)
@@ -327,7 +476,7 @@ def main(snakemake):
     amp = pt.amplification(cfg["harmonic_order_1"] / wy)
     put("eq57_amplification", amp)
     put("eq59_kp", ks_ctrl, note="k_s(45 deg): sin 2gamma turns at 2 Omega")
-    put("eq59_ps", ps_design, "pointing-eq59-ps")
+    put("eq59_ps", ps_design, note="Sec. 3.3's design p_s")
     theta2 = (
         pt.steady_pitch_error(ks_ctrl, ps_design, example.coefficient, omega2_stated, 1.0) * amp
     )
@@ -335,15 +484,23 @@ def main(snakemake):
         pt.steady_pitch_error(ks_ctrl, ps_design, example.coefficient, rate_ex, 1.0) * amp
     )
     put("eq60_pitch", theta2, note="stated Omega^2")
+    theta2_printed_ps = theta2 * pub("eq59_ps") / ps_design
+    # the explanation: Eq 60 follows from the design p_s and not from the printed one
+    book.explain(
+        "eq59_ps",
+        "pointing-eq59-ps",
+        book.matches("eq60_pitch", theta2) and not book.matches("eq60_pitch", theta2_printed_ps),
+    )
     finding(
         "pointing-eq53-omega",
         "Sec. 5.1, Eqs 53 and 60: Omega^2 at 500 km",
         f"Omega^2 = {say('eq53_omega2')} (rad/s)^2; theta_0 = {say('eq53_pitch')}/(m'D), "
         f"theta_2 = {say('eq60_pitch')}/(m'D).",
         f"The chapter's own table ({say('s51_omega2_500')}e-6) and mu/R^3 disagree with the "
-        f"example's {say('eq53_omega2')}: a transposed digit, carried into Eqs 53 and 60. With "
+        f"example's {say('eq53_omega2')}: one misprinted digit, carried into Eqs 53 and 60. With "
         "the consistent inputs both errors are larger.",
-        f"Omega^2(500 km) = {rate_ex:.4e}; theta_0 m'D = {theta0:.4f} (stated inputs) and "
+        f"Omega^2(500 km) = {rate_ex:.4e} exact, {rate_table_ex:.4e} by the Sec. 5.1 table's "
+        f"formula; theta_0 m'D = {theta0:.4f} (stated inputs) and "
         f"{theta0_consistent:.4f} (exact C_m, table Omega^2); theta_2 m'D = {theta2:.4f} and "
         f"{theta2_consistent:.4f}.",
     )
@@ -353,7 +510,7 @@ def main(snakemake):
         f"The assumed value of p_s is {say('eq59_ps')} N/m2.",
         f"A misprint for {ps_design:g} N/m2 (Sec. 3.3): only that value gives Eq 60.",
         f"theta_2 m'D = {theta2:.4f} with {ps_design:g} N/m2, "
-        f"{theta2 * pub('eq59_ps') / ps_design:.2f} with {say('eq59_ps')}.",
+        f"{theta2_printed_ps:.2f} with {say('eq59_ps')}.",
     )
 
     # ---------------------------------------------------------- anchor and cable
@@ -361,30 +518,60 @@ def main(snakemake):
     p_anchor = env.pd(cfg["anchor_altitude_km"])
     anchor_min = pt.minimum_anchor_parameter(cm_stated, p_anchor, rate_anchor)
     anchor_min_exact = pt.minimum_anchor_parameter(cm_ctrl, p_anchor, rate_anchor)
-    put("eq68_example", anchor_min, "pointing-anchor", "stated C_m, table P_d and Omega^2")
+    put("eq68_example", anchor_min, note="stated C_m, table P_d and Omega^2")
     length = pt.anchor_cable_length(
         anchor_min,
         cfg["anchor_margin_1"],
         cfg["anchor_mass_per_area_kg_per_m2"],
         cfg["anchor_mass_ratio_1"],
     )
-    put("eq69_length", length, "pointing-anchor")
+    # Eq 69 as the source evaluates it: with the minimum read from Figure 4, as printed
+    length_printed = pt.anchor_cable_length(
+        pub("eq68_example"),
+        cfg["anchor_margin_1"],
+        cfg["anchor_mass_per_area_kg_per_m2"],
+        cfg["anchor_mass_ratio_1"],
+    )
+    put("eq69_length", length_printed, note="Eq 69 with the printed (m' z_a m_a/m_r)_min")
     needed_pd = pub("eq68_example") * 3 * rate_anchor / (2 * cm_stated)
+    # Eq 68 at 400 km by every reading: either C_m, the table read log-linearly or linearly,
+    # Omega^2 exact or by the Sec. 5.1 table's formula
+    anchor_readings = {}
+    for c_name, c_value in (("printed C_m", cm_stated), ("exact C_m", cm_ctrl)):
+        for law in ("log", "linear"):
+            for o_name, o_value in (
+                ("exact Omega^2", rate_anchor),
+                (
+                    "table Omega^2",
+                    pt.orbital_rate_squared_from_gravity(
+                        g_table, r_table, cfg["anchor_altitude_km"] * KM
+                    ),
+                ),
+            ):
+                anchor_readings[(c_name, law, o_name)] = pt.minimum_anchor_parameter(
+                    c_value, env.pd(cfg["anchor_altitude_km"], law), o_value
+                )
+    anchor_best = max(anchor_readings.values())
+    # the explanation: Figure 4 lies above every reading of Eq 68 with the chapter's atmosphere
+    book.explain("eq68_example", "pointing-anchor", pub("eq68_example") > anchor_best)
     finding(
         "pointing-anchor",
         "Sec. 5.3, Eqs 68-69: the anchor example at 400 km",
         f"(m' z_a m_a/m_r)_min = {say('eq68_example')} (from Figure 4), so z_a = "
         f"{say('eq69_length')} m.",
-        f"Eq 68 with the chapter's own P_d and Omega^2 at 400 km gives {anchor_min:.2f}, so the "
-        f"cable is {length / KM:.1f} km; {say('eq68_example')} would need P_d "
-        f"{100 * (needed_pd / p_anchor - 1):.0f} % above the Sec. 3.2 table (Figure 4 was "
-        "apparently drawn from a denser atmosphere). The arithmetic of Eq 69 is right: "
-        f"{cfg['anchor_margin_1']:g} x {say('eq68_example')} / ({cfg['anchor_mass_per_area_kg_per_m2']:g}"
-        f" x {cfg['anchor_mass_ratio_1']:g}) = "
-        f"{pt.anchor_cable_length(pub('eq68_example'), cfg['anchor_margin_1'], cfg['anchor_mass_per_area_kg_per_m2'], cfg['anchor_mass_ratio_1']):.0f} m.",
+        f"Eq 68 with the chapter's own P_d and Omega^2 at 400 km gives {anchor_min:.2f}, and no "
+        f"reading of it more than {anchor_best:.2f} (evidence); {say('eq68_example')} would need "
+        f"P_d {100 * (needed_pd / p_anchor - 1):.0f} % above the Sec. 3.2 table (Figure 4 was "
+        "apparently drawn from a denser atmosphere). Eq 69 is the source's arithmetic on that "
+        f"reading, {cfg['anchor_margin_1']:g} x {say('eq68_example')} / "
+        f"({cfg['anchor_mass_per_area_kg_per_m2']:g} x {cfg['anchor_mass_ratio_1']:g}) = "
+        f"{length_printed:.0f} m; with Eq 68 evaluated the cable is {length / KM:.1f} km "
+        f"({100 * (length / length_printed - 1):+.0f} %).",
         f"P_d(400 km) = {p_anchor:.3g} N/m2, Omega^2 = {rate_anchor:.4e}: minimum "
         f"{anchor_min:.4f} (stated C_m), {anchor_min_exact:.4f} (exact C_m); z_a = {length:.0f} m; "
-        f"1.1 needs P_d = {needed_pd:.3g} N/m2.",
+        f"{say('eq68_example')} needs P_d = {needed_pd:.3g} N/m2; the {len(anchor_readings)} "
+        f"readings give {min(anchor_readings.values()):.4f} to {anchor_best:.4f} (highest: "
+        f"{', '.join(max(anchor_readings, key=anchor_readings.get))}).",
     )
     anchor_over_system = cfg["anchor_mass_ratio_1"] / (1 + cfg["example_feed_ratio_1"])
     roll_rows = []
@@ -600,6 +787,10 @@ def main(snakemake):
     write_json(headline, out.headline)
     macros = {
         "CmOne": f"{cm_ctrl:.5f}",
+        "OmegaTableRadius": f"{r_table / KM:.1f}",
+        "OmegaTableGravity": f"{g_table:g}",
+        "OmegaTableOff": f"{abs(omega_off).max():.1f}",
+        "CmLeadTwo": f"{pt.drag_moment_coefficient_series(2.0, series_terms):.6f}",
         "CmTwo": f"{pt.drag_moment_coefficient(2.0):.6f}",
         "KsRatio": f"{ks_ratio:.3f}",
         "PenumbraTime": f"{pen_time:.1f}",

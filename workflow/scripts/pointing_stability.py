@@ -32,8 +32,12 @@ def main(snakemake):
     pert2 = pt.mathieu_band_perturbation(eps, 2)
     put("s51_mathieu_band1_low", band1[0], note="Floquet multipliers")
     put("s51_mathieu_band1_high", band1[1], note="Floquet multipliers")
-    put("s51_mathieu_band2_low", band2[0], "pointing-mathieu")
-    put("s51_mathieu_band2_high", band2[1], "pointing-mathieu")
+    put("s51_mathieu_band2_low", band2[0], note="Floquet multipliers")
+    put("s51_mathieu_band2_high", band2[1], note="Floquet multipliers")
+    # the explanation: the printed second range is wider than the true one, and contains it
+    wider = pub("s51_mathieu_band2_low") < band2[0] and pub("s51_mathieu_band2_high") > band2[1]
+    for key in ("s51_mathieu_band2_low", "s51_mathieu_band2_high"):
+        book.explain(key, "pointing-mathieu", wider)
     finding(
         "pointing-mathieu",
         "Sec. 5.1, after Eq 61: Mathieu instability near omega_y = Omega",
@@ -80,30 +84,53 @@ def main(snakemake):
 
     # ---------------------------------------------------------------- Appendix E
     alpha = cfg["participation_alpha_1"]
+    first_mode_ratios = cfg["participation_first_mode_ratios_1"]
+    if len(first_mode_ratios) != len(cfg["participation_harness_ratios_1"]):
+        raise ValueError("participation_first_mode_ratios_1 needs one l/l_a per table column")
     part_rows = []
-    for ratio in cfg["participation_harness_ratios_1"]:
+    for ratio, first_ratio in zip(
+        cfg["participation_harness_ratios_1"], first_mode_ratios, strict=True
+    ):
         system = dyn.CableSystem(alpha, 1 + ratio)
         direct = dyn.participation_factors(system)
         printed_formula = dyn.participation_factors_as_printed(alpha, 1 + ratio)
+        first_formula = dyn.participation_factors_as_printed(alpha, 1 + first_ratio)
         tag = f"{ratio:g}".replace("0.", "0")
         values, _ = dyn.modes_direct(system)
         static = float(np.sum(direct / values))
+        # the mode ratio theta_a/theta that Eq E-11 needs for the printed 2nd-mode factor
+        ratio2 = dyn.mode_ratio(dyn.pitch_mode_frequencies(alpha, 1 + ratio)[1], 1 + ratio)
+        # (NaN where the table has no column at this l/l_a)
+        try:
+            implied = dyn.mode_ratio_for_participation(alpha, 1 + ratio, pub(f"appE_p2_{tag}"))
+        except ValueError:
+            implied = math.nan
         part_rows.append(
             {
                 "harness_ratio": ratio,
                 "p1_printed_formula": printed_formula[0],
                 "p2_printed_formula": printed_formula[1],
+                "p1_first_ratio": first_formula[0],
+                "p2_first_ratio": first_formula[1],
                 "p1_direct": direct[0],
                 "p2_direct": direct[1],
                 "static_sum": static,
                 "static_exact": 1 / (3 * alpha * (1 + ratio)),
+                "mode_ratio_2": abs(ratio2),
+                "mode_ratio_2_implied": implied,
             }
         )
-        for i in (1, 2):
-            key = f"appE_p{i}_{tag}"
-            value = printed_formula[i - 1]
-            led = "" if matches(key, value) else "pointing-participation"
-            put(key, value, led, "Eq E-11 as printed")
+        put(
+            f"appE_p1_{tag}",
+            first_formula[0],
+            note=f"Eq E-11 as printed, l/l_a = {first_ratio:g}",
+        )
+        key = f"appE_p2_{tag}"
+        put(key, printed_formula[1], note="Eq E-11 as printed")
+        # the explanation: the printed P_2 is Eq E-11 with theta_a/theta cut to two digits
+        if math.isfinite(implied):
+            two_digit = dyn.participation_factor_as_printed(alpha, 1 + ratio, round(implied, 2))
+            book.explain(key, "pointing-participation", matches(key, two_digit))
     participation = pd.DataFrame(part_rows)
     pr = participation.set_index("harness_ratio")
     finding(
@@ -116,13 +143,19 @@ def main(snakemake):
         "I + m_bar (l theta + l_a theta_a)^2. The correct factors, from the modes of Eq E-5 "
         "solved directly, sum to the static response exactly; with them the 2nd mode carries "
         "nearly all of the reflector's response. The printed l/l_a = 0.5 values follow the "
-        "printed formula; the 0.1 values follow neither.",
+        "printed formula. Of the column headed 0.1, P_1 is the printed formula at l/l_a = "
+        f"{first_mode_ratios[0]:g} (that reading holds, the heading's does not), and P_2 the "
+        "printed formula at l/l_a = 0.1 with a two-digit mode ratio theta_a/theta (perhaps read "
+        "from Figure E-3) instead of the root of Eq E-7; at l/l_a = "
+        f"{first_mode_ratios[0]:g} P_2 would be far larger.",
         "; ".join(
             f"l/l_a = {r:g}: printed formula {pr.p1_printed_formula[r]:.4f}, "
-            f"{pr.p2_printed_formula[r]:.4f}; direct {pr.p1_direct[r]:.4f}, {pr.p2_direct[r]:.4f}"
+            f"{pr.p2_printed_formula[r]:.4f}; at l/l_a = {f:g} {pr.p1_first_ratio[r]:.5f}, "
+            f"{pr.p2_first_ratio[r]:.4f}; direct {pr.p1_direct[r]:.4f}, {pr.p2_direct[r]:.4f}"
             f" (sum P_i/x_i = {pr.static_sum[r]:.5f}, static 1/(3 alpha beta) = "
-            f"{pr.static_exact[r]:.5f})"
-            for r in cfg["participation_harness_ratios_1"]
+            f"{pr.static_exact[r]:.5f}); 2nd-mode theta_a/theta {pr.mode_ratio_2[r]:.4f} by Eq E-7, "
+            f"{pr.mode_ratio_2_implied[r]:.4f} implied by the printed P_2"
+            for r, f in zip(cfg["participation_harness_ratios_1"], first_mode_ratios, strict=True)
         )
         + ".",
     )
@@ -142,8 +175,20 @@ def main(snakemake):
             row[f"ad{i}_printed"] = pub(key)
             row[f"score{i}"] = direct[i - 1] / math.sqrt(ad[i - 1])
             row[f"score{i}_printed_formula"] = as_printed[i - 1] / math.sqrt(ad[i - 1])
-            led = "" if matches(key, ad[i - 1]) else "pointing-damping"
-            put(key, ad[i - 1], led, "Eq E-18, exact Eq E-6 roots")
+            put(key, ad[i - 1], note="Eq E-18, exact Eq E-6 roots")
+            readings = [ad[i - 1]] + [
+                dyn.damping_amplification(a, 1 + ratio, n)[i - 1]
+                for n in cfg["damping_search_digits"]
+            ]
+            nearest = min(readings, key=lambda v: abs(v - pub(key)))
+            row[f"ad{i}_nearest"] = nearest
+            row[f"ad{i}_hits"] = sum(matches(key, v) for v in readings)
+            # the explanation: rounded roots of Eq E-6, or a hand slip of the size stated
+            book.explain(
+                key,
+                "pointing-damping",
+                abs(pub(key) / nearest - 1) <= cfg["damping_table_slip_1"],
+            )
         damping_rows.append(row)
     damping = pd.DataFrame(damping_rows)
     damping["rss"] = np.hypot(damping.score1, damping.score2)
@@ -170,19 +215,26 @@ def main(snakemake):
     off = damping.assign(
         e1=100 * (damping.ad1_printed / damping.ad1 - 1),
         e2=100 * (damping.ad2_printed / damping.ad2 - 1),
+        n1=100 * (damping.ad1_printed / damping.ad1_nearest - 1),
+        n2=100 * (damping.ad2_printed / damping.ad2_nearest - 1),
     )
+    digits = ", ".join(f"{n}" for n in cfg["damping_search_digits"])
     finding(
         "pointing-damping",
         "App. E.4 table of the damping amplification factor A_d",
         "A_d from Eq E-18 for alpha = 3, 10 and l/l_a = .01 to .5.",
         "Eq E-18 (with I^2 in Eq E-17, which the print shows as I) evaluated with the exact "
         f"roots of Eq E-6 agrees with the table to within "
-        f"{max(abs(off.e1).max(), abs(off.e2).max()):.1f} %: the table was apparently "
-        "computed with rounded frequencies. The energy form, evaluated on the directly solved "
-        "modes, gives the same A_d.",
-        "Printed / computed - 1 (%), 1st and 2nd mode: "
+        f"{max(abs(off.e1).max(), abs(off.e2).max()):.1f} %. Roots of Eq E-6 cut to "
+        f"{digits} significant digits give some entries' printed digits but not all, and no "
+        "one cut gives them all: the rest are slips of the hand table (up to "
+        f"{max(abs(off.n1).max(), abs(off.n2).max()):.1f} % from the nearest reading). The "
+        "energy form, evaluated on the directly solved modes, gives the same A_d.",
+        "Printed / computed - 1 (%), 1st and 2nd mode, exact roots, then nearest reading "
+        f"(exact or cut to {digits} digits) and how many readings give the printed digits: "
         + "; ".join(
-            f"alpha {r.alpha:g}, l/l_a {r.harness_ratio:g}: {r.e1:+.2f}, {r.e2:+.2f}"
+            f"alpha {r.alpha:g}, l/l_a {r.harness_ratio:g}: {r.e1:+.2f}, {r.e2:+.2f}; "
+            f"{r.n1:+.2f} ({r.ad1_hits}), {r.n2:+.2f} ({r.ad2_hits})"
             for r in off.itertuples()
         )
         + ".",
@@ -205,8 +257,13 @@ def main(snakemake):
     put(
         "s54_amp_2omega",
         smallest.amp_2omega,
+        note=f"alpha {cfg['figure_e4_alpha_1']:g}, l/l_a {smallest.harness_ratio:g}",
+    )
+    # the explanation: a 'typical' value read between the curves of Figure E-4 at 2 Omega
+    book.explain(
+        "s54_amp_2omega",
         "pointing-amp2",
-        f"alpha {cfg['figure_e4_alpha_1']:g}, l/l_a {smallest.harness_ratio:g}",
+        amps.amp_2omega.min() <= pub("s54_amp_2omega") <= amps.amp_2omega.max(),
     )
     finding(
         "pointing-amp2",
@@ -312,6 +369,10 @@ def main(snakemake):
         "Epsilon": f"{eps:g}",
         "AlphaFigure": f"{cfg['figure_e4_alpha_1']:g}",
         "DampingAgreement": f"{max(abs(off.e1).max(), abs(off.e2).max()):.1f}",
+        "ParticipationColumn": f"{cfg['participation_harness_ratios_1'][0]:g}",
+        "ParticipationReading": f"{first_mode_ratios[0]:g}",
+        "ParticipationImpliedRatio": f"{participation.mode_ratio_2_implied.iloc[0]:.4f}",
+        "ParticipationModeRatio": f"{participation.mode_ratio_2.iloc[0]:.4f}",
         "BandTwoWidthRatio": f"{(band2[1] - band2[0]) / (pub('s51_mathieu_band2_high') - pub('s51_mathieu_band2_low')):.2f}",
     }
     write_macros(out.macros, "Pointing", macros)
