@@ -172,7 +172,8 @@ def main(snakemake):
         "thermosphere. The chapter's own table is used for every other result.",
         "Printed / 1976 standard: "
         + ", ".join(f"{r.altitude_km:.0f} km {r.ratio:.2f}" for r in pd_table.itertuples())
-        + ".",
+        + f"; a constant factor (C_N, a speed convention, a unit) scales every ratio alike, and "
+        f"the ratios spread by a factor {pd_table.ratio.max() / pd_table.ratio.min():.2f}.",
     )
     put("s32_ps_crossover", env.altitude_km(ps), note="log-linear in the Sec. 3.2 table")
 
@@ -554,6 +555,19 @@ def main(snakemake):
     anchor_best = max(anchor_readings.values())
     # the explanation: Figure 4 lies above every reading of Eq 68 with the chapter's atmosphere
     book.explain("eq68_example", "pointing-anchor", pub("eq68_example") > anchor_best)
+    # a figure drawn through the table's rows on either side of 400 km alone (log-linear, the
+    # 400 km row left out): a reading that the text does not state, reported beside the others
+    h_anchor = cfg["anchor_altitude_km"] * KM
+    lower = max(h for h in env.table_h if h < h_anchor)
+    upper = min(h for h in env.table_h if h > h_anchor)
+    skip = [i for i, h in enumerate(env.table_h) if h in (lower, upper)]
+    anchor_skipping = pt.minimum_anchor_parameter(
+        cm_stated,
+        pt.drag_pressure(
+            h_anchor, [env.table_h[i] for i in skip], [env.table_p[i] for i in skip], "log"
+        ),
+        rate_anchor,
+    )
     finding(
         "pointing-anchor",
         "Sec. 5.3, Eqs 68-69: the anchor example at 400 km",
@@ -561,8 +575,10 @@ def main(snakemake):
         f"{say('eq69_length')} m.",
         f"Eq 68 with the chapter's own P_d and Omega^2 at 400 km gives {anchor_min:.2f}, and no "
         f"reading of it more than {anchor_best:.2f} (evidence); {say('eq68_example')} would need "
-        f"P_d {100 * (needed_pd / p_anchor - 1):.0f} % above the Sec. 3.2 table (Figure 4 was "
-        "apparently drawn from a denser atmosphere). Eq 69 is the source's arithmetic on that "
+        f"P_d {100 * (needed_pd / p_anchor - 1):.0f} % above the Sec. 3.2 table at "
+        f"{h_anchor / KM:.0f} km; a curve through the {lower / KM:.0f} and {upper / KM:.0f} km "
+        f"rows alone gives {anchor_skipping:.2f} there, so Figure 4 was perhaps drawn without "
+        f"the {h_anchor / KM:.0f} km row. Eq 69 is the source's arithmetic on that "
         f"reading, {cfg['anchor_margin_1']:g} x {say('eq68_example')} / "
         f"({cfg['anchor_mass_per_area_kg_per_m2']:g} x {cfg['anchor_mass_ratio_1']:g}) = "
         f"{length_printed:.0f} m; with Eq 68 evaluated the cable is {length / KM:.1f} km "
@@ -571,7 +587,11 @@ def main(snakemake):
         f"{anchor_min:.4f} (stated C_m), {anchor_min_exact:.4f} (exact C_m); z_a = {length:.0f} m; "
         f"{say('eq68_example')} needs P_d = {needed_pd:.3g} N/m2; the {len(anchor_readings)} "
         f"readings give {min(anchor_readings.values()):.4f} to {anchor_best:.4f} (highest: "
-        f"{', '.join(max(anchor_readings, key=anchor_readings.get))}).",
+        f"{', '.join(max(anchor_readings, key=anchor_readings.get))}); a curve through the "
+        f"{lower / KM:.0f} and {upper / KM:.0f} km rows alone (log-linear, printed C_m) gives "
+        f"{anchor_skipping:.4f} at {h_anchor / KM:.0f} km, "
+        + ("the printed digits" if matches("eq68_example", anchor_skipping) else "not the print")
+        + ", but nothing in the text says that Figure 4 was drawn so.",
     )
     anchor_over_system = cfg["anchor_mass_ratio_1"] / (1 + cfg["example_feed_ratio_1"])
     roll_rows = []
