@@ -95,6 +95,7 @@ def main(snakemake):
         direct = dyn.participation_factors(system)
         printed_formula = dyn.participation_factors_as_printed(alpha, 1 + ratio)
         first_formula = dyn.participation_factors_as_printed(alpha, 1 + first_ratio)
+        first_direct = dyn.participation_factors(dyn.CableSystem(alpha, 1 + first_ratio))
         tag = f"{ratio:g}".replace("0.", "0")
         values, _ = dyn.modes_direct(system)
         static = float(np.sum(direct / values))
@@ -112,6 +113,7 @@ def main(snakemake):
                 "p2_printed_formula": printed_formula[1],
                 "p1_first_ratio": first_formula[0],
                 "p2_first_ratio": first_formula[1],
+                "p1_first_direct": first_direct[0],
                 "p1_direct": direct[0],
                 "p2_direct": direct[1],
                 "static_sum": static,
@@ -151,7 +153,7 @@ def main(snakemake):
         "; ".join(
             f"l/l_a = {r:g}: printed formula {pr.p1_printed_formula[r]:.4f}, "
             f"{pr.p2_printed_formula[r]:.4f}; at l/l_a = {f:g} {pr.p1_first_ratio[r]:.5f}, "
-            f"{pr.p2_first_ratio[r]:.4f}; direct {pr.p1_direct[r]:.4f}, {pr.p2_direct[r]:.4f}"
+            f"{pr.p2_first_ratio[r]:.4f} (direct P_1 {pr.p1_first_direct[r]:.5f}); direct {pr.p1_direct[r]:.4f}, {pr.p2_direct[r]:.4f}"
             f" (sum P_i/x_i = {pr.static_sum[r]:.5f}, static 1/(3 alpha beta) = "
             f"{pr.static_exact[r]:.5f}); 2nd-mode theta_a/theta {pr.mode_ratio_2[r]:.4f} by Eq E-7, "
             f"{pr.mode_ratio_2_implied[r]:.4f} implied by the printed P_2"
@@ -286,8 +288,10 @@ def main(snakemake):
     # ------------------------------------------------------------------ outputs
     book.write(out.reproduced, out.ledger)
     write_csv(participation, out.participation)
+    shown = ["harness_ratio", "p1_printed_formula", "p2_printed_formula", "p1_direct"]
+    shown += ["p2_direct", "static_sum", "static_exact"]
     write_table(
-        participation,
+        participation[shown],
         out.participation_tex,
         caption=f"Modal participation factors, $\\alpha$ = {alpha:g}: Eq E-11 as printed and "
         "from the modes of Eq E-5; the last columns check $\\sum P_i/(\\omega_i/\\Omega)^2$ "
@@ -302,7 +306,7 @@ def main(snakemake):
             "static_sum": r"$\sum P_i/x_i$",
             "static_exact": r"$1/(3\alpha\beta)$",
         },
-        formats={c: "{:.4f}" for c in participation.columns} | {"harness_ratio": "{:g}"},
+        formats={c: "{:.4f}" for c in shown} | {"harness_ratio": "{:g}"},
     )
     write_csv(damping, out.damping)
     write_table(
