@@ -583,8 +583,8 @@ pointing:
   example_feed_ratio_1: 0.5  # seed 003 Sec. 5.1 example: feed mass = 1/2 reflector mass
   # the Sec. 5.1 Omega^2 table's formula, G R^2/(R + h)^3 (ledger pointing-omega-table):
   omega_table_gravity_m_per_s2: 9.81  # seed 003 Eqs 12 and 15: G = 9.81 m/s2
-  # assumption: R = 2e7/pi m (the metre's quarter meridian of 1e7 m); the table's h = 0 entry,
-  # G/R = 1.541e-6 1/s2, puts R at 6366 km, and this R reproduces every entry of the table
+  # assumption: R = 2e7/pi m (the metre's quarter meridian of 1e7 m); the table's h = 0 entry
+  # (G/R) puts R at 6366 km, and this R reproduces every entry of the table
   omega_table_earth_radius_m: 6.3662e+6
   example_altitude_km: 500.0  # seed 003 Sec. 5.1 example
   # the example's own stated inputs (seed 003 Eq 53), kept so that its arithmetic is checked;
