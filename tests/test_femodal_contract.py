@@ -82,7 +82,7 @@ def test_shear_parameter_and_unknown_theory():
 
 # ------------------------------------------------------------------ mass
 @pytest.mark.parametrize("theory", fe.THEORIES)
-@pytest.mark.parametrize("mass", fe.MASS_KINDS)
+@pytest.mark.parametrize("mass", [m for m in fe.MASS_KINDS if m != "consistent_rotations_deleted"])
 def test_mass_of_rigid_motions(theory, mass):
     """Rigid translation: m L. Rigid rotation about a transverse axis through the centre:
     m L^3/12 plus the rotary inertia r L (consistent), about the axis: the polar 2 r L."""
@@ -102,6 +102,72 @@ def test_mass_of_rigid_motions(theory, mass):
         assert u @ m @ u == pytest.approx(transverse + rotary, rel=1e-12)
     u = rigid_motion(L, rotation=(1.0, 0.0, 0.0), centre=L / 2)
     assert u @ m @ u == pytest.approx(polar, rel=1e-12, abs=0.0)
+
+
+@pytest.mark.parametrize("theory", fe.THEORIES)
+def test_deleted_rotation_mass_keeps_the_translations_and_the_total_mass(theory):
+    """The consistent matrix with its rotational rows and columns deleted: the translational
+    entries are the consistent ones, every rotation carries nothing, a rigid translation
+    still has the element's whole mass m L."""
+    full = fe.local_mass(SEC, L, "beam", theory, "consistent")
+    m = fe.local_mass(SEC, L, "beam", theory, "consistent_rotations_deleted")
+    t = [0, 1, 2, 6, 7, 8]
+    np.testing.assert_array_equal(m[np.ix_(t, t)], full[np.ix_(t, t)])
+    assert np.all(m[[3, 4, 5, 9, 10, 11]] == 0.0) and np.all(m[:, [3, 4, 5, 9, 10, 11]] == 0.0)
+    for e in np.eye(3):
+        u = rigid_motion(L, translation=e)
+        assert u @ m @ u == pytest.approx(12.0 * L, rel=1e-12)
+
+
+def test_deleted_rotation_mass_of_the_cubic_beam_is_156_54():
+    """Euler-Bernoulli, no rotary inertia: each bending plane's translational block is the
+    Hermite beam's (m L / 420)[156 54; 54 156], the axial one m L / 6 [2 1; 1 2]."""
+    bare = fe.Section(E, G, 3.0e-3, 2.0e-6, 12.0, 0.0)
+    m = fe.local_mass(bare, L, "beam", "euler_bernoulli", "consistent_rotations_deleted")
+    total = 12.0 * L
+    for d in (1, 2):
+        block = m[np.ix_([d, 6 + d], [d, 6 + d])]
+        np.testing.assert_allclose(block, total / 420 * np.array([[156, 54], [54, 156]]), 1e-14)
+    axial = m[np.ix_([0, 6], [0, 6])]
+    np.testing.assert_allclose(axial, total / 6 * np.array([[2.0, 1.0], [1.0, 2.0]]), 1e-14)
+
+
+@pytest.mark.parametrize(
+    ("mass", "rocking_over_ml"),
+    [
+        ("consistent_no_rotary", 1.0 / 3.0),  # the rigid bar: condensing finds the rigid rotation
+        ("consistent_rotations_deleted", 204.0 / 420.0),  # 2 * 156 - 2 * 54 over 420
+        ("lumped", 1.0),  # m/2 at each end
+    ],
+)
+def test_hinged_member_translation_and_rocking_inertias(mass, rocking_over_ml):
+    bare = fe.Section(E, G, 3.0e-3, 2.0e-6, 12.0, 0.0)
+    translation, rocking = fe.hinged_member_inertias(bare, L, "euler_bernoulli", mass)
+    assert translation == pytest.approx(12.0 * L, rel=1e-12)
+    assert rocking == pytest.approx(rocking_over_ml * 12.0 * L, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("mass_b", "end_share"),
+    [("consistent_no_rotary", 140.0), ("consistent_rotations_deleted", 156.0)],
+)
+def test_right_angle_pair_frequency_in_closed_form(mass_b, end_share):
+    """Joint 1 between member A (joints 0-1, along x) and member B (1-2, along y), both hinged,
+    joints 0 and 2 held. Joint 1 moving along x stretches A and turns B about joint 2: omega^2 =
+    (E A_A / L_A) / (m_A L_A / 3 + s m_B L_B / 420), s = 140 for the rigid bar (condensed mass),
+    156 for the deleted rotations. A keeps the model's mass; B takes its own (Member.mass)."""
+    sec_a = fe.Section(E, G, 3.0e-3, 2.0e-6, 12.0, 0.0)
+    sec_b = fe.Section(E, G, 1.0e-3, 5.0e-7, 4.0, 0.0)
+    la, lb = 2.5, 1.5
+    joints = np.array([[0.0, 0.0, 0.0], [la, 0.0, 0.0], [la, lb, 0.0]])
+    members = [fe.Member(0, 1, sec_a), fe.Member(1, 2, sec_b, mass=mass_b)]
+    asm = fe.assemble(joints, members, mass="consistent_no_rotary")
+    held = list(asm.node_dofs[0]) + list(asm.node_dofs[2])
+    f = fe.solve_modes(asm, "right-angle pair", fixed_dofs=held).frequencies_hz
+    x_mode = math.sqrt((E * 3.0e-3 / la) / (12.0 * la / 3 + end_share * 4.0 * lb / 420))
+    assert np.any(np.isclose(2 * np.pi * f, x_mode, rtol=1e-12))
+    with pytest.raises(ValueError, match="unknown mass matrix 'thesis'"):
+        fe.Member(0, 1, sec_b, mass="thesis")
 
 
 def test_lumped_mass_is_diagonal_on_the_translations():

@@ -3,9 +3,14 @@
 Two-node elements in space. A beam carries axial, torsional and two-plane bending stiffness
 (Euler-Bernoulli, or Timoshenko with shear deformation through Phi = 12 EI / (G A_s L^2)); a bar
 carries axial stiffness only. Mass is consistent (Przemieniecki's Timoshenko form, which reduces
-to the Euler-Bernoulli matrix at Phi = 0, with or without rotary inertia) or lumped (half the
-element mass at each node). An axial force N (tension positive) adds the geometric stiffness of
-the element, so a spinning, pre-tensioned structure can be analysed.
+to the Euler-Bernoulli matrix at Phi = 0, with or without rotary inertia), lumped (half the
+element mass at each node), or the consistent matrix with its rotational rows and columns
+deleted (``consistent_rotations_deleted``: the translations keep the cubic beam's entries, the
+156/54 terms of (m/420)[156 22l 54 -13l; ...], and the rotations carry no inertia, so condensing
+them moves no mass; a hinged single element then rocks with 204/420 m a^2 for end displacements
++-a instead of the rigid bar's m a^2/3 that the condensed consistent mass gives). An axial
+force N (tension positive) adds the geometric stiffness of the element, so a spinning,
+pre-tensioned structure can be analysed.
 
 Joints may be rigid (rotations shared) or pinned: a pinned element end has its own rotations,
 which are condensed out statically (Guyan) so that the pin carries no moment. The whole model may
@@ -27,7 +32,10 @@ DOF_PER_NODE = 6
 TRANSLATIONS = (0, 1, 2)
 ROTATIONS = (3, 4, 5)
 ELEMENT_KINDS = ("beam", "bar")
-MASS_KINDS = ("consistent", "consistent_no_rotary", "lumped")
+MASS_KINDS = ("consistent", "consistent_no_rotary", "lumped", "consistent_rotations_deleted")
+# Mass matrices that put no inertia on the rotational DOFs: a model with them must condense its
+# rotations (hinged ends, translations_only) or its mass matrix is singular.
+ROTATIONLESS_MASS_KINDS = ("lumped", "consistent_rotations_deleted")
 THEORIES = ("euler_bernoulli", "timoshenko")
 # Relative size, against the largest eigenvalue magnitude, below which a negative eigenvalue is
 # round-off of a zero (rigid-body) mode rather than an instability.
@@ -120,6 +128,7 @@ class Member:
     A member hinged at both ends has no torsional restraint at all: its twist about its own axis
     is left out (it couples to nothing in linear theory). ``axial_force_n`` is a preload (tension
     positive) that enters through the geometric stiffness. ``group`` labels the member type.
+    ``mass`` names the member's mass matrix (one of MASS_KINDS); empty takes the model's.
     """
 
     i: int
@@ -130,8 +139,11 @@ class Member:
     pinned: tuple[bool, bool] = (True, True)
     axial_force_n: float = 0.0
     group: str = ""
+    mass: str = ""
 
     def __post_init__(self):
+        if self.mass and self.mass not in MASS_KINDS:
+            raise ValueError(f"unknown mass matrix {self.mass!r}; expected one of {MASS_KINDS}")
         if self.kind not in ELEMENT_KINDS:
             raise ValueError(f"unknown element kind {self.kind!r}; expected one of {ELEMENT_KINDS}")
         if self.i == self.j:
@@ -194,6 +206,12 @@ def local_mass(sec: Section, length: float, kind: str, theory: str, mass: str) -
     """12 x 12 mass matrix in local axes."""
     if mass not in MASS_KINDS:
         raise ValueError(f"unknown mass matrix {mass!r}; expected one of {MASS_KINDS}")
+    if mass == "consistent_rotations_deleted":
+        m = local_mass(sec, length, kind, theory, "consistent")
+        rotations = [3, 4, 5, 9, 10, 11]
+        m[rotations, :] = 0.0
+        m[:, rotations] = 0.0
+        return m
     m = np.zeros((12, 12))
     total = sec.mass_per_length_kg_per_m * length
     if mass == "lumped":
@@ -361,6 +379,7 @@ def _member_chain(
     chain (6 DOF per chain node)."""
     parts = int(member.divisions)
     h = length / parts
+    mass = member.mass or mass
     ke = local_stiffness(member.section, h, member.kind, theory)
     if geometric:
         ke = ke + local_geometric_stiffness(member.axial_force_n, h, member.kind)
@@ -570,6 +589,22 @@ def assemble(
         coriolis,
         centrifugal,
     )
+
+
+def hinged_member_inertias(
+    section: Section, length_m: float, theory: str = "euler_bernoulli", mass: str = "consistent"
+) -> tuple[float, float]:
+    """Inertias (kg) of one beam element hinged at both ends, in one bending plane, after its
+    end rotations are condensed: v^T M v for the end displacements v = (1, 1) (translation; m L
+    for every mass kind) and v = (1, -1) (rocking about the centre; the rigid bar's m L / 3 when
+    the condensed shape is the rigid rotation)."""
+    joints = np.array([[0.0, 0.0, 0.0], [length_m, 0.0, 0.0]])
+    asm = assemble(joints, [Member(0, 1, section)], theory=theory, mass=mass, geometric=False)
+    lateral = [int(asm.node_dofs[0][1]), int(asm.node_dofs[1][1])]
+    block = asm.mass[np.ix_(lateral, lateral)]
+    translation = np.array([1.0, 1.0])
+    rocking = np.array([1.0, -1.0])
+    return float(translation @ block @ translation), float(rocking @ block @ rocking)
 
 
 # --------------------------------------------------------------------------- eigenproblem

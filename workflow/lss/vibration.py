@@ -118,8 +118,11 @@ def nine_joint_members(
     pinned: bool = True,
     axial_forces_n: dict[str, float] | None = None,
     kind: str = "beam",
+    single_element_mass: str = "",
 ) -> list[fe.Member]:
-    """The 21 members of the thesis's numbering (lss.loads.MEMBERS), 0-based joints."""
+    """The 21 members of the thesis's numbering (lss.loads.MEMBERS), 0-based joints. Members
+    that are one element take the mass matrix ``single_element_mass`` when it is given (the
+    model's otherwise)."""
     forces = axial_forces_n or {}
     ends = (True, True) if pinned else (False, False)
     return [
@@ -132,6 +135,7 @@ def nine_joint_members(
             pinned=ends,
             axial_force_n=float(forces.get(group, 0.0)),
             group=group,
+            mass=single_element_mass if int(divisions.get(group, 1)) == 1 else "",
         )
         for a, b, group in MEMBERS
     ]
@@ -147,10 +151,15 @@ def nine_joint_model(
     mass: str = "consistent",
     translations_only: bool = True,
     axial_forces_n: dict[str, float] | None = None,
+    single_element_mass: str = "",
 ) -> StructureModel:
-    """The thesis's model: nine joints, 21 members (sticks, cross members, diagonals)."""
+    """The thesis's model: nine joints, 21 members (sticks, cross members, diagonals); the
+    members that are one element may take a mass matrix of their own (``single_element_mass``,
+    see :func:`nine_joint_members`)."""
     joints = node_positions(half_stick_length_m, circumradius_m)
-    members = nine_joint_members(sections, divisions or {}, pinned, axial_forces_n)
+    members = nine_joint_members(
+        sections, divisions or {}, pinned, axial_forces_n, single_element_mass=single_element_mass
+    )
     asm = fe.assemble(
         joints, members, theory=theory, mass=mass, translations_only=translations_only
     )
@@ -348,7 +357,11 @@ def simply_supported_beam_fe(
     joints = np.array([[0.0, 0.0, 0.0], [length_m, 0.0, 0.0]])
     member = fe.Member(0, 1, section, divisions=int(elements), pinned=(True, True))
     asm = fe.assemble(
-        joints, [member], theory=theory, mass=mass, translations_only=mass == "lumped"
+        joints,
+        [member],
+        theory=theory,
+        mass=mass,
+        translations_only=mass in fe.ROTATIONLESS_MASS_KINDS,
     )
     fixed = list(asm.node_dofs[0]) + list(asm.node_dofs[1])
     modes = fe.solve_modes(asm, "simply supported test beam", fixed_dofs=fixed, count=count)
