@@ -395,6 +395,9 @@ vibration:
   tube_test_inertia_m4: 4.019e-2
   tube_test_length_m: 250.0  # seed 000 sec. 5.2: length 250 m
   tube_test_elements_1: 25  # seed 000 sec. 5.2: 25 beam elements
+  # seed 000 sec. 5.2 quotes the conventional fundamental to three decimals; finding (ledger
+  # vibration-tube-conventional): it is Table 5-2's Eq 5.1 value for this tube, cut, not rounded
+  tube_test_quoted_decimals_1: 3
   # --- the thesis's element properties (published inputs of its FE runs) ---
   table_5_2_stick_area_m2: 7.72e-3  # seed 000 Table 5-2
   table_5_2_stick_inertia_m4: 4.019e-2  # seed 000 Table 5-2
@@ -416,9 +419,15 @@ vibration:
   thesis_stick_span_m: 250.0
   # --- the 27-DOF model (sec. 5.2.1): one element per member, 3 DOF per joint ---
   # joints: pinned (hinges: the thesis's hinge points; its member modes show pinned ends) or
-  # rigid (rotations shared, then condensed); mass: consistent, consistent_no_rotary or lumped
+  # rigid (rotations shared, then condensed); mass: consistent, consistent_no_rotary, lumped or
+  # consistent_rotations_deleted; the configured mass is the mechanically consistent model the
+  # design analysis uses
   model_joints: pinned
   model_mass: consistent
+  # the mass of the thesis's single-element members (the 27-DOF model's, the 162-DOF model's
+  # sticks): finding (ledger vibration-structural-modes), seed 000 Tables 5-3 and 5-5 follow
+  # from the cubic beam's consistent mass with the rotations deleted, not condensed
+  thesis_single_element_mass: consistent_rotations_deleted
   model_theory: timoshenko  # seed 000 sec. 5.2: SUPERB's beam includes shear deformation
   # --- the 162-DOF model (sec. 5.2.2) ---
   # finding (ledger vibration-162-dof): 162 DOF and the printed mode numbers need 4 elements per
@@ -430,6 +439,11 @@ vibration:
   table_5_5_modes_1: [7, 19, 39, 49, 67, 97, 98, 99]
   table_5_5_harmonic_factors_1: [1, 1, 4, 4, 9, 16, 25, 25]
   table_5_5_harmonic_members: [diagonal, cross, diagonal, cross, diagonal, cross, diagonal, cross]
+  # how the thesis filled its prediction column (finding, ledger vibration-predicted): the rows
+  # of modes 97, 98, 99 print the 27-DOF modes 7, 8, 9 of Table 5-3 (0: the harmonic rule), and
+  # mode 67's entry has its decimal point one place to the right of the rule's
+  table_5_5_predicted_27dof_mode_1: [0, 0, 0, 0, 0, 7, 8, 9]
+  table_5_5_predicted_decimal_shift_1: [0, 0, 0, 0, 1, 0, 0, 0]
   # convergence study beyond the source: elements per cross/diagonal member (full 6-DOF
   # interior nodes); keep the grid small, each step costs more
   convergence_divisions_1: [1, 2, 4, 8]

@@ -13,6 +13,7 @@ from lss import femodal as fe
 from lss import vibration as vib
 from lss.errors import SolverError
 from lss.loads import CROSS, DIAGONAL, STICK
+from pipeline import scoring
 from tests.published import published, value
 from tests.workflow_util import ROOT
 
@@ -263,6 +264,73 @@ def test_162_dof_model_with_four_elements_per_member():
     ]
     for n in (7, 19, 39, 49, 67):
         assert modes.frequencies_hz[n - 1] == pytest.approx(pub(f"t55_fea_mode{n:02d}"), rel=4e-3)
+
+
+THESIS_MASS = CFG["thesis_single_element_mass"]
+
+
+def printed(key):
+    return published("vibration")[key]["published"]
+
+
+def test_thesis_mass_reproduces_table_5_3_to_the_printed_digits():
+    """Single-element hinged members with the cubic beam's consistent mass, rotations deleted:
+    every elastic mode of Table 5-3 to its five printed digits (half a unit of the last digit
+    is 4e-5 of the smallest); the condensed consistent mass is 3.7 to 16 % higher."""
+    thesis = vib.solve(nine("5_2", theory="timoshenko", single_element_mass=THESIS_MASS), "27")
+    consistent = vib.solve(nine("5_2", theory="timoshenko"), "27-DOF").frequencies_hz
+    f = thesis.frequencies_hz
+    for n in range(7, 28):
+        assert scoring.rounds_to_printed(f[n - 1], printed(f"t53_mode{n:02d}"))
+    raised = consistent[6:21] / f[6:21] - 1
+    assert 0.03 < raised.min() and raised.max() < 0.17  # the gap the old ledger recorded
+
+
+def test_thesis_mass_on_the_sticks_gives_the_structural_modes_of_table_5_5():
+    """The 162-DOF model with its single-element sticks at the thesis's mass: modes 97-99
+    within 0.1 %, the size of the subdivided members' formulation (their own modes differ from
+    the printed ones by up to 0.36 %); the member modes do not depend on the sticks' mass."""
+    div = {CROSS: 4, DIAGONAL: 4}
+    f = vib.solve(nine("5_4", divisions=div, single_element_mass=THESIS_MASS), "162").frequencies_hz
+    g = vib.solve(nine("5_4", divisions=div), "162-DOF").frequencies_hz
+    for n in (97, 98, 99):
+        assert f[n - 1] == pytest.approx(pub(f"t55_fea_mode{n:02d}"), rel=1e-3)
+        assert g[n - 1] / f[n - 1] - 1 > 0.05
+    for n in (7, 19, 39, 49, 67):
+        assert f[n - 1] == pytest.approx(g[n - 1], rel=1e-4)
+
+
+def test_predicted_column_as_the_thesis_filled_it():
+    """Its rows for modes 97-99 are the 27-DOF modes named in the config; mode 67's is the rule
+    with the decimal point shifted as configured."""
+    f = vib.solve(nine("5_2", theory="timoshenko", single_element_mass=THESIS_MASS), "27")
+    for n, m in zip(CFG["table_5_5_modes_1"], CFG["table_5_5_predicted_27dof_mode_1"], strict=True):
+        if m:
+            assert scoring.rounds_to_printed(
+                f.frequencies_hz[m - 1], printed(f"t55_predicted_mode{n:02d}")
+            )
+    lengths = vib.thesis_member_lengths(500.0, CFG["thesis_circumradius_m"])
+    sec = table_sections("5_4")[DIAGONAL]
+    w_d = vib.beam_frequencies_hz(
+        sec.bending_stiffness_n_m2, sec.mass_per_length_kg_per_m, lengths[DIAGONAL], 1
+    )[0]
+    k = CFG["table_5_5_modes_1"].index(67)
+    shifted = vib.harmonic_rule_hz(w_d, 9) * 10.0 ** CFG["table_5_5_predicted_decimal_shift_1"][k]
+    assert scoring.rounds_to_printed(shifted, printed("t55_predicted_mode67"))
+
+
+def test_cut_to_decimals_and_the_tube_test():
+    assert vib.cut_to_decimals(0.48795, 3) == 0.487
+    assert vib.cut_to_decimals(0.4999999, 3) == 0.499
+    assert vib.cut_to_decimals(-1.2349, 2) == -1.23  # towards zero
+    assert vib.cut_to_decimals(0.3, 1) == 0.3  # 0.3 is 0.29999... in binary; repr is cut
+    stick = table_sections("5_2")[STICK]
+    w1 = vib.beam_frequencies_hz(
+        stick.bending_stiffness_n_m2, stick.mass_per_length_kg_per_m, CFG["thesis_stick_span_m"], 1
+    )[0]
+    digits = CFG["tube_test_quoted_decimals_1"]
+    assert vib.cut_to_decimals(w1, digits) == pub("s52_tube_conventional")
+    assert round(w1, digits) != pub("s52_tube_conventional")  # rounding would not give it
 
 
 def test_twelve_elements_cannot_give_162_dof():

@@ -12,6 +12,7 @@ required:
   - tube_test_inertia_m4
   - tube_test_length_m
   - tube_test_elements_1
+  - tube_test_quoted_decimals_1
   - table_5_2_stick_area_m2
   - table_5_2_stick_inertia_m4
   - table_5_2_cross_area_m2
@@ -29,12 +30,15 @@ required:
   - thesis_stick_span_m
   - model_joints
   - model_mass
+  - thesis_single_element_mass
   - model_theory
   - refined_divisions_1
   - stated_divisions_1
   - table_5_5_modes_1
   - table_5_5_harmonic_factors_1
   - table_5_5_harmonic_members
+  - table_5_5_predicted_27dof_mode_1
+  - table_5_5_predicted_decimal_shift_1
   - convergence_divisions_1
   - structural_share_1
   - harmonic_gap_1
@@ -56,6 +60,7 @@ properties:
   tube_test_inertia_m4: {type: number, exclusiveMinimum: 0}
   tube_test_length_m: {type: number, exclusiveMinimum: 0}
   tube_test_elements_1: {type: integer, minimum: 1, maximum: 400}
+  tube_test_quoted_decimals_1: {type: integer, minimum: 0, maximum: 12}
   table_5_2_stick_area_m2: {type: number, exclusiveMinimum: 0}
   table_5_2_stick_inertia_m4: {type: number, exclusiveMinimum: 0}
   table_5_2_cross_area_m2: {type: number, exclusiveMinimum: 0}
@@ -72,7 +77,9 @@ properties:
   thesis_circumradius_m: {type: number, exclusiveMinimum: 0}
   thesis_stick_span_m: {type: number, exclusiveMinimum: 0}
   model_joints: {enum: [pinned, rigid]}
-  model_mass: {enum: [consistent, consistent_no_rotary, lumped]}
+  model_mass: {enum: [consistent, consistent_no_rotary, lumped, consistent_rotations_deleted]}
+  thesis_single_element_mass:
+    enum: [consistent, consistent_no_rotary, lumped, consistent_rotations_deleted]
   model_theory: {enum: [euler_bernoulli, timoshenko]}
   refined_divisions_1: {type: integer, minimum: 2, maximum: 24}
   stated_divisions_1: {type: integer, minimum: 2, maximum: 24}
@@ -103,3 +110,11 @@ properties:
     type: array
     minItems: 1
     items: {enum: [cross, diagonal]}
+  table_5_5_predicted_27dof_mode_1:
+    type: array
+    minItems: 1
+    items: {type: integer, minimum: 0, maximum: 27}
+  table_5_5_predicted_decimal_shift_1:
+    type: array
+    minItems: 1
+    items: {type: integer, minimum: -6, maximum: 6}

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
+from decimal import ROUND_DOWN, Decimal
 
 import numpy as np
 
@@ -88,6 +89,14 @@ def timoshenko_frequencies_hz(section: fe.Section, length_m: float, count: int) 
     # Lower root of a w^4 + b w^2 + c = 0 in the cancellation-free form 2c / (-b + sqrt(D)).
     omega2 = 2 * c / (-b + np.sqrt(b * b - 4 * a * c))
     return np.sqrt(omega2) / (2 * np.pi)
+
+
+def cut_to_decimals(value: float, decimals: int) -> float:
+    """``value`` cut (truncated towards zero, not rounded) to ``decimals`` decimal places, as a
+    figure quoted by dropping digits; the decimal expansion of repr(value) is cut, so that
+    binary round-off cannot move the result by one unit."""
+    quantum = Decimal(1).scaleb(-int(decimals))
+    return float(Decimal(repr(float(value))).quantize(quantum, rounding=ROUND_DOWN))
 
 
 def harmonic_rule_hz(fundamental_hz: float, harmonic_factor: float) -> float:

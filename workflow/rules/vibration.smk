@@ -22,6 +22,7 @@ rule vibration:
         properties_tex="results/vibration/element_properties.tex",
         variants_csv="results/vibration/model27_variants.csv",
         variants_tex="results/vibration/model27_variants.tex",
+        variants162_csv="results/vibration/model162_variants.csv",
         table_5_3_csv="results/vibration/table_5_3.csv",
         table_5_3_tex="results/vibration/table_5_3.tex",
         table_5_5_csv="results/vibration/table_5_5.csv",

@@ -2,6 +2,7 @@
 ch. 5)."""
 
 import math
+from dataclasses import replace
 from functools import partial
 
 import numpy as np
@@ -284,8 +285,7 @@ def main(sm):
         for (t, m), f in tube_fe.items()
     ]
     io.write_csv(pd.DataFrame(tube_rows), out.tube_csv)
-    conv_ok = scoring.rounds_to_printed(tube_eb, printed["s52_tube_conventional"])
-    tube_digits = len(str(printed["s52_tube_conventional"]).split(".")[1])
+    tube_digits = int(cfg["tube_test_quoted_decimals_1"])
     stick52 = sections_of(cfg, "5_2")[STICK]
     stick52_w1 = float(
         vib.beam_frequencies_hz(
@@ -295,12 +295,16 @@ def main(sm):
             1,
         )[0]
     )
+    # The thesis's conventional value of this tube is its Table 5-2 stick by Eq 5.1 (printed
+    # there as the calculated omega_1), quoted in the text with the digits cut.
+    tube_conventional = vib.cut_to_decimals(stick52_w1, tube_digits)
     rep.append(
         {
             "id": "s52_tube_conventional",
-            "reproduced": tube_eb,
-            "ledger": "" if conv_ok else "vibration-tube-conventional",
-            "note": "Eq 5.1",
+            "reproduced": tube_conventional,
+            "ledger": "vibration-tube-conventional",
+            "note": f"Eq 5.1, Table 5-2 stick over {cfg['thesis_stick_span_m']:g} m, cut to "
+            f"{tube_digits} decimals",
         }
     )
     rep.append(
@@ -310,40 +314,35 @@ def main(sm):
             "note": f"{n_el} elements, {cfg['model_theory']}, {cfg['model_mass']} mass",
         }
     )
-    if not conv_ok:
-        ledger.append(
-            {
-                "id": "vibration-tube-conventional",
-                "topic": f"conventional fundamental of the {tl:g} m test tube (sec. 5.2)",
-                "source_says": f"conventional analysis predicts {printed['s52_tube_conventional']}"
-                " Hz and the finite-element model an identical value",
-                "finding": "Eq 5.1 (no shear, no rotary inertia) with the listed properties "
-                f"gives {tube_eb:.4f} Hz, not the printed value. "
-                + (
-                    "The exact Timoshenko beam (the listed shear area ratio and rotary inertia) "
-                    "rounds to it, "
-                    if scoring.rounds_to_printed(tube_tim, printed["s52_tube_conventional"])
-                    else "Neither does the exact Timoshenko beam; "
-                )
-                + (
-                    "and so does the Timoshenko finite-element model. "
-                    if scoring.rounds_to_printed(
-                        tube_fe[("timoshenko", "consistent")], printed["s52_tube_fe"]
-                    )
-                    else "the Timoshenko finite-element model does not. "
-                )
-                + (
-                    "The Euler-Bernoulli value of Table 5-2 (its stick, 250 m) reads as the "
-                    "printed one if truncated instead of rounded."
-                    if math.floor(stick52_w1 * 10**tube_digits) / 10**tube_digits
-                    == pub("s52_tube_conventional")
-                    else ""
-                ),
-                "evidence": f"Eq 5.1: {tube_eb:.5f} Hz; exact Timoshenko: {tube_tim:.5f} Hz; "
-                f"Table 5-2 stick by Eq 5.1: {stick52_w1:.5f} Hz; "
-                + "; ".join(f"FE {t}/{m}: {f:.5f} Hz" for (t, m), f in tube_fe.items()),
-            }
-        )
+    quoted = printed["s52_tube_conventional"]
+    ledger.append(
+        {
+            "id": "vibration-tube-conventional",
+            "topic": f"conventional fundamental of the {tl:g} m test tube (sec. 5.2)",
+            "source_says": f"conventional analysis predicts {quoted} Hz and the finite-element "
+            "model an identical value",
+            "finding": "The quoted figure is the thesis's own conventional value of this tube, "
+            f"Eq 5.1 with its Table 5-2 stick over {cfg['thesis_stick_span_m']:g} m "
+            f"({stick52_w1:.5f} Hz, Table 5-2's calculated omega_1), cut to {tube_digits} "
+            f"decimals ({tube_conventional:.{tube_digits}f} Hz) where rounding gives "
+            f"{round(stick52_w1, tube_digits):.{tube_digits}f} Hz: cutting moves it by "
+            f"{100 * rel(tube_conventional, stick52_w1):+.3f} %. Eq 5.1 with the text's rounded "
+            f"area gives {tube_eb:.5f} Hz ({100 * rel(tube_eb, pub('s52_tube_conventional')):+.3f}"
+            " % from the quoted value). The exact Timoshenko beam "
+            + (
+                "rounds to the quoted value too"
+                if scoring.rounds_to_printed(tube_tim, quoted)
+                else "does not round to the quoted value"
+            )
+            + f" ({tube_tim:.5f} Hz), as the Timoshenko finite-element model does "
+            f"({tube_fe[('timoshenko', 'consistent')]:.5f} Hz): the 'identical value' of the "
+            "finite-element run.",
+            "evidence": f"Eq 5.1 (text's area): {tube_eb:.5f} Hz; exact Timoshenko: "
+            f"{tube_tim:.5f} Hz; Table 5-2 stick by Eq 5.1: {stick52_w1:.5f} Hz, cut "
+            f"{tube_conventional:.{tube_digits}f} Hz; "
+            + "; ".join(f"FE {t}/{m}: {f:.5f} Hz" for (t, m), f in tube_fe.items()),
+        }
+    )
 
     # ------------------------------------------------------------------ Tables 5-2 and 5-4
     s_t = cfg["thesis_half_stick_length_m"]
@@ -462,17 +461,26 @@ def main(sm):
 
     # ------------------------------------------------------------------ the 27-DOF model
     joints_pinned = cfg["model_joints"] == "pinned"
+    thesis_mass = cfg["thesis_single_element_mass"]
     sec52 = sections_of(cfg, "5_2")
-    m27 = vib.nine_joint_model(
-        s_t,
-        r_t,
-        sec52,
-        pinned=joints_pinned,
-        theory=cfg["model_theory"],
-        mass=cfg["model_mass"],
-    )
+
+    def model27(single_element_mass):
+        return vib.nine_joint_model(
+            s_t,
+            r_t,
+            sec52,
+            pinned=joints_pinned,
+            theory=cfg["model_theory"],
+            mass=cfg["model_mass"],
+            single_element_mass=single_element_mass,
+        )
+
+    # The thesis's procedure (its single-element members with their mass) reproduces Table 5-3;
+    # the configured mass, condensed, is the mechanically consistent model it is measured against.
+    m27 = model27(thesis_mass)
     modes27 = vib.solve(m27, "27-DOF model")
     f27 = modes27.frequencies_hz
+    f27_consistent = vib.solve(model27(""), "27-DOF model, configured mass").frequencies_hz
     thesis53 = np.array([pub(f"t53_mode{n:02d}") for n in range(7, 28)])
     variants = []
     for joints in ("pinned", "rigid"):
@@ -496,7 +504,7 @@ def main(sm):
                         "max_low_percent": 100 * float(np.max(np.abs(err[:15]))),
                         "rms_high_percent": 100 * float(np.sqrt(np.mean(err[15:] ** 2))),
                         "used": joints == cfg["model_joints"]
-                        and mass == cfg["model_mass"]
+                        and mass == thesis_mass
                         and theory == cfg["model_theory"],
                     }
                 )
@@ -563,6 +571,8 @@ def main(sm):
                 "thesis_hz": pub(f"t53_mode{n:02d}"),
                 "ours_hz": ours,
                 "error_percent": 100 * rel(ours, pub(f"t53_mode{n:02d}")),
+                "consistent_hz": float(f27_consistent[n - 1]),
+                "thesis_mass_shift_percent": 100 * rel(ours, float(f27_consistent[n - 1])),
             }
         )
     t53 = pd.DataFrame(rows53)
@@ -570,13 +580,13 @@ def main(sm):
     low = t53[t53["mode"] < 22]
     for r in rows53:
         key = f"t53_mode{r['mode']:02d}"
-        ok = scoring.rounds_to_printed(r["ours_hz"], printed[key])
         rep.append(
             {
                 "id": key,
                 "reproduced": r["ours_hz"],
-                "ledger": "" if ok else "vibration-structural-modes",
-                "note": f"{cfg['model_joints']} joints, {cfg['model_mass']} mass",
+                "ledger": "vibration-structural-modes",
+                "note": f"{cfg['model_joints']} joints, {thesis_mass.replace('_', ' ')} mass "
+                f"(the thesis's single-element members), {cfg['model_theory']}",
             }
         )
     io.write_csv(t53, out.table_5_3_csv)
@@ -589,7 +599,11 @@ def main(sm):
     share = cfg["structural_share_1"]
     gap = cfg["harmonic_gap_1"]
 
-    def refined(divisions, translations_only=True, label="refined model", count=None):
+    def refined(
+        divisions, translations_only=True, label="refined model", count=None, thesis=True, mass=None
+    ):
+        """The refined model: with ``thesis``, its single-element members (the sticks) take the
+        thesis's mass, as Table 5-5 needs; the subdivided members take ``mass`` (configured)."""
         m = vib.nine_joint_model(
             s_t,
             r_t,
@@ -597,8 +611,9 @@ def main(sm):
             divisions={CROSS: divisions, DIAGONAL: divisions},
             pinned=joints_pinned,
             theory=cfg["model_theory"],
-            mass=cfg["model_mass"],
+            mass=mass or cfg["model_mass"],
             translations_only=translations_only,
+            single_element_mass=thesis_mass if thesis else "",
         )
         modes = vib.solve(m, label, count)
         return m, modes, vib.classify(m, modes, share)
@@ -654,6 +669,38 @@ def main(sm):
             strict=True,
         )
     }
+    # Which formulation of the subdivided members (mass matrix, beam theory; the sticks keep the
+    # thesis's mass) could give Table 5-5? Each variant's frequency of every listed mode.
+    search162 = {}
+    for mass_kind in fe.MASS_KINDS:
+        for theory in fe.THEORIES:
+            mv = vib.nine_joint_model(
+                s_t,
+                r_t,
+                sec54,
+                divisions={CROSS: d_ref, DIAGONAL: d_ref},
+                pinned=joints_pinned,
+                theory=theory,
+                mass=mass_kind,
+                single_element_mass=thesis_mass,
+            )
+            fv = vib.solve(mv, f"{mv.dof}-DOF variant {mass_kind}/{theory}").frequencies_hz
+            search162[(mass_kind, theory)] = {
+                n: float(fv[n - 1]) if n <= len(fv) else float("nan") for n in rule
+            }
+    f162_consistent = refined(d_ref, label="refined model, configured mass", thesis=False)[
+        1
+    ].frequencies_hz
+    search_df = pd.DataFrame(
+        [
+            {"members_mass": k.replace("_", " "), "theory": t.replace("_", "-")}
+            | {f"mode{n}_percent": 100 * rel(f, pub(f"t55_fea_mode{n:02d}")) for n, f in v.items()}
+            for (k, t), v in search162.items()
+        ]
+    )
+    io.write_csv(search_df, out.variants162_csv)
+    from_27 = dict(zip(rule, cfg["table_5_5_predicted_27dof_mode_1"], strict=True))
+    shift = dict(zip(rule, cfg["table_5_5_predicted_decimal_shift_1"], strict=True))
     rows55 = []
     predicted_off = []
     for n, (factor, group) in rule.items():
@@ -672,12 +719,24 @@ def main(sm):
         pred_ok = scoring.rounds_to_printed(predicted, printed[pred_key])
         if not pred_ok:
             predicted_off.append(n)
+        # The printed column as the thesis filled it: a 27-DOF mode where it printed one, the rule
+        # with its decimal point shifted where it slipped (config, ledger vibration-predicted).
+        if from_27[n]:
+            as_printed = float(f27[from_27[n] - 1])
+            how = f"27-DOF mode {from_27[n]} (Table 5-3 procedure)"
+        else:
+            as_printed = predicted * 10.0 ** shift[n]
+            how = f"{factor:g} x Table 5-4 omega_1" + (
+                f", decimal point shifted {shift[n]} place(s) as printed" if shift[n] else ""
+            )
+        spread = [v[n] for v in search162.values() if math.isfinite(v[n])]
+        within = bool(spread) and min(spread) <= pub(fea_key) <= max(spread)
         if info is None:
             kind, why = "none (too few DOF)", "vibration-162-dof"
         elif info.structural:
-            kind, why = "structure", "vibration-structural-modes"
+            kind, why = "structure", "vibration-structural-modes" if fea_ok or within else ""
         else:
-            kind, why = info.dominant_group, "vibration-member-modes"
+            kind, why = info.dominant_group, "vibration-member-modes" if fea_ok or within else ""
         rows55.append(
             {
                 "mode": n,
@@ -685,25 +744,34 @@ def main(sm):
                 "thesis_hz": pub(fea_key),
                 "ours_hz": ours,
                 "error_percent": 100 * rel(ours, pub(fea_key)),
+                "consistent_hz": float(f162_consistent[n - 1])
+                if n <= len(f162_consistent)
+                else float("nan"),
+                "search_low_hz": min(spread) if spread else float("nan"),
+                "search_high_hz": max(spread) if spread else float("nan"),
                 "rule": f"{factor:g} x omega_{'d' if group == DIAGONAL else 'c'}",
                 "thesis_predicted_hz": pub(pred_key),
                 "rule_hz": predicted,
+                "as_printed_hz": as_printed,
             }
         )
         rep.append(
             {
                 "id": fea_key,
                 "reproduced": ours,
-                "ledger": "" if fea_ok else why,
-                "note": f"{d_ref} elements per member, {m162.dof} DOF; our mode {n}: {kind}",
+                "ledger": why,
+                "note": f"{d_ref} elements per member, {m162.dof} DOF, single-element sticks "
+                f"with {thesis_mass.replace('_', ' ')} mass; our mode {n}: {kind}",
             }
         )
         rep.append(
             {
                 "id": pred_key,
-                "reproduced": predicted,
-                "ledger": "" if pred_ok else "vibration-predicted",
-                "note": f"{factor:g} x Table 5-4 omega_1",
+                "reproduced": as_printed,
+                "ledger": "vibration-predicted"
+                if not pred_ok and scoring.rounds_to_printed(as_printed, printed[pred_key])
+                else "",
+                "note": how,
             }
         )
     t55 = pd.DataFrame(rows55)
@@ -795,27 +863,68 @@ def main(sm):
         }
     )
     member_rows = [r for r in rows55 if r["ours_is"] in (CROSS, DIAGONAL)]
+    struct_rows = [r for r in rows55 if r["ours_is"] == "structure"]
+
+    def search_evidence(rows):
+        return "; ".join(
+            f"mode {r['mode']}: thesis {r['thesis_hz']:.5g} Hz, ours {r['ours_hz']:.5g} Hz "
+            f"({r['error_percent']:+.3f} %), variants {r['search_low_hz']:.5g} to "
+            f"{r['search_high_hz']:.5g} Hz"
+            for r in rows
+        )
+
+    search_text = "; ".join(
+        f"{row.members_mass}/{row.theory}: "
+        + ", ".join(f"{n} {getattr(row, f'mode{n}_percent'):+.3f} %" for n in rule)
+        for row in search_df.itertuples()
+    )
     ledger.append(
         {
             "id": "vibration-member-modes",
             "topic": "member modes of the 162-DOF model (Table 5-5)",
             "source_says": "FEA frequencies to five digits (modes 7 to 67)",
             "finding": "Our refined model (same subdivision, Table 5-4 properties, hinged member "
-            "ends) reproduces the member modes to a few tenths of a per cent, including the "
-            "coarse mesh's overestimate of the third harmonic, but not to the printed five "
-            "digits: the remaining gap is of the size that different element formulations "
-            "(SUPERB's beam element is not documented) produce.",
-            "evidence": "; ".join(
-                f"mode {r['mode']}: thesis {r['thesis_hz']:.5g} Hz, ours {r['ours_hz']:.5g} Hz "
-                f"({r['error_percent']:+.3f} %)"
-                for r in member_rows
-            ),
+            "ends, the sticks with the thesis's single-element mass) reproduces the member modes "
+            "to a few tenths of a per cent, including the coarse mesh's overestimate of the third "
+            "harmonic, but not to the printed five digits. A search over the formulation of the "
+            f"subdivided members ({len(search162)} variants: every mass matrix of lss.femodal, "
+            "both beam theories) finds none that does; each printed value lies between the "
+            "variants' extremes (lumped mass below, the mass with deleted rotations above), so "
+            "the gap is of the size that the undocumented beam element of SUPERB accounts for. "
+            "A row is explained only while its printed value lies inside that range.",
+            "evidence": search_evidence(member_rows)
+            + ". Variants (error per listed mode): "
+            + search_text,
         }
     )
-    struct_rows = [r for r in rows55 if r["ours_is"] == "structure"]
+    # The thesis's mass against the condensed consistent one: the rocking of a hinged member.
+    stick_len = s_t  # one element per stick half, joint to joint
+    stick_inertias = {
+        k: fe.hinged_member_inertias(sec52[STICK], stick_len, cfg["model_theory"], k)
+        for k in (thesis_mass, cfg["model_mass"])
+    }
+    bare = replace(sec52[STICK], rotary_inertia_kg_m=0.0)
+    bare_inertias = {
+        k: fe.hinged_member_inertias(bare, stick_len, "euler_bernoulli", k)
+        for k in (thesis_mass, "consistent")
+    }
+    stick_mass = sec52[STICK].mass_per_length_kg_per_m * stick_len
+    rocking_excess = 100 * rel(stick_inertias[thesis_mass][1], stick_inertias[cfg["model_mass"]][1])
+    bare_excess = 100 * rel(bare_inertias[thesis_mass][1], bare_inertias["consistent"][1])
+    t53_ok = sum(
+        scoring.rounds_to_printed(r["ours_hz"], printed[f"t53_mode{r['mode']:02d}"]) for r in rows53
+    )
+    lowering = -low.thesis_mass_shift_percent
+    lowering_high = -high.thesis_mass_shift_percent
+    struct_lowering = [-100 * rel(r["ours_hz"], r["consistent_hz"]) for r in struct_rows]
+    struct_ok = sum(
+        scoring.rounds_to_printed(r["ours_hz"], printed[f"t55_fea_mode{r['mode']:02d}"])
+        for r in struct_rows
+    )
     low_mode_list = "; ".join(
-        f"mode {int(r.mode)}: {r.thesis_hz:.5g} vs {r.ours_hz:.5g} Hz ({r.error_percent:+.2f} %)"
-        for r in low.itertuples()
+        f"mode {int(r.mode)}: {r.thesis_hz:.5g} vs {r.ours_hz:.6g} Hz ({r.error_percent:+.4f} %;"
+        f" condensed consistent {r.consistent_hz:.5g} Hz)"
+        for r in t53.itertuples()
     )
     ledger.append(
         {
@@ -823,81 +932,90 @@ def main(sm):
             "topic": "structural modes of the 27-DOF and 162-DOF models (Tables 5-3, 5-5)",
             "source_says": "Table 5-3 lists 21 elastic modes of the 27-DOF model; Table 5-5 the "
             "first three structural modes of the 162-DOF model",
-            "finding": "No variant of joint (hinged or rigid), mass matrix (consistent, without "
-            "rotary terms, lumped) or beam theory reproduces the low structural modes: the "
-            f"best variant ({best.joints} joints, {best['mass']} mass, {best.theory}) is off "
-            f"by {best.rms_low_percent:.2f} % rms over modes 7 to 21; the configured one "
-            f"({used.joints}, {used['mass']}) by {used.rms_low_percent:.2f} %. The stick axial "
-            "modes 22 to 27, which depend on the sticks alone, agree to "
-            f"{float(np.max(np.abs(high.error_percent))):.2f} % (rms "
-            f"{cons_high:.2f} % with consistent mass, {lump_high:.2f} % with lumped mass; with "
-            f"consistent mass {high_by_joints['pinned']:.2f} % for hinged and "
-            f"{high_by_joints['rigid']:.2f} % for rigid joints), so the materials and the stick "
-            "masses are those of Table 5-2. "
-            "The same ratio appears in both models (structural modes of the 162-DOF model "
-            "against those of the 27-DOF model), so the difference lies in the structure the "
-            "thesis modelled (its lost Figure 4-1 or model input), not in the mesh.",
-            "evidence": low_mode_list
+            "finding": "The thesis's single-element, pin-ended members carry the cubic beam's "
+            "consistent mass with the rotational degrees of freedom deleted, not condensed "
+            f"(lss.femodal mass '{thesis_mass}'), and the linear axial mass. With it the 27-DOF "
+            f"model reproduces Table 5-3: {t53_ok} of {len(rows53)} modes round to the printed "
+            f"digits, the largest difference {float(np.max(np.abs(t53.error_percent))):.4f} %. "
+            "The same mass on the single-element sticks of the refined model gives the "
+            f"structural modes 97 to 99 of Table 5-5 to within "
+            f"{max(abs(r['error_percent']) for r in struct_rows):.3f} % ({struct_ok} of "
+            f"{len(struct_rows)} round to the printed digits); what remains is of the size of the "
+            "subdivided members' formulation (ledger vibration-member-modes). That mass is not "
+            "mechanically consistent: a hinged member turning about its centre moves as a rigid "
+            "bar, whose inertia m a^2/3 (end displacements +a and -a) the condensed consistent "
+            "mass gives, while the deleted rotations leave 204/420 m a^2: the rocking inertia is "
+            f"overstated by {bare_excess:.1f} % (Euler-Bernoulli, no rotary inertia; "
+            f"{rocking_excess:.1f} % for the Table 5-2 stick with {cfg['model_theory']} terms), "
+            "the translation inertia m a^2 is the same. The low structural modes, in which the "
+            "sticks rock, come out lower than with the condensed consistent mass, which the "
+            f"design analysis keeps: modes 7 to 21 by {lowering.min():.1f} to "
+            f"{lowering.max():.1f} % (the consistent mass gives them "
+            f"{100 * float((1 / (1 - lowering / 100) - 1).min()):.1f} to "
+            f"{100 * float((1 / (1 - lowering / 100) - 1).max()):.1f} % higher), the stick axial modes 22 to 27 by at most "
+            f"{float(np.max(np.abs(lowering_high))):.3f} %, the 162-DOF modes 97 to 99 by "
+            f"{min(struct_lowering):.1f} to {max(struct_lowering):.1f} %.",
+            "evidence": f"Table 5-2 stick element ({stick_len:g} m, {stick_mass:.6g} kg): "
+            f"translation inertia {stick_inertias[thesis_mass][0]:.6g} kg ("
+            f"{thesis_mass}) vs {stick_inertias[cfg['model_mass']][0]:.6g} kg "
+            f"({cfg['model_mass']}); rocking {stick_inertias[thesis_mass][1]:.6g} kg vs "
+            f"{stick_inertias[cfg['model_mass']][1]:.6g} kg; bare Euler-Bernoulli element: "
+            f"rocking / (m L) = {bare_inertias[thesis_mass][1] / stick_mass:.6f} vs "
+            f"{bare_inertias['consistent'][1] / stick_mass:.6f}. 27-DOF: "
+            + low_mode_list
             + "; 162-DOF: "
-            + "; ".join(
-                f"mode {r['mode']}: {r['thesis_hz']:.5g} vs {r['ours_hz']:.5g} Hz "
-                f"({r['error_percent']:+.2f} %)"
-                for r in struct_rows
+            + search_evidence(struct_rows),
+        }
+    )
+    rule_of = {r["mode"]: r for r in rows55}
+    predicted_findings = []
+    good = [n for n in rule if n not in predicted_off]
+    if good:
+        predicted_findings.append(
+            "The rule reproduces the entries for modes " + ", ".join(map(str, good)) + "."
+        )
+    for n in predicted_off:
+        r = rule_of[n]
+        if shift[n] and scoring.rounds_to_printed(
+            r["as_printed_hz"], printed[f"t55_predicted_mode{n:02d}"]
+        ):
+            predicted_findings.append(
+                f"Mode {n}: the printed value is the rule with its decimal point shifted "
+                f"{shift[n]} place(s), i.e. {10 ** shift[n]:g} times the rule (a slip); the row "
+                "is scored as printed."
+            )
+    copied = [
+        n
+        for n in predicted_off
+        if from_27[n]
+        and scoring.rounds_to_printed(
+            rule_of[n]["as_printed_hz"], printed[f"t55_predicted_mode{n:02d}"]
+        )
+    ]
+    if copied:
+        predicted_findings.append(
+            "The entries for modes "
+            + ", ".join(str(n) for n in copied)
+            + " are not the harmonic rule: they are the 27-DOF model's modes "
+            + ", ".join(str(from_27[n]) for n in copied)
+            + " (Table 5-3), printed in the prediction column; our 27-DOF model with the "
+            "thesis's mass reproduces them, and the rows are scored so."
+        )
+    ledger.append(
+        {
+            "id": "vibration-predicted",
+            "topic": "'predicted' frequencies of Table 5-5",
+            "source_says": "a predicted frequency from the near harmonic of a member "
+            "(r^2 times the member's fundamental) for each listed mode",
+            "finding": " ".join(predicted_findings),
+            "evidence": "; ".join(
+                f"mode {r['mode']}: printed {r['thesis_predicted_hz']:.5g} Hz, rule "
+                f"{r['rule']} = {r['rule_hz']:.5g} Hz, as the thesis filled the column "
+                f"{r['as_printed_hz']:.5g} Hz"
+                for r in rows55
             ),
         }
     )
-    if predicted_off:
-        rule_of = {r["mode"]: r for r in rows55}
-        predicted_findings = []
-        good = [n for n in rule if n not in predicted_off]
-        if good:
-            predicted_findings.append(
-                "The rule reproduces the entries for modes " + ", ".join(map(str, good)) + "."
-            )
-        for n in predicted_off:
-            r = rule_of[n]
-            if abs(10 * r["rule_hz"] / r["thesis_predicted_hz"] - 1) < 1e-3:
-                predicted_findings.append(
-                    f"Mode {n}: the printed value is ten times the rule (a slipped decimal point)."
-                )
-        # Do the structural rows' printed predictions repeat the 27-DOF modes, in order?
-        structural_listed = [r["mode"] for r in rows55 if r["ours_is"] == "structure"]
-        copied = [
-            (n, m)
-            for n, m in zip(structural_listed, range(7, 7 + len(structural_listed)), strict=True)
-            if n in predicted_off
-            and printed[f"t55_predicted_mode{n:02d}"] == printed[f"t53_mode{m:02d}"]
-        ]
-        if copied:
-            predicted_findings.append(
-                "The entries for modes "
-                + ", ".join(str(n) for n, _ in copied)
-                + " are not the harmonic rule: they equal the 27-DOF model's modes "
-                + ", ".join(str(m) for _, m in copied)
-                + " of Table 5-3, printed in the prediction column."
-            )
-        ev = []
-        for r in rows55:
-            if r["mode"] in predicted_off:
-                ev.append(
-                    f"mode {r['mode']}: printed {r['thesis_predicted_hz']:.5g} Hz, rule "
-                    f"{r['rule']} = {r['rule_hz']:.5g} Hz"
-                )
-        ev.append(
-            "27-DOF modes 7, 8, 9 (Table 5-3): "
-            + ", ".join(printed[f"t53_mode{n:02d}"] for n in (7, 8, 9))
-            + " Hz"
-        )
-        ledger.append(
-            {
-                "id": "vibration-predicted",
-                "topic": "'predicted' frequencies of Table 5-5",
-                "source_says": "a predicted frequency from the near harmonic of a member "
-                "(r^2 times the member's fundamental) for each listed mode",
-                "finding": " ".join(predicted_findings),
-                "evidence": "; ".join(ev),
-            }
-        )
 
     # ------------------------------------------------------------------ convergence study
     def convergence_row(d, translations_only):
@@ -906,6 +1024,7 @@ def main(sm):
             translations_only,
             f"convergence model ({d} elements per member)",
             cfg["solved_modes_1"],
+            thesis=False,
         )
         firsts, struct = summary(info)
         row = {
@@ -923,14 +1042,15 @@ def main(sm):
         return row
 
     # The models are independent (and the finest the costliest): solved side by side where
-    # CPUs are free. A lumped mass has no rotary inertia: only the condensed (3 DOF/node) model.
+    # CPUs are free. A mass without rotary inertia (lumped, rotations deleted) has only the
+    # condensed (3 DOF/node) model.
     conv_tasks = [
         (
             f"convergence model, {d} elements, {'3' if tonly else '6'} DOF/node",
             partial(convergence_row, int(d), tonly),
         )
         for d in cfg["convergence_divisions_1"]
-        for tonly in ((True,) if cfg["model_mass"] == "lumped" else (True, False))
+        for tonly in ((True,) if cfg["model_mass"] in fe.ROTATIONLESS_MASS_KINDS else (True, False))
     ]
     conv = pd.DataFrame(parallel.run_side_by_side(conv_tasks))
     full_rows = conv[conv.dof_per_node == "6"].sort_values("divisions")
@@ -1221,7 +1341,9 @@ def main(sm):
             spin_rate,
             4,
             theory=cfg["model_theory"],
-            mass=cfg["model_mass"] if cfg["model_mass"] != "lumped" else "consistent",
+            mass=cfg["model_mass"]
+            if cfg["model_mass"] not in fe.ROTATIONLESS_MASS_KINDS
+            else "consistent",
             kind=kind,
         )
         srows.append(
@@ -1296,22 +1418,35 @@ def main(sm):
     latex.write_table(
         t53_tex,
         out.table_5_3_tex,
-        columns=["mode", "thesis_hz", "ours_hz", "error_percent"],
+        columns=[
+            "mode",
+            "thesis_hz",
+            "ours_hz",
+            "error_percent",
+            "consistent_hz",
+            "thesis_mass_shift_percent",
+        ],
         headers={
             "mode": "mode",
             "thesis_hz": "thesis (Hz)",
             "ours_hz": "ours (Hz)",
             "error_percent": "error (\\%)",
+            "consistent_hz": "condensed (Hz)",
+            "thesis_mass_shift_percent": "shift (\\%)",
         },
         formats={
             "mode": "{:.0f}",
             "thesis_hz": "{:.5g}",
-            "ours_hz": "{:.5g}",
-            "error_percent": "{:+.2f}",
+            "ours_hz": "{:.6g}",
+            "error_percent": "{:+.4f}",
+            "consistent_hz": "{:.5g}",
+            "thesis_mass_shift_percent": "{:+.2f}",
         },
         caption="Modes of the 27-DOF model (Table 5-3): the thesis against our model "
-        f"({cfg['model_joints']} joints, {cfg['model_mass'].replace('_', ' ')} mass, "
-        f"{cfg['model_theory'].replace('_', '-')}, Table 5-2 properties).",
+        f"({cfg['model_joints']} joints, {thesis_mass.replace('_', ' ')} mass as the thesis's "
+        f"single-element members, {cfg['model_theory'].replace('_', '-')}, Table 5-2 "
+        "properties), and the shift that the thesis's mass makes against the condensed "
+        f"{cfg['model_mass'].replace('_', ' ')} mass.",
         label="tab:vibration-t53",
         size=r"\footnotesize",
     )
