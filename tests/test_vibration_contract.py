@@ -138,3 +138,43 @@ def test_simply_supported_beam_fe_defaults():
     np.testing.assert_allclose(got, np.repeat(exact[:2], 2), rtol=1e-3)
     lumped = vib.simply_supported_beam_fe(sec, 10.0, 16, mass="lumped", count=2)
     assert lumped[0] == pytest.approx(exact[0], rel=1e-2)
+
+
+def test_thin_tube_properties_against_the_exact_annulus():
+    """A = pi H t and I = A H^2 / 8 are the annulus of mean diameter H to first order in t/H:
+    the exact I = pi H t (H^2 + t^2) / 8, so the relative gap is (t/H)^2."""
+    h, t = 6.452, 3.81e-4
+    area, inertia = vib.thin_tube_properties(h, t)
+    outer, inner = h + t, h - t
+    assert area == pytest.approx(math.pi * (outer**2 - inner**2) / 4, rel=1e-14)
+    exact_i = math.pi * h * t * (h**2 + t**2) / 8  # (outer^4 - inner^4) / 64, expanded
+    # the fourth powers cancel to t/H = 6e-5: 1e-9 is what double precision leaves of them
+    assert math.pi * (outer**4 - inner**4) / 64 == pytest.approx(exact_i, rel=1e-9)
+    assert inertia == pytest.approx(exact_i * h**2 / (h**2 + t**2), rel=1e-14)
+    with pytest.raises(ValueError, match="positive diameter and wall"):
+        vib.thin_tube_properties(h, 0.0)
+
+
+def test_truss_section_candidates_by_a_second_method():
+    """Three longerons at the corners of an equilateral triangle of side H, summed point by
+    point (parallel axes about both centroidal axes); the diagonals' volume rod by rod."""
+    col = vib.TrussColumn(2.6e-3, 1.6, 0.7e-3, 1000.0, 30.0, 1000.0, 150.0)
+    areas, inertias = vib.truss_section_candidates(col, 1500.0, 0.15)
+    a_l = math.pi * col.longeron_radius_m**2
+    corners = [(0.0, 1.6 / math.sqrt(3.0)), (0.8, -0.8 / math.sqrt(3.0))]
+    corners.append((-0.8, corners[1][1]))
+    for axis in (0, 1):
+        assert sum(a_l * p[axis] ** 2 for p in corners) == pytest.approx(
+            inertias["longerons, Eq 4.4"], rel=1e-12
+        )
+    assert areas["longerons"] == pytest.approx(3 * a_l, rel=1e-15)
+    rod = math.pi * 0.7e-3**2 * (1000.0 / 1000.0) / math.sin(math.radians(30.0))
+    volume = 3 * a_l * 1000.0 + 6 * 1000.0 * rod
+    assert areas["longerons and smeared diagonals"] == pytest.approx(volume / 1000.0, rel=1e-12)
+    assert areas["printed mass"] == pytest.approx(150.0 / (1500.0 * 1000.0), rel=1e-15)
+    assert areas["printed mass"] / areas["printed mass without joints"] == pytest.approx(1.15)
+    own = inertias["longerons with their own inertia"] - inertias["longerons, Eq 4.4"]
+    assert own == pytest.approx(3 * math.pi * col.longeron_radius_m**4 / 4, rel=1e-9, abs=0.0)
+    assert inertias["printed mass, at the longerons"] == pytest.approx(
+        areas["printed mass"] * 1.6**2 / 6, rel=1e-15
+    )

@@ -91,11 +91,18 @@ def test_script_writes_every_published_row_and_valid_ledger(tmp_path):
     paths = fixtures(tmp_path)
     cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["vibration"]
     cfg["convergence_divisions_1"] = [1, 4]  # keep the test short
+    full = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     sm = SimpleNamespace(
-        params=SimpleNamespace(cfg=cfg),
+        params=SimpleNamespace(
+            cfg=cfg,
+            wall_m=full["sizing"]["wall_thickness_m"],
+            joint_mass_fraction=full["members"]["joint_mass_fraction_1"],
+        ),
         output=SimpleNamespace(**outputs),
         input=SimpleNamespace(
             published=str(ROOT / "workflow" / "resources" / "published" / "vibration.csv"),
+            published_members=str(ROOT / "workflow" / "resources" / "published" / "members.csv"),
+            published_sizing=str(ROOT / "workflow" / "resources" / "published" / "sizing.csv"),
             members=str(paths["members"]),
             stick=str(paths["stick"]),
             selection=str(paths["selection"]),

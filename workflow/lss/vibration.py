@@ -393,6 +393,60 @@ def thesis_sections(
     }
 
 
+def thin_tube_properties(diameter_m: float, wall_m: float) -> tuple[float, float]:
+    """Area and moment of inertia of a thin-walled round tube (seed 000 Eqs 2.7b-2.8):
+    A = pi H t, I = A H^2 / 8."""
+    if not (diameter_m > 0 and wall_m > 0):
+        raise ValueError(f"a tube needs a positive diameter and wall, got {diameter_m}, {wall_m}")
+    area = np.pi * diameter_m * wall_m
+    return float(area), float(area * diameter_m**2 / 8.0)
+
+
+@dataclass(frozen=True)
+class TrussColumn:
+    """A three-longeron double-laced truss column as seed 000 sec. 4.4.1 describes it: solid
+    rods, b bays of diagonals at angle phi, longerons H apart, mass m with its joints."""
+
+    longeron_radius_m: float
+    spacing_m: float
+    diagonal_radius_m: float
+    bays: float
+    phi_deg: float
+    length_m: float
+    mass_kg: float
+
+
+def truss_section_candidates(
+    column: TrussColumn, density_kg_per_m3: float, joint_mass_fraction: float
+) -> tuple[dict[str, float], dict[str, float]]:
+    """The plausible areas and moments of inertia (m^2, m^4) that a beam element standing for
+    the truss column could take, by name: the three longerons (A = 3 pi r_l^2, and Eq 4.4's
+    I_c = A_l H^2 / 2, with or without the rods' own inertia), the longerons with the 6 b
+    diagonals (l_d = l / (b sin phi)) smeared along the column, and the area of the printed mass
+    (with or without the Eq 4.8 joints); each smeared area also as I = A H^2 / 6 (its material
+    at the longerons' positions)."""
+    c = column
+    a_l = np.pi * c.longeron_radius_m**2
+    diag_length = c.length_m / (c.bays * np.sin(np.radians(c.phi_deg)))
+    smeared = 6.0 * c.bays * np.pi * c.diagonal_radius_m**2 * diag_length / c.length_m
+    areas = {
+        "longerons": 3.0 * a_l,
+        "longerons and smeared diagonals": 3.0 * a_l + smeared,
+        "printed mass without joints": c.mass_kg
+        / ((1.0 + joint_mass_fraction) * density_kg_per_m3 * c.length_m),
+        "printed mass": c.mass_kg / (density_kg_per_m3 * c.length_m),
+    }
+    inertias = {
+        "longerons, Eq 4.4": a_l * c.spacing_m**2 / 2.0,
+        "longerons with their own inertia": a_l * c.spacing_m**2 / 2.0
+        + 3.0 * np.pi * c.longeron_radius_m**4 / 4.0,
+    }
+    for name, area in areas.items():
+        if name != "longerons":
+            inertias[f"{name}, at the longerons"] = area * c.spacing_m**2 / 6.0
+    return {k: float(v) for k, v in areas.items()}, {k: float(v) for k, v in inertias.items()}
+
+
 def thesis_member_lengths(half_stick_length_m: float, circumradius_m: float) -> dict[str, float]:
     """Member lengths of the nine-joint geometry by type (m)."""
     side = circumradius_m * np.sqrt(3.0)

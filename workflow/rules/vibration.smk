@@ -4,6 +4,9 @@
 rule vibration:
     input:
         published="workflow/resources/published/vibration.csv",
+        # the thesis's printed chapter 2 and 4 designs (Tables 5-2 and 5-4 against them)
+        published_members="workflow/resources/published/members.csv",
+        published_sizing="workflow/resources/published/sizing.csv",
         members="results/members/members.json",
         stick="results/sizing/stick_design.json",
         selection="results/spin/selection.json",
@@ -49,5 +52,7 @@ rule vibration:
     threads: 1
     params:
         cfg=config["vibration"],
+        wall_m=config["sizing"]["wall_thickness_m"],
+        joint_mass_fraction=config["members"]["joint_mass_fraction_1"],
     script:
         "../scripts/vibration.py"

@@ -11,7 +11,11 @@ import pandas as pd
 from lss import femodal as fe
 from lss import vibration as vib
 from lss.loads import CROSS, DIAGONAL, MEMBERS, STICK, node_positions
-from pipeline import figures, io, latex, parallel, scoring
+from lss.units import to_si
+from pipeline import figures, io, latex, parallel, scoring, unit_factors
+
+# factors that earlier jobs found: pint is imported only for a unit pair none has met
+unit_factors.install()
 
 TENSION = vib.TENSION
 TYPES = (STICK, CROSS, DIAGONAL, TENSION)
@@ -354,8 +358,42 @@ def main(sm):
         CROSS: (cr["A_m2"], cr["I_m4"]),
         DIAGONAL: (dg["A_m2"], dg["I_m4"]),
     }
+    # The thesis's own chapter 2 and 4 designs, as printed (sec. 4.2's tube; secs 4.4.2-4.4.3's
+    # truss columns), and the areas and inertias a beam element could take from them.
+    printed_members = scoring.read_published(sm.input.published_members).set_index("id")
+    printed_sizing = scoring.read_published(sm.input.published_sizing).set_index("id")
+
+    def printed_si(frame, key, unit):
+        row = frame.loc[key]
+        return to_si(float(scoring.printed_decimal(row["published"])), row["unit"], unit)
+
+    tube_props = vib.thin_tube_properties(
+        printed_si(printed_sizing, "s42_tube_H", "m"), sm.params.wall_m
+    )
+    candidates = {
+        STICK: (
+            {"thin tube of sec. 4.2 (pi H t)": tube_props[0]},
+            {"thin tube of sec. 4.2 (A H^2 / 8)": tube_props[1]},
+        )
+    }
+    for k, sec_id in ((CROSS, "s442"), (DIAGONAL, "s443")):
+        column = vib.TrussColumn(
+            longeron_radius_m=printed_si(printed_members, f"{sec_id}_rl_{k}", "m"),
+            spacing_m=printed_si(printed_members, f"{sec_id}_H_{k}", "m"),
+            diagonal_radius_m=printed_si(printed_members, f"{sec_id}_rd_{k}", "m"),
+            bays=float(
+                scoring.printed_decimal(printed_members.loc[f"{sec_id}_bays_{k}", "published"])
+            ),
+            phi_deg=printed_si(printed_members, f"{sec_id}_phi_{k}", "deg"),
+            length_m=printed_si(printed_members, f"{sec_id}_length_{k}", "m"),
+            mass_kg=printed_si(printed_members, f"{sec_id}_mass_{k}", "kg"),
+        )
+        candidates[k] = vib.truss_section_candidates(
+            column, cfg["density_kg_per_m3"], sm.params.joint_mass_fraction
+        )
     prop_rows = []
     prop_mismatch = []
+    prop_search = []
     for table in ("5_2", "5_4"):
         secs = sections_of(cfg, table)
         for k in (STICK, CROSS, DIAGONAL):
@@ -367,16 +405,28 @@ def main(sm):
             )
             tid = f"t{table.replace('_', '')}_{k}"
             rep.append({"id": f"{tid}_w1", "reproduced": w1, "note": "Eq 5.1, rho A"})
-            for q, ours in zip(("area", "inertia"), designed_props[k], strict=True):
-                ok = scoring.rounds_to_printed(ours, printed[f"{tid}_{q}"])
-                if not ok:
-                    prop_mismatch.append(f"{tid}_{q}")
+            for q, found in zip(("area", "inertia"), candidates[k], strict=True):
+                key = f"{tid}_{q}"
+                hits = [n for n, v in found.items() if scoring.rounds_to_printed(v, printed[key])]
+                # The first candidate that gives the printed value; else the source's own
+                # formula (the first), and the row is explained by the search.
+                name = hits[0] if hits else next(iter(found))
+                if not hits:
+                    prop_mismatch.append(key)
+                closest = min(found, key=lambda n: abs(rel(found[n], pub(key))))
+                prop_search.append(
+                    f"{key} printed {printed[key]}: "
+                    + ", ".join(
+                        f"{n} {v:.4g} ({100 * rel(v, pub(key)):+.2f} %)" for n, v in found.items()
+                    )
+                    + f"; closest: {closest}"
+                )
                 rep.append(
                     {
-                        "id": f"{tid}_{q}",
-                        "reproduced": ours,
-                        "ledger": "" if ok else "vibration-element-properties",
-                        "note": "this run's ch. 4 design (members.json)",
+                        "id": key,
+                        "reproduced": found[name],
+                        "ledger": "" if hits else "vibration-element-properties",
+                        "note": f"the thesis's printed chapter 4 design: {name}",
                     }
                 )
             prop_rows.append(
@@ -434,30 +484,46 @@ def main(sm):
         label="tab:vibration-properties",
         size=NARROW,
     )
-    if prop_mismatch:
-        diffs = []
-        for r in prop_rows:
-            diffs.append(
-                f"{r['table']} {r['member']}: A {r['area_m2']:.4g} vs designed "
-                f"{r['designed_area_m2']:.4g} ({100 * rel(r['designed_area_m2'], r['area_m2']):+.2f}"
-                f" %), I {r['inertia_m4']:.4g} vs {r['designed_inertia_m4']:.4g} "
-                f"({100 * rel(r['designed_inertia_m4'], r['inertia_m4']):+.2f} %)"
-            )
-        ledger.append(
-            {
-                "id": "vibration-element-properties",
-                "topic": "element properties of the FE runs (Tables 5-2, 5-4) against chapter 4",
-                "source_says": "the properties of the elements differ slightly from those "
-                "calculated in Chapter 4 (sec. 5.2.1); the two tables also differ from each other",
-                "finding": "The tables' areas and inertias are inputs the thesis chose, not the "
-                "chapter 4 designs: this run's designed members differ from them by the "
-                "percentages below. The FE models here take the tables' values (to reproduce "
-                "Tables 5-3 and 5-5); the designed structure is analysed separately. The tables "
-                "also take m = rho A, which leaves out the truss diagonals, the joints and "
-                "the antenna elements.",
-                "evidence": "; ".join(diffs),
-            }
+    diffs = []
+    for r in prop_rows:
+        diffs.append(
+            f"{r['table']} {r['member']}: A {r['area_m2']:.4g} vs designed "
+            f"{r['designed_area_m2']:.4g} ({100 * rel(r['designed_area_m2'], r['area_m2']):+.2f}"
+            f" %), I {r['inertia_m4']:.4g} vs {r['designed_inertia_m4']:.4g} "
+            f"({100 * rel(r['designed_inertia_m4'], r['inertia_m4']):+.2f} %)"
         )
+    ledger.append(
+        {
+            "id": "vibration-element-properties",
+            "topic": "element properties of the FE runs (Tables 5-2, 5-4) against chapter 4",
+            "source_says": "the properties of the elements differ slightly from those "
+            "calculated in Chapter 4 (sec. 5.2.1); the two tables also differ from each other",
+            "finding": "The sticks' properties follow from the thesis's printed tube (sec. 4.2's "
+            "diameter, the 0.381 mm wall) by the thin-wall formulas, and are scored so. "
+            + (
+                f"The {len(prop_mismatch)} cross and diagonal entries "
+                + "("
+                + ", ".join(prop_mismatch)
+                + ") "
+                "follow from no rollup of the printed truss columns of secs 4.4.2 and 4.4.3 "
+                "(longerons alone as Eq 4.4 takes them, with the diagonals smeared along the "
+                "column, the area of the printed mass with or without joints; the inertias "
+                "likewise): they are inputs the thesis chose, as it says. The rows carry Eq "
+                "4.4's longeron values. "
+                if prop_mismatch
+                else ""
+            )
+            + "The FE models here take the tables' values (to reproduce Tables 5-3 and 5-5); "
+            "the designed structure is analysed separately, with this run's designed members, "
+            "which differ from the tables by the percentages below. The tables also take "
+            "m = rho A, which leaves out the truss diagonals, the joints and the antenna "
+            "elements.",
+            "evidence": "Candidates: "
+            + "; ".join(prop_search)
+            + ". This run's design against the tables: "
+            + "; ".join(diffs),
+        }
+    )
 
     # ------------------------------------------------------------------ the 27-DOF model
     joints_pinned = cfg["model_joints"] == "pinned"
