@@ -1652,6 +1652,25 @@ def main(sm):
             "StructModeMaxErr": float(
                 max((r["error_percent"] for r in struct_rows), default=np.nan)
             ),
+            "ThesisMass": latex.escape(thesis_mass.replace("_", " ")),
+            "ThesisMassMax": float(np.max(np.abs(t53.error_percent))),
+            "ThesisMassRounded": t53_ok,
+            "ThesisMassModes": len(rows53),
+            "RockingExcess": bare_excess,
+            "RockingExcessStick": rocking_excess,
+            "LoweringMin": float(lowering.min()),
+            "LoweringMax": float(lowering.max()),
+            "RaisingMin": float(100 * (1 / (1 - lowering / 100) - 1).min()),
+            "RaisingMax": float(100 * (1 / (1 - lowering / 100) - 1).max()),
+            "LoweringHighMax": float(np.max(np.abs(lowering_high))),
+            "StructLoweringMin": min(struct_lowering, default=np.nan),
+            "StructLoweringMax": max(struct_lowering, default=np.nan),
+            "StructModeAbsMax": float(
+                max((abs(r["error_percent"]) for r in struct_rows), default=np.nan)
+            ),
+            "SearchVariants": len(search162),
+            "TubeCut": tube_conventional,
+            "PropsExplained": len(prop_mismatch),
         }
     )
     # A quantity this configuration does not produce (e.g. no cords) is printed as a dash.
