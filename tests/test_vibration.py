@@ -319,6 +319,50 @@ def test_predicted_column_as_the_thesis_filled_it():
     assert scoring.rounds_to_printed(shifted, printed("t55_predicted_mode67"))
 
 
+def test_no_formulation_of_the_subdivided_members_gives_the_member_modes():
+    """The search behind the explained rows of Table 5-5: no mass matrix or beam theory of the
+    subdivided members reproduces a printed member mode, and each printed value lies inside the
+    range the variants span (what the stage requires before it names the ledger entry)."""
+    div = {CROSS: 4, DIAGONAL: 4}
+    found = []
+    for mass in fe.MASS_KINDS:
+        for theory in fe.THEORIES:
+            m = nine(
+                "5_4", divisions=div, mass=mass, theory=theory, single_element_mass=THESIS_MASS
+            )
+            found.append(vib.solve(m, f"{mass}/{theory}").frequencies_hz)
+    for n in (7, 19, 39, 49, 67, 97, 98, 99):
+        values = [f[n - 1] for f in found]
+        key = f"t55_fea_mode{n:02d}"
+        assert not any(scoring.rounds_to_printed(v, printed(key)) for v in values)
+        assert min(values) < pub(key) < max(values)
+
+
+def test_element_properties_from_the_printed_chapter_4_designs():
+    """The stick's entries of Tables 5-2 and 5-4 are sec. 4.2's printed tube by the thin-wall
+    formulas; no candidate rollup of the printed truss columns gives a cross or diagonal entry."""
+    members = published("members")
+    area, inertia = vib.thin_tube_properties(value("sizing", "s42_tube_H"), 3.81e-4)
+    for table in ("52", "54"):
+        assert scoring.rounds_to_printed(area, printed(f"t{table}_stick_area"))
+        assert scoring.rounds_to_printed(inertia, printed(f"t{table}_stick_inertia"))
+    for k, sec in ((CROSS, "s442"), (DIAGONAL, "s443")):
+        column = vib.TrussColumn(
+            members[f"{sec}_rl_{k}"]["value"] * 1e-3,
+            members[f"{sec}_H_{k}"]["value"],
+            members[f"{sec}_rd_{k}"]["value"] * 1e-3,
+            members[f"{sec}_bays_{k}"]["value"],
+            members[f"{sec}_phi_{k}"]["value"],
+            members[f"{sec}_length_{k}"]["value"],
+            members[f"{sec}_mass_{k}"]["value"],
+        )
+        areas, inertias = vib.truss_section_candidates(column, RHO, 0.15)
+        for table in ("52", "54"):
+            for q, found in (("area", areas), ("inertia", inertias)):
+                key = f"t{table}_{k}_{q}"
+                assert not any(scoring.rounds_to_printed(v, printed(key)) for v in found.values())
+
+
 def test_cut_to_decimals_and_the_tube_test():
     assert vib.cut_to_decimals(0.48795, 3) == 0.487
     assert vib.cut_to_decimals(0.4999999, 3) == 0.499
