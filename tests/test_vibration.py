@@ -377,6 +377,18 @@ def test_cut_to_decimals_and_the_tube_test():
     assert round(w1, digits) != pub("s52_tube_conventional")  # rounding would not give it
 
 
+def test_twelve_elements_reduced_to_every_third_node_are_the_four_element_model():
+    """Guyan reduction to every third node of a 12-element hinged member: the static shapes
+    between masters are one element's cubics, so stiffness and mass are exactly the 4-element
+    model's (the tolerance covers the eigensolver's round-off over the spectrum)."""
+    four = nine("5_4", divisions={CROSS: 4, DIAGONAL: 4})
+    twelve = nine("5_4", divisions={CROSS: 12, DIAGONAL: 12}, master_every=3)
+    assert twelve.dof == four.dof == 162
+    f4 = vib.solve(four, "4").frequencies_hz
+    f12 = vib.solve(twelve, "12/3").frequencies_hz
+    np.testing.assert_allclose(f12[6:], f4[6:], rtol=1e-8)
+
+
 def test_twelve_elements_cannot_give_162_dof():
     model = nine("5_4", divisions={CROSS: 12, DIAGONAL: 12})
     assert model.dof != 162

@@ -161,16 +161,23 @@ def nine_joint_model(
     translations_only: bool = True,
     axial_forces_n: dict[str, float] | None = None,
     single_element_mass: str = "",
+    master_every: int = 1,
 ) -> StructureModel:
     """The thesis's model: nine joints, 21 members (sticks, cross members, diagonals); the
     members that are one element may take a mass matrix of their own (``single_element_mass``,
-    see :func:`nine_joint_members`)."""
+    see :func:`nine_joint_members`); with ``master_every`` = k > 1 only every k-th interior node
+    of a member keeps its translations (Guyan master DOFs, see :func:`lss.femodal.assemble`)."""
     joints = node_positions(half_stick_length_m, circumradius_m)
     members = nine_joint_members(
         sections, divisions or {}, pinned, axial_forces_n, single_element_mass=single_element_mass
     )
     asm = fe.assemble(
-        joints, members, theory=theory, mass=mass, translations_only=translations_only
+        joints,
+        members,
+        theory=theory,
+        mass=mass,
+        translations_only=translations_only,
+        master_every=master_every,
     )
     return StructureModel(asm, tuple(members), tuple(m.group for m in members), len(joints))
 

@@ -691,6 +691,24 @@ def main(sm):
         d_st, label=f"{d_st}-element refined model", count=cfg["solved_modes_1"]
     )
     f162 = modes162.frequencies_hz
+    # The stated elements reduced to the refined model's master nodes (Guyan): the same DOF?
+    reduced_every = d_st // d_ref if d_st % d_ref == 0 else 0
+    m_red = (
+        vib.nine_joint_model(
+            s_t,
+            r_t,
+            sec54,
+            divisions={CROSS: d_st, DIAGONAL: d_st},
+            pinned=joints_pinned,
+            theory=cfg["model_theory"],
+            mass=cfg["model_mass"],
+            single_element_mass=thesis_mass,
+            master_every=reduced_every,
+        )
+        if reduced_every > 1
+        else None
+    )
+    f_red = vib.solve(m_red, "reduced stated model").frequencies_hz if m_red else None
     rep.append(
         {
             "id": "s522_dof",
@@ -907,15 +925,25 @@ def main(sm):
             f"model has {printed['s522_dof']} degrees of freedom; it lists modes "
             + ", ".join(str(n) for n in rule)
             + " as member modes and the first structural modes",
-            "finding": f"{d_st} elements per member cannot give {printed['s522_dof']} DOF "
-            f"({m_st.dof} with three "
-            f"translations per node). {d_ref} elements per member with three translations per "
+            "finding": f"{d_st} elements per member with three translations at every node give "
+            f"{m_st.dof} DOF, not {printed['s522_dof']}. {d_ref} elements per member with three translations per "
             f"node give {m162.dof} DOF and reproduce the printed mode numbering: the member "
             "modes come in clusters of 12 (six diagonals, two planes) and 18 (nine cross "
             "members), three harmonics each, so the first structural mode is mode "
             f"{first_struct162}. With {d_st} elements it would be mode {first_struct_st}. The "
             "printed third diagonal harmonic also carries the discretisation error of a "
-            "coarse mesh, which the finer mesh does not.",
+            "coarse mesh, which the finer mesh does not."
+            + (
+                f" The two statements do fit if the {d_st}-element members were reduced to the "
+                f"translations of one node in {reduced_every} (Guyan master DOFs): that model "
+                f"has {m_red.dof} DOF and the frequencies of the {d_ref}-element model (listed "
+                "modes within "
+                f"{max(abs(100 * rel(f_red[n - 1], f162[n - 1])) for n in rule):.1e} %), since "
+                "the static shapes between master nodes are one element's cubics, so the "
+                "reduced stiffness and mass are the coarser mesh's."
+                if m_red is not None and m_red.dof == m162.dof
+                else ""
+            ),
             "evidence": f"{d_ref} elements: "
             + "; ".join(
                 f"{g} harmonic {h} starts at mode {n} ({f:.6f} Hz, cluster of {c})"
