@@ -340,7 +340,9 @@ def test_no_formulation_of_the_subdivided_members_gives_the_member_modes():
 
 def test_element_properties_from_the_printed_chapter_4_designs():
     """The stick's entries of Tables 5-2 and 5-4 are sec. 4.2's printed tube by the thin-wall
-    formulas; no candidate rollup of the printed truss columns gives a cross or diagonal entry."""
+    formulas; no candidate rollup of the printed truss columns gives a cross or diagonal entry,
+    though each printed entry lies between the candidates (what the stage requires before it
+    names the ledger entry)."""
     members = published("members")
     area, inertia = vib.thin_tube_properties(value("sizing", "s42_tube_H"), 3.81e-4)
     for table in ("52", "54"):
@@ -361,6 +363,7 @@ def test_element_properties_from_the_printed_chapter_4_designs():
             for q, found in (("area", areas), ("inertia", inertias)):
                 key = f"t{table}_{k}_{q}"
                 assert not any(scoring.rounds_to_printed(v, printed(key)) for v in found.values())
+                assert min(found.values()) < pub(key) < max(found.values())
 
 
 def test_cut_to_decimals_and_the_tube_test():

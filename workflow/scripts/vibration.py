@@ -421,11 +421,13 @@ def main(sm):
                     )
                     + f"; closest: {closest}"
                 )
+                # Explained only while the printed value lies among the candidates' values.
+                bracketed = min(found.values()) <= pub(key) <= max(found.values())
                 rep.append(
                     {
                         "id": key,
                         "reproduced": found[name],
-                        "ledger": "" if hits else "vibration-element-properties",
+                        "ledger": "" if hits or not bracketed else "vibration-element-properties",
                         "note": f"the thesis's printed chapter 4 design: {name}",
                     }
                 )
@@ -508,8 +510,10 @@ def main(sm):
                 "follow from no rollup of the printed truss columns of secs 4.4.2 and 4.4.3 "
                 "(longerons alone as Eq 4.4 takes them, with the diagonals smeared along the "
                 "column, the area of the printed mass with or without joints; the inertias "
-                "likewise): they are inputs the thesis chose, as it says. The rows carry Eq "
-                "4.4's longeron values. "
+                "likewise), though each lies between those candidates: they are inputs the "
+                "thesis chose among the ways of counting the truss's material, as it says. The "
+                "rows carry Eq 4.4's longeron values, and are explained only while the printed "
+                "value lies inside the candidates' range. "
                 if prop_mismatch
                 else ""
             )
