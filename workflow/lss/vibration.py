@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
+from decimal import ROUND_DOWN, Decimal
 
 import numpy as np
 
@@ -90,6 +91,14 @@ def timoshenko_frequencies_hz(section: fe.Section, length_m: float, count: int) 
     return np.sqrt(omega2) / (2 * np.pi)
 
 
+def cut_to_decimals(value: float, decimals: int) -> float:
+    """``value`` cut (truncated towards zero, not rounded) to ``decimals`` decimal places, as a
+    figure quoted by dropping digits; the decimal expansion of repr(value) is cut, so that
+    binary round-off cannot move the result by one unit."""
+    quantum = Decimal(1).scaleb(-int(decimals))
+    return float(Decimal(repr(float(value))).quantize(quantum, rounding=ROUND_DOWN))
+
+
 def harmonic_rule_hz(fundamental_hz: float, harmonic_factor: float) -> float:
     """The 'predicted' frequency of Table 5-5: a member's fundamental times r^2."""
     return float(harmonic_factor * fundamental_hz)
@@ -118,8 +127,11 @@ def nine_joint_members(
     pinned: bool = True,
     axial_forces_n: dict[str, float] | None = None,
     kind: str = "beam",
+    single_element_mass: str = "",
 ) -> list[fe.Member]:
-    """The 21 members of the thesis's numbering (lss.loads.MEMBERS), 0-based joints."""
+    """The 21 members of the thesis's numbering (lss.loads.MEMBERS), 0-based joints. Members
+    that are one element take the mass matrix ``single_element_mass`` when it is given (the
+    model's otherwise)."""
     forces = axial_forces_n or {}
     ends = (True, True) if pinned else (False, False)
     return [
@@ -132,6 +144,7 @@ def nine_joint_members(
             pinned=ends,
             axial_force_n=float(forces.get(group, 0.0)),
             group=group,
+            mass=single_element_mass if int(divisions.get(group, 1)) == 1 else "",
         )
         for a, b, group in MEMBERS
     ]
@@ -147,12 +160,24 @@ def nine_joint_model(
     mass: str = "consistent",
     translations_only: bool = True,
     axial_forces_n: dict[str, float] | None = None,
+    single_element_mass: str = "",
+    master_every: int = 1,
 ) -> StructureModel:
-    """The thesis's model: nine joints, 21 members (sticks, cross members, diagonals)."""
+    """The thesis's model: nine joints, 21 members (sticks, cross members, diagonals); the
+    members that are one element may take a mass matrix of their own (``single_element_mass``,
+    see :func:`nine_joint_members`); with ``master_every`` = k > 1 only every k-th interior node
+    of a member keeps its translations (Guyan master DOFs, see :func:`lss.femodal.assemble`)."""
     joints = node_positions(half_stick_length_m, circumradius_m)
-    members = nine_joint_members(sections, divisions or {}, pinned, axial_forces_n)
+    members = nine_joint_members(
+        sections, divisions or {}, pinned, axial_forces_n, single_element_mass=single_element_mass
+    )
     asm = fe.assemble(
-        joints, members, theory=theory, mass=mass, translations_only=translations_only
+        joints,
+        members,
+        theory=theory,
+        mass=mass,
+        translations_only=translations_only,
+        master_every=master_every,
     )
     return StructureModel(asm, tuple(members), tuple(m.group for m in members), len(joints))
 
@@ -348,7 +373,11 @@ def simply_supported_beam_fe(
     joints = np.array([[0.0, 0.0, 0.0], [length_m, 0.0, 0.0]])
     member = fe.Member(0, 1, section, divisions=int(elements), pinned=(True, True))
     asm = fe.assemble(
-        joints, [member], theory=theory, mass=mass, translations_only=mass == "lumped"
+        joints,
+        [member],
+        theory=theory,
+        mass=mass,
+        translations_only=mass in fe.ROTATIONLESS_MASS_KINDS,
     )
     fixed = list(asm.node_dofs[0]) + list(asm.node_dofs[1])
     modes = fe.solve_modes(asm, "simply supported test beam", fixed_dofs=fixed, count=count)
@@ -369,6 +398,60 @@ def thesis_sections(
         )
         for group, (a, i) in props.items()
     }
+
+
+def thin_tube_properties(diameter_m: float, wall_m: float) -> tuple[float, float]:
+    """Area and moment of inertia of a thin-walled round tube (seed 000 Eqs 2.7b-2.8):
+    A = pi H t, I = A H^2 / 8."""
+    if not (diameter_m > 0 and wall_m > 0):
+        raise ValueError(f"a tube needs a positive diameter and wall, got {diameter_m}, {wall_m}")
+    area = np.pi * diameter_m * wall_m
+    return float(area), float(area * diameter_m**2 / 8.0)
+
+
+@dataclass(frozen=True)
+class TrussColumn:
+    """A three-longeron double-laced truss column as seed 000 sec. 4.4.1 describes it: solid
+    rods, b bays of diagonals at angle phi, longerons H apart, mass m with its joints."""
+
+    longeron_radius_m: float
+    spacing_m: float
+    diagonal_radius_m: float
+    bays: float
+    phi_deg: float
+    length_m: float
+    mass_kg: float
+
+
+def truss_section_candidates(
+    column: TrussColumn, density_kg_per_m3: float, joint_mass_fraction: float
+) -> tuple[dict[str, float], dict[str, float]]:
+    """The plausible areas and moments of inertia (m^2, m^4) that a beam element standing for
+    the truss column could take, by name: the three longerons (A = 3 pi r_l^2, and Eq 4.4's
+    I_c = A_l H^2 / 2, with or without the rods' own inertia), the longerons with the 6 b
+    diagonals (l_d = l / (b sin phi)) smeared along the column, and the area of the printed mass
+    (with or without the Eq 4.8 joints); each smeared area also as I = A H^2 / 6 (its material
+    at the longerons' positions)."""
+    c = column
+    a_l = np.pi * c.longeron_radius_m**2
+    diag_length = c.length_m / (c.bays * np.sin(np.radians(c.phi_deg)))
+    smeared = 6.0 * c.bays * np.pi * c.diagonal_radius_m**2 * diag_length / c.length_m
+    areas = {
+        "longerons": 3.0 * a_l,
+        "longerons and smeared diagonals": 3.0 * a_l + smeared,
+        "printed mass without joints": c.mass_kg
+        / ((1.0 + joint_mass_fraction) * density_kg_per_m3 * c.length_m),
+        "printed mass": c.mass_kg / (density_kg_per_m3 * c.length_m),
+    }
+    inertias = {
+        "longerons, Eq 4.4": a_l * c.spacing_m**2 / 2.0,
+        "longerons with their own inertia": a_l * c.spacing_m**2 / 2.0
+        + 3.0 * np.pi * c.longeron_radius_m**4 / 4.0,
+    }
+    for name, area in areas.items():
+        if name != "longerons":
+            inertias[f"{name}, at the longerons"] = area * c.spacing_m**2 / 6.0
+    return {k: float(v) for k, v in areas.items()}, {k: float(v) for k, v in inertias.items()}
 
 
 def thesis_member_lengths(half_stick_length_m: float, circumradius_m: float) -> dict[str, float]:
