@@ -4,7 +4,7 @@ import itertools
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from lss import spin as sp
@@ -82,6 +82,7 @@ def brute_force_most_rows(basis, printed, half):
 def test_most_rows_within_rounding_equals_brute_force(basis, factors, half):
     basis = np.array(basis)
     printed = basis * np.array(factors[: len(basis)])
+    assume(np.all(printed - half > 0))  # the search's domain: positive interval ends
     count, at = sp.most_rows_within_rounding(basis, printed, half)
     assert count == brute_force_most_rows(basis, printed, half)
     # the coefficient returned reaches the count
