@@ -18,7 +18,7 @@ os.environ.update(
     ),
 )
 
-from pipeline.configcheck import ConfigError, load_config_file, validate
+from pipeline.configcheck import ConfigError, build_config
 from pipeline.scheduling import (
     params_check_without_pandas,
     quiet_rate_limiter_timer,
@@ -34,21 +34,19 @@ params_check_without_pandas()
 # So did pickling a script job's params, before the first job of every build.
 script_params_without_imports()
 
-# Checked before Snakemake reads it: its own message for a broken file names no file or line.
+# The configuration is data, read by pipeline.configcheck's loader (never by Snakemake's, which
+# runs YAML templates as code): config/config.yaml, then each override file named by
+# `--config override=PATH`, checked against the schema and the jobs' preconditions before any
+# rule exists. Anything else in Snakemake's config (a --configfile) is refused.
 CONFIG_FILE = "config/config.yaml"
 try:
-    load_config_file(CONFIG_FILE)
+    _settings, CONFIG_LINES = build_config(
+        CONFIG_FILE, dict(config), ROOT / "config" / "schema.yaml"
+    )
 except ConfigError as error:
     sys.exit(f"config error: {error}")
-
-
-configfile: CONFIG_FILE
-
-
-try:
-    validate(config, ROOT / "config" / "schema.yaml")
-except ConfigError as error:
-    sys.exit(f"config error: {error}")
+config.clear()
+config.update(_settings)
 
 # Every analysis stage, in the report's order. A stage `s` brings workflow/rules/s.smk,
 # config block `s`, config/schema/s.yaml, workflow/resources/published/s.csv and

@@ -114,7 +114,7 @@ def builds(args) -> None:
                 override = work / "bench-override.yaml"
                 override.write_text(yaml.safe_dump(changed, sort_keys=False))
                 samples[f"one_param:{param}"].append(
-                    run(work, "--configfile", str(override), jobs=rerun[param])
+                    run(work, "--config", f"override={override}", jobs=rerun[param])
                 )
                 run(work)  # back to the shipped configuration for the next parameter
 
@@ -168,7 +168,7 @@ def scale(args) -> None:
                 override.write_text(yaml.safe_dump(changed, sort_keys=False))
                 shutil.rmtree(work / "results" / "trade", ignore_errors=True)
                 load = load_average()
-                wall, cpu = run(work, target, "--configfile", str(override))
+                wall, cpu = run(work, target, "--config", f"override={override}")
                 grid = changed["trade"]
                 points = len(grid["spin_rates_rev_per_hr"]) * len(grid["segment_lengths_m"])
                 points *= len(grid["imperfections_1"]) * len(grid["wave_frequencies_hz"])

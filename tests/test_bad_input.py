@@ -1,22 +1,29 @@
 """A catalogue of bad inputs. Each is refused before any job runs, by a message that names the
 key and the constraint it breaks, and nothing under results/ changes.
 
-The first part checks the validator on each case (fast); the second drives Snakemake itself on
-the cases that only the command line can show (an empty or broken file, an override file).
+The first part checks the schema on each bad value (fast); the second, the build catalogue, holds
+every way a configuration can fail to build (code in it, duplicate keys, bounded reading, the
+jobs' preconditions, how it reaches Snakemake), each refused by the Snakefile's loading step with
+the key or file:line named, within 2 s, and results/ untouched; the slow suite runs each through
+Snakemake itself.
 """
 
 from __future__ import annotations
 
 import copy
 import hashlib
+import json
 import math
+import re
+import resource
+import time
 
 import pytest
 import yaml
 
 from pipeline import configcheck
 from tests.config_util import assert_rejected_naming
-from tests.workflow_util import ROOT, copy_project, snakemake, write_config
+from tests.workflow_util import ROOT, copy_project, snakemake
 
 SCHEMA = configcheck.load_config_schema(ROOT / "config" / "schema.yaml")
 
@@ -230,7 +237,418 @@ def test_validate_raises_with_every_problem_listed(tmp_path):
     assert "sizing.stick_length_m" in text and "booms.length_ft" in text
 
 
-# --- through Snakemake ----------------------------------------------------------------------
+# --- the build catalogue: refused before any job, through the Snakefile's own loading step ------
+#
+# Each case is given as a hostile or careless user would give it: an edit of config/config.yaml,
+# an override file (--config override=PATH), or Snakemake's own options. In the fast suite each
+# runs through pipeline.configcheck.build_config, the call with which the Snakefile reads and
+# checks its configuration before any rule exists (test_the_snakefile_loads_through_build_config
+# ties the two); the slow suite runs every case through Snakemake itself.
+
+SHIPPED_TEXT = (ROOT / "config" / "config.yaml").read_text()
+MARKER = "yte-ran.marker"
+APPENDED_LINE = len(SHIPPED_TEXT.splitlines()) + 1  # first line of text appended to it
+
+
+def _line_of(prefix: str) -> int:
+    """1-based line of the first line of the shipped config that starts with ``prefix``."""
+    for number, line in enumerate(SHIPPED_TEXT.splitlines(), start=1):
+        if line.startswith(prefix):
+            return number
+    raise AssertionError(f"no line starts with {prefix!r}")
+
+
+def _inserted_after(prefix: str, text: str) -> str:
+    lines = SHIPPED_TEXT.splitlines(keepends=True)
+    at = _line_of(prefix)
+    return "".join([*lines[:at], text, *lines[at:]])
+
+
+def _alias_bomb(levels: int = 9) -> str:
+    rows = ['a0: &a0 ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]']
+    for level in range(1, levels):
+        refs = ", ".join([f"*a{level - 1}"] * 10)
+        rows.append(f"a{level}: &a{level} [{refs}]")
+    return "\n".join(rows) + "\n"
+
+
+def _yte(marker: str) -> str:
+    return (
+        "__use_yte__: true\n"
+        f'report:\n  source_date_epoch: ?__import__("pathlib").Path("{marker}").touch() or 1\n'
+    )
+
+
+def _grid(points_per_axis: int) -> str:
+    values = ", ".join(f"{1.0 + i:.1f}" for i in range(points_per_axis))
+    return (
+        f"trade:\n  spin_rates_rev_per_hr: [{values}]\n  segment_lengths_m: [{values}]\n"
+        f"  imperfections_1: [0.1]\n  wave_frequencies_hz: [1.5e+10]\n"
+    )
+
+
+# (case id, config.yaml text or None for the shipped one, override text or None, Snakemake's own
+# configuration (--config entries) or None, fragments that the message must contain)
+BUILD_CATALOGUE = [
+    # configuration that runs code
+    (
+        "YTE template in config.yaml",
+        SHIPPED_TEXT + _yte(MARKER),
+        None,
+        None,
+        [
+            f"config/config.yaml:{APPENDED_LINE}",
+            "templating (__use_yte__) is not read",
+        ],
+    ),
+    (
+        "YTE template in an override",
+        None,
+        _yte(MARKER),
+        None,
+        ["override.yaml:1", "templating (__use_yte__) is not read"],
+    ),
+    (
+        "python tag",
+        None,
+        'report:\n  source_date_epoch: !!python/object/apply:os.system ["true"]\n',
+        None,
+        ["override.yaml:2", "YAML tag 'tag:yaml.org,2002:python/object/apply:os.system'"],
+    ),
+    (
+        "standard tag",
+        None,
+        "report:\n  source_date_epoch: !!int '1'\n",
+        None,
+        ["override.yaml:2", "YAML tag 'tag:yaml.org,2002:int' is not read"],
+    ),
+    (
+        "local tag on a block",
+        None,
+        "report: !defaults\n  source_date_epoch: 1\n",
+        None,
+        ["override.yaml:1", "YAML tag '!defaults'"],
+    ),
+    # keys that the last one would silently win
+    (
+        "duplicate key in a block",
+        _inserted_after("  radius_m:", "  radius_m: 600.0\n"),
+        None,
+        None,
+        [
+            f"config/config.yaml:{_line_of('  radius_m:') + 1}: duplicate key 'radius_m'",
+            f"first given at line {_line_of('  radius_m:')}",
+        ],
+    ),
+    (
+        "duplicated block",
+        SHIPPED_TEXT + "report:\n  source_date_epoch: 1\n",
+        None,
+        None,
+        [
+            f"config/config.yaml:{APPENDED_LINE}: duplicate key 'report'",
+            f"first given at line {_line_of('report:')}",
+        ],
+    ),
+    (
+        "duplicate key in an override",
+        None,
+        "loads:\n  thrust_n: 4.0\n  thrust_n: 5.0\n",
+        None,
+        ["override.yaml:3: duplicate key 'thrust_n' (first given at line 2)"],
+    ),
+    (
+        "merge key",
+        None,
+        "base: &b {thrust_n: 4.0}\nloads:\n  <<: *b\n",
+        None,
+        ["override.yaml:3: merge key '<<' is not read"],
+    ),
+    (
+        "boolean key (YAML 1.1 'yes')",
+        None,
+        "report:\n  yes: 1\n",
+        None,
+        ["override.yaml:2: key True is a bool, not a string"],
+    ),
+    # work that reading the file itself would cost
+    (
+        "alias bomb (billion laughs)",
+        None,
+        _alias_bomb(),
+        None,
+        ["override.yaml:", "aliases expand the document beyond 50000 nodes"],
+    ),
+    (
+        "recursive alias",
+        None,
+        "report: &r\n  again: *r\n",
+        None,
+        ["override.yaml:2: alias *r refers to itself"],
+    ),
+    (
+        "nesting 100 deep",
+        None,
+        "a: " + "[" * 100 + "]" * 100 + "\n",
+        None,
+        ["override.yaml:1: nested deeper than 32 levels"],
+    ),
+    (
+        "file of 2 MB",
+        None,
+        "report:\n  source_date_epoch: 1\n" + "#" * 2_000_000 + "\n",
+        None,
+        ["override.yaml is 2000032 bytes, more than 1000000"],
+    ),
+    (
+        "two documents",
+        None,
+        "report: {source_date_epoch: 1}\n---\nreport: {}\n",
+        None,
+        ["override.yaml is not valid YAML at line 2", "but found another document"],
+    ),
+    # how the configuration reaches Snakemake
+    (
+        "missing override file",
+        None,
+        None,
+        {"override": "no-such-case.yaml"},
+        ["cannot read configuration file no-such-case.yaml", "No such file or directory"],
+    ),
+    (
+        "override given no path",
+        None,
+        None,
+        {"override": None},
+        ["--config override= takes the path of a YAML file"],
+    ),
+    (
+        "config entry other than the override",
+        None,
+        None,
+        {"sizing": {"radius_m": 1.0}},
+        [
+            "Snakemake was given configuration directly (top-level keys ['sizing']",
+            "--config override=PATH",
+        ],
+    ),
+    # integers as integers
+    (
+        "integer written 64.0",
+        None,
+        "phase:\n  radial_nodes: 64.0\n",
+        None,
+        ["key 'phase.radial_nodes' = 64.0", "must be of type 'integer'", "override.yaml:2"],
+    ),
+    (
+        "sweep_chunks: 2.0",
+        None,
+        "trade:\n  sweep_chunks: 2.0\n",
+        None,
+        ["key 'trade.sweep_chunks' = 2.0", "must be of type 'integer'"],
+    ),
+    # dates and epochs
+    (
+        "epoch that pdflatex cannot print",
+        None,
+        "report:\n  source_date_epoch: 100000000000000000\n",
+        None,
+        ["key 'report.source_date_epoch' = 100000000000000000", "maximum 253402300799"],
+    ),
+    (
+        "epoch on 30 February",
+        None,
+        'spin:\n  epoch_utc: "1980-02-30T00:00:00"\n',
+        None,
+        [
+            "key 'spin.epoch_utc' = '1980-02-30T00:00:00'",
+            "day is out of range for month",
+            "override.yaml:2",
+        ],
+    ),
+    (
+        "epoch with a trailing newline",
+        None,
+        'spin:\n  epoch_utc: "1980-06-21T00:00:00\\n"\n',
+        None,
+        ["key 'spin.epoch_utc' = '1980-06-21T00:00:00\\n'", "unconverted data remains"],
+    ),
+    # reversed ranges
+    (
+        "reversed *_range",
+        None,
+        "sizing:\n  figure_segment_length_range_m: [500.0, 50.0]\n",
+        None,
+        ["key 'sizing.figure_segment_length_range_m' = [500.0, 50.0]", "low < high"],
+    ),
+    (
+        "reversed sweep range",
+        None,
+        "booms:\n  sweeps:\n    length_ft: [1000.0, 750.0]\n",
+        None,
+        ["key 'booms.sweeps.length_ft' = [1000.0, 750.0]", "low < high", "override.yaml:3"],
+    ),
+    (
+        "reversed bracket in a list",
+        None,
+        "pointing:\n  mathieu_band_brackets_1: [[0.6, 0.4], [0.95, 1.06]]\n",
+        None,
+        ["key 'pointing.mathieu_band_brackets_1.0' = [0.6, 0.4]", "low < high"],
+    ),
+    (
+        "min above max",
+        None,
+        "members:\n  figure_bays_min_1: 2000\n",
+        None,
+        ["key 'members.figure_bays_min_1' = 2000", "must be below 'figure_bays_max_1' = 1500"],
+    ),
+    # ranges the solvers handle
+    (
+        "imperfection 0",
+        None,
+        "sizing:\n  imperfection_1: 0.0\n",
+        None,
+        ["key 'sizing.imperfection_1' = 0.0", "outside (0, 1)", "m_r is undefined"],
+    ),
+    (
+        "imperfection 10",
+        None,
+        "sizing:\n  imperfection_1: 10.0\n",
+        None,
+        ["key 'sizing.imperfection_1' = 10.0", "outside (0, 1)", "makes EI vanish"],
+    ),
+    (
+        "antenna frequency 1e-3 Hz",
+        None,
+        "sizing:\n  wave_frequency_hz: 1.0e-3\n",
+        None,
+        ["key 'sizing.wave_frequency_hz' = 0.001", "outside (1e+09, inf)"],
+    ),
+    (
+        "spin rate 1e-9 rev/hr",
+        None,
+        "spin:\n  spin_rates_rev_per_hr: [1.0e-9, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, "
+        "10.0, 11.0, 12.0, 13.0, 14.0, 15.0]\n",
+        None,
+        ["key 'spin.spin_rates_rev_per_hr.0' = 1e-09", "at least one revolution"],
+    ),
+    # one stick, described in three blocks
+    (
+        "stick length changed in sizing only",
+        None,
+        "sizing:\n  stick_length_m: 1100.0\n",
+        None,
+        [
+            "key 'loads.half_stick_length_m': 2 x half_stick_length_m = 1000 m disagrees with "
+            "'sizing.stick_length_m' = 1100 m",
+            "key 'members.stick_length_m'",
+        ],
+    ),
+    (
+        "circumradius changed in loads only",
+        None,
+        "loads:\n  circumradius_m: 600.0\n",
+        None,
+        [
+            "key 'loads.circumradius_m'",
+            "disagrees with 'sizing.radius_m' = 577.35 m",
+            "override.yaml:2",
+        ],
+    ),
+    # work and memory
+    (
+        "sweep_chunks 100000",
+        None,
+        "trade:\n  sweep_chunks: 100000\n",
+        None,
+        ["key 'trade.sweep_chunks' = 100000", "more than 1000 chunk jobs"],
+    ),
+    (
+        "more chunks than grid points",
+        None,
+        "trade:\n  sweep_chunks: 999\n",
+        None,
+        ["key 'trade.sweep_chunks' = 999", "more chunks than the 486 grid points"],
+    ),
+    (
+        "a 10^6-point trade grid",
+        None,
+        _grid(1000),
+        None,
+        ["design grid of 1000000 points", "beyond its mem_mb=1000"],
+    ),
+    (
+        "a chunk too big for its job",
+        None,
+        _grid(200) + "  sweep_chunks: 1\n",
+        None,
+        ["key 'trade.sweep_chunks' = 1: 40000 grid points a chunk", "mem_mb=500"],
+    ),
+    (
+        "Monte Carlo 1e7 trials a chunk",
+        None,
+        "trade:\n  monte_carlo_trials_per_chunk: 10000000\n",
+        None,
+        [
+            "key 'trade.monte_carlo_trials_per_chunk' = 10000000",
+            "about 38247 MB",
+            "trade_montecarlo_chunk's mem_mb=500",
+        ],
+    ),
+    (
+        "Monte Carlo on a 1000 x 1000 array",
+        None,
+        "trade:\n  monte_carlo_elements_per_side: 1000\n",
+        None,
+        ["key 'trade.monte_carlo_trials_per_chunk' = 500", "1000 x 1000 element phases"],
+    ),
+    # broken files (Snakemake's own loader named neither file nor line)
+    ("empty config file", "", None, None, ["config/config.yaml is empty"]),
+    ("config file of comments only", "# nothing here\n", None, None, ["config.yaml is empty"]),
+    (
+        "config file is broken YAML",
+        "sizing:\n  radius_m: [1, 2\n",
+        None,
+        None,
+        ["config/config.yaml is not valid YAML at line 3, column 1"],
+    ),
+    (
+        "config file is a list",
+        "- sizing\n- booms\n",
+        None,
+        None,
+        ["config/config.yaml must be a mapping of blocks, got a list"],
+    ),
+    (
+        "override file is broken YAML",
+        None,
+        "report: [unclosed\n",
+        None,
+        ["override.yaml is not valid YAML at line 2"],
+    ),
+    (
+        "override file is a list",
+        None,
+        "- sizing\n",
+        None,
+        ["override.yaml must be a mapping of blocks, got a list"],
+    ),
+    (
+        "override contradicts the schema",
+        None,
+        "report:\n  source_date_epoch: yesterday\n",
+        None,
+        ["report.source_date_epoch", "integer", "override.yaml:2"],
+    ),
+    (
+        "override with an unknown key",
+        None,
+        "loads:\n  thrust_lbf: 2.2\n",
+        None,
+        ["loads", "thrust_lbf", "unknown key"],
+    ),
+]
+BUILD_IDS = [case[0] for case in BUILD_CATALOGUE]
 
 
 def _tree(results) -> dict[str, str]:
@@ -252,104 +670,148 @@ def project(tmp_path_factory):
     return work
 
 
-def _override(text: str):
-    def write(work):
-        path = work / "override.yaml"
-        path.write_text(text)
-        return ["--configfile", str(path)]
+class _Given:
+    """Writes a case's files into the project, restores them afterwards."""
 
-    return write
+    def __init__(self, work, config_text, override_text, given):
+        self.work, self.config_text, self.override_text = work, config_text, override_text
+        self.given = dict(given or {})
+        if override_text is not None:
+            self.given["override"] = "override.yaml"
 
+    def __enter__(self):
+        if self.config_text is not None:
+            (self.work / "config" / "config.yaml").write_text(self.config_text)
+        if self.override_text is not None:
+            (self.work / "override.yaml").write_text(self.override_text)
+        return self
 
-def _override_value(dotted: str, value):
-    def write(work):
-        config = copy.deepcopy(shipped())
-        _set(dotted, value)(config)
-        return ["--configfile", str(write_config(work, config))]
+    def __exit__(self, *exc):
+        (self.work / "config" / "config.yaml").write_text(SHIPPED_TEXT)
+        (self.work / "override.yaml").unlink(missing_ok=True)
+        (self.work / MARKER).unlink(missing_ok=True)
 
-    return write
-
-
-def _main_config(text: str):
-    def write(work):
-        (work / "config" / "config.yaml").write_text(text)
-        return []
-
-    return write
-
-
-# (case id, how the bad input is given, fragments the output must contain)
-COMMAND_LINE = [
-    (
-        "override contradicts the schema",
-        _override("report:\n  source_date_epoch: yesterday\n"),
-        ["report.source_date_epoch", "integer"],
-    ),
-    (
-        "override with a negative length",
-        _override("booms:\n  length_ft: -750.0\n"),
-        ["booms.length_ft", "exclusiveMinimum"],
-    ),
-    (
-        "override with YAML NaN",
-        _override("sizing:\n  radius_m: .nan\n"),
-        ["sizing.radius_m", "finite"],
-    ),
-    (
-        "override with an unknown key",
-        _override("loads:\n  thrust_lbf: 2.2\n"),
-        ["loads", "thrust_lbf", "unknown key"],
-    ),
-    # Snakemake reads --configfile files before the Snakefile runs: its own words are all we get.
-    (
-        "override file is broken YAML",
-        _override("report: [unclosed\n"),
-        ["Config file is not valid JSON or YAML"],
-    ),
-    ("override file is a list", _override("- sizing\n"), ["keys at top level"]),
-    (
-        "override file with a full bad config",
-        _override_value("sizing.stick_length_m", 0.0),
-        ["sizing.stick_length_m", "exclusiveMinimum"],
-    ),
-    ("empty config file", _main_config(""), ["config/config.yaml is empty"]),
-    ("config file of comments only", _main_config("# nothing here\n"), ["config.yaml is empty"]),
-    (
-        "config file is broken YAML",
-        _main_config("sizing:\n  radius_m: [1, 2\n"),
-        ["config/config.yaml is not valid YAML at line 3, column 1"],
-    ),
-    (
-        "config file is a list",
-        _main_config("- sizing\n- booms\n"),
-        ["config/config.yaml must be a mapping of blocks, got a list"],
-    ),
-    (
-        "config file with a tab indent",
-        _main_config("report:\n\tsource_date_epoch: 1\n"),
-        ["config/config.yaml is not valid YAML at line 2"],
-    ),
-]
+    def snakemake_args(self) -> list[str]:
+        args = []
+        for key, value in self.given.items():
+            if value is None:
+                args.append(f"{key}=")
+            elif isinstance(value, dict):
+                args.append(f"{key}={json.dumps(value)}")
+            else:
+                args.append(f"{key}={value}")
+        return ["--config", *args] if args else []
 
 
-@pytest.mark.slow  # a Snakemake start per case; test_config.py keeps two in the fast suite
-@pytest.mark.workflow
-@pytest.mark.parametrize(("case", "give", "named"), COMMAND_LINE, ids=[c[0] for c in COMMAND_LINE])
-def test_snakemake_refuses_before_any_job_and_results_stay(project, case, give, named):
-    config_file = project / "config" / "config.yaml"
-    original = config_file.read_text()
+def _assert_named(case, text, named):
+    for fragment in named:
+        assert fragment in text, f"{case}: message does not name {fragment!r}:\n{text[-3000:]}"
+
+
+@pytest.mark.parametrize(
+    ("case", "config_text", "override_text", "given", "named"), BUILD_CATALOGUE, ids=BUILD_IDS
+)
+def test_each_case_is_refused_before_any_job(
+    project, monkeypatch, case, config_text, override_text, given, named
+):
+    monkeypatch.chdir(project)
     before = _tree(project / "results")
-    try:
-        args = give(project)
-        proc = snakemake(project, *args, check=False)
-    finally:
-        config_file.write_text(original)
+    with _Given(project, config_text, override_text, given) as setup:
+        started = time.perf_counter()
+        with pytest.raises(configcheck.ConfigError) as caught:
+            configcheck.build_config(
+                "config/config.yaml", setup.given, project / "config" / "schema.yaml"
+            )
+        elapsed = time.perf_counter() - started
+        ran = (project / MARKER).exists()
+    _assert_named(case, str(caught.value), named)
+    assert not ran, f"{case}: the template ran"
+    assert elapsed < 2.0, f"{case}: refused after {elapsed:.2f} s"
+    assert _tree(project / "results") == before, f"{case}: results/ changed"
+
+
+def test_the_catalogue_covers_the_shipped_config_unchanged(project, monkeypatch):
+    """The catalogue's baseline builds: each case is refused for its own fault."""
+    monkeypatch.chdir(project)
+    config, lines = configcheck.build_config(
+        "config/config.yaml", {}, project / "config" / "schema.yaml"
+    )
+    assert config == shipped()
+    assert lines["sizing.radius_m"] == f"config/config.yaml:{_line_of('  radius_m:')}"
+
+
+def test_the_snakefile_loads_through_build_config():
+    """The in-process catalogue stands for Snakemake's start only if the Snakefile reads its
+    configuration through build_config with Snakemake's config, and no configfile directive."""
+    text = (ROOT / "Snakefile").read_text()
+    assert "build_config(\n        CONFIG_FILE, dict(config)," in text
+    assert not re.search(r"^configfile:", text, re.MULTILINE)
+    assert text.index("build_config(") < text.index('include: "workflow/rules/common.smk"')
+
+
+def _run_snakemake(project, case, config_text, override_text, given, extra=()):
+    before = _tree(project / "results")
+    with _Given(project, config_text, override_text, given) as setup:
+        usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+        proc = snakemake(project, "-n", *setup.snakemake_args(), *extra, check=False)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        ran = (project / MARKER).exists()
     text = proc.stdout + proc.stderr
     assert proc.returncode != 0, f"{case}: the build started:\n{text[-2000:]}"
-    for fragment in named:
-        assert fragment in text, f"{case}: output does not name {fragment!r}:\n{text[-3000:]}"
-    assert "rule " not in text and "Select jobs to execute" not in text, f"{case}: a job ran"
+    assert "Traceback" not in text, f"{case}: a traceback:\n{text[-3000:]}"
+    assert "Job stats" not in text and "Select jobs" not in text, f"{case}: jobs were planned"
     assert _tree(project / "results") == before, f"{case}: results/ changed"
+    # CPU time, not wall time: the build machine is shared
+    cpu = after.ru_utime + after.ru_stime - usage.ru_utime - usage.ru_stime
+    assert cpu < 2.0, f"{case}: Snakemake spent {cpu:.2f} CPU-s before refusing"
+    return text, ran
+
+
+FAST_THROUGH_SNAKEMAKE = {
+    "YTE template in config.yaml",
+    "YTE template in an override",
+    "missing override file",
+    "alias bomb (billion laughs)",
+}
+
+
+@pytest.mark.workflow
+@pytest.mark.parametrize(
+    ("case", "config_text", "override_text", "given", "named"),
+    [
+        c if c[0] in FAST_THROUGH_SNAKEMAKE else pytest.param(*c, marks=pytest.mark.slow)
+        for c in BUILD_CATALOGUE
+    ],
+    ids=BUILD_IDS,
+)
+def test_snakemake_refuses_each_case_before_any_job(
+    project, case, config_text, override_text, given, named
+):
+    text, ran = _run_snakemake(project, case, config_text, override_text, given)
+    _assert_named(case, text, ["config error: ", *named])
+    assert not ran, f"{case}: the template ran"
+
+
+@pytest.mark.workflow
+def test_a_bare_configfile_is_refused(project):
+    """Snakemake reads a --configfile itself, through YTE, before the Snakefile runs: that
+    cannot be prevented from inside the project, but the build is refused, naming the way in."""
+    (project / "case.yaml").write_text("report:\n  source_date_epoch: 1\n")
+    try:
+        text, _ = _run_snakemake(
+            project, "--configfile", None, None, None, extra=("--configfile", "case.yaml")
+        )
+    finally:
+        (project / "case.yaml").unlink()
+    _assert_named(
+        "--configfile",
+        text,
+        [
+            "Snakemake was given configuration directly (top-level keys ['report']",
+            "--config override=PATH",
+            "never with --configfile",
+        ],
+    )
 
 
 @pytest.mark.parametrize(

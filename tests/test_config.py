@@ -8,7 +8,7 @@ import yaml
 
 from pipeline import configcheck
 from tests.config_util import assert_rejected_naming
-from tests.workflow_util import ROOT, copy_project, snakemake, stages, write_config
+from tests.workflow_util import ROOT, copy_project, override_args, snakemake, stages, write_config
 
 SCHEMA = configcheck.load_config_schema(ROOT / "config" / "schema.yaml")
 
@@ -78,7 +78,7 @@ def test_snakemake_refuses_bad_config_and_writes_nothing(tmp_path):
     config = _config()
     config["report"]["source_date_epoch"] = "yesterday"
     override = write_config(work, config)
-    proc = snakemake(work, "--configfile", str(override), check=False)
+    proc = snakemake(work, *override_args(override), check=False)
     assert proc.returncode != 0
     assert "report.source_date_epoch" in proc.stderr + proc.stdout
     assert "integer" in proc.stderr + proc.stdout
@@ -90,7 +90,7 @@ def test_broken_yaml_is_refused(tmp_path):
     work = copy_project(tmp_path / "project")
     bad = work / "broken.yaml"
     bad.write_text("report: [unclosed\n")
-    proc = snakemake(work, "-n", "--configfile", str(bad), check=False)
+    proc = snakemake(work, "-n", *override_args(bad), check=False)
     assert proc.returncode != 0
     assert not (work / "results").exists()
 

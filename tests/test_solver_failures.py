@@ -22,7 +22,7 @@ import pytest
 from lss import booms, loads
 from lss.errors import SolverError
 from tests.designs import RAE_BOOM, RAE_ORBIT, RAE_THETA0
-from tests.workflow_util import copy_project, load_config, snakemake, write_config
+from tests.workflow_util import copy_project, load_config, override_args, snakemake, write_config
 
 # A boom that the collocation solver can meet only with a fine mesh (the RAE boom of seed 001
 # in SI; the exact values do not matter for the failure, only that they are named).
@@ -128,9 +128,7 @@ def test_a_failing_solve_fails_its_job_and_leaves_no_output(tmp_path):
     config = copy.deepcopy(load_config(work))
     config["booms"]["solver"].update(max_nodes=100, collocation_tolerance=1.0e-13)
     override = write_config(work, config)
-    proc = snakemake(
-        work, "results/booms/reproduced.csv", "--configfile", str(override), check=False
-    )
+    proc = snakemake(work, "results/booms/reproduced.csv", *override_args(override), check=False)
     text = proc.stdout + proc.stderr
     log = work / "results" / "logs" / "booms.log"
     text += log.read_text() if log.exists() else ""

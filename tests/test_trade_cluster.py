@@ -8,7 +8,14 @@ chunk count checks that the merged tables and figures do not depend on how the g
 
 import pytest
 
-from tests.workflow_util import artefact_hashes, copy_project, load_config, snakemake, write_config
+from tests.workflow_util import (
+    artefact_hashes,
+    copy_project,
+    load_config,
+    override_args,
+    snakemake,
+    write_config,
+)
 
 pytestmark = pytest.mark.slow
 TARGET = "results/trade/headline.json"
@@ -19,7 +26,7 @@ def build(workdir, chunks, *args):
     config = load_config(workdir)
     config["trade"]["sweep_chunks"] = chunks
     override = write_config(workdir, config)
-    snakemake(workdir, TARGET, "--configfile", str(override), *args)
+    snakemake(workdir, TARGET, *override_args(override), *args)
     return {k: v for k, v in artefact_hashes(workdir).items() if k.startswith("trade/")}
 
 

@@ -12,6 +12,7 @@ from tests.workflow_util import (
     clean_clone,
     copy_project,
     load_config,
+    override_args,
     planned_rules,
     snakemake,
     stage_rules,
@@ -123,7 +124,7 @@ def test_one_parameter_reruns_exactly_the_dependants(built, stage, tmp_path):
     new = copy.deepcopy(config)
     new[stage][key] = changed
     override = write_config(built, new, name=f"override-{stage}.yaml")
-    planned = planned_rules(built, "--configfile", str(override))
+    planned = planned_rules(built, *override_args(override))
     deps = _stage_dependencies()
     allowed = set(REPORT_RULES)
     for name in {stage} | _dependants(stage, deps):
@@ -142,7 +143,7 @@ def _planned_after_scaling(built, stage, key):
     value = config[stage][key]
     new[stage][key] = [v * 1.01 for v in value] if isinstance(value, list) else value * 1.01
     override = write_config(built, new, name=f"override-{key}.yaml")
-    return planned_rules(built, "--configfile", str(override))
+    return planned_rules(built, *override_args(override))
 
 
 @pytest.mark.slow
@@ -202,7 +203,7 @@ def test_a_changed_caption_value_needs_one_pdflatex_pass(built, tmp_path):
     before = table.read_text()
     config = load_config(work)
     config["pointing"]["feedback_mode_damping_1"] *= 1.01
-    snakemake(work, "--configfile", str(write_config(work, config)))
+    snakemake(work, *override_args(write_config(work, config)))
     assert table.read_text() != before, "the caption's value did not change"
     log = (work / "results" / "logs" / "report.log").read_text()
     assert log.count("Running 'pdflatex") == 1, "the report needed more than one pass"

@@ -43,6 +43,13 @@ def clean_clone(dest: Path) -> Path | None:
     return dest
 
 
+def override_args(path) -> list[str]:
+    """Snakemake's arguments for an override file: named through ``--config override=PATH`` and
+    read by the project's loader (a ``--configfile`` is refused: Snakemake's loader runs YAML
+    templates)."""
+    return ["--config", f"override={path}"]
+
+
 def snakemake(
     workdir: Path, *args: str, check: bool = True, cores: int = 2
 ) -> subprocess.CompletedProcess:

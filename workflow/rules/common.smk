@@ -6,7 +6,8 @@ from importlib import metadata
 PIPELINE_SOURCES = sorted(
     str(p.relative_to(ROOT))
     for p in (LIBRARY_DIR / "pipeline").glob("*.py")
-    if p.name != "scheduling.py"  # used by the Snakefile itself, not by the jobs
+    # used by the Snakefile, the Makefile or the report rule's shell, not by the jobs' scripts
+    if p.name not in {"scheduling.py", "configcheck.py", "lastgood.py", "buildlock.py"}
 )
 LSS_BASE_SOURCES = [
     "workflow/lss/__init__.py",

@@ -2,6 +2,7 @@
 # imperfection x antenna frequency, cut into chunk jobs and merged by the gather rule `trade`.
 
 from lss.trade_keys import SIZING_KEYS as TRADE_SIZING_KEYS
+from pipeline.configcheck import DECLARED_RESOURCES
 
 TRADE_CHUNKS = range(config["trade"]["sweep_chunks"])
 TRADE_MC_CHUNKS = range(config["trade"]["monte_carlo_chunks"])
@@ -23,9 +24,9 @@ rule trade_sweep_chunk:
     conda:
         "../envs/pipeline.yaml"
     threads: 1
+    # the configuration's work is checked against these (pipeline.configcheck)
     resources:
-        mem_mb=500,
-        runtime=10,
+        **DECLARED_RESOURCES["trade_sweep_chunk"],
     params:
         cfg=config["trade"],
         sizing={key: config["sizing"][key] for key in TRADE_SIZING_KEYS},
@@ -47,9 +48,9 @@ rule trade_montecarlo_chunk:
     conda:
         "../envs/pipeline.yaml"
     threads: 1
+    # the configuration's work is checked against these (pipeline.configcheck)
     resources:
-        mem_mb=500,
-        runtime=10,
+        **DECLARED_RESOURCES["trade_montecarlo_chunk"],
     params:
         cfg=config["trade"],
     script:
@@ -94,8 +95,7 @@ rule trade:
         "../envs/pipeline.yaml"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        **DECLARED_RESOURCES["trade"],
     params:
         cfg=config["trade"],
         speed_of_light_m_per_s=config["sizing"]["speed_of_light_m_per_s"],
