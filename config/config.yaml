@@ -93,6 +93,7 @@ spin:
   declination_table_margin_deg: 0.05  # numerical: the torque table spans the day's sun declination +- this
   integration_method: dop853  # dop853: adaptive, rtol below; rk4: fixed step = spin period / steps_per_spin_period
   integration_rtol_1: 1.0e-10  # numerical: relative tolerance of the adaptive integrator
+  integration_max_evaluations: 50000  # numerical: bound on the adaptive integrator's work (the shipped rates take 389; 7e-6 rev/hr takes 9281)
   history_samples: 97  # numerical: output samples over the run (every 15 min for 24 h)
   aliasing_phases: 64  # study: spin phases at which a 40-step-per-revolution sampling of the torque starts
   # --- studies beyond the source ---

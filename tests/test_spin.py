@@ -1,5 +1,6 @@
 """Stage `spin`: Appendix B's inputs, the selection rule, and the precession model's physics."""
 
+import time
 from dataclasses import replace
 from datetime import UTC, datetime
 from pathlib import Path
@@ -357,3 +358,22 @@ def test_time_domain_rigid_body_agrees_with_the_spin_average():
     elapsed = revolutions * 2 * np.pi / SPIN[11]
     # sun frame at azimuth 0 is the inertial frame: compare the horizontal perpendicular component
     assert change[1] == pytest.approx(mean[1] * elapsed, rel=1e-4)
+
+
+def test_a_spin_too_slow_for_the_integrator_stops_with_its_inputs_named():
+    """A spin of 1e-9 rev/hr leaves almost no angular momentum against the same torque: the
+    adaptive steps shrink without end. The evaluation bound stops it, naming the rate."""
+    case, table = _single_case([0.0, 1e-3, 0.0])
+    slow = replace(case, spin_rad_s=1e-9 * 2 * np.pi / 3600.0)
+    started = time.perf_counter()
+    with pytest.raises(SolverError) as caught:
+        pm.precession_history([slow], table, ORBIT, EPOCH, 86400.0, 5, "dop853", 7.0, 1e-10, 2000)
+    assert time.perf_counter() - started < 5.0
+    text = str(caught.value)
+    assert "stopped after 2000 evaluations" in text and "1e-09 rev/hr" in text, text
+    assert "rtol 1e-10" in text and "of 86400 s" in text, text
+    # the same bound leaves the thesis's spin untouched
+    history = pm.precession_history(
+        [case], table, ORBIT, EPOCH, 86400.0, 5, "dop853", 7.0, 1e-10, 2000
+    )
+    assert np.all(np.isfinite(history.precession_deg))

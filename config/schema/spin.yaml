@@ -32,6 +32,7 @@ required:
   - declination_table_margin_deg
   - integration_method
   - integration_rtol_1
+  - integration_max_evaluations
   - history_samples
   - aliasing_phases
   - study_budgets_deg_per_week
@@ -71,6 +72,7 @@ properties:
   declination_table_margin_deg: {type: number, exclusiveMinimum: 0, maximum: 10}
   integration_method: {enum: [dop853, rk4]}
   integration_rtol_1: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+  integration_max_evaluations: {type: integer, minimum: 100, maximum: 10000000}
   history_samples: {type: integer, minimum: 3, maximum: 100000}
   aliasing_phases: {type: integer, minimum: 1, maximum: 10000}
   study_budgets_deg_per_week:

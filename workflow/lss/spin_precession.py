@@ -513,6 +513,7 @@ def precession_history(
     method: str,
     step_s: float,
     rtol: float,
+    max_evaluations: int | None = None,
 ) -> History:
     """Integrate dH/dt = <tau_solar> + tau_gg and the out-of-plane centre-of-mass motion
     z'' = -n^2 z + F_z / M for every case at once.
@@ -521,6 +522,10 @@ def precession_history(
     the spin period / 40); ``method="dop853"``: adaptive Dormand-Prince 8(5,3) with relative
     tolerance ``rtol``. The initial state is the thesis's: H along the pole (spin axis
     perpendicular to the equator), centre of mass in the equatorial plane, at rest out of plane.
+
+    ``max_evaluations`` bounds the adaptive integrator's right-hand-side evaluations: a slow spin
+    (little angular momentum against the same torques) asks ever shorter steps, and the run
+    stops with :class:`SolverError` naming its inputs instead of going on for hours.
     """
     count = len(cases)
     spin = np.array([c.spin_rad_s for c in cases])
@@ -572,15 +577,32 @@ def precession_history(
         scale[:, 0:3] = (izz * spin)[:, None]
         scale[:, 3] = 1.0
         scale[:, 4] = n
-        solution = solve_ivp(
-            lambda t, y: rates(t, y.reshape(count, 5)).ravel(),
-            (0.0, duration_s),
-            state0.ravel(),
-            method="DOP853",
-            t_eval=times,
-            rtol=rtol,
-            atol=(rtol * 1e-3 * scale).ravel(),
-        )
+        evaluations = [0]
+
+        def bounded_rates(t, y):
+            evaluations[0] += 1
+            if max_evaluations is not None and evaluations[0] > max_evaluations:
+                raise _EvaluationBudget(t)
+            return rates(t, y.reshape(count, 5)).ravel()
+
+        try:
+            solution = solve_ivp(
+                bounded_rates,
+                (0.0, duration_s),
+                state0.ravel(),
+                method="DOP853",
+                t_eval=times,
+                rtol=rtol,
+                atol=(rtol * 1e-3 * scale).ravel(),
+            )
+        except _EvaluationBudget as stop:
+            rates_rev_hr = ", ".join(f"{w * 3600.0 / (2.0 * np.pi):.6g}" for w in spin)
+            raise SolverError(
+                f"precession integration (dop853, rtol {rtol:g}) stopped after "
+                f"{max_evaluations} evaluations at t = {stop.t:.6g} s of {duration_s:.6g} s; "
+                f"spin rates {rates_rev_hr} rev/hr, angular momenta "
+                f"{', '.join(f'{h:.4g}' for h in izz * spin)} kg m^2/s"
+            ) from None
         if not solution.success:
             raise SolverError(f"precession integration failed: {solution.message}")
         states = solution.y.T.reshape(samples, count, 5)
@@ -602,6 +624,12 @@ def precession_history(
         np.array(solar),
         np.array(gravity),
     )
+
+
+class _EvaluationBudget(Exception):
+    def __init__(self, t: float):
+        super().__init__(t)
+        self.t = t
 
 
 def _rk4(rates, state0, times, max_step):

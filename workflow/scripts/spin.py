@@ -171,6 +171,7 @@ def run_model(closed: bool):
         cfg["integration_method"],
         float(steps.min()),
         cfg["integration_rtol_1"],
+        cfg["integration_max_evaluations"],
     )
     return table, history
 
@@ -200,6 +201,7 @@ gg_history = pm.precession_history(
     cfg["integration_method"],
     float(steps.min()),
     cfg["integration_rtol_1"],
+    cfg["integration_max_evaluations"],
 )
 model_daily = history.precession_deg[-1] * DAY_S / duration  # per 24 h if the run is not a day
 angular_momentum = model.inertia_zz_kg_m2 * spin
