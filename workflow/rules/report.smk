@@ -1,6 +1,11 @@
 # Scorecard, provenance and the assembled LaTeX report.
 
 
+# The report, its scorecard and the stages' tables of the last build that reached the report,
+# under results/last-good/ (Snakemake deletes a failed job's outputs).
+LAST_GOOD = f"{sys.executable} workflow/pipeline/lastgood.py results/last-good"
+
+
 # Small, and the report needs TeX Live: on a cluster they run where Snakemake runs.
 localrules:
     scorecard,
@@ -133,4 +138,6 @@ rule report:
         "-outdir={params.build} {input.main} > {log} 2>&1 "
         "|| {{ tail -n 40 {log} >&2; exit 1; }}; "
         "cp {params.build}/report.pdf {output.pdf}.tmp && mv {output.pdf}.tmp {output.pdf} && "
-        "touch {params.build}/.complete"
+        "touch {params.build}/.complete && "
+        # a copy that the next failed build cannot delete (pipeline/lastgood.py)
+        f"{LAST_GOOD} {{output.pdf}} {{input.scorecard}} {{input.stages}}"
