@@ -13,13 +13,21 @@ TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-sc
 .PHONY: report build test test-slow coverage mutation lint format bench bench-scale clean venv \
 	tex dry-run
 
+# An override of config/config.yaml: make report CONFIG=my-case.yaml. It reaches Snakemake as
+# --config override=PATH and is read by the project's loader (never --configfile: Snakemake's own
+# loader runs YAML templates as code).
+CONFIG ?=
+OVERRIDE := $(if $(CONFIG),--config override=$(CONFIG))
+
 # A build killed outright (kill -9, power loss, CI timeout) leaves Snakemake's directory lock and
 # incomplete-job markers behind. Builds started here hold an flock for their whole run (the kernel
-# drops it when they die), so a Snakemake lock found while holding it is stale: remove it, and
-# re-run the jobs that were cut off. (Do not run a bare snakemake build beside `make report`.)
+# drops it when they die); holding it, a Snakemake lock is stale unless a Snakemake process still
+# works in this directory (a bare `snakemake` beside make: workflow/pipeline/buildlock.py stops
+# the build then, lock untouched). A stale lock is removed and the jobs that were cut off re-run.
 RESUMING_BUILD := mkdir -p .snakemake && exec 9>.snakemake/make-build.lock && flock 9 && \
+	$(BIN)/python workflow/pipeline/buildlock.py && \
 	{ [ -z "$$(ls -A .snakemake/locks 2>/dev/null)" ] || $(BIN)/snakemake --unlock >/dev/null 2>&1; } && \
-	$(SNAKEMAKE) --rerun-incomplete
+	$(SNAKEMAKE) --rerun-incomplete $(OVERRIDE)
 
 report: venv tex
 	$(RESUMING_BUILD)
@@ -46,7 +54,7 @@ mutation: venv
 	$(BIN)/python tests/mutation.py $(TARGETS)
 
 dry-run: venv
-	$(SNAKEMAKE) -n
+	$(SNAKEMAKE) -n $(OVERRIDE)
 
 lint: venv
 	$(BIN)/ruff check workflow tests bench
