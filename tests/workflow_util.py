@@ -93,8 +93,9 @@ def stage_rules(stage: str) -> set[str]:
     return set(re.findall(r"^rule (\w+):", text, re.MULTILINE))
 
 
-# Files that legitimately differ between builds: logs, timings, LaTeX's working files.
-VOLATILE_DIRS = ("logs", "benchmarks", "report/build", "report/format")
+# Files that legitimately differ between builds: logs, timings, LaTeX's working files; and the
+# copy of the last good build (pipeline/lastgood.py), whose directory alternates between builds.
+VOLATILE_DIRS = ("logs", "benchmarks", "report/build", "report/format", "last-good", ".last-good")
 
 
 def make_build(workdir: Path, cores: int = 1, **popen) -> subprocess.Popen:
