@@ -11,7 +11,7 @@ TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-sc
 	texlive-fonts-recommended lmodern
 
 .PHONY: report build test test-slow coverage mutation lint format bench bench-scale clean venv \
-	tex dry-run
+	tex browser dry-run
 
 # An override of config/config.yaml: make report CONFIG=my-case.yaml. It reaches Snakemake as
 # --config override=PATH and is read by the project's loader (never --configfile: Snakemake's own
@@ -36,8 +36,10 @@ report: venv tex
 test: venv tex
 	$(BIN)/pytest -q -m "not slow"
 
-test-slow: venv tex
-	$(BIN)/pytest -q -m slow
+# The slow suite opens the scorecard page in headless Chromium: installed here (as root) if missing,
+# and required, so that the browser test cannot pass by skipping.
+test-slow: venv tex browser
+	LSS_REQUIRE_BROWSER=1 $(BIN)/pytest -q -m slow
 
 # The report build alone, without the set-up steps (the interruption test drives this).
 build:
@@ -68,7 +70,7 @@ format: venv
 	$(BIN)/snakefmt Snakefile workflow/rules
 
 # Cold, no-op and one-parameter builds (medians of 3); the parameters span a leaf of each kind and
-# the root of the longest chain (sizing). The README's Speed tables come from this.
+# the root of the longest chain (sizing). docs/speed.md's tables come from this.
 BENCH_PARAMS := booms.length_ft sizing.wave_frequency_hz members.cord_safety_factor_1 \
 	meteoroids.mission_life_years foil.yield_stress_pa phase.requirement_sidelobe_db \
 	pointing.mission_years pointing.feedback_mode_damping_1 pointing.earth_radius_m \
@@ -98,6 +100,20 @@ tex:
 	  else \
 	    echo "pdflatex/latexmk not found. As root, run:"; \
 	    echo "  apt-get install --no-install-recommends $(TEX_PACKAGES)"; \
+	    exit 1; \
+	  fi; \
+	fi
+
+# Debian's Chromium for the scorecard page's browser test, only when missing; root installs it.
+browser:
+	@if ! command -v chromium >/dev/null; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing Chromium from Debian"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	      --no-install-recommends chromium >/dev/null; \
+	  else \
+	    echo "chromium not found. As root, run:"; \
+	    echo "  apt-get install --no-install-recommends chromium"; \
 	    exit 1; \
 	  fi; \
 	fi

@@ -2,12 +2,21 @@
 import subprocess
 from importlib import metadata
 
+# Pipeline modules that no job imports: scheduling.py and configcheck.py serve the Snakefile
+# itself, lastgood.py the report rule's shell, buildlock.py the Makefile, scorecard_html.py only
+# the scorecard page's rule.
+NOT_JOB_SOURCES = {
+    "scheduling.py",
+    "configcheck.py",
+    "lastgood.py",
+    "buildlock.py",
+    "scorecard_html.py",
+}
 # The I/O helpers every script imports: an edit to them re-runs every stage.
 PIPELINE_SOURCES = sorted(
     str(p.relative_to(ROOT))
     for p in (LIBRARY_DIR / "pipeline").glob("*.py")
-    # used by the Snakefile, the Makefile or the report rule's shell, not by the jobs' scripts
-    if p.name not in {"scheduling.py", "configcheck.py", "lastgood.py", "buildlock.py"}
+    if p.name not in NOT_JOB_SOURCES
 )
 LSS_BASE_SOURCES = [
     "workflow/lss/__init__.py",

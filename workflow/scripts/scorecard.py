@@ -10,7 +10,8 @@ stages = sm.params.stages
 reproduced = [sm.params.reproduced[stage] for stage in stages]
 ledgers = [sm.params.ledgers[stage] for stage in stages]
 # rows, not frames: this job is on every rebuild's path, and pandas would cost it 0.4 s
-card, ledger = scoring.collect_rows(stages, sm.input.published, reproduced, ledgers)
+seeds = scoring.read_seed_names(sm.input.seeds)
+card, ledger = scoring.collect_rows(stages, sm.input.published, reproduced, ledgers, seeds)
 scoring.write_outputs(card, ledger, sm.output.csv, sm.output.ledger, sm.output.counts)
 summary = scoring.summary_line(card)
 atomic_write_text(sm.output.summary, summary + "\n")
@@ -42,10 +43,12 @@ def percent(value):
     return "--" if value != value else latex.number_tex(f"{100 * value:.3g}")
 
 
+# The PDF lists the rows that are not matches; every row is in scorecard.csv and the HTML page.
+not_matched = [row for row in card if row["status"] != "match"]
 atomic_write_text(
     sm.output.tex,
     latex.records_table_tex(
-        card,
+        not_matched,
         columns=[
             "id",
             "location",
@@ -90,7 +93,7 @@ atomic_write_text(
                 latex.fixed_column(1.3),
             ]
         ),
-        caption="Every value that the sources publish, against what this run computes.",
+        caption="The published values that this run does not reproduce to their printed digits or tolerance.",
         label="tab:scorecard",
         longtable=True,
         size=r"\scriptsize\setlength{\tabcolsep}{3pt}",
