@@ -86,5 +86,6 @@ rule all:
         "results/report/report.pdf",
         rules.scorecard.output,
         rules.scorecard_page.output,
+        rules.last_good.output,
         rules.provenance.output,
         stage_outputs,

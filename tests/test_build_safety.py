@@ -37,6 +37,14 @@ def test_publish_copies_the_readable_files_and_switches_the_link(tmp_path):
     )
     link = results / "last-good"
     made = lastgood.publish(link, first)
+    lastgood.write_manifest(made, results / "manifest.txt")
+    manifest = (results / "manifest.txt").read_text().splitlines()
+    assert [row.split("  ")[1] for row in manifest] == [
+        "report/report.pdf",
+        "report/scorecard.html",
+        "scorecard.csv",
+        "sizing/table.csv",
+    ]
     assert link.is_symlink() and link.resolve() == made.resolve()
     assert (link / "report/report.pdf").read_text() == "pdf 1"
     assert (link / "sizing/table.csv").read_text() == "table 1"

@@ -20,8 +20,9 @@ from tests.workflow_util import (
     write_config,
 )
 
-# The scorecard (its CSV, the PDF's tables) and the browsable page made from it.
-SCORECARD_RULES = {"scorecard", "scorecard_page"}
+# The scorecard (its CSV, the PDF's tables) and the browsable page made from it; the copy of the
+# last good build, made after them.
+SCORECARD_RULES = {"scorecard", "scorecard_page", "last_good"}
 REPORT_RULES = SCORECARD_RULES | {"provenance", "report"}
 
 

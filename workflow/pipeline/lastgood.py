@@ -2,20 +2,21 @@
 
 Snakemake deletes a job's outputs when the job starts and again when it fails, so a failed
 rebuild of a stage, of the scorecard or of the report leaves none of that stage's previous files
-under ``results/``. The report rule, once the PDF is written (every stage, the scorecard and the
-report then agree), calls this script: the files go into a fresh directory beside the previous
-copy, and the symbolic link ``results/last-good`` is switched to it in one rename, so a reader
-sees either the whole previous set or the whole new one, never a mixture.
+under ``results/``. Rule ``last_good`` runs once the report and the scorecard page are written
+(every stage, the scorecard and the report then agree): the files go into a fresh directory
+beside the previous copy, and the symbolic link ``results/last-good`` is switched to it in one
+rename, so a reader sees either the whole previous set or the whole new one, never a mixture.
 
-    python workflow/pipeline/lastgood.py results/last-good FILE...
+    python workflow/pipeline/lastgood.py results/last-good MANIFEST FILE...
 
 Only what a reader of the results needs is copied (PDF, CSV, HTML, JSON and text files); paths
-keep their place under ``results/``. Run as a script by the report rule: it imports nothing of
-the pipeline package.
+keep their place under ``results/``. MANIFEST lists the copy (sha256 and path, one a line). Run
+as a script by the rule: it imports nothing of the pipeline package.
 """
 
 from __future__ import annotations
 
+import hashlib
 import os
 import shutil
 import sys
@@ -53,5 +54,18 @@ def publish(link: str | Path, files: list[str | Path]) -> Path:
     return target
 
 
+def write_manifest(copy: Path, path: str | Path) -> None:
+    """sha256 and path of every file of ``copy``, sorted, written through a temporary file."""
+    rows = [
+        f"{hashlib.sha256(p.read_bytes()).hexdigest()}  {p.relative_to(copy).as_posix()}\n"
+        for p in sorted(copy.rglob("*"))
+        if p.is_file()
+    ]
+    path = Path(path)
+    temporary = path.with_name(f".{path.name}.tmp")
+    temporary.write_text("".join(rows))
+    os.replace(temporary, path)
+
+
 if __name__ == "__main__":
-    publish(sys.argv[1], sys.argv[2:])
+    write_manifest(publish(sys.argv[1], sys.argv[3:]), sys.argv[2])

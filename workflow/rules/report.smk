@@ -1,11 +1,6 @@
 # Scorecard, provenance and the assembled LaTeX report.
 
 
-# The report, its scorecard and the stages' tables of the last build that reached the report,
-# under results/last-good/ (Snakemake deletes a failed job's outputs).
-LAST_GOOD = f"{sys.executable} workflow/pipeline/lastgood.py results/last-good"
-
-
 # Small, and the report needs TeX Live: on a cluster they run where Snakemake runs.
 localrules:
     scorecard,
@@ -13,6 +8,7 @@ localrules:
     provenance,
     report_format,
     report,
+    last_good,
 
 
 rule scorecard:
@@ -163,6 +159,33 @@ rule report:
         "-outdir={params.build} {input.main} > {log} 2>&1 "
         "|| {{ tail -n 40 {log} >&2; exit 1; }}; "
         "cp {params.build}/report.pdf {output.pdf}.tmp && mv {output.pdf}.tmp {output.pdf} && "
-        "touch {params.build}/.complete && "
-        # a copy that the next failed build cannot delete (pipeline/lastgood.py)
-        f"{LAST_GOOD} {{output.pdf}} {{input.scorecard}} {{input.stages}}"
+        "touch {params.build}/.complete"
+
+
+# The report, its scorecard (CSV and page) and the stages' tables of the last build that reached
+# them, copied to results/last-good/: Snakemake deletes a job's outputs when it starts and when
+# it fails, the copy it does not know of (pipeline/lastgood.py; the manifest lists the copy).
+rule last_good:
+    input:
+        pdf=rules.report.output.pdf,
+        page=rules.scorecard_page.output.html,
+        scorecard=rules.scorecard.output,
+        stages=stage_outputs,
+        script="workflow/pipeline/lastgood.py",
+    output:
+        manifest="results/report/last_good.txt",
+    log:
+        "results/logs/last_good.log",
+    benchmark:
+        "results/benchmarks/last_good.tsv"
+    conda:
+        "../envs/pipeline.yaml"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        python=sys.executable,
+    shell:
+        "{params.python} {input.script} results/last-good {output.manifest} "
+        "{input.pdf} {input.page} {input.scorecard} {input.stages} > {log} 2>&1"
