@@ -279,11 +279,17 @@ def _yte(marker: str) -> str:
     )
 
 
-def _grid(points_per_axis: int) -> str:
-    values = ", ".join(f"{1.0 + i:.1f}" for i in range(points_per_axis))
+def _grid(spins: int, segments: int, imperfections: int = 1, frequencies: int = 1) -> str:
+    """A trade grid of spins x segments x imperfections x frequencies points."""
+
+    def values(count, start, step):
+        return "[" + ", ".join(repr(float(start + i * step)) for i in range(count)) + "]"
+
     return (
-        f"trade:\n  spin_rates_rev_per_hr: [{values}]\n  segment_lengths_m: [{values}]\n"
-        f"  imperfections_1: [0.1]\n  wave_frequencies_hz: [1.5e+10]\n"
+        f"trade:\n  spin_rates_rev_per_hr: {values(spins, 1.0, 1.0)}\n"
+        f"  segment_lengths_m: {values(segments, 100.0, 1.0)}\n"
+        f"  imperfections_1: {values(imperfections, 0.01, 0.001)}\n"
+        f"  wave_frequencies_hz: {values(frequencies, 1.0e10, 1.0e8)}\n"
     )
 
 
@@ -564,6 +570,13 @@ BUILD_CATALOGUE = [
         ["key 'trade.sweep_chunks' = 100000", "more than 1000 chunk jobs"],
     ),
     (
+        "monte_carlo_chunks 100000",
+        None,
+        "trade:\n  monte_carlo_chunks: 100000\n",
+        None,
+        ["key 'trade.monte_carlo_chunks' = 100000", "more than 1000 chunk jobs"],
+    ),
+    (
         "more chunks than grid points",
         None,
         "trade:\n  sweep_chunks: 999\n",
@@ -571,16 +584,16 @@ BUILD_CATALOGUE = [
         ["key 'trade.sweep_chunks' = 999", "more chunks than the 486 grid points"],
     ),
     (
-        "a 10^6-point trade grid",
+        "a 10^5-point trade grid",
         None,
-        _grid(1000),
+        _grid(100, 100, 10),
         None,
-        ["design grid of 1000000 points", "beyond its mem_mb=1000"],
+        ["design grid of 100000 points", "beyond its mem_mb=1000"],
     ),
     (
         "a chunk too big for its job",
         None,
-        _grid(200) + "  sweep_chunks: 1\n",
+        _grid(200, 200) + "  sweep_chunks: 1\n",
         None,
         ["key 'trade.sweep_chunks' = 1: 40000 grid points a chunk", "mem_mb=500"],
     ),

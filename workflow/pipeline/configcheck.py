@@ -319,9 +319,10 @@ MONTE_CARLO_BYTES_PER_TRIAL_ELEMENT = 40
 # taken four times slower for a busy or slower node.
 TRADE_BYTES_PER_POINT = 20_000
 TRADE_SECONDS_PER_POINT = 0.02
-# The DAG: Snakemake plans every chunk job of the sweep before the first runs; planning grows
-# faster than linearly (100000 chunks: minutes). 1000 chunk jobs plan in about a second.
-MAX_SWEEP_CHUNKS = 1000
+# The DAG: Snakemake plans every chunk job before the first runs, and planning grows faster than
+# the chunks (100000: minutes). A dry run of the whole build took 1.6 CPU-s with 100 sweep
+# chunks and 3.6 CPU-s with 1000; that is the bound, for the sweep and the Monte Carlo each.
+MAX_CHUNKS = 1000
 
 # (dotted key (a list: each item), low, high, why): an open interval each value must lie in.
 SOLVER_RANGES = [
@@ -519,13 +520,15 @@ def _trade_work(config, lines):
     points = math.prod(len(trade.get(k) or []) for k in grid_keys)
     chunks = trade.get("sweep_chunks")
     at = _at(lines, "trade.sweep_chunks")
-    if isinstance(chunks, int):
-        if chunks > MAX_SWEEP_CHUNKS:
+    for key in ("sweep_chunks", "monte_carlo_chunks"):
+        count = trade.get(key)
+        if isinstance(count, int) and count > MAX_CHUNKS:
             yield (
-                f"key 'trade.sweep_chunks' = {chunks}: more than {MAX_SWEEP_CHUNKS} chunk jobs "
-                f"(planning the DAG grows faster than the chunks){at}"
+                f"key 'trade.{key}' = {count}: more than {MAX_CHUNKS} chunk jobs (planning the "
+                f"DAG grows faster than the chunks){_at(lines, f'trade.{key}')}"
             )
-        elif chunks > points:
+    if isinstance(chunks, int):
+        if points < chunks <= MAX_CHUNKS:
             yield (
                 f"key 'trade.sweep_chunks' = {chunks}: more chunks than the {points} grid "
                 f"points (an empty chunk job){at}"
