@@ -570,6 +570,13 @@ BUILD_CATALOGUE = [
         ["key 'trade.sweep_chunks' = 100000", "more than 1000 chunk jobs"],
     ),
     (
+        "trade nominal frequency off its grid",
+        None,
+        "trade:\n  nominal_frequency_hz: 2.0e+10\n",
+        None,
+        ["key 'trade.nominal_frequency_hz' = 20000000000.0", "not a point of"],
+    ),
+    (
         "monte_carlo_chunks 100000",
         None,
         "trade:\n  monte_carlo_chunks: 100000\n",

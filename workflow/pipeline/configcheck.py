@@ -583,6 +583,23 @@ def _spin_revolutions(config, lines):
             )
 
 
+def _trade_nominal(config, lines):
+    """The trade tables and maps are drawn at the nominal imperfection and frequency: each must
+    be a point of its grid axis (matched as the gather matches them, numpy.isclose)."""
+    trade = config.get("trade", {})
+    for nominal, axis in (
+        ("nominal_imperfection_1", "imperfections_1"),
+        ("nominal_frequency_hz", "wave_frequencies_hz"),
+    ):
+        value, grid = trade.get(nominal), trade.get(axis) or []
+        if _number(value) and not any(abs(value - g) <= 1e-8 + 1e-5 * abs(g) for g in grid):
+            key = f"trade.{nominal}"
+            yield (
+                f"key '{key}' = {value!r}: not a point of 'trade.{axis}' = {grid!r}; the "
+                f"tables and maps are drawn at it{_at(lines, key)}"
+            )
+
+
 PRECONDITIONS = [
     _solver_ranges,
     _ranges,
@@ -590,6 +607,7 @@ PRECONDITIONS = [
     _stick_geometry,
     _spin_revolutions,
     _trade_work,
+    _trade_nominal,
 ]
 
 
