@@ -331,8 +331,9 @@ SOLVER_RANGES = [
         1.0e9,
         None,
         "below about 1e8 Hz the sizing stage's spin rate for the printed Chapter 2 tube width "
-        "leaves lss.sizing.tube_spin_rate_for_diameter's bracket (found by bisection with the "
-        "shipped sticks); 1 GHz keeps a factor 10",
+        "leaves lss.sizing.tube_spin_rate_for_diameter's bracket (bisection with the shipped "
+        "sticks: 8.2e7 Hz fails, 1.03e8 Hz builds); 1 GHz keeps a factor 10 (the whole build "
+        "at 1 GHz tried)",
     ),
     (
         "sizing.imperfection_1",
@@ -340,7 +341,8 @@ SOLVER_RANGES = [
         1.0,
         "the spin stage solves the sinusoidal EI imperfection of this amplitude exactly, and "
         "delta >= 1 makes EI vanish (lss.imperfection.sine_error); delta = 0 leaves a stick "
-        "that needs no material, whose mass ratio m_r is undefined (lss.sizing)",
+        "that needs no material, whose mass ratio m_r is undefined (lss.sizing); sizing and "
+        "spin tried at 1e-6 and 0.99",
     ),
 ]
 
