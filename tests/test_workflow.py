@@ -6,6 +6,7 @@ import re
 
 import pytest
 
+from pipeline import configcheck
 from tests.workflow_util import (
     ROOT,
     artefact_hashes,
@@ -65,13 +66,20 @@ def _dependants(stage, deps):
     return found
 
 
-def _perturb(block):
-    """A valid small change of the first float (or else integer) parameter of a block."""
+def _perturb(config, stage):
+    """A valid small change of the first float (or else integer) parameter of a block: one that
+    the schema and the jobs' preconditions accept (pipeline.configcheck)."""
+    schema = configcheck.load_config_schema(ROOT / "config" / "schema.yaml")
     for kind in (float, int):
-        for key, value in block.items():
+        for key, value in config[stage].items():
             if isinstance(value, kind) and not isinstance(value, bool) and value != 0:
                 changed = value * 1.0001 if kind is float else value + 1
-                return key, changed
+                trial = copy.deepcopy(config)
+                trial[stage][key] = changed
+                if not configcheck.problems(trial, schema) and not (
+                    configcheck.precondition_problems(trial)
+                ):
+                    return key, changed
     return None, None
 
 
@@ -121,7 +129,7 @@ def test_second_build_has_nothing_to_do(built):
 @pytest.mark.parametrize("stage", stages())
 def test_one_parameter_reruns_exactly_the_dependants(built, stage, tmp_path):
     config = load_config(built)
-    key, changed = _perturb(config[stage])
+    key, changed = _perturb(config, stage)
     if key is None:
         pytest.skip(f"stage {stage} has no numeric parameter")
     new = copy.deepcopy(config)
@@ -154,8 +162,9 @@ def _planned_after_scaling(built, stage, key):
 def test_a_requirement_limit_reruns_only_the_requirements_study(built, key, tmp_path):
     """The phase chapter's sub-study with a rule of its own: its limits re-run it alone."""
     planned = _planned_after_scaling(built, "phase", key)
-    # its table and macros feed the report only: no stage, and no scorecard, runs again
-    assert planned == {"phase_requirements", "provenance", "report"}
+    # its table and macros feed the report only: no stage, and no scorecard, runs again (the
+    # copy of the last good build follows the report)
+    assert planned == {"phase_requirements", "provenance", "report", "last_good"}
 
 
 @pytest.mark.slow
