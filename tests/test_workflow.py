@@ -6,12 +6,14 @@ import re
 
 import pytest
 
+from pipeline import configcheck
 from tests.workflow_util import (
     ROOT,
     artefact_hashes,
     clean_clone,
     copy_project,
     load_config,
+    override_args,
     planned_rules,
     snakemake,
     stage_rules,
@@ -19,8 +21,9 @@ from tests.workflow_util import (
     write_config,
 )
 
-# The scorecard (its CSV, the PDF's tables) and the browsable page made from it.
-SCORECARD_RULES = {"scorecard", "scorecard_page"}
+# The scorecard (its CSV, the PDF's tables) and the browsable page made from it; the copy of the
+# last good build, made after them.
+SCORECARD_RULES = {"scorecard", "scorecard_page", "last_good"}
 REPORT_RULES = SCORECARD_RULES | {"provenance", "report"}
 
 
@@ -63,13 +66,20 @@ def _dependants(stage, deps):
     return found
 
 
-def _perturb(block):
-    """A valid small change of the first float (or else integer) parameter of a block."""
+def _perturb(config, stage):
+    """A valid small change of the first float (or else integer) parameter of a block: one that
+    the schema and the jobs' preconditions accept (pipeline.configcheck)."""
+    schema = configcheck.load_config_schema(ROOT / "config" / "schema.yaml")
     for kind in (float, int):
-        for key, value in block.items():
+        for key, value in config[stage].items():
             if isinstance(value, kind) and not isinstance(value, bool) and value != 0:
                 changed = value * 1.0001 if kind is float else value + 1
-                return key, changed
+                trial = copy.deepcopy(config)
+                trial[stage][key] = changed
+                if not configcheck.problems(trial, schema) and not (
+                    configcheck.precondition_problems(trial)
+                ):
+                    return key, changed
     return None, None
 
 
@@ -131,13 +141,13 @@ def test_second_build_has_nothing_to_do(built):
 @pytest.mark.parametrize("stage", stages())
 def test_one_parameter_reruns_exactly_the_dependants(built, stage, tmp_path):
     config = load_config(built)
-    key, changed = _perturb(config[stage])
+    key, changed = _perturb(config, stage)
     if key is None:
         pytest.skip(f"stage {stage} has no numeric parameter")
     new = copy.deepcopy(config)
     new[stage][key] = changed
     override = write_config(built, new, name=f"override-{stage}.yaml")
-    planned = planned_rules(built, "--configfile", str(override))
+    planned = planned_rules(built, *override_args(override))
     deps = _stage_dependencies()
     allowed = set(REPORT_RULES)
     for name in {stage} | _dependants(stage, deps):
@@ -156,7 +166,7 @@ def _planned_after_scaling(built, stage, key):
     value = config[stage][key]
     new[stage][key] = [v * 1.01 for v in value] if isinstance(value, list) else value * 1.01
     override = write_config(built, new, name=f"override-{key}.yaml")
-    return planned_rules(built, "--configfile", str(override))
+    return planned_rules(built, *override_args(override))
 
 
 @pytest.mark.slow
@@ -164,8 +174,9 @@ def _planned_after_scaling(built, stage, key):
 def test_a_requirement_limit_reruns_only_the_requirements_study(built, key, tmp_path):
     """The phase chapter's sub-study with a rule of its own: its limits re-run it alone."""
     planned = _planned_after_scaling(built, "phase", key)
-    # its table and macros feed the report only: no stage, and no scorecard, runs again
-    assert planned == {"phase_requirements", "provenance", "report"}
+    # its table and macros feed the report only: no stage, and no scorecard, runs again (the
+    # copy of the last good build follows the report)
+    assert planned == {"phase_requirements", "provenance", "report", "last_good"}
 
 
 @pytest.mark.slow
@@ -216,7 +227,7 @@ def test_a_changed_caption_value_needs_one_pdflatex_pass(built, tmp_path):
     before = table.read_text()
     config = load_config(work)
     config["pointing"]["feedback_mode_damping_1"] *= 1.01
-    snakemake(work, "--configfile", str(write_config(work, config)))
+    snakemake(work, *override_args(write_config(work, config)))
     assert table.read_text() != before, "the caption's value did not change"
     log = (work / "results" / "logs" / "report.log").read_text()
     assert log.count("Running 'pdflatex") == 1, "the report needed more than one pass"

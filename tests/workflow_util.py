@@ -44,6 +44,13 @@ def clean_clone(dest: Path) -> Path | None:
     return dest
 
 
+def override_args(path) -> list[str]:
+    """Snakemake's arguments for an override file: named through ``--config override=PATH`` and
+    read by the project's loader (a ``--configfile`` is refused: Snakemake's loader runs YAML
+    templates)."""
+    return ["--config", f"override={path}"]
+
+
 def snakemake(
     workdir: Path, *args: str, check: bool = True, cores: int = 2, env: dict | None = None
 ) -> subprocess.CompletedProcess:
@@ -91,8 +98,9 @@ def stage_rules(stage: str) -> set[str]:
     return set(re.findall(r"^rule (\w+):", text, re.MULTILINE))
 
 
-# Files that legitimately differ between builds: logs, timings, LaTeX's working files.
-VOLATILE_DIRS = ("logs", "benchmarks", "report/build", "report/format")
+# Files that legitimately differ between builds: logs, timings, LaTeX's working files; and the
+# copy of the last good build (pipeline/lastgood.py), whose directory alternates between builds.
+VOLATILE_DIRS = ("logs", "benchmarks", "report/build", "report/format", "last-good", ".last-good")
 
 
 def make_build(workdir: Path, cores: int = 1, **popen) -> subprocess.Popen:
