@@ -468,9 +468,10 @@ def test_rows_and_frames_give_the_same_scorecard_and_files(tmp_path):
     # the files: the rows' writer gives pandas' bytes (float format, quoting, empty NaN)
     rows_paths = [tmp_path / n for n in ("r.csv", "rl.csv", "r.json")]
     scoring.write_outputs(card_rows, ledger_rows, *rows_paths)
-    from pipeline.io import write_csv
+    from pipeline.io import SCORED_FORMAT, write_csv
 
-    write_csv(card.astype({"reproduced": float, "rel_error": float}), tmp_path / "f.csv")
+    scored = card.astype({"reproduced": float, "rel_error": float})
+    write_csv(scored, tmp_path / "f.csv", float_format=SCORED_FORMAT)
     write_csv(ledger, tmp_path / "fl.csv")
     assert rows_paths[0].read_bytes() == (tmp_path / "f.csv").read_bytes()
     assert rows_paths[1].read_bytes() == (tmp_path / "fl.csv").read_bytes()

@@ -66,12 +66,58 @@ def test_an_unwritable_text_fails_without_a_temporary(tmp_path):
 # --- CSV and JSON ----------------------------------------------------------------------------
 
 
-def test_csv_has_no_index_ten_significant_digits_and_unix_lines(tmp_path):
-    frame = pd.DataFrame({"x": [1 / 3, 2.0e-12, 123456789012.0], "n": [1, 2, 3]})
+def test_csv_has_no_index_the_policy_digits_unsigned_zeros_and_unix_lines(tmp_path):
+    frame = pd.DataFrame({"x": [1 / 3, 2.0e-12, 123456789012.0, -0.0], "n": [1, 2, 3, 4]})
     io.write_csv(frame, tmp_path / "t.csv")
-    assert (tmp_path / "t.csv").read_bytes() == (
-        b"x,n\n0.3333333333,1\n2e-12,2\n1.23456789e+11,3\n"
+    assert (tmp_path / "t.csv").read_bytes() == (b"x,n\n0.333333,1\n2e-12,2\n1.23457e+11,3\n0,4\n")
+    # scored values keep ten digits: one beyond the longest printed value they are rounded to
+    io.write_csv(frame, tmp_path / "s.csv", float_format=io.SCORED_FORMAT)
+    assert (tmp_path / "s.csv").read_bytes() == (
+        b"x,n\n0.3333333333,1\n2e-12,2\n1.23456789e+11,3\n0,4\n"
     )
+
+
+def test_floats_among_other_values_get_the_same_format(tmp_path):
+    values = ["text", 1 / 3, 7, None, -0.0]
+    frame = pd.DataFrame({"v": values, "n": range(5)})
+    io.write_csv(frame, tmp_path / "t.csv")
+    assert (tmp_path / "t.csv").read_text() == "v,n\ntext,0\n0.333333,1\n7,2\n,3\n0,4\n"
+    rows = [{"v": v, "n": n} for n, v in enumerate(values)]
+    io.write_records_csv(rows, ["v", "n"], tmp_path / "r.csv")
+    assert (tmp_path / "r.csv").read_bytes() == (tmp_path / "t.csv").read_bytes()
+
+
+def test_round_off_is_snapped_to_zero_against_the_problems_scale():
+    # a value of 1e-12 of its scale is round-off; the same value in a problem of size 1e-9 is not
+    assert io.snap_round_off(-1.2e-12, 612.8) == 0.0
+    assert math.copysign(1.0, io.snap_round_off(-1.2e-12, 612.8)) == 1.0  # unsigned
+    assert io.snap_round_off(1.2e-12, 1e-9) == 1.2e-12
+    snapped = io.snap_round_off(np.array([3.3e-16, -4.4e-16, 0.5, -1.0]), 1.0)
+    assert snapped.tolist() == [0.0, 0.0, 0.5, -1.0]
+    assert io.snap_round_off(2e-12, 1.0, relative=1e-11) == 0.0
+
+
+def test_values_are_resolved_to_the_precision_they_carry():
+    # on the grid of the power of ten at most the resolution; below half of it, zero
+    assert io.resolve(2.2690586e-4, 1e-5) == 0.00023
+    assert io.resolve(2.2687712e-4, 1e-5) == 0.00023  # another kernel's round-off: same bytes
+    assert io.resolve(5.6e-8, 1e-5) == 0.0 and io.resolve(-8.8e-8, 1e-5) == 0.0
+    assert math.copysign(1.0, io.resolve(-8.8e-8, 1e-5)) == 1.0
+    assert io.resolve(1.28584e-08, 2.7e-9) == 1.3e-8  # a grid of 1e-9
+    assert math.isnan(io.resolve(math.nan, 1e-5))
+    assert io.rounded(6.487620768426899e-05) == io.rounded(6.487620768426895e-05) == 6.48762e-05
+
+
+def test_an_agreement_to_round_off_is_reported_as_a_bound():
+    assert io.round_off_bound(24.244) == 2.5e-11  # 1e-12 of the scale, rounded up
+    assert io.round_off_bound(0.0) == 0.0
+    assert io.agreement(6.2e-15, 24.244) == "to round-off (below 2.5e-11)"
+    assert io.agreement(4.9e-15, 24.244) == io.agreement(6.2e-15, 24.244)
+    assert io.agreement(-3.1e-5, 24.244) == "to 3.1e-05"  # not round-off: the gap itself
+    assert latex.agreement(8.4e-15, 24.244) == (
+        r"to round-off, below \ensuremath{2.5\times10^{-11}}"
+    )
+    assert latex.agreement(3.1e-5, 24.244) == r"to \ensuremath{3.1\times10^{-5}}"
 
 
 def test_json_cleans_numpy_and_non_finite_values_and_sorts_keys(tmp_path):
@@ -98,6 +144,19 @@ def test_json_cleans_numpy_and_non_finite_values_and_sorts_keys(tmp_path):
     }
     assert "NaN" not in text and "Infinity" not in text
     assert io.read_json(tmp_path / "d.json") == json.loads(text)
+
+
+def test_json_floats_carry_the_policy_digits_and_no_signed_zero(tmp_path):
+    io.write_json(
+        {"a": 6.487620768426899e-05, "b": -0.0, "c": np.float64(1 / 3), "n": 7}, tmp_path / "d.json"
+    )
+    assert json.loads((tmp_path / "d.json").read_text()) == {
+        "a": 6.48762e-05,
+        "b": 0.0,
+        "c": 0.333333,
+        "n": 7,
+    }
+    assert "-0.0" not in (tmp_path / "d.json").read_text()
 
 
 def test_json_keeps_plain_strings_and_bytes_alone():
@@ -301,6 +360,43 @@ def test_table_is_laid_out_exactly():
 # --- figures ---------------------------------------------------------------------------------
 
 
+def _figure_of(tmp_path, name, y, *, log=False):
+    from pipeline import figures
+
+    x = np.linspace(0.0, 2.0, 50)
+    fig, ax = figures.new()
+    ax.plot(x, y, label="line")
+    ax.scatter(x[::10], y[::10])
+    ax.fill_between(x, 0.9 * y, 1.1 * y, alpha=0.2)
+    if log:
+        ax.set_yscale("log")
+    figures.save(fig, tmp_path / name)
+    return (tmp_path / name).read_bytes()
+
+
+@pytest.mark.parametrize("log", [False, True])
+def test_round_off_in_the_data_does_not_change_a_figures_bytes(tmp_path, log):
+    """Data on a grid of 1e-5 of the axes' span: a relative change of 1e-13 (a few hundred
+    times machine precision, what another BLAS kernel makes of a solve) leaves the bytes, one
+    of 1e-3 (a visible change) does not."""
+    y = 1.0 + np.sin(np.linspace(0.0, 2.0, 50)) ** 2
+    base = _figure_of(tmp_path, "a.pdf", y, log=log)
+    assert _figure_of(tmp_path, "b.pdf", y * (1 + 1e-13), log=log) == base
+    assert _figure_of(tmp_path, "c.pdf", y * (1 + 1e-3), log=log) != base
+
+
+def test_the_grid_is_a_hundred_thousandth_of_the_axis_span():
+    from pipeline import figures
+
+    assert figures._grid_step(0.0, 2.5) == 1e-5
+    assert figures._grid_step(-60.0, 2.0) == 1e-4
+    assert figures._grid_step(0.0, 2.5, figures.GRID_SHARE_3D) == 1e-4
+    assert figures._grid_step(1.0, 1.0) == 0.0
+    on_grid = figures._on_axis_grid([0.12345678, -3e-17], 1e-5, log=False)
+    assert on_grid.tolist() == [0.12346, 0.0]
+    assert figures._on_axis_grid([0.012345678], 0.0, log=True).tolist() == [0.012346]
+
+
 def test_a_saved_figure_lands_alone_in_new_folders_and_is_closed(tmp_path):
     import matplotlib.pyplot as plt
 
@@ -377,6 +473,12 @@ def test_new_passes_layout_and_options_and_save_closes_only_its_figure(tmp_path)
         ("-2.400E-14", r"\ensuremath{-2.400\times10^{-14}}"),
         (".5", "0.5"),
         (" 42 ", "42"),
+        # zero has no sign: round-off of either sign reads the same
+        ("-0.0", "0.0"),
+        ("+0.00", "0.00"),
+        ("-0", "0"),
+        ("-0e+00", r"\ensuremath{0\times10^{0}}"),
+        ("-0.01", r"\ensuremath{-0.01}"),
     ],
 )
 def test_numbers_are_typeset_like_siunitx_num(text, expected):

@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from pipeline.io import read_json
+from pipeline.io import SIGNIFICANT_DIGITS, read_json
 from pipeline.scoring import read_published, score
 from tests.workflow_util import ROOT
 
@@ -197,7 +197,9 @@ def test_the_stability_appendices_score_their_own_rows(outputs):
     headline = read_json(outputs / STABILITY_OUTPUTS["headline"])
     band = stability.set_index("id").reproduced
     expected = [band["s51_mathieu_band2_low"], band["s51_mathieu_band2_high"]]
-    assert headline["mathieu_band2"] == pytest.approx(expected, rel=1e-9)
+    # the headline carries the policy's digits: half a unit of the last one
+    half_unit = 0.5 * 10.0 ** (1 - SIGNIFICANT_DIGITS)
+    assert headline["mathieu_band2"] == pytest.approx(expected, rel=half_unit)
 
 
 def test_chapter_4_scores_its_own_rows(outputs):

@@ -10,6 +10,7 @@ import pytest
 import yaml
 
 from lss.units import rev_per_hr_to_rad_s
+from pipeline.io import INTERFACE_DIGITS
 from tests.workflow_util import ROOT
 
 OUTPUTS = {
@@ -85,7 +86,10 @@ def test_stick_design_has_the_contract_keys(outputs):
     # the thesis's downstream m_s (sec. 4.4.4): tube plus antenna elements, 12,573 kg
     assert round(design["stick_mass_kg"]) == 12573
     tube = design["tube"]
-    assert tube["I_m4"] == pytest.approx(tube["A_m2"] * tube["H_m"] ** 2 / 8, rel=1e-12)
+    # each of I, A and H is handed down at INTERFACE_DIGITS: half a unit of the last digit each,
+    # four times over in I against A H^2
+    half_unit = 0.5 * 10.0 ** (1 - INTERFACE_DIGITS)
+    assert tube["I_m4"] == pytest.approx(tube["A_m2"] * tube["H_m"] ** 2 / 8, rel=4 * half_unit)
 
 
 def test_every_published_row_has_a_reproduced_row_and_known_ledger(outputs):

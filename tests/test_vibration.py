@@ -208,9 +208,11 @@ def test_compression_beyond_buckling_raises():
 
 def test_free_rigid_frame_has_six_rigid_body_modes():
     model = nine("5_2", pinned=False, translations_only=False)
-    f = vib.solve(model, "rigid frame").frequencies_hz
-    assert np.all(f[:6] < 1e-4 * f[6])
-    assert f[6] > 1e-4
+    modes = vib.solve(model, "rigid frame")
+    # counted, not measured: six zero eigenvalues (round-off of the largest), then elastic ones
+    assert vib.rigid_body_count(modes) == 6
+    assert np.all(modes.frequencies_hz[:6] == 0.0)
+    assert modes.frequencies_hz[6] > 1e-4
 
 
 def test_bad_inputs_are_refused():
@@ -231,14 +233,20 @@ def test_bad_inputs_are_refused():
 def test_27_dof_model_shape_and_rigid_body_modes():
     model = nine("5_2")
     assert model.dof == 27
-    f = vib.solve(model, "27-DOF").frequencies_hz
-    assert np.all(f[:6] < 1e-6 * f[6])
+    modes = vib.solve(model, "27-DOF")
+    f = modes.frequencies_hz
+    # a statically determinate free truss: six rigid-body modes, counted (their eigenvalues are
+    # round-off, zero within vib.RIGID_BODY_EIGENVALUE_SHARE of the largest), 21 elastic ones
+    assert vib.rigid_body_count(modes) == 6
+    assert np.all(f[6:] > 0.0)
     # Three-fold symmetry: Table 5-3's degenerate pairs are degenerate here too.
     pairs = [(9, 10), (11, 12), (13, 14), (15, 16), (18, 19), (23, 24), (25, 26)]
     printed = [pub(f"t53_mode{n:02d}") for n in range(7, 28)]
     assert sum(printed[a - 7] == printed[b - 7] for a, b in pairs) == len(pairs)
     ours = f[6:]
-    assert sum(1 for a, b in itertools.pairwise(ours) if b / a - 1 < 1e-9) == len(pairs)
+    # degenerate: equal to the frequencies' precision on any machine (condition times eps)
+    close = [b / a - 1 < vib.FREQUENCY_PRECISION for a, b in itertools.pairwise(ours)]
+    assert sum(close) == len(pairs)
 
 
 def test_27_dof_stick_axial_modes_close_to_table_5_3():
@@ -323,12 +331,12 @@ def test_members_in_the_spinning_frame():
     rest, spinning = vib.member_in_spinning_frame(cord, a, b, 24, t, spin, 2, kind="bar")
     # Without spin the rotating-frame solver returns the ordinary modes.
     _, still = vib.member_in_spinning_frame(cord, a, b, 24, t, 0.0, 2, kind="bar")
-    assert np.allclose(still, rest, rtol=1e-9)
+    assert np.allclose(still, rest, rtol=vib.FREQUENCY_PRECISION, atol=0.0)
     # A string across the spin axis: the in-plane motion softens by Omega^2 (its axial
     # stretching, which Coriolis couples it to, is stiff), the out-of-plane motion is unchanged.
     f_inplane = math.sqrt(rest[0] ** 2 - (spin / (2 * math.pi)) ** 2)
     assert spinning[0] == pytest.approx(f_inplane, rel=1e-3)
-    assert spinning[1] == pytest.approx(rest[1], rel=1e-9)
+    assert spinning[1] == pytest.approx(rest[1], rel=vib.FREQUENCY_PRECISION)
     # A member along the spin axis whirls: the pair splits by about +-Omega.
     beam = table_sections("5_4")[DIAGONAL]
     top = np.array([0.0, 0.0, 1000.0])

@@ -121,6 +121,16 @@ def _coriolis_matrix(boom: Boom, phi: np.ndarray, orbit_rate: float) -> np.ndarr
     return 2.0 * orbit_rate * m * h * h * skew * _lever_weights(n)
 
 
+# Absolute precision of the exponents s/omega on any machine. Measured across OpenBLAS kernels
+# (Haswell, Sandybridge, Prescott) on the five cases: Re s moves by up to 3e-7, Im s of the
+# lowest Coriolis-coupled mode by up to 1.5e-5 (the equilibrium solve and the eigenvalues of the
+# nearly defective gyroscopic pairs amplify round-off). Frequencies Im s/omega and growth rates
+# Re s/omega are written on these grids, 500 and 300 times those spreads; a growth rate below
+# its grid is zero.
+EXPONENT_PRECISION = 1e-2
+GROWTH_PRECISION = 1e-4
+
+
 def gyroscopic_exponents(
     boom: Boom, env: Environment, theta0_rad: float, equilibrium: ChainEquilibrium
 ) -> np.ndarray:

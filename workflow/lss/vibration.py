@@ -238,9 +238,75 @@ def designed_model(
     return StructureModel(asm, tuple(members), tuple(m.group for m in members), len(joints))
 
 
+# A free structure's rigid-body modes have zero eigenvalues w^2. A backward-stable solver returns
+# them as round-off of about n * eps * w_max^2 (n DOF, eps = 2.2e-16: 1e-14 of w_max^2 for 27
+# DOF, 1e-13 for 500), of a sign and size that depend on the BLAS kernel; the lowest elastic
+# modes of the models here lie above 1e-7 of it. Eigenvalues below this share are zero.
+RIGID_BODY_EIGENVALUE_SHARE = 1e-11
+
+
+# Relative precision of a finite-element frequency on any machine: the eigenvalue's error is
+# about its condition (w_max^2 / w^2) times eps, measured across OpenBLAS kernels up to 2e-9
+# for the lowest modes of the models here. A relative change of a frequency below it is zero.
+FREQUENCY_PRECISION = 1e-8
+
+
+def largest_eigenvalue_bound(assembled: fe.Assembled) -> float:
+    """A lower bound of K phi = w^2 M phi's largest eigenvalue (rad/s)^2 that needs no solve:
+    the largest Rayleigh quotient K_ii / M_ii of a single DOF."""
+    k, m = np.diag(assembled.stiffness), np.diag(assembled.mass)
+    held = m > 0
+    return float(np.max(k[held] / m[held])) if np.any(held) else 0.0
+
+
 def solve(model: StructureModel, label: str, count: int | None = None) -> fe.Modes:
-    """The lowest ``count`` modes (all by default) of a structure model."""
-    return fe.solve_modes(model.assembled, label, count=count)
+    """The lowest ``count`` modes (all by default) of a structure model; the frequencies of
+    rigid-body modes are exactly zero (see :data:`RIGID_BODY_EIGENVALUE_SHARE`), and the shapes
+    of equal frequencies are those of :func:`canonical_shapes`."""
+    modes = fe.solve_modes(model.assembled, label, count=count)
+    omega2 = (2.0 * np.pi * modes.frequencies_hz) ** 2
+    scale = max(largest_eigenvalue_bound(model.assembled), float(np.max(omega2, initial=0.0)))
+    rigid = omega2 <= RIGID_BODY_EIGENVALUE_SHARE * scale
+    frequencies = np.where(rigid, 0.0, modes.frequencies_hz)
+    return fe.Modes(frequencies, canonical_shapes(frequencies, modes.shapes, model.assembled.mass))
+
+
+def equal_frequency_groups(frequencies_hz: np.ndarray) -> list[range]:
+    """Runs of ascending frequencies equal to :data:`FREQUENCY_PRECISION` (zeros included)."""
+    groups, start = [], 0
+    for k in range(1, len(frequencies_hz) + 1):
+        if k == len(frequencies_hz) or (
+            frequencies_hz[k] - frequencies_hz[k - 1] > FREQUENCY_PRECISION * frequencies_hz[k]
+        ):
+            groups.append(range(start, k))
+            start = k
+    return groups
+
+
+def canonical_shapes(frequencies_hz: np.ndarray, shapes: np.ndarray, mass: np.ndarray):
+    """Mode shapes that do not depend on the solver's round-off.
+
+    A mode's sign, and the basis of a space of equal frequencies (the rigid-body modes, the
+    pairs of a three-fold symmetric structure), are arbitrary: the solver's choice changes with
+    the BLAS kernel. Each space is spanned instead by the M-projections of fixed probe vectors
+    onto it, made M-orthonormal in turn: the same shapes, to round-off, on any machine.
+    """
+    shapes = np.array(shapes, dtype=float)
+    probes = np.random.default_rng(0).standard_normal((shapes.shape[0], shapes.shape[1]))
+    for group in equal_frequency_groups(frequencies_hz):
+        cols = list(group)
+        basis = shapes[:, cols]
+        # projections of the first probes onto the space, M-orthonormalised (Cholesky)
+        spanned = basis @ (basis.T @ (mass @ probes[:, : len(cols)]))
+        gram = spanned.T @ mass @ spanned
+        lower = np.linalg.cholesky(0.5 * (gram + gram.T))
+        shapes[:, cols] = np.linalg.solve(lower, spanned.T).T
+    return shapes
+
+
+def rigid_body_count(modes: fe.Modes) -> int:
+    """How many of the modes :func:`solve` found are rigid-body modes (zero frequency)."""
+    return int(np.count_nonzero(modes.frequencies_hz == 0.0))
 
 
 def solve_rotating(

@@ -1,13 +1,16 @@
-"""Deterministic figure output: Agg backend, no dates or tool versions in the file metadata."""
+"""Deterministic figure output: Agg backend, no dates or tool versions in the file metadata, and
+data at the precision the computation guarantees (:func:`_put_on_grid`)."""
 
 from __future__ import annotations
 
 import contextlib
+import math
 import os
 from functools import partial
 from pathlib import Path
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 
@@ -96,8 +99,108 @@ def save(fig, path: str | os.PathLike) -> None:
         plt.close(fig)
 
 
+# The figures' precision (the policy of pipeline.io): data and limits on a grid of this share of
+# each axis's span (log axes: this many significant digits), 0.003 pt of a 300 pt wide axis,
+# far below a printed dot; 3D drawings (the mode shapes, whose projection adds its own
+# arithmetic) on a coarser one, 0.03 pt. Round-off that moves with the machine's BLAS kernel
+# stays off the page.
+GRID_SHARE = 1e-5
+GRID_SHARE_3D = 1e-4
+LOG_DIGITS = 5
+
+
+def _grid_step(low: float, high: float, share: float = GRID_SHARE) -> float:
+    """The power of ten at most ``share`` of the span ``high - low``."""
+    span = abs(high - low)
+    if not math.isfinite(span) or span == 0.0:
+        return 0.0
+    return float(f"1e{math.floor(math.log10(span)) + round(math.log10(share))}")
+
+
+def _on_axis_grid(values, step: float, log: bool):
+    values = np.asarray(values, dtype=float)
+    if log:
+        flat = [float(f"{v:.{LOG_DIGITS}g}") for v in values.ravel()]
+        return np.asarray(flat).reshape(values.shape) + 0.0
+    if step == 0.0:
+        return values
+    if step < 1.0:  # divide by the exact integer 1/step: the nearest double to each grid value
+        inverse = float(round(1.0 / step))
+        return np.round(values * inverse) / inverse + 0.0
+    return np.round(values / step) * step + 0.0
+
+
+def _put_on_grid(fig) -> None:
+    """Round every axes' limits, and its lines', markers' and filled areas' data, to the grid
+    of :data:`GRID_SHARE`, so that round-off does not change the file's bytes."""
+    for ax in fig.axes:
+        if hasattr(ax, "get_zlim"):
+            _put_3d_on_grid(ax)
+            continue
+        steps, logs = [], []
+        for get, set_, scale in (
+            (ax.get_xlim, ax.set_xlim, ax.get_xscale()),
+            (ax.get_ylim, ax.set_ylim, ax.get_yscale()),
+        ):
+            low, high = get()
+            log = scale == "log"
+            step = 0.0 if log else _grid_step(low, high)
+            if all(math.isfinite(v) for v in (low, high)):
+                set_(*(_on_axis_grid([low, high], step, log).tolist()))
+            steps.append(step)
+            logs.append(log)
+        for line in ax.get_lines():
+            x, y = line.get_xdata(orig=False), line.get_ydata(orig=False)
+            if _numeric(x) and _numeric(y):
+                line.set_data(
+                    _on_axis_grid(x, steps[0], logs[0]), _on_axis_grid(y, steps[1], logs[1])
+                )
+        for collection in ax.collections:
+            offsets = collection.get_offsets()
+            if len(offsets) and _numeric(offsets):
+                collection.set_offsets(_xy_on_grid(offsets, steps, logs))
+            if collection.get_transform() != ax.transData:
+                continue  # paths in points (a scatter's markers), not data
+            for path in collection.get_paths():
+                if len(path.vertices):
+                    with contextlib.suppress(AttributeError):  # a read-only shared path
+                        path.vertices = _xy_on_grid(path.vertices, steps, logs)
+
+
+def _put_3d_on_grid(ax) -> None:
+    """:func:`_put_on_grid` of 3D axes (linear): limits and lines in x, y and z."""
+    steps = []
+    for get, set_ in (
+        (ax.get_xlim3d, ax.set_xlim3d),
+        (ax.get_ylim3d, ax.set_ylim3d),
+        (ax.get_zlim3d, ax.set_zlim3d),
+    ):
+        low, high = get()
+        step = _grid_step(low, high, GRID_SHARE_3D)
+        set_(*(_on_axis_grid([low, high], step, False).tolist()))
+        steps.append(step)
+    for line in ax.get_lines():
+        if hasattr(line, "get_data_3d"):
+            data = line.get_data_3d()
+            line.set_data_3d(
+                *(_on_axis_grid(v, st, False) for v, st in zip(data, steps, strict=True))
+            )
+
+
+def _numeric(values) -> bool:
+    return np.asarray(values).dtype.kind in "fiu"
+
+
+def _xy_on_grid(xy, steps, logs):
+    xy = np.array(xy, dtype=float)
+    xy[:, 0] = _on_axis_grid(xy[:, 0], steps[0], logs[0])
+    xy[:, 1] = _on_axis_grid(xy[:, 1], steps[1], logs[1])
+    return xy
+
+
 def _write(fig, path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
+    _put_on_grid(fig)
     tmp = path.with_name(f".{path.name}.tmp{path.suffix}")
     try:
         fig.savefig(tmp, bbox_inches=_tight_bbox(fig), metadata=_METADATA.get(path.suffix.lower()))

@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:  # imported where a table needs it: macro-only jobs skip its 0.4 s import
     import pandas as pd
 
-from pipeline.io import atomic_write_text
+from pipeline.io import atomic_write_text, round_off_bound
 
 _MACRO_NAME = re.compile(r"^[A-Za-z]+$")
 _TEX_SPECIALS = {
@@ -64,12 +64,15 @@ def number_tex(text: str) -> str:
 
     ``\\num`` cost about 1 s of every pdflatex pass over the report's ~6000 numbers; the same
     output (math minus, ``\\times 10^{n}`` exponents, thin-space digit groups) written here is
-    free. Text that is not a plain number is escaped and returned as text.
+    free. Text that is not a plain number is escaped and returned as text. A number that
+    reads as zero is set without a sign (see the precision policy in :mod:`pipeline.io`).
     """
     match = _NUMBER.match(str(text).strip())
     if match is None or not (match[2] or match[3]):
         return escape(text)
     sign, whole, decimals, exponent = match.groups()
+    if not (whole + (decimals or "")).strip("0"):
+        sign = ""  # zero has no sign: "-0.0" is round-off of either sign, written as zero
     body = _grouped(whole or "0", from_left=False)
     if decimals:
         body += "." + _grouped(decimals, from_left=True)
@@ -80,6 +83,15 @@ def number_tex(text: str) -> str:
     if sign == "+" or exponent is not None:
         return rf"\ensuremath{{{sign}{body}}}"
     return body
+
+
+def agreement(gap: float, scale: float) -> str:
+    """:func:`pipeline.io.agreement` for the prose: "to round-off, below <bound>" when ``gap`` is
+    round-off of quantities of size ``scale``, else "to <gap>" (two digits; the unit follows)."""
+    bound = round_off_bound(scale)
+    if abs(gap) <= bound:
+        return rf"to round-off, below {number_tex(f'{bound:.2g}')}"
+    return rf"to {number_tex(f'{abs(gap):.2g}')}"
 
 
 def write_macros(path: str | os.PathLike, prefix: str, values: Mapping[str, object]) -> None:

@@ -10,7 +10,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from decimal import ROUND_HALF_UP, Decimal, InvalidOperation
 from typing import TYPE_CHECKING
 
-from pipeline.io import read_json, write_csv, write_json, write_records_csv
+from pipeline.io import SCORED_FORMAT, read_json, write_csv, write_json, write_records_csv
 
 if TYPE_CHECKING:  # the scorecard job works on rows: pandas (0.4 s) only for the stages' frames
     import pandas as pd
@@ -66,7 +66,7 @@ def write_reproduced(rows: Iterable[Mapping], path: str | os.PathLike) -> None:
     import pandas as pd
 
     frame = pd.DataFrame.from_records(records, columns=REPRODUCED_COLUMNS)
-    write_csv(frame.sort_values("id", kind="stable"), path)
+    write_csv(frame.sort_values("id", kind="stable"), path, float_format=SCORED_FORMAT)
 
 
 def ledger_entry(key: str, topic: str, source_says: str, finding: str, evidence: str) -> dict:
@@ -329,6 +329,6 @@ def summary_by_stage(card: pd.DataFrame) -> pd.DataFrame:
 
 def write_outputs(card, ledger, csv_path, ledger_csv_path, json_path) -> None:
     """The scorecard and the ledger (frames or rows) as CSV, and the counts as JSON."""
-    write_records_csv(_records(card), SCORECARD_COLUMNS, csv_path)
+    write_records_csv(_records(card), SCORECARD_COLUMNS, csv_path, float_format=SCORED_FORMAT)
     write_records_csv(_records(ledger), ["stage", *LEDGER_KEYS], ledger_csv_path)
     write_json(status_counts(card) | {"total": len(_records(card))}, json_path)

@@ -9,11 +9,17 @@ import pandas as pd
 
 from lss import booms
 from lss import booms_study as study
-from lss.booms_stability import chain_equilibrium, gyroscopic_stability, search_equilibria
+from lss.booms_stability import (
+    EXPONENT_PRECISION,
+    GROWTH_PRECISION,
+    chain_equilibrium,
+    gyroscopic_stability,
+    search_equilibria,
+)
 from lss.errors import SolverError
 from lss.units import to_si
 from pipeline import figures, latex, parallel, scoring, unit_factors
-from pipeline.io import write_csv, write_json
+from pipeline.io import ROUND_OFF_RELATIVE, resolve, write_csv, write_json
 
 # factors that earlier jobs found: pint is imported only for a unit pair none has met
 unit_factors.install()
@@ -166,26 +172,38 @@ def checks_for(design, case, res, settings):
     alt_env = study.environment(replace(design, field=other_field), case)
     alt = booms.solve_boom(design.boom, alt_env, theta0, **settings.bvp_kwargs())
     expected = symmetry_axis(case)
+    # Gaps between two solutions and residuals at the precision round-off leaves them: of the
+    # boom's length (tips) or of 1 (residuals of the normalised equations); the exponents on
+    # the grids of their measured precision (lss.booms_stability).
+    tip = partial(resolve, resolution=ROUND_OFF_RELATIVE * ft(design.boom.length_m))
+    unit = partial(resolve, resolution=ROUND_OFF_RELATIVE)
+    exponent = partial(resolve, resolution=EXPONENT_PRECISION)
+    # Re s / Im s: the growth rates' precision over the smallest Im s
+    damping = partial(resolve, resolution=GROWTH_PRECISION / gyro.lowest_frequency_ratio)
+    growth = resolve(gyro.max_growth_ratio, GROWTH_PRECISION)
     return {
         "case": case.name,
-        "shooting_tip_gap_ft": ft(math.dist(shot.tip, direct.tip)),
-        "shooting_boundary_residual": shot.boundary_residual,
-        "bvp_boundary_residual": direct.boundary_residual,
-        "table1_gap_ft": ft(study.table1_discrepancy_m(design, case, res, settings)),
+        "shooting_tip_gap_ft": tip(ft(math.dist(shot.tip, direct.tip))),
+        "shooting_boundary_residual": unit(shot.boundary_residual),
+        "bvp_boundary_residual": unit(direct.boundary_residual),
+        "table1_gap_ft": tip(ft(study.table1_discrepancy_m(design, case, res, settings))),
         "symmetry_axis": expected,
-        "asymmetry_x_ft": ft(study.mirror_asymmetry_m(res, "x")),
-        "asymmetry_y_ft": ft(study.mirror_asymmetry_m(res, "y")),
-        "chain_coarse_gap_ft": ft(math.dist(coarse.tip, direct.tip)),
-        "chain_fine_gap_ft": ft(math.dist(fine.tip, direct.tip)),
-        "chain_extrapolated_gap_ft": ft(math.dist(extrap, direct.tip)),
-        "lowest_frequency_ratio": fine.lowest_frequency_ratio,
+        "asymmetry_x_ft": tip(ft(study.mirror_asymmetry_m(res, "x"))),
+        "asymmetry_y_ft": tip(ft(study.mirror_asymmetry_m(res, "y"))),
+        "chain_coarse_gap_ft": tip(ft(math.dist(coarse.tip, direct.tip))),
+        "chain_fine_gap_ft": tip(ft(math.dist(fine.tip, direct.tip))),
+        "chain_extrapolated_gap_ft": tip(ft(math.dist(extrap, direct.tip))),
+        "lowest_frequency_ratio": exponent(fine.lowest_frequency_ratio),
         "stable": fine.stable,
-        "coriolis_growth_ratio": gyro.max_growth_ratio,
-        "coriolis_growing_frequency_ratio": gyro.growing_frequency_ratio,
-        "coriolis_damping_needed": gyro.damping_ratio_needed,
-        "coriolis_lowest_frequency_ratio": gyro.lowest_frequency_ratio,
+        "coriolis_growth_ratio": growth,
+        # with no growth (zero to the precision) no mode is the growing one
+        "coriolis_growing_frequency_ratio": exponent(gyro.growing_frequency_ratio)
+        if growth != 0.0
+        else math.nan,
+        "coriolis_damping_needed": damping(gyro.damping_ratio_needed),
+        "coriolis_lowest_frequency_ratio": exponent(gyro.lowest_frequency_ratio),
         "other_field": other_field,
-        "other_field_tip_gap_ft": ft(math.dist(alt.tip, direct.tip)),
+        "other_field_tip_gap_ft": tip(ft(math.dist(alt.tip, direct.tip))),
     }
 
 
@@ -236,6 +254,19 @@ def sweep_rows(design, case, cfg, settings):
 def two_digits(value) -> float:
     """Two significant digits, for check residuals quoted in the prose."""
     return float(f"{float(value):.2g}")
+
+
+def resolved_cell(value: float) -> str:
+    """A table cell of a value that :func:`resolve` set: two digits, or 0 when it is zero."""
+    return "0" if value == 0.0 else latex.number_tex(f"{value:.1e}")
+
+
+def growth_text(growth: float) -> str:
+    """A growth rate Re s/omega for the prose: zero to the exponents' precision, or its value."""
+    if growth == 0.0:
+        bound = latex.number_tex(f"{GROWTH_PRECISION:.0e}")
+        return rf"zero to the exponents' precision ($|\mathrm{{Re}}\,s| < {bound}\,\omega$)"
+    return rf"${latex.number_tex(f'{growth:.2g}')}\,\omega$"
 
 
 def optional(search, *args):
@@ -341,7 +372,7 @@ def plot_branch(branch, path):
     )
     bottom.plot(
         lam,
-        [p.lowest_frequency_ratio for p in branch],
+        [resolve(p.lowest_frequency_ratio, EXPONENT_PRECISION) for p in branch],
         marker="^",
         label=r"lowest $\Omega/\omega$ (stable branch)",
     )
@@ -475,6 +506,9 @@ def main(snk):
     factor10 = done["linear-error load factor"]
     lam_nominal = booms.gravity_parameter(design.boom, study.environment(design, example))
     branch_df = pd.DataFrame([p.__dict__ for p in branch])
+    branch_df["lowest_frequency_ratio"] = [
+        resolve(v, EXPONENT_PRECISION) for v in branch_df["lowest_frequency_ratio"]
+    ]
 
     sweep_df = pd.DataFrame([row for name in sw["cases"] for row in done[f"sweeps of case {name}"]])
 
@@ -786,7 +820,7 @@ def main(snk):
             "chain_extrapolated_gap_ft": "chain model (ft)",
             "other_field_tip_gap_ft": "Eq 16 field (ft)",
         },
-        formats={c: "{:.1e}" for c in check_df.columns if c.endswith("_ft")},
+        formats={c: resolved_cell for c in check_df.columns if c.endswith("_ft")},
         caption="Cross-checks: tip distance of boom 1 between collocation and shooting, between "
         "direct and Table 1 solutions (largest along any boom), mirror asymmetry of the tips "
         "about each axis, the rigid-link model (Richardson-extrapolated), and the unexpanded "
@@ -815,11 +849,11 @@ def main(snk):
             "coriolis_damping_needed": r"damping ratio to stabilise",
         },
         formats={
-            "lowest_frequency_ratio": "{:.3f}",
-            "coriolis_lowest_frequency_ratio": "{:.3f}",
-            "coriolis_growth_ratio": "{:.1e}",
+            "lowest_frequency_ratio": "{:.2f}",  # the exponents' grid
+            "coriolis_lowest_frequency_ratio": "{:.2f}",
+            "coriolis_growth_ratio": resolved_cell,
             "coriolis_growing_frequency_ratio": "{:.2f}",
-            "coriolis_damping_needed": "{:.1e}",
+            "coriolis_damping_needed": resolved_cell,
         },
         caption="Small motions of boom 1 about its equilibrium (rigid-link model, "
         + str(settings.chain_links[1])
@@ -875,7 +909,7 @@ def main(snk):
         "LinearThresholdPct": f"{100 * linear_threshold:.0f}",
         "LowestFrequency": float(chk.lowest_frequency_ratio.min()),
         "CoriolisGrowthMax": two_digits(chk.coriolis_growth_ratio.max()),
-        "CoriolisGrowthConservative": two_digits(abs(chk.loc["a", "coriolis_growth_ratio"])),
+        "CoriolisGrowthConservative": growth_text(chk.loc["a", "coriolis_growth_ratio"]),
         "CoriolisDampingNeeded": two_digits(chk.coriolis_damping_needed.max()),
         "CoriolisEfoldOrbits": two_digits(1.0 / (2.0 * math.pi * chk.coriolis_growth_ratio.max()))
         if chk.coriolis_growth_ratio.max() > 0

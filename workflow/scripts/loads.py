@@ -11,7 +11,14 @@ from lss import loads as L
 from lss import loads_symbolic as S
 from lss.units import to_si
 from pipeline import figures, latex, scoring, unit_factors
-from pipeline.io import read_json, write_csv, write_json
+from pipeline.io import (
+    INTERFACE_DIGITS,
+    agreement,
+    read_json,
+    snap_round_off,
+    write_csv,
+    write_json,
+)
 
 # figures are recorded as they are made and written side by side at the end
 figures.defer()
@@ -200,6 +207,9 @@ reaction_gap = float(
         max(abs(reactions3[i, a] - loads3[i, a]) for i, a in fixed),
     )
 )
+# the sizes the two gaps are round-off of
+force_scale = float(max(np.max(np.abs(forces6)), np.max(np.abs(forces3))))
+load_scale = float(max(np.max(np.abs(loads6)), np.max(np.abs(loads3))))
 for j in range(L.N_MEMBERS):
     put(f"C6_conv_P{j + 1}", forces6[j], "equilibrium solve")
     put(f"C6_fe_P{j + 1}", fe6[j], "stiffness-method solve")
@@ -207,9 +217,18 @@ for j in range(L.N_MEMBERS):
 
 
 def clean(values):
-    """Exact zeros of the model come out as round-off of either sign: print them as 0."""
+    """Exact zeros of the model come out as round-off of either sign (of the size of the
+    largest value): print them as 0."""
     values = np.asarray(values, dtype=float)
-    return np.where(np.abs(values) < 1e-12, 0.0, values)
+    return snap_round_off(values, np.max(np.abs(values)))
+
+
+def first_lowest(values) -> int:
+    """Index of the first of the lowest ``values``: symmetric members and nodes tie to round-off,
+    and the first of them is taken, not the one round-off favours on this machine."""
+    values = np.asarray(values, dtype=float)
+    ties = snap_round_off(values - values.min(), np.max(np.abs(values))) == 0.0
+    return int(np.flatnonzero(ties)[0])
 
 
 member_df = pd.DataFrame(
@@ -267,8 +286,8 @@ envelope = L.envelope_by_count(G, T, every, preload_table)
 
 worst_rows = []
 for j in range(L.N_MEMBERS):
-    one = min(single_node, key=lambda cases: cases[j].force_n)[j]
-    best_node = 1 + single_node.index(min(single_node, key=lambda cases: cases[j].force_n))
+    best_node = 1 + first_lowest([cases[j].force_n for cases in single_node])
+    one = single_node[best_node - 1][j]
     worst_rows.append(
         {
             "member": j + 1,
@@ -343,7 +362,7 @@ for kind in L.MEMBER_TYPES:
         "one_node": min(worst_rows[j]["one_node_n"] for j in members),
         "all": min(exact_all[j].force_n for j in members),
         "all_spin": min(exact_spin[j].force_n for j in members),
-        "governing": min(members, key=lambda j: exact_all[j].force_n) + 1,
+        "governing": members[first_lowest([exact_all[j].force_n for j in members])] + 1,
     }
 factor = float(cfg["thesis_factor"])
 summary_rows = []
@@ -377,7 +396,7 @@ design = dict(variants[cfg["design_convention"]])
 design["variants"] = variants
 design["spin_rate_rad_s"] = omega_table
 design["thrust_n"] = T
-write_json(design, out.design)
+write_json(design, out.design, digits=INTERFACE_DIGITS)
 
 # --- ledger ------------------------------------------------------------------------------------
 ledger = []
@@ -553,8 +572,9 @@ if fe_wrong:
         f"digit, by at most {worst_fe:.4f} N: the thesis's FE listing carries small numerical "
         "errors (its beam elements and output rounding). Our stiffness-method truss solve "
         "agrees with the equilibrium solve to round-off.",
-        "; ".join(diffs) + f". Our stiffness vs equilibrium solve: max difference "
-        f"{fe_gap:.1e} N; support reactions vs the unapplied nodal loads: {reaction_gap:.1e} N.",
+        "; ".join(diffs) + f". Our stiffness and equilibrium solves agree "
+        f"{agreement(fe_gap, force_scale)} N; the support reactions and the unapplied nodal "
+        f"loads agree {agreement(reaction_gap, load_scale)} N.",
     )
 
 # Table C-11: the printed combinations, evaluated.
@@ -840,7 +860,7 @@ macros = {
     "SpinRate": omega_spin,
     "SpinPreload": preload_spin[0],
     "Rank": info["rank"],
-    "FeGap": latex.number_tex(f"{fe_gap:.1e}"),
+    "FeGap": latex.agreement(fe_gap, force_scale),
     "CFourWrong": len(wrong_c4),
     "Factor": factor,
     "SpinCrossMin": by_type["cross"]["all_spin"],
@@ -879,7 +899,7 @@ write_json(
         "exact_worst_with_spin_n": {k: v["all_spin"] for k, v in by_type.items()},
         "search_space_worst_n": {k: v["search"] for k, v in by_type.items()},
         "design_loads": design,
-        "fe_vs_equilibrium_max_n": fe_gap,
+        "fe_vs_equilibrium_max_n": snap_round_off(fe_gap, force_scale),
         # The config's geometry against the sizing stage's stick (a check, not an input).
         "sizing_radius_m": stick.get("radius_m"),
         "sizing_stick_length_m": stick.get("stick_length_m"),

@@ -887,6 +887,7 @@ def main(sm):
             "stick_mass_kg": m_s,
         },
         out.members,
+        digits=io.INTERFACE_DIGITS,
     )
 
     headline = {

@@ -9,7 +9,7 @@ import pandas as pd
 
 from lss import phase_study as ps
 from pipeline import figures, latex
-from pipeline.io import write_csv, write_json
+from pipeline.io import snap_round_off, write_csv, write_json
 from pipeline.phase_labels import case_text
 from pipeline.scoring import read_published, write_ledger, write_reproduced
 
@@ -32,12 +32,18 @@ def db(x):
 # ------------------------------------------------------------------------------------------
 table = pd.DataFrame(ps.table_one(cfg))
 patterns = pd.DataFrame(ps.pattern_curves(cfg))
+# gains relative to the ideal on-axis gain (1): an exact zero comes out as round-off
+patterns["gain"] = snap_round_off(patterns["gain"].to_numpy(), 1.0)
 accuracy = pd.DataFrame(ps.expansion_accuracy(cfg))
 mainlobe = pd.DataFrame(ps.mainlobe_curves(cfg))
 losses = pd.DataFrame(ps.surface_losses(cfg))
 sidelobes = pd.DataFrame(ps.sidelobe_curves(cfg))
 array = pd.DataFrame(ps.array_curves(cfg))
 checks = ps.array_checks(cfg)
+# relative powers (of size 1) of the element sum against the closed form: round-off is zero
+checks["checkerboard_max_abs_difference"] = snap_round_off(
+    checks["checkerboard_max_abs_difference"], 1.0
+)
 ruze = pd.DataFrame(ps.ruze_study(cfg))
 eqs = ps.equation_checks(cfg)
 spherical = pd.DataFrame(ps.spherical_eq37_check(cfg))
@@ -721,7 +727,7 @@ macros = {
     "ExpansionErrFiftyPct": -float(acc.loc[("linear_uniform", phase50), "axis_error_pct"]),
     "BroadenSixteenMaxPct": losses[losses.rms_rad == phase16].beam_broadening_pct.max(),
     "BroadenFiftyMaxPct": losses[losses.rms_rad == phase50].beam_broadening_pct.max(),
-    "CheckerMaxDiff": checks["checkerboard_max_abs_difference"],
+    "CheckerMaxDiff": latex.agreement(checks["checkerboard_max_abs_difference"], 1.0),
     "McMaxZ": max_z,
     "McTrials": int(checks["monte_carlo_trials"]),
     "ArrayN": int(cfg["array_elements_per_side"]),

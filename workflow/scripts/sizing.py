@@ -17,7 +17,7 @@ from lss import sizing
 from lss.errors import DesignError
 from lss.units import rev_per_hr_to_rad_s, to_si
 from pipeline import figures, unit_factors
-from pipeline.io import read_json, write_csv, write_json
+from pipeline.io import INTERFACE_DIGITS, read_json, write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.scoring import (
     printed_decimal,
@@ -866,7 +866,7 @@ def main(snakemake):
         "stick_mass_kg": chosen.mass_kg
         + (element_mass if cfg["downstream_mass_includes_elements"] else 0.0),
     }
-    write_json(stick_design, out.stick_design)
+    write_json(stick_design, out.stick_design, digits=INTERFACE_DIGITS)
 
     # --- tables
     write_csv(long_table(designs, basis), out.designs)

@@ -12,7 +12,7 @@ from lss import spin_precession as pm
 from lss.sizing import basis_from_config
 from lss.units import to_si
 from pipeline import figures, unit_factors
-from pipeline.io import write_csv, write_json
+from pipeline.io import INTERFACE_DIGITS, write_csv, write_json
 from pipeline.latex import fmt, write_macros, write_table
 from pipeline.scoring import read_published, write_ledger, write_reproduced
 
@@ -485,6 +485,7 @@ write_json(
         "extrapolation_rule": cfg["extrapolation_rule"],
     },
     out.selection,
+    digits=INTERFACE_DIGITS,
 )
 
 LEDGER_MODEL = "spin-precession-model"

@@ -580,7 +580,7 @@ def main(sm):
             }
         )
     io.write_csv(t53, out.table_5_3_csv)
-    rigid_max = float(np.max(f27[:6]))
+    rigid_count = vib.rigid_body_count(modes27)
     rep.append({"id": "s521_dof", "reproduced": m27.dof, "note": "3 translations x 9 joints"})
     elastic_min = float(f27[6])
 
@@ -982,18 +982,24 @@ def main(sm):
         label="tab:vibration-convergence",
         size=NARROW,
     )
+
+    def error_percent(f_hz, exact_hz):
+        """|f / exact - 1| in percent, to the frequencies' precision (below it: zero)."""
+        errors = np.abs(np.asarray(f_hz) / exact_hz - 1) * 100
+        return [io.resolve(e, 100 * vib.FREQUENCY_PRECISION) for e in errors]
+
     fig, ax = figures.new()
     for style, (tonly, sub) in zip(("-o", "--s"), ((True, "3 (Guyan)"), (False, "6")), strict=True):
         c = conv[conv.dof_per_node == sub]
         ax.plot(
             c.divisions,
-            np.abs(c.diagonal_3_hz / (9 * omega_d) - 1) * 100,
+            error_percent(c.diagonal_3_hz, 9 * omega_d),
             style,
             label=f"diagonal, 3rd harmonic, {sub} DOF/node",
         )
         ax.plot(
             c.divisions,
-            np.abs(c.diagonal_1_hz / omega_d - 1) * 100,
+            error_percent(c.diagonal_1_hz, omega_d),
             style,
             label=f"diagonal, 1st harmonic, {sub} DOF/node",
         )
@@ -1232,8 +1238,13 @@ def main(sm):
                 "rest_2_hz": rest_f[1],
                 "spin_1_hz": spin_f[0],
                 "spin_2_hz": spin_f[1],
-                "split_low_percent": 100 * rel(spin_f[0], rest_f[0]),
-                "split_high_percent": 100 * rel(spin_f[1], rest_f[1]),
+                # changes below the frequencies' precision are round-off: zero
+                **{
+                    f"split_{side}_percent": io.snap_round_off(
+                        100 * rel(spin_f[k], rest_f[k]), 100, vib.FREQUENCY_PRECISION
+                    )
+                    for k, side in enumerate(("low", "high"))
+                },
             }
         )
     spin_df = pd.DataFrame(srows)
@@ -1325,7 +1336,7 @@ def main(sm):
         "cross_string_f1_hz": float(cross_string[0]),
         "tube_test_fe_hz": tube_fe_used,
         "model27_first_elastic_hz": elastic_min,
-        "model27_rigid_body_max_hz": rigid_max,
+        "model27_rigid_body_modes": rigid_count,
         "model162_dof": m162.dof,
         "model162_first_structural_mode": first_struct162,
         "designed_first_structural_hz_at_rest": first_struct_rest.frequency_hz
@@ -1363,7 +1374,8 @@ def main(sm):
             "TubeTim": tube_tim,
             "TubeFE": tube_fe_used,
             "TubeElements": n_el,
-            "RigidMax": rigid_max,
+            "RigidCount": rigid_count,
+            "RigidShare": vib.RIGID_BODY_EIGENVALUE_SHARE,
             "ElasticMin": elastic_min,
             "ModelDof": m27.dof,
             "BestRms": float(best.rms_low_percent),
