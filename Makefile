@@ -10,8 +10,8 @@ SNAKEMAKE := $(BIN)/snakemake --cores $(CORES)
 TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-science \
 	texlive-fonts-recommended lmodern
 
-.PHONY: report build test test-slow coverage mutation lint format bench bench-scale clean venv \
-	tex dry-run
+.PHONY: report build test test-slow coverage mutation lint format bench bench-scale bench-record \
+	clean venv tex dry-run
 
 # A build killed outright (kill -9, power loss, CI timeout) leaves Snakemake's directory lock and
 # incomplete-job markers behind. Builds started here hold an flock for their whole run (the kernel
@@ -71,6 +71,13 @@ bench: venv tex
 # The design sweep alone, cut into 1..16 jobs: per-job overhead and jobs per second.
 bench-scale: venv
 	$(BIN)/python bench/bench.py --scale
+
+# Both write under results/bench/ (not tracked: a bench leaves the work tree clean). Recording a
+# measurement is a decision: this copies the last ones to docs/bench/, to be committed.
+bench-record:
+	@test -n "$$(ls results/bench/*.json 2>/dev/null)" || { echo "no results/bench/*.json: run make bench first"; exit 1; }
+	mkdir -p docs/bench
+	cp results/bench/*.json docs/bench/
 
 venv: $(VENV)/.installed
 

@@ -8,7 +8,9 @@ Runs on a throw-away copy of the project so that results/ is left alone:
 
 Every timing is given as wall time and as CPU time (user + system of Snakemake and every job
 it ran): on a shared machine the wall time also measures the neighbours, the CPU time does not.
-Writes bench/results.json (or bench/scale.json) and prints Markdown tables for the README.
+Writes results/bench/results.json (or results/bench/scale.json; --out another folder), outside
+the tracked tree, and prints Markdown tables for the README. `make bench-record` copies them to
+docs/bench/, where the recorded measurements are kept.
 """
 
 from __future__ import annotations
@@ -130,9 +132,7 @@ def builds(args) -> None:
         "cold_job_costs": costs,
         "one_param_reruns": rerun,
     }
-    (ROOT / "bench" / "results.json").write_text(
-        json.dumps(results, indent=2, sort_keys=True) + "\n"
-    )
+    _write(args.out, "results.json", results)
     print(f"load average before the cold builds: {loads}")
     print("| build | median wall (s) | median CPU (s) |\n|---|---|---|")
     for kind in samples:
@@ -189,7 +189,7 @@ def scale(args) -> None:
     slope_cpu = _slope([r["sweep_jobs"] for r in same], [r["cpu_s"] for r in same])
     slope_wall = _slope([r["sweep_jobs"] for r in same], [r["wall_s"] for r in same])
     result = {"rows": rows, "per_job_cpu_s": slope_cpu, "per_job_wall_s_on_2_cores": slope_wall}
-    (ROOT / "bench" / "scale.json").write_text(json.dumps(result, indent=2, sort_keys=True) + "\n")
+    _write(args.out, "scale.json", result)
     print(
         "| study | sweep jobs | points | wall (s) | CPU (s) | jobs/s |\n|---|---|---|---|---|---|"
     )
@@ -199,6 +199,12 @@ def scale(args) -> None:
             f"{r['cpu_s']:.1f} | {r['jobs_per_s']:.2f} |"
         )
     print(f"per-job overhead: {slope_cpu:.2f} CPU-s, {slope_wall:.2f} s wall on 2 cores")
+
+
+def _write(folder: Path, name: str, data) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / name).write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+    print(f"wrote {folder / name}")
 
 
 def _slope(xs, ys) -> float:
@@ -216,6 +222,12 @@ def main() -> None:
     )
     parser.add_argument("--scale", action="store_true", help="the sweep's scale-out instead")
     parser.add_argument("--chunks", type=int, nargs="+", default=[1, 2, 4, 8, 16])
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=ROOT / "results" / "bench",
+        help="folder for results.json / scale.json (default: results/bench, not tracked)",
+    )
     args = parser.parse_args()
     scale(args) if args.scale else builds(args)
 
