@@ -15,7 +15,7 @@ import pandas as pd
 
 from lss import pointing as pt
 from pipeline import figures
-from pipeline.io import write_csv, write_json
+from pipeline.io import agreement, write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.pointing_common import KM, Book, Environment
 
@@ -177,8 +177,9 @@ def main(snakemake):
         f"C_m = {say('appB_cm_10')} (f/D = 1) and {say('appB_cm_20')} (f/D = 2); C_d = "
         f"{say('appB_cd_10')} and {say('appB_cd_20')}.",
         "Eq B-8 evaluated exactly, and an independent surface integration of the Newtonian "
-        "pressure with the moment taken about the vertex, agree to "
-        f"{max(abs(coefficients.cm_numerical / coefficients.cm - 1)):.0e} and give lower values: "
+        "pressure with the moment taken about the vertex, agree "
+        f"{agreement(max(abs(coefficients.cm_numerical / coefficients.cm - 1)), 1.0)} and give "
+        "lower values: "
         "12 theta - 8 sin 2theta + sin 4theta cancels to about 6.4 theta^5, and the printed values "
         "look like that cancellation done with too few digits. Everything built on C_m (Sec. 3.2 "
         "moment table, Eqs 15 and 33-36, Eq 53) inherits the difference.",

@@ -1022,6 +1022,8 @@ def main(sm):
         for p, mi in enumerate(struct):
             ax = fig.add_subplot(1, len(struct), p + 1, projection="3d")
             disp = asm.translations(modes.shapes[:, mi.number - 1])
+            # joints that do not move come out as round-off of either sign: zero
+            disp = io.snap_round_off(disp, float(np.max(np.abs(disp))))
             scale = 0.12 * size / max(float(np.max(np.abs(disp))), 1e-300)
             for group, chain in zip(model.groups, asm.member_nodes, strict=True):
                 if group == DIAGONAL:
