@@ -2,6 +2,7 @@
 
 import copy
 import json
+import platform
 import re
 
 import pytest
@@ -87,6 +88,24 @@ def test_builds_are_byte_identical_on_one_and_two_cores(built, tmp_path):
     assert first.keys() == second.keys()
     differing = sorted(k for k in first if first[k] != second[k])
     assert not differing, f"artefacts differ between builds: {differing}"
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(
+    platform.machine().lower() not in ("x86_64", "amd64"), reason="OpenBLAS's x86 kernels"
+)
+def test_another_blas_kernel_and_worker_count_build_the_same_bytes(built, tmp_path):
+    """The same bytes on any machine: another CPU runs other OpenBLAS kernels (Prescott's SSE3
+    one runs on every x86-64 CPU), whose round-off differs in the last bits, and another number
+    of workers. Every artefact, the PDF included, carries only the digits the computation
+    guarantees (the precision policy of pipeline.io), so none may differ."""
+    other = copy_project(tmp_path / "prescott")
+    snakemake(other, cores=1, env={"OPENBLAS_CORETYPE": "Prescott", "LSS_WORKERS": "3"})
+    first, second = artefact_hashes(built), artefact_hashes(other)
+    assert "report/report.pdf" in first
+    assert first.keys() == second.keys()
+    differing = sorted(k for k in first if first[k] != second[k])
+    assert not differing, f"artefacts differ with another BLAS kernel: {differing}"
 
 
 @pytest.mark.slow

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 import shutil
 import subprocess
@@ -44,10 +45,14 @@ def clean_clone(dest: Path) -> Path | None:
 
 
 def snakemake(
-    workdir: Path, *args: str, check: bool = True, cores: int = 2
+    workdir: Path, *args: str, check: bool = True, cores: int = 2, env: dict | None = None
 ) -> subprocess.CompletedProcess:
+    """Run Snakemake in ``workdir``; ``env`` adds to (or overrides) this process's environment."""
     cmd = [sys.executable, "-m", "snakemake", "--cores", str(cores)]
-    proc = subprocess.run([*cmd, *args], cwd=workdir, capture_output=True, text=True)
+    environment = None if env is None else os.environ | env
+    proc = subprocess.run(
+        [*cmd, *args], cwd=workdir, capture_output=True, text=True, env=environment
+    )
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {' '.join(args)} failed:\n{proc.stdout}\n{proc.stderr}")
     return proc
