@@ -10,6 +10,7 @@ from scipy.integrate import solve_bvp
 from lss import imperfection as imp
 from lss import imperfection_symbolic as sym
 from lss.errors import SolverError
+from pipeline.io import ROUND_OFF_RELATIVE
 from tests.published import published
 
 PUB = published("imperfection")
@@ -29,6 +30,12 @@ def rounds_to(value, row_id):
     return rounds_to_printed(float(value), PUB[row_id]["published"])
 
 
+def round_off(support):
+    """Round-off of a deflection error that is zero in exact arithmetic: ROUND_OFF_RELATIVE of
+    the uniform beam's largest deflection (the size of the quantities the solve combines)."""
+    return ROUND_OFF_RELATIVE * float(np.max(np.abs(imp.uniform_deflection(support, X))))
+
+
 # --- uniform beam and the limits ---------------------------------------------------------
 
 
@@ -40,7 +47,10 @@ def test_uniform_beam_constants_match_eqs_a3_a4_a10():
         assert rounds_to(24 * value, f"imperfection_a04_{key}")
     for key, value in (("x4", cl[4]), ("x3", cl[3]), ("x2", cl[2])):
         assert rounds_to(24 * value, f"imperfection_a10_{key}")
-    assert abs(ss[0]) < 1e-15 and abs(ss[2]) < 1e-15 and abs(cl[1]) < 1e-15
+    # zero in exact arithmetic: round-off of the solve, against the size of the constants
+    assert abs(ss[0]) <= ROUND_OFF_RELATIVE * np.max(np.abs(ss))
+    assert abs(ss[2]) <= ROUND_OFF_RELATIVE * np.max(np.abs(ss))
+    assert abs(cl[1]) <= ROUND_OFF_RELATIVE * np.max(np.abs(cl))
 
 
 def test_uniform_centre_deflections_match_eqs_a5_a11():
@@ -52,13 +62,13 @@ def test_uniform_centre_deflections_match_eqs_a5_a11():
 @given(support=supports, alpha=alphas, continuity=continuities)
 def test_zero_imperfection_gives_zero_error(support, alpha, continuity):
     solution = imp.solve_step(support, 0.0, alpha, continuity)
-    assert np.max(np.abs(solution.error(X))) < 1e-14
+    assert np.max(np.abs(solution.error(X))) <= round_off(support)
     assert imp.max_error_coefficient(support, 0.0, alpha, continuity=continuity) == 0.0
 
 
 @pytest.mark.parametrize("support", imp.SUPPORTS)
 def test_zero_sine_amplitude_gives_zero_error(support):
-    assert np.max(np.abs(imp.sine_error(support, 0.0, 1, X))) < 1e-14
+    assert np.max(np.abs(imp.sine_error(support, 0.0, 1, X))) <= round_off(support)
     assert imp.max_error_coefficient(support, 0.0, shape="sine") == 0.0
 
 
@@ -68,13 +78,13 @@ def test_full_width_step_is_a_uniformly_stiffer_beam(support, delta, continuity)
     # alpha = 1: EI = E0 I0 (1 + delta) everywhere, so w = w0/(1 + delta) exactly.
     err = imp.solve_step(support, delta, 1.0, continuity).error(X)
     expected = imp.uniform_deflection(support, X) * delta / (1 + delta)
-    assert np.allclose(err, expected, rtol=0, atol=1e-13)
+    assert np.allclose(err, expected, rtol=0, atol=round_off(support))
 
 
 @settings(max_examples=25, deadline=None)
 @given(support=supports, delta=deltas)
 def test_zero_width_step_gives_zero_error(support, delta):
-    assert np.max(np.abs(imp.solve_step(support, delta, 0.0).error(X))) < 1e-13
+    assert np.max(np.abs(imp.solve_step(support, delta, 0.0).error(X))) <= round_off(support)
 
 
 # --- the two independent solvers agree, and beam theory holds at the step ------------------
@@ -102,8 +112,9 @@ def test_exact_step_agrees_with_flexibility_quadrature(support, delta, alpha):
 def test_beam_continuity_leaves_no_load_at_the_step_and_thesis_conditions_do(support, delta, alpha):
     beam = imp.solve_step(support, delta, alpha, "beam").interface_jumps()
     thesis = imp.solve_step(support, delta, alpha, "thesis").interface_jumps()
-    assert max(abs(v) for v in beam.values()) < 1e-12
-    assert abs(thesis["w"]) < 1e-12 and abs(thesis["slope"]) < 1e-12
+    # jumps in units of Q0 L^k (size 1): zero to round-off
+    assert max(abs(v) for v in beam.values()) <= ROUND_OFF_RELATIVE
+    assert abs(thesis["w"]) <= ROUND_OFF_RELATIVE and abs(thesis["slope"]) <= ROUND_OFF_RELATIVE
     # w''' continuous: the inner shear is -Q0 L alpha, the outer one that over (1 + delta).
     assert thesis["shear"] == pytest.approx(-delta * alpha / (1 + delta), rel=1e-9)
     assert abs(thesis["moment"]) > 1e-6

@@ -19,6 +19,7 @@ from lss import loads as L
 from lss import loads_symbolic as S
 from lss.errors import SolverError
 from lss.units import rev_per_hr_to_rad_s
+from pipeline.io import ROUND_OFF_RELATIVE
 from pipeline.scoring import rounds_to_printed
 from tests.published import published
 
@@ -122,8 +123,11 @@ def test_external_loads_are_self_equilibrated(values, omega):
     thrust = np.array(values).reshape(9, 3)
     loads = L.external_loads(model, thrust, omega)
     r = model.positions()
-    assert np.allclose(loads.sum(axis=0), 0.0, atol=1e-9)
-    assert np.allclose(np.cross(r, loads).sum(axis=0), 0.0, atol=1e-6)
+    # zero in exact arithmetic: round-off of sums of nine terms of the loads' (moments') size
+    scale = np.abs(loads).max()
+    assert np.allclose(loads.sum(axis=0), 0.0, atol=ROUND_OFF_RELATIVE * scale)
+    moment_scale = np.abs(r).max() * scale
+    assert np.allclose(np.cross(r, loads).sum(axis=0), 0.0, atol=ROUND_OFF_RELATIVE * moment_scale)
 
 
 def test_table_c5_nodal_loads_point6(model):
@@ -189,7 +193,9 @@ def test_stiffness_method_agrees_with_equilibrium_and_reactions(model):
             assert np.allclose(fe, direct, atol=1e-9 * max(1.0, np.abs(direct).max()))
             for node, axes in RESTRAINTS.items():
                 for a in axes:
-                    assert reactions[node - 1, a] == pytest.approx(loads[node - 1, a], abs=1e-9)
+                    assert reactions[node - 1, a] == pytest.approx(
+                        loads[node - 1, a], abs=ROUND_OFF_RELATIVE * np.abs(loads).max()
+                    )
 
 
 def test_spin_preload_only_in_cross_members(model):
