@@ -15,7 +15,7 @@ import pandas as pd
 
 from lss import pointing as pt
 from pipeline import figures
-from pipeline.io import write_csv, write_json
+from pipeline.io import agreement, write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.pointing_common import KM, Book, Environment
 
@@ -262,8 +262,9 @@ def main(snakemake):
         f"C_m = {say('appB_cm_05')}, {say('appB_cm_10')}, {say('appB_cm_20')} (f/D = 0.5, 1, 2); "
         f"C_d = {say('appB_cd_05')}, {say('appB_cd_10')}, {say('appB_cd_20')}.",
         "Eq B-8 evaluated exactly, and an independent surface integration of the Newtonian "
-        "pressure with the moment taken about the vertex, agree to "
-        f"{max(abs(coefficients.cm_numerical / coefficients.cm - 1)):.0e}. 12 theta - 8 sin 2theta "
+        "pressure with the moment taken about the vertex, agree "
+        f"{agreement(max(abs(coefficients.cm_numerical / coefficients.cm - 1)), 1.0)}. "
+        "12 theta - 8 sin 2theta "
         "+ sin 4theta cancels to 6.4 theta^5 - 3.05 theta^7 + ...: the printed entries at "
         f"f/D = {listed(lead_fds)} are that leading term, at f/D = {listed(exact_fds)} the exact "
         f"value; at f/D = {listed(between_fds)} they lie between the two, reached by none of the "

@@ -660,7 +660,7 @@ def main(sm):
             }
         )
     io.write_csv(t53, out.table_5_3_csv)
-    rigid_max = float(np.max(f27[:6]))
+    rigid_count = vib.rigid_body_count(modes27)
     rep.append({"id": "s521_dof", "reproduced": m27.dof, "note": "3 translations x 9 joints"})
     elastic_min = float(f27[6])
 
@@ -1200,18 +1200,24 @@ def main(sm):
         label="tab:vibration-convergence",
         size=NARROW,
     )
+
+    def error_percent(f_hz, exact_hz):
+        """|f / exact - 1| in percent, to the frequencies' precision (below it: zero)."""
+        errors = np.abs(np.asarray(f_hz) / exact_hz - 1) * 100
+        return [io.resolve(e, 100 * vib.FREQUENCY_PRECISION) for e in errors]
+
     fig, ax = figures.new()
     for style, (tonly, sub) in zip(("-o", "--s"), ((True, "3 (Guyan)"), (False, "6")), strict=True):
         c = conv[conv.dof_per_node == sub]
         ax.plot(
             c.divisions,
-            np.abs(c.diagonal_3_hz / (9 * omega_d) - 1) * 100,
+            error_percent(c.diagonal_3_hz, 9 * omega_d),
             style,
             label=f"diagonal, 3rd harmonic, {sub} DOF/node",
         )
         ax.plot(
             c.divisions,
-            np.abs(c.diagonal_1_hz / omega_d - 1) * 100,
+            error_percent(c.diagonal_1_hz, omega_d),
             style,
             label=f"diagonal, 1st harmonic, {sub} DOF/node",
         )
@@ -1234,6 +1240,8 @@ def main(sm):
         for p, mi in enumerate(struct):
             ax = fig.add_subplot(1, len(struct), p + 1, projection="3d")
             disp = asm.translations(modes.shapes[:, mi.number - 1])
+            # joints that do not move come out as round-off of either sign: zero
+            disp = io.snap_round_off(disp, float(np.max(np.abs(disp))))
             scale = 0.12 * size / max(float(np.max(np.abs(disp))), 1e-300)
             for group, chain in zip(model.groups, asm.member_nodes, strict=True):
                 if group == DIAGONAL:
@@ -1452,8 +1460,13 @@ def main(sm):
                 "rest_2_hz": rest_f[1],
                 "spin_1_hz": spin_f[0],
                 "spin_2_hz": spin_f[1],
-                "split_low_percent": 100 * rel(spin_f[0], rest_f[0]),
-                "split_high_percent": 100 * rel(spin_f[1], rest_f[1]),
+                # changes below the frequencies' precision are round-off: zero
+                **{
+                    f"split_{side}_percent": io.snap_round_off(
+                        100 * rel(spin_f[k], rest_f[k]), 100, vib.FREQUENCY_PRECISION
+                    )
+                    for k, side in enumerate(("low", "high"))
+                },
             }
         )
     spin_df = pd.DataFrame(srows)
@@ -1558,7 +1571,7 @@ def main(sm):
         "cross_string_f1_hz": float(cross_string[0]),
         "tube_test_fe_hz": tube_fe_used,
         "model27_first_elastic_hz": elastic_min,
-        "model27_rigid_body_max_hz": rigid_max,
+        "model27_rigid_body_modes": rigid_count,
         "model162_dof": m162.dof,
         "model162_first_structural_mode": first_struct162,
         "designed_first_structural_hz_at_rest": first_struct_rest.frequency_hz
@@ -1596,7 +1609,8 @@ def main(sm):
             "TubeTim": tube_tim,
             "TubeFE": tube_fe_used,
             "TubeElements": n_el,
-            "RigidMax": rigid_max,
+            "RigidCount": rigid_count,
+            "RigidShare": vib.RIGID_BODY_EIGENVALUE_SHARE,
             "ElasticMin": elastic_min,
             "ModelDof": m27.dof,
             "BestRms": float(best.rms_low_percent),
