@@ -800,8 +800,9 @@ if fe_wrong:
         "the equilibrium solve to round-off, and no other reading of the FE model tried (the "
         "printed nodal loads, rigid joints with the thesis's beam sections, the T_x directions "
         "entry by entry) gives the listing: rigid joints move the loads much further away.",
-        "; ".join(diffs) + f". Our stiffness vs equilibrium solve: max difference "
-        f"{fe_gap:.1e} N; support reactions vs the unapplied nodal loads: {reaction_gap:.1e} N. "
+        "; ".join(diffs) + f". Our stiffness and equilibrium solves agree "
+        f"{agreement(fe_gap, force_scale)} N; the support reactions and the unapplied nodal "
+        f"loads agree {agreement(reaction_gap, load_scale)} N. "
         f"Readings of the FE model tried (entries of the two FE columns not reproduced, of "
         f"{2 * L.N_MEMBERS}): "
         + "; ".join(
@@ -816,11 +817,6 @@ if fe_wrong:
             if n.startswith("rigid")
         )
         + f" against the printed {printed['C6_fe_P16']['published']} N.",
-        "errors (its beam elements and output rounding). Our stiffness-method truss solve "
-        "agrees with the equilibrium solve to round-off.",
-        "; ".join(diffs) + f". Our stiffness and equilibrium solves agree "
-        f"{agreement(fe_gap, force_scale)} N; the support reactions and the unapplied nodal "
-        f"loads agree {agreement(reaction_gap, load_scale)} N.",
     )
 
 # Table C-11: the printed combinations, evaluated.
