@@ -274,6 +274,9 @@ RIGID_BODY_EIGENVALUE_SHARE = 1e-11
 # about its condition (w_max^2 / w^2) times eps, measured across OpenBLAS kernels up to 2e-9
 # for the lowest modes of the models here. A relative change of a frequency below it is zero.
 FREQUENCY_PRECISION = 1e-8
+# Relative precision of a mode shape's components (against its largest) on any machine: measured
+# across OpenBLAS kernels up to 2e-11 for the drawn modes; a component below it is zero.
+SHAPE_PRECISION = 1e-9
 
 
 def largest_eigenvalue_bound(assembled: fe.Assembled) -> float:

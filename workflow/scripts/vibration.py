@@ -47,6 +47,31 @@ def sections_of(cfg, table):
     )
 
 
+# A scored finite-element frequency is written at two digits fewer than its precision on any
+# machine (lss.vibration.FREQUENCY_PRECISION), so that round-off seldom straddles its last digit,
+# and two digits beyond the five the thesis prints, so that rounding it twice changes no verdict.
+FE_SCORED_DIGITS = round(-math.log10(vib.FREQUENCY_PRECISION)) - 2
+# A relative difference of two frequencies, likewise, on a grid 100 times their precision.
+FREQUENCY_DIFFERENCE_GRID = 100 * vib.FREQUENCY_PRECISION
+
+
+def fe_scored(frequency_hz):
+    """A finite-element frequency as the scorecard gets it (:data:`FE_SCORED_DIGITS`)."""
+    return io.rounded(float(frequency_hz), FE_SCORED_DIGITS)
+
+
+def frequency_percent(relative):
+    """A relative difference of frequencies in percent, on :data:`FREQUENCY_DIFFERENCE_GRID`."""
+    return io.resolve(100 * relative, 100 * FREQUENCY_DIFFERENCE_GRID)
+
+
+def same_frequencies(relative):
+    """How closely two models' frequencies agree, without printing their round-off."""
+    if abs(relative) <= vib.FREQUENCY_PRECISION:
+        return f"agree to the frequencies' precision, {vib.FREQUENCY_PRECISION:.0e} relative"
+    return f"agree within {100 * abs(relative):.1e} %"
+
+
 def rel(a, b):
     return (a - b) / abs(b)
 
@@ -314,7 +339,7 @@ def main(sm):
     rep.append(
         {
             "id": "s52_tube_fe",
-            "reproduced": tube_fe_used,
+            "reproduced": fe_scored(tube_fe_used),
             "note": f"{n_el} elements, {cfg['model_theory']}, {cfg['model_mass']} mass",
         }
     )
@@ -640,9 +665,11 @@ def main(sm):
                 "mode": n,
                 "thesis_hz": pub(f"t53_mode{n:02d}"),
                 "ours_hz": ours,
-                "error_percent": 100 * rel(ours, pub(f"t53_mode{n:02d}")),
+                "error_percent": frequency_percent(rel(ours, pub(f"t53_mode{n:02d}"))),
                 "consistent_hz": float(f27_consistent[n - 1]),
-                "thesis_mass_shift_percent": 100 * rel(ours, float(f27_consistent[n - 1])),
+                "thesis_mass_shift_percent": frequency_percent(
+                    rel(ours, float(f27_consistent[n - 1]))
+                ),
             }
         )
     t53 = pd.DataFrame(rows53)
@@ -653,7 +680,7 @@ def main(sm):
         rep.append(
             {
                 "id": key,
-                "reproduced": r["ours_hz"],
+                "reproduced": fe_scored(r["ours_hz"]),
                 "ledger": "vibration-structural-modes",
                 "note": f"{cfg['model_joints']} joints, {thesis_mass.replace('_', ' ')} mass "
                 f"(the thesis's single-element members), {cfg['model_theory']}",
@@ -831,7 +858,7 @@ def main(sm):
                 "ours_is": kind,
                 "thesis_hz": pub(fea_key),
                 "ours_hz": ours,
-                "error_percent": 100 * rel(ours, pub(fea_key)),
+                "error_percent": frequency_percent(rel(ours, pub(fea_key))),
                 "consistent_hz": float(f162_consistent[n - 1])
                 if n <= len(f162_consistent)
                 else float("nan"),
@@ -846,7 +873,7 @@ def main(sm):
         rep.append(
             {
                 "id": fea_key,
-                "reproduced": ours,
+                "reproduced": fe_scored(ours),
                 "ledger": why,
                 "note": f"{d_ref} elements per member, {m162.dof} DOF, single-element sticks "
                 f"with {thesis_mass.replace('_', ' ')} mass; our mode {n}: {kind}",
@@ -855,7 +882,7 @@ def main(sm):
         rep.append(
             {
                 "id": pred_key,
-                "reproduced": as_printed,
+                "reproduced": fe_scored(as_printed),
                 "ledger": "vibration-predicted"
                 if not pred_ok and scoring.rounds_to_printed(as_printed, printed[pred_key])
                 else "",
@@ -941,8 +968,8 @@ def main(sm):
                 f" The two statements do fit if the {d_st}-element members were reduced to the "
                 f"translations of one node in {reduced_every} (Guyan master DOFs): that model "
                 f"has {m_red.dof} DOF and the frequencies of the {d_ref}-element model (listed "
-                "modes within "
-                f"{max(abs(100 * rel(f_red[n - 1], f162[n - 1])) for n in rule):.1e} %), since "
+                f"modes {same_frequencies(max(abs(rel(f_red[n - 1], f162[n - 1])) for n in rule))}"
+                "), since "
                 "the static shapes between master nodes are one element's cubics, so the "
                 "reduced stiffness and mass are the coarser mesh's."
                 if m_red is not None and m_red.dof == m162.dof
@@ -1204,7 +1231,7 @@ def main(sm):
     def error_percent(f_hz, exact_hz):
         """|f / exact - 1| in percent, to the frequencies' precision (below it: zero)."""
         errors = np.abs(np.asarray(f_hz) / exact_hz - 1) * 100
-        return [io.resolve(e, 100 * vib.FREQUENCY_PRECISION) for e in errors]
+        return [io.resolve(e, 100 * FREQUENCY_DIFFERENCE_GRID) for e in errors]
 
     fig, ax = figures.new()
     for style, (tonly, sub) in zip(("-o", "--s"), ((True, "3 (Guyan)"), (False, "6")), strict=True):
@@ -1241,7 +1268,7 @@ def main(sm):
             ax = fig.add_subplot(1, len(struct), p + 1, projection="3d")
             disp = asm.translations(modes.shapes[:, mi.number - 1])
             # joints that do not move come out as round-off of either sign: zero
-            disp = io.snap_round_off(disp, float(np.max(np.abs(disp))))
+            disp = io.snap_round_off(disp, float(np.max(np.abs(disp))), vib.SHAPE_PRECISION)
             scale = 0.12 * size / max(float(np.max(np.abs(disp))), 1e-300)
             for group, chain in zip(model.groups, asm.member_nodes, strict=True):
                 if group == DIAGONAL:
