@@ -47,10 +47,11 @@ def sections_of(cfg, table):
     )
 
 
-# A scored finite-element frequency is written at two digits fewer than its precision on any
-# machine (lss.vibration.FREQUENCY_PRECISION), so that round-off seldom straddles its last digit,
-# and two digits beyond the five the thesis prints, so that rounding it twice changes no verdict.
-FE_SCORED_DIGITS = round(-math.log10(vib.FREQUENCY_PRECISION)) - 2
+# A scored finite-element frequency is written at the digits of its precision on any machine
+# (lss.vibration.FREQUENCY_PRECISION, itself about 100 times the spread measured across OpenBLAS
+# kernels), so that round-off seldom straddles its last digit, and three digits beyond the five
+# the thesis prints, so that rounding it twice seldom changes a verdict.
+FE_SCORED_DIGITS = round(-math.log10(vib.FREQUENCY_PRECISION))
 # A relative difference of two frequencies, likewise, on a grid 100 times their precision.
 FREQUENCY_DIFFERENCE_GRID = 100 * vib.FREQUENCY_PRECISION
 
