@@ -11,7 +11,7 @@ TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-sc
 	texlive-fonts-recommended lmodern
 
 .PHONY: report build test test-slow coverage mutation lint format bench bench-scale bench-record \
-	clean venv tex browser dry-run
+	clean venv tex browser dry-run check-scorecard scorecard-expect
 
 # An override of config/config.yaml: make report CONFIG=my-case.yaml. It reaches Snakemake as
 # --config override=PATH and is read by the project's loader (never --configfile: Snakemake's own
@@ -110,6 +110,15 @@ tex:
 	    exit 1; \
 	  fi; \
 	fi
+
+# The reproduction's scorecard against its committed expectation (tests/expected): a mismatch or
+# a changed verdict fails, naming the rows. scorecard-expect rewrites the expectation on purpose.
+EXPECTED_SCORECARD := tests/expected/scorecard_status.csv
+check-scorecard: venv
+	$(BIN)/python workflow/pipeline/scorecard_gate.py check results/scorecard.csv $(EXPECTED_SCORECARD)
+
+scorecard-expect: venv
+	$(BIN)/python workflow/pipeline/scorecard_gate.py write results/scorecard.csv $(EXPECTED_SCORECARD)
 
 # Debian's Chromium for the scorecard page's browser test, only when missing; root installs it.
 browser:

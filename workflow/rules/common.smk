@@ -4,13 +4,14 @@ from importlib import metadata
 
 # Pipeline modules that no job imports: scheduling.py and configcheck.py serve the Snakefile
 # itself, lastgood.py the report rule's shell, buildlock.py the Makefile, scorecard_html.py only
-# the scorecard page's rule.
+# the scorecard page's rule, scorecard_gate.py the check of a built scorecard (make, CI).
 NOT_JOB_SOURCES = {
     "scheduling.py",
     "configcheck.py",
     "lastgood.py",
     "buildlock.py",
     "scorecard_html.py",
+    "scorecard_gate.py",
 }
 # The I/O helpers every script imports: an edit to them re-runs every stage.
 PIPELINE_SOURCES = sorted(
