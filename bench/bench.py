@@ -91,25 +91,58 @@ def job_costs(work: Path) -> dict:
     return costs
 
 
+FLOOR_KEY = ("s0", "a")  # the floor's one-job change (its README: s0.a 1.0 -> 1.01)
+
+
+def floor_copy(tmp: str, floor: Path) -> Path:
+    work = Path(tmp) / "floor"
+    shutil.copytree(floor, work, symlinks=True)
+    return work
+
+
+def floor_one_job(work: Path, run_index: int) -> tuple[float, float]:
+    """The floor's one-job rebuild: its key changed by a new amount each run, then built."""
+    path = work / "config.yaml"
+    config = yaml.safe_load(path.read_text())
+    block, key = FLOOR_KEY
+    config[block][key] = round(1.0 + 0.01 * (run_index + 1), 6)
+    path.write_text(yaml.safe_dump(config, sort_keys=False))
+    return run(work)
+
+
 def builds(args) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         work = fresh_copy(tmp)
+        floor = floor_copy(tmp, args.floor) if args.floor else None
         config = yaml.safe_load((work / "config" / "config.yaml").read_text())
         params = args.param or [default_param(config)]
         samples = {"cold": [], "noop": [], **{f"one_param:{p}": [] for p in params}}
+        if floor is not None:
+            samples |= {"floor:cold": [], "floor:noop": [], "floor:one_job": []}
         rerun = {p: [] for p in params}
         loads = []
         for i in range(args.runs):
             # A cold build is what `make clean` leaves: no results and no job records, but the
             # caches derived from the installed software (pint's, in .snakemake/pint-cache)
             # kept. The first run starts from a fresh copy, so it builds those caches too.
+            # The floor's builds run beside each of ours, so that both meet the same load.
             for gone in ("results", ".snakemake/metadata", ".snakemake/incomplete"):
                 shutil.rmtree(work / gone, ignore_errors=True)
+                if floor is not None:
+                    shutil.rmtree(floor / gone, ignore_errors=True)
             loads.append(load_average())
+            if floor is not None:
+                samples["floor:cold"].append(run(floor))
             samples["cold"].append(run(work))
             costs = job_costs(work)  # the cold build's jobs: every rule once
+            if floor is not None:
+                samples["floor:noop"].append(run(floor))
             samples["noop"].append(run(work))
             for param in params:
+                if floor is not None:
+                    samples["floor:one_job"].append(
+                        floor_one_job(floor, len(samples["floor:one_job"]))
+                    )
                 stage, key = param.split(".")
                 changed = copy.deepcopy(config)
                 changed[stage][key] = config[stage][key] * (1.0 + 1e-3 * (i + 1))
@@ -123,8 +156,17 @@ def builds(args) -> None:
     def median(kind, index):
         return statistics.median(s[index] for s in samples[kind])
 
+    ratios = {}
+    if floor is not None:
+        # ours over the floor's, by the medians of runs made side by side
+        ratios["cold"] = median("cold", 0) / median("floor:cold", 0)
+        ratios["noop"] = median("noop", 0) / median("floor:noop", 0)
+        for param in params:
+            kind = f"one_param:{param}"
+            ratios[kind] = median(kind, 0) / median("floor:one_job", 0)
     results = {
         "runs": args.runs,
+        "floor_wall_ratios": ratios,
         "load_average_before_cold": loads,
         "median_wall_s": {kind: median(kind, 0) for kind in samples},
         "median_cpu_s": {kind: median(kind, 1) for kind in samples},
@@ -137,6 +179,10 @@ def builds(args) -> None:
     print("| build | median wall (s) | median CPU (s) |\n|---|---|---|")
     for kind in samples:
         print(f"| {kind} | {median(kind, 0):.1f} | {median(kind, 1):.1f} |")
+    if ratios:
+        print("\n| build | ratio to the floor (wall) |\n|---|---|")
+        for kind, ratio in ratios.items():
+            print(f"| {kind} | {ratio:.2f} |")
     print("\n| parameter | jobs re-run |\n|---|---|")
     for param, names in rerun.items():
         print(f"| `{param}` | {len(names)}: {', '.join(names)} |")
@@ -221,6 +267,11 @@ def main() -> None:
         "--param", action="append", help="dotted key of a parameter to change (repeatable)"
     )
     parser.add_argument("--scale", action="store_true", help="the sweep's scale-out instead")
+    parser.add_argument(
+        "--floor",
+        type=Path,
+        help="the floor pipeline (../shared/floor): run beside ours, ratios reported",
+    )
     parser.add_argument("--chunks", type=int, nargs="+", default=[1, 2, 4, 8, 16])
     parser.add_argument(
         "--out",
