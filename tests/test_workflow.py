@@ -2,8 +2,10 @@
 
 import copy
 import json
+import os
 import platform
 import re
+import subprocess
 
 import pytest
 
@@ -149,6 +151,16 @@ def test_two_clean_clones_build_byte_identical_artefacts(tmp_path):
     assert not differing, f"artefacts differ between clean clones: {differing}"
     provenance = json.loads((first / "results" / "report" / "provenance.json").read_text())
     assert not provenance["commit"].startswith("unknown"), provenance["commit"]
+    # the report is dated by its commit (SOURCE_DATE_EPOCH of the build), not by the clock
+    committed = subprocess.run(
+        ["git", "-C", str(first), "log", "-1", "--format=%cd", "--date=format-local:%Y%m%d%H%M%S"],
+        capture_output=True,
+        text=True,
+        check=True,
+        env={**os.environ, "TZ": "UTC"},
+    ).stdout.strip()
+    pdf = (first / "results" / "report" / "report.pdf").read_bytes()
+    assert f"/CreationDate (D:{committed}".encode() in pdf
 
 
 @pytest.mark.slow

@@ -1,4 +1,5 @@
 # Helpers shared by every stage's rules.
+import os
 import subprocess
 from importlib import metadata
 
@@ -47,6 +48,25 @@ def git_describe():
         ).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "unknown (not a git checkout)"
+
+
+def report_epoch():
+    """The report's date, in seconds since 1970 UTC: SOURCE_DATE_EPOCH if the caller sets it,
+    else the date of the commit the build is made from, else (a copy or an export, not a git
+    checkout) the configured `report.source_date_epoch`."""
+    given = os.environ.get("SOURCE_DATE_EPOCH", "").strip()
+    if given.isdigit():
+        return int(given)
+    try:
+        stamp = subprocess.run(
+            ["git", "-C", str(ROOT), "log", "-1", "--format=%ct"],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        stamp = ""
+    return int(stamp) if stamp.isdigit() else config["report"]["source_date_epoch"]
 
 
 def package_versions():

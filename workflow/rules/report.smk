@@ -145,7 +145,7 @@ rule report:
         mem_mb=1000,
         runtime=10,
     params:
-        epoch=config["report"]["source_date_epoch"],
+        epoch=report_epoch(),
         build="results/report/build",
     # latexmk reuses its working files; after an interrupted compile they may be truncated (a
     # half-written .aux stops pdflatex), so they are kept only when the last compile finished.
