@@ -261,3 +261,106 @@ def records_table_tex(
 def write_table(frame: pd.DataFrame, path: str | os.PathLike, **kwargs) -> None:
     """Write :func:`table_tex` of ``frame`` to ``path``."""
     atomic_write_text(path, table_tex(frame, **kwargs))
+
+
+# Unit names as the sources and the published-values files write them, and the siunitx macro
+# each is typeset with (those not built into siunitx are declared in paper/report.tex).
+UNIT_MACROS = {
+    "kg": r"\kilogram",
+    "g": r"\gram",
+    "m": r"\metre",
+    "km": r"\kilo\metre",
+    "cm": r"\centi\metre",
+    "mm": r"\milli\metre",
+    "s": r"\second",
+    "min": r"\minute",
+    "hr": r"\hr",
+    "yr": r"\yr",
+    "N": r"\newton",
+    "Hz": r"\hertz",
+    "rad": r"\radian",
+    "deg": r"\degree",
+    "T": r"\tesla",
+    "dB": r"\decibel",
+    "%": r"\percent",
+    "percent": r"\percent",
+    "slug": r"\slug",
+    "ft": r"\foot",
+    "lb": r"\pound",
+    "in": r"\inch",
+    "rev": r"\rev",
+    "particles": r"\particles",
+    "fractures": r"\fractures",
+}
+_UNIT_TOKEN = re.compile(r"\(|\)|/|\^-?\d+|[A-Za-z%]+\d*|\d+(?:\.\d+)?(?:e-?\d+)?|x")
+
+
+def _unit_terms(tokens: list[str], at: int = 0, depth: int = 0) -> tuple[list, int, str | None]:
+    """(terms, next index, power of ten) of a unit written as the sources do: products by spaces,
+    quotients by '/', powers by '^n' or a trailing digit (m2), groups in parentheses, a power of
+    ten that scales the unit (``1e9 slug ft^2``) or the value (``(rad/s)^2 x 1e6``: the value
+    times 1e6, so the unit is 1e-6 (rad/s)^2). A term is (macro, exponent)."""
+    terms, sign, factor = [], 1, None  # after a '/', every factor is in the denominator
+    while at < len(tokens):
+        token = tokens[at]
+        if token == ")":
+            if depth == 0:
+                raise ValueError("unbalanced ')'")
+            return terms, at + 1, factor
+        at += 1
+        if token == "/":
+            sign = -1
+            continue
+        if token == "x":  # 'Omega^2 x 1e6' in (rad/s)^2: the unit is 1e-6 (rad/s)^2
+            scaled, at = tokens[at], at + 1
+            factor = -round(math.log10(float(scaled)))
+            continue
+        if token == "(":
+            inner, at, inner_factor = _unit_terms(tokens, at, depth + 1)
+            power = 1
+            if at < len(tokens) and tokens[at].startswith("^"):
+                power, at = int(tokens[at][1:]), at + 1
+            terms += [(macro, sign * power * e) for macro, e in inner]
+            factor = factor or inner_factor
+        elif token[0].isdigit():
+            if token == "1":  # the 1 of 1/s, or a pure number
+                continue
+            value = float(token)
+            exponent = round(math.log10(value))
+            if not math.isclose(value, 10.0**exponent, rel_tol=1e-12):
+                raise ValueError(f"unit factor {token!r} is not a power of ten")
+            factor = exponent
+            continue
+        else:
+            name, digits = re.fullmatch(r"([A-Za-z%]+?)(\d*)", token).groups()
+            if name not in UNIT_MACROS:
+                raise ValueError(f"unit {name!r} has no siunitx macro (pipeline.latex.UNIT_MACROS)")
+            power = int(digits) if digits else 1
+            if at < len(tokens) and tokens[at].startswith("^"):
+                power, at = int(tokens[at][1:]), at + 1
+            terms.append((UNIT_MACROS[name], sign * power))
+    if depth:
+        raise ValueError("unbalanced '('")
+    return terms, at, factor
+
+
+def unit_tex(unit: str) -> str:
+    """A unit as the published-values files write it (``lb/ft^2``, ``kg/(m3 s)``,
+    ``1e9 slug ft^2``), typeset with siunitx; ``1`` (a pure number) stays ``1``."""
+    text = str(unit).strip()
+    if text in ("", "1"):
+        return text
+    terms, _, factor = _unit_terms(_UNIT_TOKEN.findall(text))
+    if "".join(_UNIT_TOKEN.findall(text)) != text.replace(" ", ""):
+        raise ValueError(f"unit {unit!r} has characters the unit grammar does not read")
+    parts = []
+    for macro, exponent in terms:
+        per = r"\per" if exponent < 0 else ""
+        power = abs(exponent)
+        suffix = {1: "", 2: r"\squared", 3: r"\cubed"}.get(power, rf"\tothe{{{power}}}")
+        parts.append(per + macro + suffix)
+    body = rf"\unit{{{''.join(parts)}}}" if parts else ""
+    if factor is None:
+        return body or "1"
+    scale = rf"\num{{e{factor}}}"
+    return f"{scale}\\,{body}" if body else scale

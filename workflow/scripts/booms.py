@@ -840,7 +840,7 @@ def main(snk):
     latex.write_table(
         appendix,
         out.appendix_tex,
-        formats={"value": "{:.4g}"},
+        formats={"value": "{:.4g}", "unit": latex.unit_tex},
         caption="Appendix A's linear analysis of boom 1 (case "
         + example.name
         + r"), recomputed, against the elastica.",

@@ -73,7 +73,7 @@ atomic_write_text(
             "id": breakable,
             "location": breakable,
             "quantity": breakable,
-            "unit": breakable,
+            "unit": latex.unit_tex,
             "published": lambda v: latex.escape(v),
             "reproduced": number,
             "rel_error": percent,
