@@ -12,8 +12,10 @@ longeron by bisection on its equilibrium instead of the cubic of Eq 4.2).
 Tolerances: the writers round every float to ``INTERFACE_DIGITS`` significant digits, so a
 written value may differ from the exact one by half a unit of its last digit; on top of that
 closed forms agree to 1e-12 relative, the direct equilibrium solve to 1e-12 once its condition
-number is checked to allow it, and the two root-finding routes of the truss column to 1e-12
-(both are converged to round-off of the longeron equation, whose condition is checked). Each
+number is checked to allow it, and the two root-finding routes of the truss column (the cubic's
+eigenvalues polished by a Newton step, and bisection down to one ulp of the radius) to 1e-12.
+A stage is checked against the values it read as written upstream (each checked in its turn):
+the half unit of the tenth digit of the spin rate alone moves the stick width by 2e-10. Each
 file's keys are listed here: a key added or removed without this test knowing fails it.
 """
 
@@ -22,7 +24,6 @@ from __future__ import annotations
 import csv
 import math
 import runpy
-import time
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -142,20 +143,18 @@ def _run_stage(stage, tmp, inputs, params):
         log=[str(tmp / f"{stage}.log")],
     )
     script = str(ROOT / "workflow" / "scripts" / f"{stage}.py")
-    started = time.perf_counter()
     # Scripts without a main() run on import with Snakemake's injected `snakemake`; the others
     # are imported and their main() called, as their `__main__` block does.
     namespace = runpy.run_path(script, init_globals={"snakemake": sm}, run_name=f"{stage}_stage")
     if "main" in namespace:
         namespace["main"](sm)
-    return out, time.perf_counter() - started
+    return out
 
 
 @pytest.fixture(scope="module")
 def built(config, tmp_path_factory):
     """The four interface files, written by the stage scripts chained as in the build."""
     tmp = tmp_path_factory.mktemp("interfaces")
-    seconds = {}
     with pytest.MonkeyPatch.context() as patch:
         # the figures are drawn but not written: writing them is most of a stage's time
         patch.setattr(figures, "save", lambda fig, _path: figures.plt.close(fig))
@@ -163,19 +162,19 @@ def built(config, tmp_path_factory):
         patch.setattr(figures, "write_deferred", lambda workers=None: None)
         # the spin rule passes the sizing keys of Appendix B's sizing (SPIN_SIZING_KEYS); the
         # whole block holds them
-        spin, seconds["spin"] = _run_stage(
+        spin = _run_stage(
             "spin",
             tmp,
             {"published": PUBLISHED / "spin.csv"},
             {"cfg": config["spin"], "sizing": config["sizing"]},
         )
-        sizing, seconds["sizing"] = _run_stage(
+        sizing = _run_stage(
             "sizing",
             tmp,
             {"published": PUBLISHED / "sizing.csv", "selection": spin / "selection.json"},
             {"cfg": config["sizing"]},
         )
-        loads, seconds["loads"] = _run_stage(
+        loads = _run_stage(
             "loads",
             tmp,
             {
@@ -186,7 +185,7 @@ def built(config, tmp_path_factory):
             },
             {"cfg": config["loads"]},
         )
-        members, seconds["members"] = _run_stage(
+        members = _run_stage(
             "members",
             tmp,
             {
@@ -202,7 +201,6 @@ def built(config, tmp_path_factory):
         stick=read_json(sizing / "stick_design.json"),
         loads=read_json(loads / "design_loads.json"),
         members=read_json(members / "members.json"),
-        seconds=seconds,
     )
 
 
