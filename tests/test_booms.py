@@ -280,13 +280,29 @@ def test_sun_on_the_y_axis_rotates_the_vs_by_a_few_degrees_and_keeps_their_shape
 
 
 def test_about_150_feet_is_an_overstatement_reached_only_at_a_lower_orbit():
+    """'About 150 feet' is the tip deflection rounded to the statement's step (50 ft) from above:
+    the elastica lies in the lower half of that step. The orbit where it reaches 150 ft is
+    lower than the linear r^-3 scaling of the gravity-gradient load predicts, because the
+    elastica stiffens as it bends. The root search stops within 1 m of altitude, which moves the
+    tip by about 3/r (3e-7) of itself."""
     tip = abs(solved("a").solutions[1].tip_deflection_m()[0]) * FT_PER_M
     stated = PUB["booms_a_tip"]["value"]
-    assert 0.8 * stated < tip < stated
+    assert stated - cfg()["statement_round_step_ft"] / 2 <= tip < stated
     altitude = booms_study.altitude_for_deflection(
         design(), case("a"), 1, stated / FT_PER_M, (3.0e6, 6.0e6), SETTINGS
     )
-    assert altitude < design().altitude_m
+    radius = design().earth_radius_m
+    load_ratio = ((radius + design().altitude_m) / (radius + altitude)) ** 3
+    assert stated / tip < load_ratio
+    linear = booms_study.tip_readings_m(design(), case("a"), 1, SETTINGS)[
+        "linear analysis (App. A)"
+    ]
+    assert linear * FT_PER_M > stated  # the linear analysis overshoots even the round figure
+    lower = replace(design(), altitude_m=altitude)
+    reached = abs(
+        booms_study.solve_case(lower, case("a"), SETTINGS).solutions[1].tip_deflection_m()[0]
+    )
+    assert reached * FT_PER_M == pytest.approx(stated, rel=1e-6, abs=0.0)  # the root is one
 
 
 # --- the discrete model and stability --------------------------------------------------------

@@ -469,11 +469,39 @@ def test_damping_amplification_with_rounded_roots(alpha, beta):
     assert coarse != pytest.approx(exact, rel=1e-4)
 
 
-def test_damping_table_close_to_eq_e18():
-    for a, ratio, key in [(3.0, 0.01, "a3_l01"), (10.0, 0.1, "a10_l10")]:
-        ad = dyn.damping_amplification(a, 1 + ratio)
-        assert ad[0] == pytest.approx(value("pointing", f"appE_ad1_{key}"), rel=0.01)
-        assert ad[1] == pytest.approx(value("pointing", f"appE_ad2_{key}"), rel=0.01)
+def damping_readings(alpha, ratio, mode):
+    """A_d of one mode by Eq E-18 with the exact roots of Eq E-6 and with the roots cut to each
+    number of digits the stage searches."""
+    exact = dyn.damping_amplification(alpha, 1 + ratio)[mode]
+    cut = [
+        dyn.damping_amplification(alpha, 1 + ratio, n)[mode] for n in CFG["damping_search_digits"]
+    ]
+    return [exact, *cut]
+
+
+# The entries of the App. E.4 table that no reading of Eq E-18 gives at the printed digits.
+DAMPING_SLIPS = {"appE_ad1_a3_l10", "appE_ad2_a10_l01", "appE_ad2_a10_l50"}
+
+
+def test_damping_table_is_eq_e18_with_exact_or_rounded_roots():
+    """Every entry is Eq E-18 at its printed digits, with the exact roots or with the roots cut to
+    a few digits (1.0072 is the 2nd mode at alpha = 3, l/l_a = 0.01 from four-digit roots; the
+    exact roots give 1.0077), except three entries, which the nearest reading misses by no more
+    than the slip the stage's ledger entry allows."""
+    missed = set()
+    for alpha, ratio in CFG["damping_cases_1"]:
+        tag = f"a{alpha:g}_l{f'{ratio:.2f}'.replace('0.', '')}"
+        for mode in (0, 1):
+            key = f"appE_ad{mode + 1}_{tag}"
+            readings = damping_readings(alpha, ratio, mode)
+            if not any(rounds_to_printed(v, printed(key)) for v in readings):
+                missed.add(key)
+                nearest = min(readings, key=lambda v: abs(v - value("pointing", key)))
+                assert abs(value("pointing", key) / nearest - 1) <= CFG["damping_table_slip_1"]
+    assert missed == DAMPING_SLIPS
+    exact, *cut = damping_readings(3.0, 0.01, 1)
+    assert not rounds_to_printed(exact, printed("appE_ad2_a3_l01"))
+    assert rounds_to_printed(cut[CFG["damping_search_digits"].index(4)], printed("appE_ad2_a3_l01"))
 
 
 # ---------------------------------------------------------------------------- Appendix F

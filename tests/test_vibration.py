@@ -250,10 +250,20 @@ def test_27_dof_model_shape_and_rigid_body_modes():
     assert sum(close) == len(pairs)
 
 
-def test_27_dof_stick_axial_modes_close_to_table_5_3():
-    f = vib.solve(nine("5_2"), "27-DOF").frequencies_hz
+def test_27_dof_stick_axial_modes_of_table_5_3_do_not_depend_on_the_beam_theory():
+    """Modes 22-27 stretch the sticks: with the thesis's mass, Euler-Bernoulli members give them
+    to the five printed digits as Timoshenko members do, while the bending modes need the shear
+    flexibility (mode 8 misses with Euler-Bernoulli). The design's condensed consistent mass,
+    whose rotational inertia couples into the stretching, misses every one of them."""
+    for theory in fe.THEORIES:
+        f = vib.solve(nine("5_2", theory=theory, single_element_mass=THESIS_MASS), theory)
+        for n in range(22, 28):
+            assert scoring.rounds_to_printed(f.frequencies_hz[n - 1], printed(f"t53_mode{n:02d}"))
+    euler = vib.solve(nine("5_2", single_element_mass=THESIS_MASS), "27").frequencies_hz
+    assert not scoring.rounds_to_printed(euler[7], printed("t53_mode08"))
+    design = vib.solve(nine("5_2"), "27-DOF").frequencies_hz
     for n in range(22, 28):
-        assert f[n - 1] == pytest.approx(pub(f"t53_mode{n:02d}"), rel=6e-3)
+        assert not scoring.rounds_to_printed(design[n - 1], printed(f"t53_mode{n:02d}"))
 
 
 def test_162_dof_model_with_four_elements_per_member():
@@ -270,8 +280,27 @@ def test_162_dof_model_with_four_elements_per_member():
         49,
         79,
     ]
-    for n in (7, 19, 39, 49, 67):
-        assert modes.frequencies_hz[n - 1] == pytest.approx(pub(f"t55_fea_mode{n:02d}"), rel=4e-3)
+    # Consistent-mass elements bound each member mode from above, and more tightly the finer the
+    # member: the printed member modes lie above the four-element model's (and above the member's
+    # own continuous modes, n^2 times its first), below the three-element model's where that
+    # has the mode at the same number; the thesis's members were coarser than four elements.
+    three = vib.solve(nine("5_4", divisions={CROSS: 3, DIAGONAL: 3}), "117-DOF").frequencies_hz
+    lengths = vib.thesis_member_lengths(500.0, CFG["thesis_circumradius_m"])
+    for n, group, harmonic in (
+        (7, DIAGONAL, 1),
+        (19, CROSS, 1),
+        (39, DIAGONAL, 2),
+        (49, CROSS, 2),
+        (67, DIAGONAL, 3),
+    ):
+        sec = table_sections("5_4")[group]
+        exact = vib.beam_frequencies_hz(
+            sec.bending_stiffness_n_m2, sec.mass_per_length_kg_per_m, lengths[group], harmonic
+        )[-1]
+        four = modes.frequencies_hz[n - 1]
+        assert exact < four < pub(f"t55_fea_mode{n:02d}")
+        if harmonic < 3:
+            assert pub(f"t55_fea_mode{n:02d}") < three[n - 1]
 
 
 THESIS_MASS = CFG["thesis_single_element_mass"]
@@ -401,8 +430,14 @@ def test_twelve_elements_reduced_to_every_third_node_are_the_four_element_model(
 
 
 def test_twelve_elements_cannot_give_162_dof():
+    """Three translations at each of the nine joints and at the eleven interior nodes of each
+    of the 15 subdivided members: 522 DOF, not the thesis's 162 (which four elements give)."""
     model = nine("5_4", divisions={CROSS: 12, DIAGONAL: 12})
-    assert model.dof != 162
+    subdivided = sum(g in (CROSS, DIAGONAL) for g in model.groups)
+    assert subdivided == 15 and len(model.groups) == 21
+    assert model.dof == 3 * (9 + 11 * subdivided) == 522
+    four = nine("5_4", divisions={CROSS: 4, DIAGONAL: 4})
+    assert four.dof == 3 * (9 + 3 * subdivided) == 162
 
 
 def test_guyan_reduction_is_close_for_member_fundamentals():
