@@ -67,6 +67,7 @@ rule trade:
         lib=lib_sources(
             "lss/trade.py",
             "lss/trade_keys.py",
+            "lss/sizing.py",
             "lss/trade_montecarlo.py",
             "lss/phase_array.py",
         ),
