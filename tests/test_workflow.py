@@ -1,13 +1,16 @@
 """The DAG, its exact re-run sets, and the separation of rules, scripts and library."""
 
+import ast
 import copy
 import json
 import platform
 import re
+from pathlib import Path
 
 import pytest
 
 from pipeline import configcheck
+from tests.snakemake_rules import rule_table
 from tests.workflow_util import (
     ROOT,
     artefact_hashes,
@@ -252,24 +255,68 @@ def test_a_changed_caption_value_needs_one_pdflatex_pass(built, tmp_path):
     assert log.count("Running 'pdflatex") == 1, "the report needed more than one pass"
 
 
-def _lss_imports(path, seen=None):
-    """The lss modules a file imports, followed through the library (paths under workflow/)."""
-    seen = set() if seen is None else seen
-    text = path.read_text()
-    names = re.findall(r"^\s*from lss import ([\w, ]+)", text, re.MULTILINE)
-    modules = {m.strip().split(" as ")[0] for group in names for m in group.split(",")}
-    modules |= set(re.findall(r"^\s*(?:from|import) lss\.(\w+)", text, re.MULTILINE))
-    for module in sorted(modules - seen):
-        seen.add(module)
-        _lss_imports(ROOT / "workflow" / "lss" / f"{module}.py", seen)
-    return seen
+PACKAGES = ("lss", "pipeline")  # the project's own code under workflow/, tracked as inputs
 
 
-@pytest.mark.parametrize("stage", stages())
-def test_rule_inputs_list_every_library_module_its_script_imports(stage):
-    rules_text = (ROOT / "workflow" / "rules" / f"{stage}.smk").read_text()
-    listed = set(re.findall(r'"lss/(\w+)\.py"', rules_text))
-    imported = _lss_imports(ROOT / "workflow" / "scripts" / f"{stage}.py")
-    base = {"errors", "units"}  # added to every rule by lib_sources()
-    missing = imported - listed - base
-    assert not missing, f"rule {stage} does not list {sorted(missing)} among its inputs"
+def _module_file(name):
+    """workflow/<pkg>/<mod>.py (or the package's __init__.py) for a dotted name, or None."""
+    path = ROOT / "workflow" / Path(*name.split("."))
+    if path.with_suffix(".py").is_file():
+        return path.with_suffix(".py")
+    if (path / "__init__.py").is_file():
+        return path / "__init__.py"
+    return None
+
+
+def library_closure(path):
+    """The files of workflow/lss and workflow/pipeline that a Python file loads when it runs:
+    every import statement (inside functions too), followed through those packages, with the
+    package's __init__.py of each module."""
+    seen, todo = set(), [Path(path)]
+    while todo:
+        tree = ast.parse(todo.pop().read_text())
+        names = []
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import):
+                names += [alias.name for alias in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                names.append(node.module)
+                names += [f"{node.module}.{alias.name}" for alias in node.names]
+        for name in names:
+            parts = name.split(".")
+            if parts[0] not in PACKAGES:
+                continue
+            for depth in range(1, len(parts) + 1):  # the package, then each submodule
+                found = _module_file(".".join(parts[:depth]))
+                if found is not None and found not in seen:
+                    seen.add(found)
+                    todo.append(found)
+    return {f.relative_to(ROOT).as_posix() for f in seen}
+
+
+def test_library_closure_follows_imports_through_both_packages():
+    """The trade rule's script reaches lss/sizing.py only through lss/trade.py, and every
+    script loads pipeline/__init__.py (which installs the writers' exit behaviour)."""
+    closure = library_closure(ROOT / "workflow" / "scripts" / "trade.py")
+    assert {
+        "workflow/lss/trade.py",
+        "workflow/lss/sizing.py",
+        "workflow/lss/__init__.py",
+    } <= closure
+    assert "workflow/pipeline/__init__.py" in closure
+    assert not any(f.startswith("workflow/scripts/") for f in closure)
+
+
+def test_every_rule_lists_each_library_file_its_script_loads_among_its_inputs():
+    """Per rule, as Snakemake parses the workflow: a library file missing from a rule's inputs
+    would let a change of it leave the rule's outputs stale."""
+    missing = {}
+    table = rule_table()
+    scripted = {name: rule for name, rule in table.items() if rule["script"]}
+    assert len(scripted) > len(stages())  # the stages' rules and their sub-studies
+    for name, rule in scripted.items():
+        assert rule["input"] is not None, f"rule {name}: inputs only its jobs know"
+        gap = library_closure(rule["script"]) - set(rule["input"])
+        if gap:
+            missing[name] = sorted(gap)
+    assert not missing, f"rules missing library inputs: {missing}"
