@@ -1,6 +1,5 @@
 """The pointing script's outputs: every published row scored, ledger complete, re-runs exact."""
 
-import ast
 import copy
 import json
 import math
@@ -14,32 +13,19 @@ import yaml
 
 from pipeline.io import SIGNIFICANT_DIGITS, read_json
 from pipeline.scoring import read_published, score
+from tests.snakemake_rules import rule_table
 from tests.workflow_util import ROOT
 
-RULES = (ROOT / "workflow" / "rules" / "pointing.smk").read_text()
-# the chapter's rule, and the rules of its own of Chapter 4, of the stability appendices and of
-# Appendix F
-BLOCKS = {b.split(":", 1)[0]: b for b in RULES.split("\nrule ")[1:]}
-RULE, CONTROL_RULE, STABILITY_RULE, FEEDBACK_RULE = (
-    BLOCKS[name]
-    for name in ("pointing", "pointing_control", "pointing_stability", "pointing_feedback")
+# The stage's rules as Snakemake parses them: the chapter's, Chapter 4's, the stability
+# appendices' and Appendix F's, each with its outputs (file names under results/pointing/) and
+# the configuration keys its `cfg` param passes to its script.
+RULE_NAMES = ("pointing", "pointing_control", "pointing_stability", "pointing_feedback")
+RULES = {name: rule_table()[name] for name in RULE_NAMES}
+OUTPUTS, CONTROL_OUTPUTS, STABILITY_OUTPUTS, FEEDBACK_OUTPUTS = (
+    {k: v.removeprefix("results/pointing/") for k, v in RULES[name]["output"].items()}
+    for name in RULE_NAMES
 )
-
-
-def _outputs(rule):
-    return dict(re.findall(r'^\s+(\w+)="results/pointing/([^"]+)"', rule, re.M))
-
-
-def _key_list(name):
-    return ast.literal_eval(re.search(rf"^{name} = (\[.*?\])", RULES, re.M | re.S).group(1))
-
-
-OUTPUTS, CONTROL_OUTPUTS, STABILITY_OUTPUTS, FEEDBACK_OUTPUTS = map(
-    _outputs, (RULE, CONTROL_RULE, STABILITY_RULE, FEEDBACK_RULE)
-)
-CONTROL_KEYS, CONTROL_SHARED_KEYS = _key_list("CONTROL_KEYS"), _key_list("CONTROL_SHARED_KEYS")
-STABILITY_KEYS = _key_list("STABILITY_KEYS")
-STABILITY_SHARED_KEYS = _key_list("STABILITY_SHARED_KEYS")
+KEYS = {name: set(RULES[name]["params"]["cfg"]) for name in RULE_NAMES}
 # the parts of the chapter that the scorecard joins: (reproduced, ledger) file names
 SCORED_PARTS = [
     (part["reproduced"], part["ledger"]) for part in (OUTPUTS, CONTROL_OUTPUTS, STABILITY_OUTPUTS)
@@ -53,12 +39,10 @@ class Namespace(dict):
 
 
 def run(cfg, out):
-    """The chapter's rule, Chapter 4's and the stability appendices', each given the keys its
-    rule gives it."""
-    chapter = {k: v for k, v in cfg.items() if not k.startswith("feedback_")}
-    own = set(CONTROL_KEYS) | set(STABILITY_KEYS)
+    """The chapter's rule, Chapter 4's and the stability appendices', each script given only the
+    keys its rule passes it (a key read elsewhere fails here)."""
     fake = types.SimpleNamespace(
-        params=Namespace(cfg={k: v for k, v in chapter.items() if k not in own}),
+        params=Namespace(cfg={k: v for k, v in cfg.items() if k in KEYS["pointing"]}),
         input=Namespace(
             published=str(PUBLISHED),
             atmosphere=str(ROOT / "workflow" / "resources" / "pointing" / "ussa1976_density.csv"),
@@ -68,12 +52,12 @@ def run(cfg, out):
     runpy.run_path(str(ROOT / "workflow" / "scripts" / "pointing.py"), run_name="pointing")["main"](
         fake
     )
-    for name, keys, outputs in (
-        ("pointing_control", CONTROL_KEYS + CONTROL_SHARED_KEYS, CONTROL_OUTPUTS),
-        ("pointing_stability", STABILITY_KEYS + STABILITY_SHARED_KEYS, STABILITY_OUTPUTS),
+    for name, outputs in (
+        ("pointing_control", CONTROL_OUTPUTS),
+        ("pointing_stability", STABILITY_OUTPUTS),
     ):
         fake = types.SimpleNamespace(
-            params=Namespace(cfg={k: v for k, v in cfg.items() if k in keys}),
+            params=Namespace(cfg={k: v for k, v in cfg.items() if k in KEYS[name]}),
             input=Namespace(published=str(PUBLISHED)),
             output=Namespace({k: str(out / v) for k, v in outputs.items()}),
         )
@@ -90,7 +74,7 @@ def outputs(tmp_path_factory):
 @pytest.fixture(scope="module")
 def feedback_outputs(tmp_path_factory):
     out = tmp_path_factory.mktemp("pointing_feedback")
-    cfg = {k: v for k, v in CFG.items() if k.startswith("feedback_")}
+    cfg = {k: v for k, v in CFG.items() if k in KEYS["pointing_feedback"]}
     fake = types.SimpleNamespace(
         params=Namespace(cfg=cfg),
         output=Namespace({k: str(out / v) for k, v in FEEDBACK_OUTPUTS.items()}),
@@ -119,11 +103,15 @@ def test_the_feedback_study_writes_its_table_and_ledger_entries(feedback_outputs
     assert chapter and not {e["id"] for e in ledger} & chapter
 
 
-def test_the_chapter_takes_no_feedback_key_and_the_feedback_rule_nothing_else():
-    assert "if not key.startswith(FEEDBACK_PREFIX)" in RULE
-    assert "if key.startswith(FEEDBACK_PREFIX)" in FEEDBACK_RULE
-    script = (ROOT / "workflow" / "scripts" / "pointing.py").read_text()
-    assert "feedback_" not in script
+def test_each_rule_passes_its_own_keys_and_every_key_reaches_a_rule():
+    """The keys each rule's `cfg` param carries, as Snakemake evaluates them: Appendix F's
+    feedback_* keys go to its rule alone, every other rule gets none of them, and every key of
+    the block reaches some rule (a key nobody reads could change without effect)."""
+    feedback = {k for k in CFG if k.startswith("feedback_")}
+    assert feedback and KEYS["pointing_feedback"] == feedback
+    for name in ("pointing", "pointing_control", "pointing_stability"):
+        assert not KEYS[name] & feedback, name
+    assert set().union(*KEYS.values()) == set(CFG)
 
 
 def card(out):
@@ -139,41 +127,75 @@ def card(out):
 ALL_OUTPUTS = [*OUTPUTS.values(), *CONTROL_OUTPUTS.values(), *STABILITY_OUTPUTS.values()]
 
 
-def test_every_output_is_written(outputs):
+HALF_UNIT = 0.5 * 10.0 ** (1 - SIGNIFICANT_DIGITS)  # the tables' digits: half a unit of the last
+
+
+def test_the_tables_carry_the_scored_values(outputs):
+    """Each table repeats, at the writers' digits, the values the scorecard scores, beside the
+    printed ones; the pitch-frequency table says which altitudes the exact orbit misses."""
     for name in ALL_OUTPUTS:
         assert (outputs / name).stat().st_size > 0, name
+    scored = pd.concat(pd.read_csv(outputs / rep) for rep, _ in SCORED_PARTS).set_index("id")
+    pub = read_published(PUBLISHED).set_index("id").published.map(float)
+
+    def same(table_value, key):
+        assert table_value == pytest.approx(scored.reproduced[key], rel=HALF_UNIT, abs=0.0), key
+
+    damping = pd.read_csv(outputs / STABILITY_OUTPUTS["damping"])
+    assert len(damping) == len(CFG["damping_cases_1"])
+    for row in damping.itertuples():
+        tag = f"a{row.alpha:g}_l{f'{row.harness_ratio:.2f}'.replace('0.', '')}"
+        for i in (1, 2):
+            same(getattr(row, f"ad{i}"), f"appE_ad{i}_{tag}")
+            assert getattr(row, f"ad{i}_printed") == pub[f"appE_ad{i}_{tag}"]
+            # the energy form of Eq E-13 to E-17 gives Eq E-18's value
+            energy = getattr(row, f"ad{i}_energy")
+            assert energy == pytest.approx(getattr(row, f"ad{i}"), rel=2 * HALF_UNIT, abs=0.0)
+    omega = pd.read_csv(outputs / OUTPUTS["omega"])
+    for row in omega.itertuples():
+        key = "s51_omega2_geo" if row.synchronous else f"s51_omega2_{row.altitude_km:g}"
+        same(row.omega2_e6, key)
+        assert row.printed == pub[key]
+    assert omega.rounds.all()
+    assert set(omega.altitude_km[~omega.exact_rounds]) == {500, 2000}
+    thermal = pd.read_csv(outputs / OUTPUTS["thermal"])
+    for row in thermal.itertuples():
+        same(row.sphere, f"appA_ratio_{f'{row.f_over_d:.1f}'.replace('.', '')}")
 
 
-def test_chapter_4_reads_its_keys_alone_and_writes_its_own_files():
-    """The control study is the only reader of CONTROL_KEYS (the fixture gives each script just
-    its rule's keys, so a key read elsewhere fails there); its files are its own."""
-    assert "and key not in CONTROL_KEYS" in RULE
-    assert "if key in CONTROL_KEYS or key in CONTROL_SHARED_KEYS" in CONTROL_RULE
-    chapter = (ROOT / "workflow" / "scripts" / "pointing.py").read_text()
-    assert CONTROL_KEYS and not [k for k in CONTROL_KEYS if f'"{k}"' in chapter]
-    assert set(CONTROL_KEYS) | set(CONTROL_SHARED_KEYS) <= set(CFG)
-    assert not set(CONTROL_KEYS) & set(CONTROL_SHARED_KEYS)
+@pytest.mark.parametrize(
+    ("rule", "own_key", "not_read_by"),
+    [
+        # Chapter 4's mission length and wheels: its rule alone
+        ("pointing_control", "mission_years", ("pointing", "pointing_stability")),
+        ("pointing_control", "wheel_stress_pa", ("pointing", "pointing_stability")),
+        # the appendices' Mathieu parameter: theirs alone
+        ("pointing_stability", "mathieu_epsilon_1", ("pointing", "pointing_control")),
+        # the orbit is the chapter's and Chapter 4's, not the stability appendices'
+        ("pointing", "earth_radius_m", ("pointing_stability",)),
+    ],
+)
+def test_a_studys_keys_reach_its_rule_and_not_the_others(rule, own_key, not_read_by):
+    """What lets a changed key re-run one study and not the chapter (the dry runs of
+    tests/test_workflow.py check the re-runs themselves)."""
+    assert own_key in KEYS[rule]
+    for other in not_read_by:
+        assert own_key not in KEYS[other], other
+
+
+def test_each_study_writes_its_own_files_and_the_section_inputs_its_tables():
+    names = [set(o.values()) for o in (OUTPUTS, CONTROL_OUTPUTS, STABILITY_OUTPUTS)]
+    names.append(set(FEEDBACK_OUTPUTS.values()))
+    assert sum(map(len, names)) == len(set.union(*names))
     assert set(CONTROL_OUTPUTS) == {"reproduced", "ledger", "macros"}
-    assert not set(CONTROL_OUTPUTS.values()) & set(OUTPUTS.values())
+    assert set(FEEDBACK_OUTPUTS) == {"feedback", "feedback_tex", "ledger"}
     section = (ROOT / "paper" / "sections" / "pointing.tex").read_text()
-    assert "\\input{results/pointing/" + CONTROL_OUTPUTS["macros"] + "}" in section
-
-
-def test_the_stability_appendices_read_their_keys_alone_and_write_their_own_files():
-    """As Chapter 4: the fixture gives each script only its rule's keys, and none of the
-    stability keys is named in the chapter's script; the chapter names no orbit key here."""
-    assert "and key not in STABILITY_KEYS" in RULE
-    assert "if key in STABILITY_KEYS or key in STABILITY_SHARED_KEYS" in STABILITY_RULE
-    chapter = (ROOT / "workflow" / "scripts" / "pointing.py").read_text()
-    assert STABILITY_KEYS and not [k for k in STABILITY_KEYS if f'"{k}"' in chapter]
-    assert set(STABILITY_KEYS) | set(STABILITY_SHARED_KEYS) <= set(CFG)
-    assert not set(STABILITY_KEYS) & (set(STABILITY_SHARED_KEYS) | set(CONTROL_KEYS))
-    assert "earth_radius_m" not in STABILITY_SHARED_KEYS
-    assert not set(STABILITY_OUTPUTS.values()) & (
-        set(OUTPUTS.values()) | set(CONTROL_OUTPUTS.values())
-    )
-    section = (ROOT / "paper" / "sections" / "pointing.tex").read_text()
-    assert "\\input{results/pointing/" + STABILITY_OUTPUTS["macros"] + "}" in section
+    # every table a rule writes is typeset, and the sub-studies' macros are read, by the section
+    wanted = [CONTROL_OUTPUTS["macros"], STABILITY_OUTPUTS["macros"]]
+    for outputs in (OUTPUTS, CONTROL_OUTPUTS, STABILITY_OUTPUTS, FEEDBACK_OUTPUTS):
+        wanted += [path for name, path in outputs.items() if name.endswith("_tex")]
+    for path in wanted:
+        assert "\\input{results/pointing/" + path + "}" in section, path
 
 
 def test_the_stability_appendices_score_their_own_rows(outputs):
