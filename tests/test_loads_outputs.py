@@ -2,7 +2,6 @@
 scorecard coverage (slow: runs the whole stage once, about 4 s)."""
 
 import json
-import re
 import types
 from pathlib import Path
 
@@ -10,6 +9,9 @@ import pandas as pd
 import pytest
 import yaml
 
+from pipeline.scoring import rounds_to_printed
+from tests.published import published
+from tests.snakemake_rules import rule_table
 from tests.workflow_util import ROOT
 
 # Fixture upstream outputs: m_s = 1191 kg is the thesis's truss stick (seed 000 Sec. 4.2) and
@@ -23,9 +25,8 @@ def outputs(tmp_path_factory):
     work = tmp_path_factory.mktemp("loads")
     (work / "stick.json").write_text(json.dumps(STICK))
     (work / "spin.json").write_text(json.dumps(SPIN))
-    rules = (ROOT / "workflow" / "rules" / "loads.smk").read_text()
-    names = dict(re.findall(r'^\s+(\w+)="results/loads/([^"]+)"', rules, re.MULTILINE))
-    out = {k: str(work / v) for k, v in names.items()}
+    names = rule_table()["loads"]["output"]
+    out = {k: str(work / v.removeprefix("results/loads/")) for k, v in names.items()}
     cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["loads"]
     sm = types.SimpleNamespace(
         input=types.SimpleNamespace(
@@ -48,10 +49,21 @@ def test_design_loads_contract(outputs):
     for key in ("convention", "factor", "stick_n", "cross_n", "diagonal_n"):
         assert key in design
     assert design["convention"] == "thesis" and design["factor"] == 3.0
-    # The thesis's 3 x Table C-11: 13.32 N cross and 17.26 N diagonal (Sec. 4.4); ours start
-    # from the exact loads of the same combinations (-T and -5.7575 N).
-    assert design["cross_n"] == pytest.approx(13.32, abs=0.04)
-    assert design["diagonal_n"] == pytest.approx(17.26, abs=0.02)
+    # The thesis's design loads are 3 x the worst compressions of Sec. 4.3.2 (13.32 N = 3 x
+    # 4.44; 17.26 N printed for 3 x 5.75, Sec. 4.4); ours are 3 x the same combinations
+    # computed exactly (-T and -5.7575 N), as the reproduced rows carry them (ten digits).
+    rep = pd.read_csv(outputs["reproduced"]).set_index("id").reproduced
+    for member, row in (
+        ("stick_n", "S432_stick"),
+        ("cross_n", "S432_cross"),
+        ("diagonal_n", "S432_diag"),
+    ):
+        assert design[member] == pytest.approx(3.0 * abs(rep[row]), rel=5e-10, abs=0.0), member
+    loads, members = published("loads"), published("members")
+    cross, diagonal = (3.0 * loads[row]["value"] for row in ("S432_cross", "S432_diag"))
+    assert rounds_to_printed(cross, members["s442_load_cross"]["published"])
+    # 3 x 5.75 is 17.25: the printed 17.26 is a slip of the source's (ledger members-design-loads)
+    assert not rounds_to_printed(diagonal, members["s443_load_diagonal"]["published"])
     exact = design["variants"]["exact"]
     assert exact["diagonal_n"] > design["diagonal_n"] and exact["stick_n"] > design["stick_n"]
 
