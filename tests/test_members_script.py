@@ -13,29 +13,14 @@ import pytest
 import yaml
 
 from lss.units import rev_per_hr_to_rad_s
+from pipeline.io import SIGNIFICANT_DIGITS
 from tests.published import published
+from tests.snakemake_rules import rule_table
 
 ROOT = Path(__file__).resolve().parents[1]
+# the rule's outputs, as Snakemake parses the rule: file names under results/members/
 OUTPUTS = {
-    "members": "members.json",
-    "reproduced": "reproduced.csv",
-    "ledger": "ledger.json",
-    "macros": "macros.tex",
-    "headline": "headline.json",
-    "designs_csv": "designs.csv",
-    "designs_tex": "designs.tex",
-    "compare_csv": "compare.csv",
-    "compare_tex": "compare.tex",
-    "curves_csv": "mass_vs_bays.csv",
-    "budget_csv": "mass_budget.csv",
-    "budget_tex": "mass_budget.tex",
-    "alternatives_csv": "load_conventions.csv",
-    "fig_cross": "cross_mass_vs_bays.pdf",
-    "fig_diagonal": "diagonal_mass_vs_bays.pdf",
-    "fig_phi": "mass_vs_phi.pdf",
-    "phi_csv": "mass_vs_phi.csv",
-    "properties_csv": "properties.csv",
-    "properties_tex": "properties.tex",
+    k: v.removeprefix("results/members/") for k, v in rule_table()["members"]["output"].items()
 }
 
 
@@ -214,22 +199,61 @@ def test_members_json_follows_the_contract(outputs):
     assert cross["spin_tension_n"] == pytest.approx(367.7, rel=5e-4)  # seed 000 sec. 5.1
 
 
+# the writers' CSV digits: half a unit of the last, twice where two rounded numbers combine
+HALF_UNIT = 0.5 * 10.0 ** (1 - SIGNIFICANT_DIGITS)
+
+
 def test_alternative_loads_are_costed(outputs):
-    alt = pd.read_csv(outputs / "load_conventions.csv")
-    assert set(alt.convention) == {"thesis", "exact"}
-    exact = alt[alt.convention == "exact"].iloc[0]
-    assert exact.change_vs_in_force_kg > 0  # larger loads, heavier members
-    assert "exact" in (outputs / "macros.tex").read_text()
+    """The convention in force is the design of members.json; each convention's support truss is
+    its 9 cross and 6 diagonal members, and the larger exact loads cost the difference."""
+    members = json.loads((outputs / "members.json").read_text())["members"]
+    alt = pd.read_csv(outputs / "load_conventions.csv").set_index("convention")
+    assert set(alt.index) == {"thesis", "exact"} and alt.in_force["thesis"]
+    thesis, exact = alt.loc["thesis"], alt.loc["exact"]
+    for kind, column in (("cross", "cross"), ("diagonal", "diagonal")):
+        assert thesis[f"{column}_load_n"] == pytest.approx(members[kind]["design_load_n"])
+        assert thesis[f"{column}_mass_kg"] == pytest.approx(
+            members[kind]["mass_kg"], rel=HALF_UNIT, abs=0.0
+        )
+        assert exact[f"{column}_load_n"] > thesis[f"{column}_load_n"]
+        assert exact[f"{column}_mass_kg"] > thesis[f"{column}_mass_kg"]  # heavier members
+    for row in (thesis, exact):
+        truss = members["cross"]["count"] * row.cross_mass_kg
+        truss += members["diagonal"]["count"] * row.diagonal_mass_kg
+        assert row.support_truss_mass_kg == pytest.approx(truss, rel=2 * HALF_UNIT, abs=0.0)
+    change = exact.support_truss_mass_kg - thesis.support_truss_mass_kg
+    # a difference of two rounded masses: half a unit of each
+    rounding = HALF_UNIT * (exact.support_truss_mass_kg + thesis.support_truss_mass_kg)
+    assert exact.change_vs_in_force_kg == pytest.approx(change, rel=0.0, abs=rounding)
+    assert thesis.change_vs_in_force_kg == 0.0
 
 
-def test_budget_totals_and_figures_exist(outputs):
-    budget = pd.read_csv(outputs / "mass_budget.csv")
-    parts = budget[budget.item != "total"]
-    assert budget.loc[budget.item == "total", "mass_kg"].iloc[0] == pytest.approx(
-        parts.mass_kg.sum()
+def test_budget_rows_are_the_designed_members_and_sum_to_the_total(outputs):
+    members = json.loads((outputs / "members.json").read_text())["members"]
+    budget = pd.read_csv(outputs / "mass_budget.csv").set_index("item")
+    rows = {
+        "antenna sticks (structure)": "stick",
+        "tension-compression cross members": "cross",
+        "diagonal members": "diagonal",
+        "tension-only cross members": "tension",
+    }
+    for item, kind in rows.items():
+        row = budget.loc[item]
+        assert row["count"] == members[kind]["count"], item
+        assert row.unit_mass_kg == pytest.approx(members[kind]["mass_kg"], rel=HALF_UNIT, abs=0.0)
+        assert row.mass_kg == pytest.approx(row["count"] * row.unit_mass_kg, rel=2 * HALF_UNIT)
+    stick = members["stick"]
+    elements = budget.loc["antenna elements"]
+    assert elements.unit_mass_kg == pytest.approx(
+        stick["element_mass_per_length_kg_per_m"] * stick["length_m"], rel=HALF_UNIT, abs=0.0
     )
+    parts = budget.drop("total")
+    total = budget.mass_kg["total"]
+    assert total == pytest.approx(parts.mass_kg.sum(), rel=2 * HALF_UNIT, abs=0.0)
+    shares = (100 * parts.mass_kg / total).to_numpy()
+    assert parts.share_percent.to_numpy() == pytest.approx(shares, rel=2 * HALF_UNIT, abs=0.0)
     for fig in ("cross_mass_vs_bays.pdf", "diagonal_mass_vs_bays.pdf"):
-        assert (outputs / fig).stat().st_size > 1000
+        assert (outputs / fig).read_bytes().startswith(b"%PDF"), fig
 
 
 def test_changed_parameter_changes_the_design(tmp_path):
