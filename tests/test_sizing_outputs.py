@@ -11,30 +11,12 @@ import yaml
 
 from lss.units import rev_per_hr_to_rad_s
 from pipeline.io import INTERFACE_DIGITS
+from tests.snakemake_rules import rule_table
 from tests.workflow_util import ROOT
 
+# the rule's outputs, as Snakemake parses the rule: file names under results/sizing/
 OUTPUTS = {
-    "reproduced": "reproduced.csv",
-    "ledger": "ledger.json",
-    "macros": "macros.tex",
-    "headline": "headline.json",
-    "stick_design": "stick_design.json",
-    "designs": "designs.csv",
-    "designs_fixed_point": "designs_fixed_point.csv",
-    "designs_consistent": "designs_consistent.csv",
-    "table_2_1": "table_2_1.tex",
-    "table_2_2": "table_2_2.tex",
-    "section_4_2": "section_4_2.csv",
-    "section_4_2_tex": "section_4_2.tex",
-    "variants": "variants.csv",
-    "variants_tex": "variants.tex",
-    "segments": "segments.csv",
-    "segments_tex": "segments.tex",
-    "fig_2_2": "fig_2_2.pdf",
-    "fig_2_4": "fig_2_4.pdf",
-    "fig_2_5": "fig_2_5.pdf",
-    "fig_mass_ratio": "fig_mass_ratio.pdf",
-    "fig_segments": "fig_segments.pdf",
+    k: v.removeprefix("results/sizing/") for k, v in rule_table()["sizing"]["output"].items()
 }
 
 
@@ -65,7 +47,7 @@ def outputs(tmp_path_factory):
     return out
 
 
-def test_stick_design_has_the_contract_keys(outputs):
+def test_stick_design_has_the_contract_keys_and_consistent_values(outputs):
     design = json.loads((outputs / "stick_design.json").read_text())
     top = {
         "spin_rate_rad_s",
@@ -90,6 +72,28 @@ def test_stick_design_has_the_contract_keys(outputs):
     # four times over in I against A H^2
     half_unit = 0.5 * 10.0 ** (1 - INTERFACE_DIGITS)
     assert tube["I_m4"] == pytest.approx(tube["A_m2"] * tube["H_m"] ** 2 / 8, rel=4 * half_unit)
+    # the thin-walled tube: A = pi H t, its mass rho A l; the stick's m_s adds the elements
+    assert tube["A_m2"] == pytest.approx(math.pi * tube["H_m"] * tube["t_m"], rel=3 * half_unit)
+    mass = design["density_kg_per_m3"] * tube["A_m2"] * design["stick_length_m"]
+    assert tube["mass_kg"] == pytest.approx(mass, rel=2 * half_unit, abs=0.0)
+    assert design["stick_structure_mass_kg"] == design[design["design"]]["mass_kg"]
+    elements = design["element_mass_per_length_kg_per_m"] * design["stick_length_m"]
+    assert design["element_mass_kg"] == pytest.approx(elements, rel=half_unit, abs=0.0)
+    added = design["element_mass_kg"] if design["stick_mass_includes_elements"] else 0.0
+    assert design["stick_mass_kg"] == pytest.approx(
+        design["stick_structure_mass_kg"] + added, rel=2 * half_unit, abs=0.0
+    )
+    rate = design["spin_rate_rev_per_hr"]
+    assert design["spin_rate_rad_s"] == pytest.approx(rev_per_hr_to_rad_s(rate), rel=half_unit)
+    # the interface carries the values the scorecard scores (sec. 4.2's tube and truss)
+    rep = pd.read_csv(outputs / "reproduced.csv").set_index("id").reproduced
+    for key, got in (
+        ("s42_tube_H", tube["H_m"]),
+        ("s42_tube_ms", tube["mass_kg"]),
+        ("s42_truss_Hs", design["truss"]["H_m"]),
+        ("s42_truss_ms", design["truss"]["mass_kg"]),
+    ):
+        assert got == pytest.approx(rep[key], rel=2 * half_unit, abs=0.0), key
 
 
 def test_every_published_row_has_a_reproduced_row_and_known_ledger(outputs):
