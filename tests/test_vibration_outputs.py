@@ -4,12 +4,15 @@ in the members.json form of CONTRIBUTING.md (slow: it runs the whole stage)."""
 import importlib.util
 import json
 import math
+from pathlib import Path
 from types import SimpleNamespace
 
 import pandas as pd
 import pytest
 import yaml
 
+from pipeline.scoring import rounds_to_printed
+from tests.snakemake_rules import rule_table
 from tests.workflow_util import ROOT
 
 E = 1.102e11  # seed 000 sec. 4.4.2
@@ -77,17 +80,11 @@ def fixtures(tmp_path):
 
 @pytest.mark.slow
 def test_script_writes_every_published_row_and_valid_ledger(tmp_path):
-    rule = (ROOT / "workflow" / "rules" / "vibration.smk").read_text()
-    block = rule.split("output:")[1].split("log:")[0]
-    names = [line.split("=")[0].strip() for line in block.splitlines() if "=" in line]
+    rule = rule_table()["vibration"]
     out_dir = tmp_path / "out"
     out_dir.mkdir()
-    outputs = {}
-    for line in block.splitlines():
-        if "=" in line:
-            key, path = line.split("=", 1)
-            outputs[key.strip()] = str(out_dir / path.strip().strip('",').split("/")[-1])
-    assert set(outputs) == set(names)
+    outputs = {k: str(out_dir / v.rsplit("/", 1)[-1]) for k, v in rule["output"].items()}
+    assert set(rule["params"]) == {"cfg", "wall_m", "joint_mass_fraction"}
     paths = fixtures(tmp_path)
     cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["vibration"]
     cfg["convergence_divisions_1"] = [1, 4]  # keep the test short
@@ -121,10 +118,13 @@ def test_script_writes_every_published_row_and_valid_ledger(tmp_path):
     ledger_ids = {e["id"] for e in json.loads(open(outputs["ledger"]).read())}
     named = set(reproduced["ledger"]) - {""}
     assert named <= ledger_ids
-    # The thesis's own chapter 4 members reproduce Table 5-1's first row and the spin tension.
+    # The thesis's own chapter 4 members reproduce Table 5-1's first row and the spin tension,
+    # and its 27-DOF model every elastic mode of Table 5-3, each to the printed digits.
     rows = reproduced.set_index("id")["reproduced"].astype(float)
-    assert round(rows["t51_cross_f1"], 5) == 0.00731
-    assert round(rows["t51_diagonal_f1"], 5) == 0.00660
-    assert rows["s51_spin_tension"] == pytest.approx(367.7)
-    for key in names:
-        assert (out_dir / outputs[key].split("/")[-1]).stat().st_size > 0
+    printed = published.set_index("id")["published"].astype(str)
+    keys = ["t51_cross_f1", "t51_diagonal_f1", "s51_spin_tension"]
+    keys += [f"t53_mode{n:02d}" for n in range(7, 28)]
+    for key in keys:
+        assert rounds_to_printed(rows[key], printed[key]), key
+    for path in outputs.values():
+        assert Path(path).stat().st_size > 0, path
