@@ -70,11 +70,17 @@ def test_every_published_row_is_reproduced_or_explained(stage, baseline):
             assert row["ledger"] in ledger, f"{pid} disagrees without a ledger entry"
 
 
-def test_ledger_names_the_known_slips(baseline):
-    rec, _, scan, model, ledger = baseline
-    assert rec.rows["b3-14-eff"]["ledger"] == "foil-b3-row14"
-    assert rec.rows["a7-05-eff"]["ledger"] == "foil-a7-case5-load"
-    assert rec.rows["b2-14-grams"]["ledger"] == "foil-b2-grams"
+def test_ledger_names_the_known_slips(stage, baseline):
+    rec, tolerance, scan, model, ledger = baseline
+    slips = {
+        "b3-14-eff": "foil-b3-row14",
+        "a7-05-eff": "foil-a7-case5-load",
+        "b2-14-grams": "foil-b2-grams",
+    }
+    for pid, eid in slips.items():
+        # a slip: the computed value disagrees with the print, and the entry names the row
+        assert not stage.status_of(rec, pid, tolerance), pid
+        assert rec.rows[pid]["ledger"] == eid and pid in ledger[eid]["evidence"], pid
     assert rec.rows["a2-19-rc"]["ledger"] == "foil-a2-contraction"
     assert scan["low"] <= 9.807 <= scan["high"]
     assert not scan["low"] <= 9.80665 <= scan["high"]
