@@ -3,6 +3,7 @@
 import ast
 import copy
 import json
+import os
 import platform
 import re
 from pathlib import Path
@@ -320,3 +321,68 @@ def test_every_rule_lists_each_library_file_its_script_loads_among_its_inputs():
         if gap:
             missing[name] = sorted(gap)
     assert not missing, f"rules missing library inputs: {missing}"
+
+
+@pytest.fixture(scope="module")
+def stamped(tmp_path_factory):
+    """A copy of the project whose every output exists, empty, and is up to date (Snakemake's
+    --touch in DAG order): dry runs then plan exactly what a change makes stale, in seconds
+    rather than a build."""
+    work = copy_project(tmp_path_factory.mktemp("stamped") / "project")
+    summary = snakemake(work, "--summary", cores=1).stdout.splitlines()
+    for line in summary[1:]:
+        path = work / line.split("\t", 1)[0]
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.touch()
+    snakemake(work, "--touch", cores=1)
+    assert planned_rules(work) == set()
+    return work
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("module", ["lss/sizing.py", "lss/pointing_dynamics.py"])
+def test_a_changed_library_module_reruns_every_rule_whose_script_loads_it(stamped, module):
+    """Editing a library module re-runs each rule whose script loads it, however indirectly
+    (lss/sizing.py reaches the trade rule only through lss/trade.py), and no rule outside its
+    reach: behaviour, not the text of the rule files. A rule downstream of one that re-runs
+    re-runs anyway, so only the per-rule input check above sees an input missing there."""
+    path = stamped / "workflow" / module
+    before, stat = path.read_bytes(), path.stat()
+    try:
+        path.write_bytes(before + b"\n# edited\n")
+        planned = planned_rules(stamped)
+    finally:
+        path.write_bytes(before)
+        os.utime(path, ns=(stat.st_atime_ns, stat.st_mtime_ns))
+    table = rule_table()
+    loading = {
+        name
+        for name, rule in table.items()
+        if rule["script"] and f"workflow/{module}" in library_closure(rule["script"])
+    }
+    assert loading and loading <= planned, sorted(loading - planned)
+    # the rules that neither load it nor read an output of one that does stay as they are
+    untouched = {
+        name
+        for name, rule in table.items()
+        if rule["script"] and name not in loading and not _reads_output_of(table, name, loading)
+    }
+    assert not planned & untouched, sorted(planned & untouched)
+
+
+def _reads_output_of(table, name, rules, seen=None):
+    """Whether rule ``name`` reads, directly or through other rules, an output of ``rules``."""
+    seen = set() if seen is None else seen
+    patterns = [  # an output with wildcards stands for every path that fits it
+        (re.compile(re.sub(r"\\\{\w+\\\}", ".+", re.escape(path)) + "$"), rule)
+        for rule, r in table.items()
+        for path in r["output"].values()
+    ]
+    for path in table[name]["input"] or []:
+        source = next((rule for pattern, rule in patterns if pattern.match(path)), None)
+        if source is None or source in seen:
+            continue
+        seen.add(source)
+        if source in rules or _reads_output_of(table, source, rules, seen):
+            return True
+    return False
