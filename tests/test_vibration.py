@@ -281,9 +281,10 @@ def test_162_dof_model_with_four_elements_per_member():
         79,
     ]
     # Consistent-mass elements bound each member mode from above, and more tightly the finer the
-    # member: the printed member modes lie above the four-element model's (and above the member's
-    # own continuous modes, n^2 times its first), below the three-element model's where that
-    # has the mode at the same number; the thesis's members were coarser than four elements.
+    # member (the continuous member's modes, n^2 times its first, lie below): the printed member
+    # modes lie above the four-element model's and, where the three-element model has the
+    # mode at the same number, below that one's. They are not the four-element model's values
+    # (which the explained rows of Table 5-5 record), but they sit within one refinement of it.
     three = vib.solve(nine("5_4", divisions={CROSS: 3, DIAGONAL: 3}), "117-DOF").frequencies_hz
     lengths = vib.thesis_member_lengths(500.0, CFG["thesis_circumradius_m"])
     for n, group, harmonic in (
