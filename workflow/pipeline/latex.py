@@ -7,6 +7,7 @@ import numbers
 import os
 import re
 from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:  # imported where a table needs it: macro-only jobs skip its 0.4 s import
@@ -160,16 +161,17 @@ def natural_width_columns(align: str) -> str:
 def table_tex(
     frame: pd.DataFrame,
     *,
-    caption: str,
-    label: str,
+    caption: str | None = None,
+    label: str | None = None,
     columns: Sequence[str] | None = None,
     headers: Mapping[str, str] | None = None,
     formats: Mapping[str, str | Callable] | None = None,
     align: str | None = None,
     longtable: bool = False,
     size: str = r"\small",
+    body_only: bool = False,
 ) -> str:
-    """Return a booktabs table of ``frame`` as LaTeX.
+    r"""Return a booktabs table of ``frame`` as LaTeX.
 
     ``formats`` maps a column to a ``str.format`` pattern (numbers, set by :func:`number_tex`) or
     to a callable returning LaTeX. ``headers`` maps a column to its LaTeX header. Without
@@ -178,6 +180,9 @@ def table_tex(
     A longtable needs ``align`` with fixed-width columns only (:func:`fixed_column`): it keeps
     its column widths in the .aux file, so a cell that changes a natural width makes the next
     build run pdflatex twice.
+
+    With ``body_only`` only the ``tabular`` is written (no float, size, caption or label): the
+    section that ``\input``s it wraps it in its ``table`` with the caption beside its text.
     """
     import pandas as pd
 
@@ -196,6 +201,7 @@ def table_tex(
         align=align,
         longtable=longtable,
         size=size,
+        body_only=body_only,
     )
 
 
@@ -203,15 +209,20 @@ def records_table_tex(
     records: Iterable[Mapping],
     *,
     columns: Sequence[str],
-    caption: str,
-    label: str,
     align: str,
+    caption: str | None = None,
+    label: str | None = None,
     headers: Mapping[str, str] | None = None,
     formats: Mapping[str, str | Callable] | None = None,
     longtable: bool = False,
     size: str = r"\small",
+    body_only: bool = False,
 ) -> str:
     """:func:`table_tex` of rows given as mappings (no pandas needed), with ``align`` given."""
+    if body_only and longtable:
+        raise ValueError("a longtable carries its caption: it cannot be written body-only")
+    if not body_only and (caption is None or label is None):
+        raise ValueError("a table float needs a caption and a label (or body_only=True)")
     if longtable and natural_width_columns(align):
         raise ValueError(
             f"longtable {label!r} needs fixed-width columns (fixed_column), not {align!r}: "
@@ -221,7 +232,11 @@ def records_table_tex(
     formats = dict(formats or {})
     head = " & ".join(headers.get(c, escape(c)) for c in columns) + r" \\"
     body = [" & ".join(_cell(row[c], formats.get(c)) for c in columns) + r" \\" for row in records]
-    if longtable:
+    tabular = [rf"\begin{{tabular}}{{{align}}}", r"\toprule", head, r"\midrule", *body]
+    tabular += [r"\bottomrule", r"\end{tabular}"]
+    if body_only:
+        lines = tabular
+    elif longtable:
         lines = [
             size,
             rf"\begin{{longtable}}{{{align}}}",
@@ -246,13 +261,7 @@ def records_table_tex(
             r"\centering",
             size,
             rf"\caption{{{caption}}}\label{{{label}}}",
-            rf"\begin{{tabular}}{{{align}}}",
-            r"\toprule",
-            head,
-            r"\midrule",
-            *body,
-            r"\bottomrule",
-            r"\end{tabular}",
+            *tabular,
             r"\end{table}",
         ]
     return "\n".join(lines) + "\n"
@@ -261,3 +270,24 @@ def records_table_tex(
 def write_table(frame: pd.DataFrame, path: str | os.PathLike, **kwargs) -> None:
     """Write :func:`table_tex` of ``frame`` to ``path``."""
     atomic_write_text(path, table_tex(frame, **kwargs))
+
+
+@dataclass(frozen=True)
+class Table:
+    """A table the report prints, declared as data: its columns (all of the frame's when
+    None), their LaTeX headers and their number formats (see :func:`table_tex`). Its caption
+    and label are the section's: :meth:`write` writes the tabular body only."""
+
+    columns: tuple[str, ...] | None = None
+    headers: Mapping[str, str] = field(default_factory=dict)
+    formats: Mapping[str, str | Callable] = field(default_factory=dict)
+
+    def write(self, frame: pd.DataFrame, path: str | os.PathLike) -> None:
+        write_table(
+            frame,
+            path,
+            columns=self.columns,
+            headers=self.headers,
+            formats=self.formats,
+            body_only=True,
+        )

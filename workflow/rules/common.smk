@@ -32,6 +32,20 @@ def lib_sources(*modules):
     return sorted(set(own + LSS_BASE_SOURCES + PIPELINE_SOURCES))
 
 
+def stage_sources(stage, *modules):
+    """:func:`lib_sources` of a stage in the shape of CONTRIBUTING.md ("The shape of a stage"):
+    its study and presentation modules (and their packages), the configuration loader that
+    reads its templates, and the library modules its study imports."""
+    shaped = [
+        "studies/__init__.py",
+        f"studies/{stage}.py",
+        "presentation/__init__.py",
+        f"presentation/{stage}.py",
+        "pipeline/configcheck.py",
+    ]
+    return lib_sources(*modules, *shaped)
+
+
 def stage_script(stage):
     return f"workflow/scripts/{stage}.py"
 

@@ -6,7 +6,9 @@ rule meteoroids:
     input:
         members="results/members/members.json",
         published="workflow/resources/published/meteoroids.csv",
-        lib=lib_sources("lss/meteoroids.py"),
+        lib=stage_sources("meteoroids", "lss/meteoroids.py"),
+        ledger_text="paper/ledger/meteoroids.yaml",
+        notes_text="paper/notes/meteoroids.yaml",
     output:
         reproduced="results/meteoroids/reproduced.csv",
         ledger="results/meteoroids/ledger.json",

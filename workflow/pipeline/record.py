@@ -1,0 +1,72 @@
+"""The recorder of a stage's reproduced values and ledger entries.
+
+Every stage hands its scored values and its findings to one :class:`Recorder`, which holds
+the stage contract (CONTRIBUTING.md, "Published values, scorecard, ledger") as it goes:
+
+- a value is recorded only for an id of the stage's published rows, and once;
+- a ledger entry is recorded once per id, with exactly the fields of
+  :data:`pipeline.scoring.LEDGER_KEYS`;
+- a value that names a ledger entry needs that entry by the time the files are written.
+
+A published id with no value is not an error here: a stage whose sub-studies have rules of
+their own records its ids in several parts, and the scorecard reports an id no part computed
+as a mismatch ("not computed").
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable, Mapping
+
+from pipeline.scoring import LEDGER_KEYS, read_published_rows, write_ledger, write_reproduced
+
+FINDING_FIELDS = tuple(key for key in LEDGER_KEYS if key != "id")
+
+
+class RecordError(ValueError):
+    """A value or ledger entry that breaks the stage contract; the message names the id."""
+
+
+class Recorder:
+    """Reproduced values and ledger entries of one stage (or one part of a stage)."""
+
+    def __init__(self, published_rows: Iterable[Mapping]):
+        self._published = frozenset(str(row["id"]) for row in published_rows)
+        self._values: dict[str, dict] = {}
+        self._findings: dict[str, dict] = {}
+
+    @classmethod
+    def from_published(cls, path: str | os.PathLike) -> Recorder:
+        """A recorder for the ids of a published-values file."""
+        return cls(read_published_rows(path))
+
+    def value(self, id: str, reproduced, note: str = "", ledger: str = "") -> None:
+        """Record the value reproduced for published row ``id``."""
+        if id not in self._published:
+            raise RecordError(f"reproduced id {id!r} is not a published id of this stage")
+        if id in self._values:
+            raise RecordError(f"reproduced id {id!r} recorded twice")
+        self._values[id] = {"id": id, "reproduced": reproduced, "ledger": ledger, "note": note}
+
+    def finding(self, id: str, **fields: str) -> None:
+        """Record ledger entry ``id`` with the fields of :data:`FINDING_FIELDS`."""
+        if id in self._findings:
+            raise RecordError(f"ledger id {id!r} recorded twice")
+        given = set(fields)
+        if given != set(FINDING_FIELDS):
+            raise RecordError(
+                f"ledger entry {id!r}: fields {sorted(given)} are not {sorted(FINDING_FIELDS)}"
+            )
+        self._findings[id] = {"id": id, **fields}
+
+    def write(self, reproduced_path: str | os.PathLike, ledger_path: str | os.PathLike) -> None:
+        """Write ``reproduced.csv`` and ``ledger.json`` once every named ledger entry exists."""
+        dangling = sorted(
+            (row["id"], row["ledger"])
+            for row in self._values.values()
+            if row["ledger"] and row["ledger"] not in self._findings
+        )
+        if dangling:
+            raise RecordError(f"rows name ledger entries that were not recorded: {dangling}")
+        write_reproduced(self._values.values(), reproduced_path)
+        write_ledger(self._findings.values(), ledger_path)
