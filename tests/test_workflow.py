@@ -269,7 +269,15 @@ def _lss_imports(path, seen=None):
 def test_rule_inputs_list_every_library_module_its_script_imports(stage):
     rules_text = (ROOT / "workflow" / "rules" / f"{stage}.smk").read_text()
     listed = set(re.findall(r'"lss/(\w+)\.py"', rules_text))
-    imported = _lss_imports(ROOT / "workflow" / "scripts" / f"{stage}.py")
+    script = ROOT / "workflow" / "scripts" / f"{stage}.py"
+    imported = _lss_imports(script)
+    # a stage in the shape of CONTRIBUTING.md imports the library through its study and
+    # presentation modules, which its rule lists (stage_sources in common.smk)
+    for package, module in re.findall(
+        r"^\s*from (studies|presentation) import (\w+)", script.read_text(), re.MULTILINE
+    ):
+        assert "stage_sources(" in rules_text, f"rule {stage} does not list its {package} module"
+        imported |= _lss_imports(ROOT / "workflow" / package / f"{module}.py")
     base = {"errors", "units"}  # added to every rule by lib_sources()
     missing = imported - listed - base
     assert not missing, f"rule {stage} does not list {sorted(missing)} among its inputs"

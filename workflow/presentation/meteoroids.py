@@ -11,10 +11,10 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 import pandas as pd
-from studies.meteoroids import MeteoroidResults, worst_rod_set
 
 from pipeline import figures, latex
 from pipeline.record import Recorder
+from studies.meteoroids import MeteoroidResults, worst_rod_set
 
 SIG3 = "{:.3g}"
 
@@ -227,7 +227,7 @@ def macros(results: MeteoroidResults) -> dict:
         "UndampedError": results.pointing["undamped_error_rad"],
         "SingleImpact": results.pointing["single_impact_error_times_omega"],
         "ImpactMinutes": results.pointing["minutes_between_impacts"],
-        "MaxCheck": max(abs(row["relative_difference"]) for row in results.checks),
+        "MaxCheck": results.largest_check_difference,
     }
 
 
@@ -238,25 +238,24 @@ def scored_values(results: MeteoroidResults) -> list[tuple[str, float, str]]:
     (``source_law``, ``source_chain``); the coefficients of Eqs 4, 7 and 9 come from quadrature.
     """
     u, law, chain = results.rms_speed_m_s, results.source_law, results.source_chain
-    year = results.seconds_per_year_s
     one_cm, one_mm = results.examples[0], results.examples[1]
     return [
         ("ch4-rms-speed", u / 1000, ""),
         ("ch4-density-constant", law["number_density_constant"], "met-k-rounded-speed"),
         ("ch4-ratio-exponent", results.ratio_exponent, ""),
         ("ch4-ratio-denominator", results.ratio_denominator, ""),
-        ("ch4-ratio-gamma-argument", 2 + results.ratio_exponent, ""),
+        ("ch4-ratio-gamma-argument", results.ratio_gamma_argument, ""),
         ("ch4-ratio", results.swept_area_ratio, ""),
         ("ch4-critical-mass-coefficient", law["critical_mass_coefficient_g"], ""),
         ("ch4-critical-mass-exponent", results.critical_mass_exponent, ""),
         ("ch4-rate-per-second", law["rate_coefficient_per_m_s"], "met-rate-exponent"),
-        ("ch4-rate-per-year", law["rate_coefficient_per_m_s"] * year, "met-rate-exponent"),
+        ("ch4-rate-per-year", results.source_rate_per_m_year, "met-rate-exponent"),
         ("ch4-rate-exponent", law["rate_exponent"], "met-rate-exponent"),
         ("ch4-probability-1cm", one_cm["printed_law_expected"], "met-probability-period"),
         ("ch4-probability-1mm", one_mm["printed_law_expected"], "met-probability-period"),
-        ("ch4-flux-factor", results.checks[0]["quadrature"] / u, ""),
-        ("ch4-cylinder-factor", results.checks[1]["quadrature"] / u, ""),
-        ("ch4-average-speed-factor", results.checks[2]["quadrature"] / u, ""),
+        ("ch4-flux-factor", results.quadrature_factors["flux"], ""),
+        ("ch4-cylinder-factor", results.quadrature_factors["cylinder"], ""),
+        ("ch4-average-speed-factor", results.quadrature_factors["average_speed"], ""),
         ("c-sheet-thickness", results.pointing["sheet_thickness_m"], ""),
         ("c-particle-diameter", results.pointing["particle_diameter_m"], ""),
         ("c-particle-mass", results.pointing["particle_mass_kg"], ""),

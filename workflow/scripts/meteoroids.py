@@ -4,13 +4,12 @@ The analysis is `studies.meteoroids`, the tables, figures, macros and scored row
 `presentation.meteoroids`, the words are under `paper/`.
 """
 
-from presentation import meteoroids as presentation
-from studies import meteoroids as study
-
 from pipeline import figures, latex, ledger_text, unit_factors
 from pipeline.io import read_json, write_csv, write_json
 from pipeline.record import Recorder
 from pipeline.scoring import read_published_rows
+from presentation import meteoroids as presentation
+from studies import meteoroids as study
 
 
 def main(smk) -> None:

@@ -108,6 +108,11 @@ class MeteoroidResults:
     mission_life_years: float
     seconds_per_year_s: float
     ratio_denominator: float
+    ratio_gamma_argument: float
+    source_rate_per_m_year: float
+    # the coefficients of Eqs 4, 7 and 9 (flux, cylinder hits, mean speed per U), by quadrature
+    quadrature_factors: Mapping[str, float]
+    largest_check_difference: float
     momentum_as_used_ns: float
     one_mm_ten_years: float
     facts: Mapping[str, object]
@@ -426,6 +431,8 @@ def run(inputs: MeteoroidInputs) -> MeteoroidResults:
     risk, structure_expected, structure_probability = structure_study(inputs)
     sensitivity, sensitivity_curves = sensitivity_study(inputs)
     g = np.geomspace(*DAMPING_GRID_1)
+    checks = derivation_checks(env, rate_s)
+    ratio_exponent = env.gamma * env.velocity_exponent / (2 * env.mass_exponent)
     parts = {
         "u": u,
         "mstar_exp": mstar_exp,
@@ -445,7 +452,7 @@ def run(inputs: MeteoroidInputs) -> MeteoroidResults:
     return MeteoroidResults(
         rms_speed_m_s=u,
         swept_area_ratio=met.swept_area_ratio(env.gamma, env.mass_exponent, env.velocity_exponent),
-        ratio_exponent=env.gamma * env.velocity_exponent / (2 * env.mass_exponent),
+        ratio_exponent=ratio_exponent,
         critical_mass_coefficient_g=mstar_coef,
         critical_mass_exponent=mstar_exp,
         rate_per_m_s=rate_s,
@@ -453,7 +460,7 @@ def run(inputs: MeteoroidInputs) -> MeteoroidResults:
         rate_exponent=rate_exp,
         source_law=parts["source_law"],
         exact_law=parts["exact_law"],
-        checks=derivation_checks(env, rate_s),
+        checks=checks,
         examples=parts["examples"],
         pointing=pointing,
         damping=damping,
@@ -471,6 +478,14 @@ def run(inputs: MeteoroidInputs) -> MeteoroidResults:
         mission_life_years=inputs.mission_life_years,
         seconds_per_year_s=year,
         ratio_denominator=env.gamma / env.mass_exponent - 1,
+        ratio_gamma_argument=2 + ratio_exponent,
+        source_rate_per_m_year=parts["source_law"]["rate_coefficient_per_m_s"] * year,
+        quadrature_factors={
+            "flux": checks[0]["quadrature"] / u,
+            "cylinder": checks[1]["quadrature"] / u,
+            "average_speed": checks[2]["quadrature"] / u,
+        },
+        largest_check_difference=max(abs(row["relative_difference"]) for row in checks),
         momentum_as_used_ns=met.significant(
             parts["source_chain"]["particle_momentum_ns"],
             inputs.carried_digits["particle_momentum_ns"],
