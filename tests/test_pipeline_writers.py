@@ -715,3 +715,26 @@ def test_the_batch_worker_count_wins_over_the_environment(tmp_path, monkeypatch)
         for n, fig in enumerate(_three_figures(figures)):
             figures.save(fig, tmp_path / f"f{n}.pdf")
     assert len(os.listdir(tmp_path)) == 3
+
+
+def test_a_body_only_table_is_the_tabular_of_the_float(tmp_path):
+    frame = pd.DataFrame({"name": ["a", "b"], "value": [1.5, 2.25]})
+    kwargs = {"formats": {"value": "{:.2f}"}, "headers": {"value": "$v$"}}
+    float_tex = latex.table_tex(frame, caption="Values.", label="tab:v", **kwargs)
+    body = latex.table_tex(frame, body_only=True, **kwargs)
+    assert body.startswith(r"\begin{tabular}{lr}") and body.endswith("\\end{tabular}\n")
+    assert "caption" not in body and r"\begin{table}" not in body
+    lines = float_tex.splitlines()
+    assert lines[:4] == [
+        r"\begin{table}[htbp]",
+        r"\centering",
+        r"\small",
+        r"\caption{Values.}\label{tab:v}",
+    ]
+    assert "\n".join(lines[4:-1]) + "\n" == body
+    latex.Table(**kwargs).write(frame, tmp_path / "body.tex")
+    assert (tmp_path / "body.tex").read_text() == body
+    with pytest.raises(ValueError, match="caption"):
+        latex.table_tex(frame)
+    with pytest.raises(ValueError, match="longtable"):
+        latex.table_tex(frame, body_only=True, longtable=True, align="p{1cm}p{1cm}")

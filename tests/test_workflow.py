@@ -40,7 +40,8 @@ def test_scripts_read_no_config_and_library_has_no_io():
     for script in (ROOT / "workflow" / "scripts").glob("*.py"):
         assert "snakemake.config" not in script.read_text(), f"{script.name} reads the config"
     forbidden = re.compile(r"^\s*(import|from)\s+(snakemake|matplotlib|pipeline)\b", re.MULTILINE)
-    for module in (ROOT / "workflow" / "lss").rglob("*.py"):
+    studies = (ROOT / "workflow" / "studies").rglob("*.py")
+    for module in [*(ROOT / "workflow" / "lss").rglob("*.py"), *studies]:
         text = module.read_text()
         assert not forbidden.search(text), f"{module.name} imports I/O or Snakemake"
         assert "open(" not in text, f"{module.name} opens files"
