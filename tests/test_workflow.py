@@ -45,7 +45,8 @@ def test_scripts_read_no_config_and_library_has_no_io():
     for script in (ROOT / "workflow" / "scripts").glob("*.py"):
         assert "snakemake.config" not in script.read_text(), f"{script.name} reads the config"
     forbidden = re.compile(r"^\s*(import|from)\s+(snakemake|matplotlib|pipeline)\b", re.MULTILINE)
-    for module in (ROOT / "workflow" / "lss").rglob("*.py"):
+    studies = (ROOT / "workflow" / "studies").rglob("*.py")
+    for module in [*(ROOT / "workflow" / "lss").rglob("*.py"), *studies]:
         text = module.read_text()
         assert not forbidden.search(text), f"{module.name} imports I/O or Snakemake"
         assert "open(" not in text, f"{module.name} opens files"
@@ -267,7 +268,9 @@ def test_a_changed_caption_value_needs_one_pdflatex_pass(built, tmp_path):
     assert log.count("Running 'pdflatex") == 1, "the report needed more than one pass"
 
 
-PACKAGES = ("lss", "pipeline")  # the project's own code under workflow/, tracked as inputs
+# the project's own code under workflow/, tracked as inputs (a stage in the shape of
+# CONTRIBUTING.md reaches the library through its study and presentation modules)
+PACKAGES = ("lss", "pipeline", "studies", "presentation")
 
 
 def _module_file(name):
@@ -281,9 +284,9 @@ def _module_file(name):
 
 
 def library_closure(path):
-    """The files of workflow/lss and workflow/pipeline that a Python file loads when it runs:
-    every import statement (inside functions too), followed through those packages, with the
-    package's __init__.py of each module."""
+    """The files of the project's packages (:data:`PACKAGES`) that a Python file loads when it
+    runs: every import statement (inside functions too), followed through those packages, with
+    the package's __init__.py of each module."""
     seen, todo = set(), [Path(path)]
     while todo:
         tree = ast.parse(todo.pop().read_text())
