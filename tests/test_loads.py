@@ -123,11 +123,15 @@ def test_external_loads_are_self_equilibrated(values, omega):
     thrust = np.array(values).reshape(9, 3)
     loads = L.external_loads(model, thrust, omega)
     r = model.positions()
-    # zero in exact arithmetic: round-off of sums of nine terms of the loads' (moments') size
+    # zero in exact arithmetic: round-off of sums of nine terms of the loads' (moments') size;
+    # below the smallest normal float (tiny thrusts) the spacing of subnormals sets it instead
+    subnormal = 9 * np.finfo(float).tiny
     scale = np.abs(loads).max()
-    assert np.allclose(loads.sum(axis=0), 0.0, atol=ROUND_OFF_RELATIVE * scale)
+    assert np.allclose(loads.sum(axis=0), 0.0, atol=ROUND_OFF_RELATIVE * scale + subnormal)
     moment_scale = np.abs(r).max() * scale
-    assert np.allclose(np.cross(r, loads).sum(axis=0), 0.0, atol=ROUND_OFF_RELATIVE * moment_scale)
+    assert np.allclose(
+        np.cross(r, loads).sum(axis=0), 0.0, atol=ROUND_OFF_RELATIVE * moment_scale + subnormal
+    )
 
 
 def test_table_c5_nodal_loads_point6(model):
