@@ -113,3 +113,22 @@ def test_a_missing_fact_stops_the_ledger(results):
     facts["printed"] = {key: row["published"] for key, row in PUB.items()}
     with pytest.raises(ledger_text.TemplateError, match="damping"):
         ledger_text.ledger_entries(ROOT / "paper/ledger/meteoroids.yaml", facts)
+
+
+def test_the_reflector_figure_labels_the_configured_life():
+    """The undamped line's label follows the configured reflector life, not a typed figure."""
+    block = {
+        **BLOCK,
+        "reflector": {**BLOCK["reflector"], "life_s": 2 * BLOCK["reflector"]["life_s"]},
+    }
+    inputs = study.build_inputs(
+        block, MEMBERS, PUB["ch4-rate-per-second"]["value"], PUB["ch4-rate-exponent"]["value"]
+    )
+    longer = study.run(inputs)
+    assert longer.reflector_life_years == pytest.approx(
+        2 * BLOCK["reflector"]["life_s"] / BLOCK["seconds_per_year_s"], rel=1e-15
+    )
+    figure = presentation.reflector_figure(longer)
+    labels = [line.get_label() for line in figure.axes[0].get_lines()]
+    assert f"undamped, {longer.reflector_life_years:.2g} years" in labels
+    assert "undamped, 20 years" in labels

@@ -168,7 +168,10 @@ def reflector_figure(results: MeteoroidResults):
     curve = results.damping_curve
     ax.loglog(curve.x, curve.y, label="damped, Eq C-21")
     ax.axhline(
-        results.pointing["undamped_error_rad"], color="C1", ls="--", label="undamped, 10 years"
+        results.pointing["undamped_error_rad"],
+        color="C1",
+        ls="--",
+        label=f"undamped, {results.reflector_life_years:.2g} years",
     )
     ax.axhline(results.allowed_error_rad, color="k", lw=0.8, label="allowed")
     ax.axvline(results.damping, color="0.5", ls=":")

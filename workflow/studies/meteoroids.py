@@ -107,6 +107,7 @@ class MeteoroidResults:
     allowed_error_rad: float
     mission_life_years: float
     seconds_per_year_s: float
+    reflector_life_years: float
     ratio_denominator: float
     ratio_gamma_argument: float
     source_rate_per_m_year: float
@@ -477,6 +478,7 @@ def run(inputs: MeteoroidInputs) -> MeteoroidResults:
         allowed_error_rad=inputs.allowed_error_rad,
         mission_life_years=inputs.mission_life_years,
         seconds_per_year_s=year,
+        reflector_life_years=impact.life / year,
         ratio_denominator=env.gamma / env.mass_exponent - 1,
         ratio_gamma_argument=2 + ratio_exponent,
         source_rate_per_m_year=parts["source_law"]["rate_coefficient_per_m_s"] * year,
