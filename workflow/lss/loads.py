@@ -328,6 +328,26 @@ def all_thrusters(nodes=range(1, N_NODES + 1)) -> list[tuple[int, int]]:
     return [(node, axis) for node in nodes for axis in range(3)]
 
 
+def _solve_restrained(stiffness, force, dofs_per_node, restraints, cond_limit, what, model):
+    """Displacements of a structure with the restrained DOFs held at zero (restraints: node
+    number -> restrained axes), and the free DOFs; a stiffness too ill-conditioned to solve
+    raises SolverError."""
+    fixed = {
+        dofs_per_node * (node - 1) + axis for node, axes in restraints.items() for axis in axes
+    }
+    free = [i for i in range(len(force)) if i not in fixed]
+    k_ff = stiffness[np.ix_(free, free)]
+    cond = np.linalg.cond(k_ff)
+    if not np.isfinite(cond) or cond > cond_limit:
+        raise SolverError(
+            f"{what} is singular (condition {cond:.3e}) with restraints {restraints} "
+            f"for s={model.half_stick_length_m} m, R={model.circumradius_m} m"
+        )
+    u = np.zeros(len(force))
+    u[free] = np.linalg.solve(k_ff, force[free])
+    return u, free
+
+
 def stiffness_member_forces(
     model: NineMassModel,
     loads: np.ndarray,
@@ -346,18 +366,8 @@ def stiffness_member_forces(
     # Compatibility: elongation = -A^T u; member force = EA/L * elongation; K = A diag(EA/L) A^T.
     k_members = axial_stiffness_n / lengths
     stiffness = a @ np.diag(k_members) @ a.T
-    fixed = sorted(3 * (node - 1) + axis for node, axes in restraints.items() for axis in axes)
-    free = [i for i in range(3 * N_NODES) if i not in fixed]
     f = np.asarray(loads, dtype=float).reshape(-1)
-    k_ff = stiffness[np.ix_(free, free)]
-    cond = np.linalg.cond(k_ff)
-    if not np.isfinite(cond) or cond > 1e12:
-        raise SolverError(
-            f"stiffness matrix is singular (condition {cond:.3e}) with restraints {restraints} "
-            f"for s={model.half_stick_length_m} m, R={model.circumradius_m} m"
-        )
-    u = np.zeros(3 * N_NODES)
-    u[free] = np.linalg.solve(k_ff, f[free])
+    u, free = _solve_restrained(stiffness, f, 3, restraints, 1e12, "stiffness matrix", model)
     forces = -k_members * (a.T @ u)
     # Support forces: they stand in for the loads that were not applied in restrained directions.
     reactions = stiffness @ u
@@ -506,16 +516,6 @@ def frame_member_forces(
     force = np.zeros(size)
     for i in range(N_NODES):
         force[6 * i : 6 * i + 3] = loads[i]
-    fixed = {6 * (node - 1) + axis for node, axes in restraints.items() for axis in axes}
-    free = [i for i in range(size) if i not in fixed]
-    k_ff = stiffness[np.ix_(free, free)]
-    cond = np.linalg.cond(k_ff)
-    if not np.isfinite(cond) or cond > 1e15:
-        raise SolverError(
-            f"frame stiffness matrix is singular (condition {cond:.3e}) with restraints "
-            f"{restraints} for s={model.half_stick_length_m} m, R={model.circumradius_m} m"
-        )
-    u = np.zeros(size)
-    u[free] = np.linalg.solve(k_ff, force[free])
+    u, _ = _solve_restrained(stiffness, force, 6, restraints, 1e15, "frame stiffness matrix", model)
     # end forces in local axes; the axial force is minus the first node's local x force
     return np.array([-(local @ (transform @ u[dofs]))[0] for dofs, transform, local in elements])
