@@ -16,8 +16,11 @@ TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-sc
 # An override of config/config.yaml: make report CONFIG=my-case.yaml. It reaches Snakemake as
 # --config override=PATH and is read by the project's loader (never --configfile: Snakemake's own
 # loader runs YAML templates as code).
+# A design of your own (a copy of config/design.yaml, edited): make report DESIGN=my-design.yaml.
 CONFIG ?=
-OVERRIDE := $(if $(CONFIG),--config override=$(CONFIG))
+DESIGN ?=
+OVERRIDE := $(if $(CONFIG)$(DESIGN),--config $(if $(CONFIG),override=$(CONFIG)) \
+	$(if $(DESIGN),design=$(DESIGN)))
 
 # A build killed outright (kill -9, power loss, CI timeout) leaves Snakemake's directory lock and
 # incomplete-job markers behind. Builds started here hold an flock for their whole run (the kernel

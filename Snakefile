@@ -18,7 +18,7 @@ os.environ.update(
     ),
 )
 
-from pipeline.configcheck import ConfigError, build_config
+from pipeline.configcheck import DESIGN_FILE, ConfigError, build_config
 from pipeline.scheduling import (
     params_check_without_pandas,
     quiet_rate_limiter_timer,
@@ -37,11 +37,16 @@ script_params_without_imports()
 # The configuration is data, read by pipeline.configcheck's loader (never by Snakemake's, which
 # runs YAML templates as code): config/config.yaml, then each override file named by
 # `--config override=PATH`, checked against the schema and the jobs' preconditions before any
-# rule exists. Anything else in Snakemake's config (a --configfile) is refused.
+# rule exists; the design (config/design.yaml, or the file of `--config design=PATH`) is read
+# the same way into block `design`. Anything else in Snakemake's config (a --configfile) is
+# refused.
 CONFIG_FILE = "config/config.yaml"
 try:
     _settings, CONFIG_LINES = build_config(
-        CONFIG_FILE, dict(config), ROOT / "config" / "schema.yaml"
+        CONFIG_FILE,
+        dict(config),
+        ROOT / "config" / "schema.yaml",
+        design_default=DESIGN_FILE,
     )
 except ConfigError as error:
     sys.exit(f"config error: {error}")

@@ -764,7 +764,8 @@ def test_the_snakefile_loads_through_build_config():
     """The in-process catalogue stands for Snakemake's start only if the Snakefile reads its
     configuration through build_config with Snakemake's config, and no configfile directive."""
     text = (ROOT / "Snakefile").read_text()
-    assert "build_config(\n        CONFIG_FILE, dict(config)," in text
+    assert "build_config(\n        CONFIG_FILE,\n        dict(config)," in text
+    assert "design_default=DESIGN_FILE" in text
     assert not re.search(r"^configfile:", text, re.MULTILINE)
     assert text.index("build_config(") < text.index('include: "workflow/rules/common.smk"')
 

@@ -620,9 +620,12 @@ def precondition_problems(config: dict, lines: dict[str, str] | None = None) -> 
 
 # --- the configuration of a build ------------------------------------------------------------
 
-# The one name this project reads from Snakemake's own configuration (``--config``): the
-# override file(s), read by this module's loader like config/config.yaml.
+# The names this project reads from Snakemake's own configuration (``--config``): the override
+# file(s) of the reproduction's configuration, and the design file that replaces the shipped
+# design; both read by this module's loader like config/config.yaml.
 OVERRIDE_KEY = "override"
+DESIGN_KEY = "design"
+DESIGN_FILE = "config/design.yaml"
 
 
 def _merge(base: dict, override: dict) -> None:
@@ -641,13 +644,15 @@ def override_paths(given: dict) -> list[str]:
     templates and all) or a ``--config KEY=VALUE`` that is not the override."""
     given = dict(given or {})
     paths = given.pop(OVERRIDE_KEY, [])
+    given.pop(DESIGN_KEY, None)
     if given:
         raise ConfigError(
             f"Snakemake was given configuration directly (top-level keys {sorted(given)}, from "
             "--configfile or --config KEY=VALUE); it is not read. Snakemake's own loader runs "
             "YAML templates (__use_yte__) as code, so this project reads configuration only "
-            f"through its own loader: give an override file as --config {OVERRIDE_KEY}=PATH "
-            "(make report CONFIG=PATH), never with --configfile"
+            f"through its own loader: give a design as --config {DESIGN_KEY}=PATH (make report "
+            f"DESIGN=PATH) or an override file as --config {OVERRIDE_KEY}=PATH (make report "
+            "CONFIG=PATH), never with --configfile"
         )
     if isinstance(paths, str):
         paths = [paths]
@@ -659,16 +664,86 @@ def override_paths(given: dict) -> list[str]:
     return paths
 
 
+def design_path(given: dict, default: str | Path) -> Path:
+    """The design file of a build: ``--config design=PATH`` when given, else ``default``."""
+    path = dict(given or {}).get(DESIGN_KEY, default)
+    if not isinstance(path, (str, Path)) or not str(path):
+        raise ConfigError(f"--config {DESIGN_KEY}= takes the path of a design file, got {path!r}")
+    return Path(path)
+
+
+def read_design_file(path: str | Path) -> tuple[dict, dict[str, str]]:
+    """A design file: one top-level block ``design`` (config/design.yaml is the example)."""
+    data, lines = read_config_file(path)
+    if list(data) != [DESIGN_KEY]:
+        raise ConfigError(
+            f"design file {path} must hold exactly one top-level block '{DESIGN_KEY}:' "
+            f"(found {sorted(data)}); copy {DESIGN_FILE} and edit it"
+        )
+    return data[DESIGN_KEY], lines
+
+
 def build_config(
-    base_path: str | Path, given: dict, schema_path: str | Path
+    base_path: str | Path, given: dict, schema_path: str | Path, design_default=None
 ) -> tuple[dict, dict[str, str]]:
     """The configuration of a build, and where each key was given: ``base_path`` read as data,
-    each override file named in ``given`` merged over it in turn, then validated (schema and
-    job preconditions). Raises :class:`ConfigError` before any job can start."""
+    each override file named in ``given`` merged over it in turn, the design file (``--config
+    design=PATH``, else ``design_default``, else none) as block ``design``, then validated
+    (schema and job preconditions). Raises :class:`ConfigError` before any job can start."""
     config, lines = read_config_file(base_path)
     for path in override_paths(given):
         data, more = read_config_file(path)
         _merge(config, data)
         lines.update(more)
+    if DESIGN_KEY in config:
+        raise ConfigError(
+            f"block '{DESIGN_KEY}' belongs in a design file ({DESIGN_FILE}; make report "
+            f"DESIGN=PATH), not in {base_path} or its overrides"
+        )
     validate(config, schema_path, lines)
+    if design_default is not None or DESIGN_KEY in dict(given or {}):
+        design, more = read_design_file(design_path(given, design_default))
+        lines.update(more)
+        validate_design(design, Path(schema_path).parent / "schema" / "design.yaml", lines)
+        config[DESIGN_KEY] = design
     return config, lines
+
+
+def validate_design(design: dict, schema_path: str | Path, lines: dict[str, str] | None = None):
+    """Raise :class:`ConfigError` naming every bad key of a ``design`` block: its schema, then
+    what a design must be to be built (:data:`DESIGN_PRECONDITIONS`)."""
+    found = problems(
+        {DESIGN_KEY: design},
+        {
+            "type": "object",
+            "properties": {DESIGN_KEY: load_schema(schema_path)},
+        },
+        lines,
+    )
+    if not found:
+        found = [problem for check in DESIGN_PRECONDITIONS for problem in check(design, lines)]
+    _raise(found)
+
+
+def _design_geometry(design: dict, lines):
+    """A stick holds a whole number of segments, each no longer than the stick."""
+    geometry = design["geometry"]
+    stick, segment = geometry["stick_length_m"], geometry["segment_length_m"]
+    key = "design.geometry.segment_length_m"
+    if segment > stick:
+        yield (
+            f"key '{key}' = {segment:g} m: longer than 'design.geometry.stick_length_m' = "
+            f"{stick:g} m (a segment lies between two joints of one stick){_at(lines, key)}"
+        )
+    elif abs(stick / segment - round(stick / segment)) > DESIGN_SEGMENT_COUNT_TOLERANCE:
+        yield (
+            f"key '{key}' = {segment:g} m: 'design.geometry.stick_length_m' = {stick:g} m is "
+            f"{stick / segment:.6g} segments, not a whole number (the joints cut the stick into "
+            f"equal segments){_at(lines, key)}"
+        )
+
+
+# stick length / segment length may miss a whole number by this much (a length typed to a
+# millimetre on a kilometre stick)
+DESIGN_SEGMENT_COUNT_TOLERANCE = 1e-6
+DESIGN_PRECONDITIONS = [_design_geometry]
