@@ -53,9 +53,17 @@ except ConfigError as error:
 config.clear()
 config.update(_settings)
 
-# Every analysis stage, in the report's order. A stage `s` brings workflow/rules/s.smk,
-# config block `s`, config/schema/s.yaml, workflow/resources/published/s.csv and
-# paper/sections/s.tex (see CONTRIBUTING.md).
+# The report's two parts. The reproduction: every stage of the three sources at the sources' own
+# inputs (config/config.yaml), scored against their published values; a stage `s` brings
+# workflow/rules/s.smk, config block `s`, config/schema/s.yaml, workflow/resources/published/s.csv
+# and paper/sections/s.tex (see CONTRIBUTING.md). The design: the user's structure
+# (config/design.yaml or make report DESIGN=PATH) analysed by the same library, and the trade
+# study around it; nothing of the reproduction reads the design, so a design change re-runs
+# only the design's part.
+#
+#   sizing <- spin(selection) -> loads -> members -> vibration, meteoroids, spin_stability
+#   imperfection, booms, pointing (+ control, feedback, stability), phase (+ requirements), foil
+#   every stage -> scorecard -> scorecard page;  design_source, design, trade -> report
 STAGES = [
     "sizing",
     "imperfection",
@@ -68,6 +76,9 @@ STAGES = [
     "pointing",
     "phase",
     "foil",
+]
+DESIGN_STAGES = [
+    "design",
     "trade",
 ]
 
@@ -75,22 +86,9 @@ STAGES = [
 include: "workflow/rules/common.smk"
 
 
-for stage in STAGES:
+for stage in STAGES + DESIGN_STAGES:
 
     include: f"workflow/rules/{stage}.smk"
 
 
 include: "workflow/rules/report.smk"
-
-
-# Every stage output is a target too: Snakemake does not re-make a deleted intermediate file
-# whose dependants are up to date, but it always re-makes a missing target.
-rule all:
-    default_target: True
-    input:
-        "results/report/report.pdf",
-        rules.scorecard.output,
-        rules.scorecard_page.output,
-        rules.last_good.output,
-        rules.provenance.output,
-        stage_outputs,

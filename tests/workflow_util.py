@@ -89,7 +89,7 @@ def write_config(workdir: Path, config: dict, name: str = "override.yaml") -> Pa
 def stages() -> list[str]:
     """The STAGES list of the Snakefile, read without running it."""
     text = (ROOT / "Snakefile").read_text()
-    block = re.search(r"STAGES = \[(.*?)\]", text, re.DOTALL).group(1)
+    block = re.search(r"^STAGES = \[(.*?)\]", text, re.DOTALL | re.MULTILINE).group(1)
     return re.findall(r'"(\w+)"', block)
 
 

@@ -369,6 +369,14 @@ def _lookup(config: dict, dotted: str):
     return node
 
 
+def lookup(config: dict, dotted: str):
+    """The value of a dotted key (``sizing.wave_frequency_hz``); KeyError names a missing one."""
+    value = _lookup(config, dotted)
+    if value is None:
+        raise KeyError(f"configuration key '{dotted}' is missing")
+    return value
+
+
 def _at(lines, key: str) -> str:
     return f" ({lines[key]})" if lines and key in lines else ""
 

@@ -95,10 +95,17 @@ def agreement(gap: float, scale: float) -> str:
     return rf"to {number_tex(f'{abs(gap):.2g}')}"
 
 
-def write_macros(path: str | os.PathLike, prefix: str, values: Mapping[str, object]) -> None:
+def write_macros(
+    path: str | os.PathLike,
+    prefix: str,
+    values: Mapping[str, object],
+    switches: Mapping[str, bool] | None = None,
+) -> None:
     """Write ``\\newcommand{\\<Prefix><Name>}{value}`` lines, sorted, one per value.
 
     Numbers are typeset by :func:`number_tex`; strings are written as given (already LaTeX).
+    Each of ``switches`` becomes a TeX conditional ``\\if<Prefix><Name>`` set to its value, so
+    that a section chooses between its own sentences on a computed result.
     """
     if not _MACRO_NAME.match(prefix):
         raise ValueError(f"macro prefix {prefix!r} must be letters only")
@@ -109,6 +116,11 @@ def write_macros(path: str | os.PathLike, prefix: str, values: Mapping[str, obje
         value = values[name]
         body = value if isinstance(value, str) else number_tex(fmt(value))
         lines.append(rf"\newcommand{{\{prefix}{name}}}{{{body}}}")
+    for name in sorted(switches or {}):
+        if not _MACRO_NAME.match(name):
+            raise ValueError(f"switch name {name!r} must be letters only (LaTeX forbids digits)")
+        state = "true" if switches[name] else "false"
+        lines.append(rf"\newif\if{prefix}{name}\{prefix}{name}{state}")
     atomic_write_text(path, "\n".join(lines) + "\n")
 
 

@@ -115,11 +115,17 @@ def stage_score_parts(kind):
     return parts
 
 
-def stage_outputs(wildcards=None):
-    """Every file the stages write: the report depends on all of them."""
+def stage_outputs(wildcards=None, stages=None):
+    """Every file the stages write (the reproduction's, or those of ``stages``): the report
+    depends on all of them."""
     files = []
-    for stage in STAGES:
+    for stage in STAGES if stages is None else stages:
         files.extend(getattr(rules, stage).output)
         for name in REPORT_EXTRA_RULES.get(stage, []):
             files.extend(getattr(rules, name).output)
     return files
+
+
+def design_outputs(wildcards=None):
+    """Every file the design part writes: the design's rules and the trade study's."""
+    return stage_outputs(stages=DESIGN_STAGES)

@@ -92,6 +92,7 @@ rule provenance:
         versions=package_versions(),
         config=config,
         stages=STAGES,
+        design_stages=DESIGN_STAGES,
     script:
         "../scripts/provenance.py"
 
@@ -127,9 +128,13 @@ rule report:
         main="paper/report.tex",
         fmt=rules.report_format.output.fmt,
         latexmkrc="paper/latexmkrc",
-        sections=[f"paper/sections/{name}.tex" for name in ["introduction", *STAGES]],
+        sections=[
+            f"paper/sections/{name}.tex"
+            for name in ["introduction", *STAGES, *DESIGN_STAGES]
+        ],
         appendices="paper/sections/appendices.tex",
         stages=stage_outputs,
+        design=design_outputs,
         scorecard=rules.scorecard.output,
         provenance=rules.provenance.output,
     output:
@@ -171,6 +176,7 @@ rule last_good:
         page=rules.scorecard_page.output.html,
         scorecard=rules.scorecard.output,
         stages=stage_outputs,
+        design=design_outputs,
         script="workflow/pipeline/lastgood.py",
     output:
         manifest="results/report/last_good.txt",
@@ -188,4 +194,4 @@ rule last_good:
         python=sys.executable,
     shell:
         "{params.python} {input.script} results/last-good {output.manifest} "
-        "{input.pdf} {input.page} {input.scorecard} {input.stages} > {log} 2>&1"
+        "{input.pdf} {input.page} {input.scorecard} {input.stages} {input.design} > {log} 2>&1"

@@ -45,14 +45,21 @@ lines = [
 ]
 atomic_write_text(sm.output.tex, "\n".join(lines) + "\n")
 
-stage_lines = []
-for stage in sm.params.stages:
-    stage_lines.append(rf"\input{{results/{stage}/macros.tex}}")
+# The macros of every stage, then the commands that input each part's sections in report order.
+stage_lines = [
+    rf"\input{{results/{stage}/macros.tex}}"
+    for stage in [*sm.params.stages, *sm.params.design_stages]
+]
+parts = {"StageSections": sm.params.stages, "DesignSections": sm.params.design_stages}
 atomic_write_text(
     sm.output.stages,
-    "% generated: the macros of every stage, then the sections in report order\n"
+    "% generated: the macros of every stage, then the sections of each part in report order\n"
     + "\n".join(stage_lines)
-    + "\n\\newcommand{\\StageSections}{"
-    + "".join(rf"\input{{paper/sections/{s}}}" for s in sm.params.stages)
-    + "}\n",
+    + "\n"
+    + "".join(
+        f"\\newcommand{{\\{name}}}{{"
+        + "".join(rf"\input{{paper/sections/{s}}}" for s in sections)
+        + "}\n"
+        for name, sections in parts.items()
+    ),
 )

@@ -194,7 +194,8 @@ SOURCE_KEYS: dict[str, str] = {
     "booms.v_half_angle_deg": "booms.v_half_angle_deg",
     "booms.altitude_km": "booms.altitude_km",
 }
-SOURCE_NAME_KEY = "source design"
+# The name the source's design carries (the report's words for it are in paper/).
+SOURCE_NAME = "source"
 
 
 def source_block(reproduction: Mapping[str, Any], name: str) -> dict[str, Any]:
