@@ -176,6 +176,9 @@ booms:
   # Overstatement of the elastica tip deflection at which the linear analysis stops being
   # adequate (for the load-factor limit of Appendix A's linear analysis).
   linear_error_threshold_1: 0.10  # assumption: 10 %, a usual preliminary-design margin
+  # The design part's conclusion on the V antennas: a V is kept while its deflected half-angle
+  # (root-to-tip chords, worst sun case of Figure 23) is at least this fraction of the design's.
+  v_angle_retained_1: 0.25  # assumption: seed 001 states no criterion; a quarter of the angle
 
 phase:
   # Phase errors and antenna performance: seed 003 (Hedgepeth & Knapp, NASA CR-165744) ch. 2.

@@ -8,7 +8,7 @@ required: [length_ft, v_half_angle_deg, altitude_km, bending_stiffness_lbf_ft2,
   standard_gravity_m_per_s2, gravity_field, cases, linear_example_case,
   opposite_sun_angle_deg, solver, sweeps, equilibrium_search, statement_search_altitude_km,
   note_gravity_ft_per_s2, low_altitude_statement, linear_error_threshold_1,
-  statement_round_step_ft, note_constant_digits]
+  statement_round_step_ft, note_constant_digits, v_angle_retained_1]
 # Shared shapes (YAML anchors, so the file stays self-contained after $ref inlining).
 x-shapes:
   range: &range
@@ -104,3 +104,4 @@ properties:
   note_constant_digits: {type: integer, minimum: 1, maximum: 17}
   low_altitude_statement: {type: number, exclusiveMinimum: 0}
   linear_error_threshold_1: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  v_angle_retained_1: {type: number, exclusiveMinimum: 0, maximum: 1}

@@ -4,7 +4,14 @@
 rule booms:
     input:
         published="workflow/resources/published/booms.csv",
-        lib=lib_sources("lss/booms.py", "lss/booms_stability.py", "lss/booms_study.py"),
+        lib=lib_sources(
+            "lss/booms.py",
+            "lss/booms_stability.py",
+            "lss/booms_study.py",
+            "studies/__init__.py",
+            "studies/design_inputs.py",
+            "studies/design_booms.py",
+        ),
     output:
         reproduced="results/booms/reproduced.csv",
         ledger="results/booms/ledger.json",

@@ -20,6 +20,7 @@ from lss.errors import SolverError
 from lss.units import to_si
 from pipeline import figures, latex, parallel, scoring, unit_factors
 from pipeline.io import ROUND_OFF_RELATIVE, resolve, write_csv, write_json
+from studies import design_booms
 
 # factors that earlier jobs found: pint is imported only for a unit pair none has met
 unit_factors.install()
@@ -34,51 +35,6 @@ def ft(value_m):
 
 def deg(value_rad: float) -> float:
     return math.degrees(value_rad)
-
-
-# --- inputs at the edge: source units to SI --------------------------------------------------
-
-
-def design_from(cfg) -> study.Design:
-    boom = booms.Boom(
-        length_m=to_si(cfg["length_ft"], "ft", "m"),
-        bending_stiffness_n_m2=to_si(cfg["bending_stiffness_lbf_ft2"], "lbf*ft**2", "N*m**2"),
-        mass_per_length_kg_per_m=to_si(cfg["weight_per_length_lbf_per_ft"], "lbf/ft", "N/m")
-        / cfg["standard_gravity_m_per_s2"],
-        diameter_m=to_si(cfg["tube_diameter_in"], "inch", "m"),
-        thermal_expansion_per_k=to_si(cfg["thermal_expansion_per_degf"], "1/delta_degF", "1/K"),
-    )
-    return study.Design(
-        boom=boom,
-        half_angle_rad=math.radians(cfg["v_half_angle_deg"]),
-        altitude_m=to_si(cfg["altitude_km"], "km", "m"),
-        earth_radius_m=to_si(cfg["earth_radius_km"], "km", "m"),
-        surface_gravity_m_s2=to_si(cfg["earth_surface_gravity_km_per_s2"], "km/s**2", "m/s**2"),
-        solar_pressure_pa=to_si(cfg["solar_pressure_lbf_per_ft2"], "lbf/ft**2", "Pa"),
-        field=cfg["gravity_field"],
-    )
-
-
-def case_from(name: str, spec) -> study.SunCase:
-    return study.SunCase(
-        name=name,
-        solar_effects=bool(spec["solar_effects"]),
-        sun_angle_rad=math.radians(spec["sun_angle_deg"]),
-        delta_t_max_k=to_si(spec["delta_t_max_degf"], "delta_degF", "K"),
-    )
-
-
-def settings_from(cfg, tolerance=None) -> study.SolverSettings:
-    s = cfg["solver"]
-    return study.SolverSettings(
-        tolerance=tolerance or s["collocation_tolerance"],
-        nodes=s["initial_nodes"],
-        max_nodes=s["max_nodes"],
-        continuation_steps=s["continuation_steps"],
-        shooting_steps=s["shooting_steps"],
-        shooting_rtol=s["shooting_rtol"],
-        chain_links=tuple(s["chain_links"]),
-    )
 
 
 def symmetry_axis(case: study.SunCase) -> str:
@@ -393,9 +349,11 @@ def main(snk):
         # The source's number exactly as transcribed, for quoting it in the ledger.
         return str(published.loc[row_id, "published"])
 
-    design = design_from(cfg)
-    settings = settings_from(cfg)
-    cases = {name: case_from(name, spec) for name, spec in cfg["cases"].items()}
+    # the source's booms in the library's terms, through the design part's own conversion
+    inputs = design_booms.settings_from_block(cfg)
+    design = design_booms.study_design(design_booms.source_booms(cfg), inputs)
+    settings = inputs.solver
+    cases = {case.name: case for case in inputs.cases}
     example = cases[cfg["linear_example_case"]]
     theta1 = booms.root_angles_rad(design.half_angle_rad)[1]
     sw = cfg["sweeps"]
@@ -428,7 +386,7 @@ def main(snk):
         settings,
     )
     # Sweeps of the figures (coarser tolerance, warm-started).
-    sweep_settings = settings_from(cfg, sw["sweep_tolerance"])
+    sweep_settings = replace(settings, tolerance=sw["sweep_tolerance"])
     for name in sw["cases"]:
         tasks[f"sweeps of case {name}"] = partial(
             sweep_rows, design, cases[name], cfg, sweep_settings
