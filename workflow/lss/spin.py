@@ -49,12 +49,22 @@ def rigid_model_inputs(
     tube = np.array([t.mass_kg for t in tubes])
     stick = tube + basis.element_mass_kg
     total = 3.0 * (1.0 + joint_1) * stick
-    half_length = 0.5 * basis.stick_length_m
-    # Thin rods: each stick contributes m (2s)^2/12 about its own centre; the three centres at
-    # radius R contribute M R^2 / 2 about a transverse axis and M R^2 about the spin axis.
-    inertia_xx = total * (half_length**2 / 3.0 + basis.radius_m**2 / 2.0)
-    inertia_zz = total * basis.radius_m**2
+    inertia_xx, inertia_zz = three_stick_inertia_kg_m2(
+        total, 0.5 * basis.stick_length_m, basis.radius_m
+    )
     return RigidModelInputs(spin, 0.5 * diameter, tube, stick, total, inertia_xx, inertia_zz)
+
+
+def three_stick_inertia_kg_m2(total_mass_kg, half_length_m: float, radius_m: float):
+    """I_xx (= I_yy) and I_zz of three equal thin sticks of length 2s at radius R, their
+    total mass ``total_mass_kg`` (scalar or array) spread evenly along them.
+
+    Each stick contributes m (2s)^2/12 about its own centre; the three centres at radius R
+    contribute M R^2 / 2 about a transverse axis and M R^2 about the spin axis.
+    """
+    inertia_xx = total_mass_kg * (half_length_m**2 / 3.0 + radius_m**2 / 2.0)
+    inertia_zz = total_mass_kg * radius_m**2
+    return inertia_xx, inertia_zz
 
 
 def integration_step_s(spin_rad_s, steps_per_spin_period: int):

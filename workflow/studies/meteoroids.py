@@ -336,18 +336,35 @@ def percent_excess(exact: float, source: float) -> float:
     return 100 * (exact / source - 1)
 
 
-def structure_study(inputs: MeteoroidInputs) -> tuple[list[dict], float, float]:
-    """Risk of every rod set over the mission life; the structure's expectation and P."""
-    year = inputs.seconds_per_year_s
+def rod_sets_risk(
+    environment: met.Environment,
+    rods: tuple[met.RodSet, ...],
+    mission_life_years: float,
+    flux_model_min_mass_g: float,
+    seconds_per_year_s: float,
+) -> tuple[list[dict], float, float]:
+    """Risk of every rod set over ``mission_life_years``; the sets' summed expectation and the
+    probability of at least one fracture among them."""
     risk = met.structure_risk(
-        inputs.environment,
-        list(inputs.rods),
-        inputs.mission_life_years * year,
-        inputs.flux_model_min_mass_g,
-        year,
+        environment,
+        list(rods),
+        mission_life_years * seconds_per_year_s,
+        flux_model_min_mass_g,
+        seconds_per_year_s,
     )
     expected = float(np.sum([row["expected_fractures"] for row in risk])) if risk else 0.0
     return risk, expected, float(met.fracture_probability(expected))
+
+
+def structure_study(inputs: MeteoroidInputs) -> tuple[list[dict], float, float]:
+    """Risk of every rod set over the mission life; the structure's expectation and P."""
+    return rod_sets_risk(
+        inputs.environment,
+        inputs.rods,
+        inputs.mission_life_years,
+        inputs.flux_model_min_mass_g,
+        inputs.seconds_per_year_s,
+    )
 
 
 def worst_rod_set(risk: list[dict]) -> dict | None:
