@@ -309,6 +309,11 @@ def test_a_design_that_misses_the_budget_is_reported_as_missing_it(
     assert missed.least_spin_rate_rev_per_hr == pytest.approx(
         10.0 * DESIGN.spin.spin_rate_rev_per_hr, rel=1e-9, abs=0.0
     )
+    assert missed.least_spin_rate_spin_averaged is True
+    # the source's budget is met down to a rate turning less than once a day: the averaged
+    # path is flagged as not holding there
+    assert pointing.least_spin_rate_rev_per_hr < 1.0 / 24.0
+    assert pointing.least_spin_rate_spin_averaged is False
     # just below and just above the least rate, the same structure misses and meets
     least = pointing.least_spin_rate_rev_per_hr
     for factor, meets in ((0.99, False), (1.01, True)):

@@ -211,6 +211,9 @@ class SpinPointing:
     # the least spin rate at which the same structure meets the budget (torque and inertia
     # held as designed; a structure sized for another rate would differ)
     least_spin_rate_rev_per_hr: float
+    # one revolution at the least rate lasts less than the day the averaged torque is held
+    # over; otherwise the spin-averaged path does not hold there and the rate is indicative
+    least_spin_rate_spin_averaged: bool
     drift_model: str
 
 
@@ -312,6 +315,7 @@ def spin_axis_pointing(
         spin_rules.weekly_precession_deg(1.0, interval, settings.extrapolation_rule)
     )
     least_momentum = transverse_torque * settings.day_s / math.tan(math.radians(allowed_daily))
+    least_rate_rad_s = least_momentum / inertia_zz
     rev_per_hr_per_rad_s = spin.spin_rate_rev_per_hr / spin.spin_rate_rad_s
     return SpinPointing(
         spin_rate_rev_per_hr=spin.spin_rate_rev_per_hr,
@@ -338,6 +342,7 @@ def spin_axis_pointing(
             spin.pointing_requirement_deg / drift - 1.0 if drift > 0.0 else math.inf
         ),
         meets_pointing_budget=drift <= budget,
-        least_spin_rate_rev_per_hr=least_momentum / inertia_zz * rev_per_hr_per_rad_s,
+        least_spin_rate_rev_per_hr=least_rate_rad_s * rev_per_hr_per_rad_s,
+        least_spin_rate_spin_averaged=2.0 * math.pi / least_rate_rad_s < settings.day_s,
         drift_model=DRIFT_MODEL,
     )
