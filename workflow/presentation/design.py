@@ -1,0 +1,186 @@
+"""What the design part shows: its tables, declared as data, and its macros and switches.
+
+Both tables set the design beside the source's design, from the two analysis records
+(:func:`studies.design.as_record`): the inputs, marking those that differ, and the headline
+results with their ratio. The macros carry every number of paper/sections/design.tex; the
+switches are the computed conclusions the section words (``\\ifDesign...``).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import pandas as pd
+
+from pipeline import latex
+
+# A key's unit, from its name's suffix (config/README.md: the unit is in the key name).
+UNIT_SUFFIXES = (
+    ("_kg_per_m3", "kg/m^3"),
+    ("_kg_per_m", "kg/m"),
+    ("_rev_per_hr", "rev/hr"),
+    ("_hz", "Hz"),
+    ("_pa", "Pa"),
+    ("_deg", "deg"),
+    ("_days", "day"),
+    ("_years", "yr"),
+    ("_ft", "ft"),
+    ("_km", "km"),
+    ("_n", "N"),
+    ("_m", "m"),
+    ("_1", "1"),
+)
+# Significant digits of the numbers the tables and macros print.
+TABLE_DIGITS = 4
+
+
+def unit_of(key: str) -> str:
+    """The unit a key's name states ("" for a choice such as ``construction``)."""
+    for suffix, unit in UNIT_SUFFIXES:
+        if key.endswith(suffix):
+            return unit
+    return ""
+
+
+@dataclass(frozen=True)
+class Headline:
+    """One headline result: its label in the table, unit, where it sits in an analysis
+    record (dotted), and the macro that carries the design's value into the prose."""
+
+    label: str
+    unit: str
+    path: str
+    macro: str
+
+
+HEADLINE: tuple[Headline, ...] = ()
+
+
+def value_at(record: Mapping[str, Any], path: str):
+    node: Any = record
+    for part in path.split("."):
+        node = node[part]
+    return node
+
+
+def _number(value) -> str:
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, (int, float)):
+        return latex.number_tex(f"{value:.{TABLE_DIGITS}g}")
+    return rf"\texttt{{{latex.escape(str(value))}}}"
+
+
+def inputs_frame(record: Mapping, source: Mapping) -> pd.DataFrame:
+    rows = []
+    for key, value in record["inputs"].items():
+        theirs = source["inputs"][key]
+        rows.append(
+            {
+                "input": key,
+                "unit": unit_of(key),
+                "source": theirs,
+                "design": value,
+                "differs": value != theirs,
+            }
+        )
+    return pd.DataFrame(rows, columns=["input", "unit", "source", "design", "differs"])
+
+
+def headline_frame(record: Mapping, source: Mapping) -> pd.DataFrame:
+    rows = []
+    for row in HEADLINE:
+        ours, theirs = value_at(record, row.path), value_at(source, row.path)
+        ratio = (
+            ours / theirs
+            if isinstance(ours, (int, float))
+            and not isinstance(ours, bool)
+            and isinstance(theirs, (int, float))
+            and theirs != 0
+            else math.nan
+        )
+        rows.append(
+            {
+                "result": row.label,
+                "unit": row.unit,
+                "source": theirs,
+                "design": ours,
+                "ratio": ratio,
+            }
+        )
+    return pd.DataFrame(rows, columns=["result", "unit", "source", "design", "ratio"])
+
+
+def frames(record: Mapping, source: Mapping) -> dict[str, pd.DataFrame]:
+    return {"inputs": inputs_frame(record, source), "headline": headline_frame(record, source)}
+
+
+def _unit_cell(unit: str) -> str:
+    return latex.unit_tex(unit) if unit else ""
+
+
+TABLES = {
+    "inputs": latex.Table(
+        columns=("input", "unit", "source", "design", "differs"),
+        headers={
+            "input": "input",
+            "unit": "unit",
+            "source": "source's design",
+            "design": "this design",
+            "differs": "",
+        },
+        formats={
+            "input": lambda key: rf"\texttt{{{latex.escape(key)}}}",
+            "unit": _unit_cell,
+            "source": _number,
+            "design": _number,
+            "differs": lambda differs: r"\(\ast\)" if differs else "",
+        },
+    ),
+    "headline": latex.Table(
+        columns=("result", "unit", "source", "design", "ratio"),
+        headers={
+            "result": "result",
+            "unit": "unit",
+            "source": "source's design",
+            "design": "this design",
+            "ratio": "ratio",
+        },
+        formats={
+            "result": latex.escape,
+            "unit": _unit_cell,
+            "source": _number,
+            "design": _number,
+            "ratio": lambda r: "--" if not math.isfinite(r) else _number(r),
+        },
+    ),
+}
+
+
+def camel(key: str) -> str:
+    """``stick_length_m`` -> ``StickLength``: a key's words, without its unit suffix, as a
+    macro name (letters only)."""
+    for suffix, _ in UNIT_SUFFIXES:
+        if key.endswith(suffix):
+            key = key[: -len(suffix)]
+            break
+    return "".join(part.capitalize() for part in re.split(r"[_\d]+", key) if part)
+
+
+def input_macros(record: Mapping) -> dict[str, object]:
+    """``In<Section><Key>`` for every input: the design's value, a number or a name."""
+    values: dict[str, object] = {}
+    for key, value in record["inputs"].items():
+        section, name = key.split(".")
+        values["In" + camel(section) + camel(name)] = (
+            value if isinstance(value, (int, float)) else rf"\texttt{{{latex.escape(value)}}}"
+        )
+    return values
+
+
+def differing_inputs(record: Mapping, source: Mapping) -> list[str]:
+    return [k for k, v in record["inputs"].items() if source["inputs"][k] != v]
