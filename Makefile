@@ -11,7 +11,8 @@ TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-sc
 	texlive-fonts-recommended lmodern
 
 .PHONY: report build test test-slow coverage mutation lint format bench bench-scale bench-record \
-	clean venv tex browser dry-run check-scorecard scorecard-expect
+	clean venv tex browser poppler dry-run check-scorecard scorecard-expect check-manifest \
+	manifest-expect
 
 # An override of config/config.yaml: make report CONFIG=my-case.yaml. It reaches Snakemake as
 # --config override=PATH and is read by the project's loader (never --configfile: Snakemake's own
@@ -38,7 +39,7 @@ test: venv tex
 
 # The slow suite opens the scorecard page in headless Chromium: installed here (as root) if missing,
 # and required, so that the browser test cannot pass by skipping.
-test-slow: venv tex browser
+test-slow: venv tex browser poppler
 	LSS_REQUIRE_BROWSER=1 $(BIN)/pytest -q -m slow
 
 # The report build alone, without the set-up steps (the interruption test drives this).
@@ -123,6 +124,31 @@ check-scorecard: venv
 
 scorecard-expect: venv
 	$(BIN)/python workflow/pipeline/scorecard_gate.py write results/scorecard.csv $(EXPECTED_SCORECARD)
+
+# The build's artefacts against their committed manifest (sha256 of every CSV, JSON, LaTeX
+# table and macro file, figure and the report's text; workflow/pipeline/manifest.py): a changed,
+# added or missing artefact fails, naming it. manifest-expect rewrites the manifest on purpose.
+EXPECTED_MANIFEST := tests/expected/artefacts.sha256
+check-manifest: venv poppler
+	$(BIN)/python workflow/pipeline/manifest.py check results $(EXPECTED_MANIFEST)
+
+manifest-expect: venv poppler
+	$(BIN)/python workflow/pipeline/manifest.py write results $(EXPECTED_MANIFEST)
+
+# Debian's poppler-utils (pdftotext: the report's text for the manifest), only when missing;
+# root installs it.
+poppler:
+	@if ! command -v pdftotext >/dev/null; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing poppler-utils from Debian"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	      --no-install-recommends poppler-utils >/dev/null; \
+	  else \
+	    echo "pdftotext not found. As root, run:"; \
+	    echo "  apt-get install --no-install-recommends poppler-utils"; \
+	    exit 1; \
+	  fi; \
+	fi
 
 # Debian's Chromium for the scorecard page's browser test, only when missing; root installs it.
 browser:

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from pipeline import configcheck
+from pipeline import configcheck, manifest
 from tests.snakemake_rules import rule_table
 from tests.workflow_util import (
     ROOT,
@@ -136,6 +136,24 @@ def test_another_blas_kernel_and_worker_count_build_the_same_bytes(built, tmp_pa
     assert first.keys() == second.keys()
     differing = sorted(k for k in first if first[k] != second[k])
     assert not differing, f"artefacts differ with another BLAS kernel: {differing}"
+
+
+@pytest.mark.slow
+def test_the_committed_manifest_matches_a_fresh_build(built):
+    """The artefacts of this commit are those that tests/expected/artefacts.sha256 lists (the
+    check of `make check-manifest`). The build is a copy, not a git checkout: its commit and
+    date are not those of the build the manifest was written from, so this also holds the
+    normalisation to removing them from the provenance and the report's text."""
+    expected = manifest.parse_manifest(
+        (ROOT / "tests" / "expected" / "artefacts.sha256").read_text(encoding="utf-8")
+    )
+    differences = manifest.compare(expected, manifest.artefact_hashes(built / "results"))
+    lines = [
+        "the build differs from the committed manifest:",
+        *manifest.report_lines(differences),
+        "(changed on purpose? run `make manifest-expect` and commit the manifest)",
+    ]
+    assert not differences, "\n".join(lines)
 
 
 @pytest.mark.slow
