@@ -5,7 +5,8 @@ from importlib import metadata
 
 # Pipeline modules that no job imports: scheduling.py and configcheck.py serve the Snakefile
 # itself, lastgood.py the report rule's shell, buildlock.py the Makefile, scorecard_html.py only
-# the scorecard page's rule, scorecard_gate.py the check of a built scorecard (make, CI).
+# the scorecard page's rule, scorecard_gate.py the check of a built scorecard and manifest.py
+# that of the built artefacts (make, CI).
 NOT_JOB_SOURCES = {
     "scheduling.py",
     "configcheck.py",
@@ -13,6 +14,7 @@ NOT_JOB_SOURCES = {
     "buildlock.py",
     "scorecard_html.py",
     "scorecard_gate.py",
+    "manifest.py",
 }
 # The I/O helpers every script imports: an edit to them re-runs every stage.
 PIPELINE_SOURCES = sorted(
