@@ -10,6 +10,7 @@ import pytest
 
 from pipeline import manifest
 from pipeline.io import write_json
+from tests.workflow_util import stages
 
 ROOT = Path(__file__).resolve().parents[1]
 COMMITTED = ROOT / "tests" / "expected" / "artefacts.sha256"
@@ -328,8 +329,6 @@ def test_the_committed_manifest_is_well_formed_and_covers_every_stage():
     hashes = manifest.parse_manifest(COMMITTED.read_text(encoding="utf-8"))
     assert COMMITTED.read_text(encoding="utf-8") == manifest.manifest_text(hashes)
     assert manifest.REPORT_TEXT in hashes and manifest.REPORT_PDF not in hashes
-    from tests.workflow_util import stages
-
     for stage in stages():
         assert f"{stage}/reproduced.csv" in hashes, stage
         assert f"{stage}/macros.tex" in hashes, stage
