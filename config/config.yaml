@@ -521,6 +521,7 @@ vibration:
   crowding_band_1: 0.10  # assumption
   designed_modes_1: 12  # structural modes tabulated for the designed structure
   spin_member_divisions_1: 12  # assumption: elements of a single member in the spinning frame
+  spin_member_modes_1: 4  # assumption: lowest modes solved of a single member (2 tabulated)
 
 meteoroids:
   # Earth-orbit flux, seed 003 ch. 4 "Application to Earth orbit" (from NASA SP-8013):

@@ -49,6 +49,7 @@ required:
   - crowding_band_1
   - designed_modes_1
   - spin_member_divisions_1
+  - spin_member_modes_1
 properties:
   harmonics_1: {type: integer, minimum: 1, maximum: 50}
   thesis_cord_mass_kg: {type: number, exclusiveMinimum: 0}
@@ -98,6 +99,7 @@ properties:
   crowding_band_1: {type: number, exclusiveMinimum: 0, maximum: 1}
   designed_modes_1: {type: integer, minimum: 1, maximum: 60}
   spin_member_divisions_1: {type: integer, minimum: 2, maximum: 48}
+  spin_member_modes_1: {type: integer, minimum: 2, maximum: 12}
   table_5_5_modes_1:
     type: array
     minItems: 1

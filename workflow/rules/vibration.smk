@@ -7,10 +7,17 @@ rule vibration:
         # the thesis's printed chapter 2 and 4 designs (Tables 5-2 and 5-4 against them)
         published_members="workflow/resources/published/members.csv",
         published_sizing="workflow/resources/published/sizing.csv",
+        # the members and the spin rate their spin tensions belong to, at which the designed
+        # structure spins
         members="results/members/members.json",
         stick="results/sizing/stick_design.json",
-        selection="results/spin/selection.json",
-        lib=lib_sources("lss/femodal.py", "lss/vibration.py", "lss/loads.py"),
+        lib=lib_sources(
+            "lss/femodal.py",
+            "lss/vibration.py",
+            "lss/loads.py",
+            "studies/__init__.py",
+            "studies/vibration_design.py",
+        ),
     output:
         reproduced="results/vibration/reproduced.csv",
         ledger="results/vibration/ledger.json",

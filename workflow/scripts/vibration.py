@@ -10,9 +10,10 @@ import pandas as pd
 
 from lss import femodal as fe
 from lss import vibration as vib
-from lss.loads import CROSS, DIAGONAL, MEMBERS, STICK, node_positions
+from lss.loads import CROSS, DIAGONAL, STICK
 from lss.units import to_si
 from pipeline import figures, io, latex, parallel, scoring, unit_factors
+from studies import vibration_design
 
 # factors that earlier jobs found: pint is imported only for a unit pair none has met
 unit_factors.install()
@@ -86,9 +87,9 @@ def main(sm):
     def pub(i):
         return float(scoring.printed_decimal(printed[i]))
 
-    members = io.read_json(sm.input.members)["members"]
+    members_file = io.read_json(sm.input.members)
+    members = members_file["members"]
     stick_design = io.read_json(sm.input.stick)
-    spin_rate = float(io.read_json(sm.input.selection)["spin_rate_rad_s"])
     n_h = int(cfg["harmonics_1"])
     rep, ledger, macros = [], [], {}
 
@@ -1303,101 +1304,33 @@ def main(sm):
     )
 
     # ------------------------------------------------------------------ structure as designed
-    nu = cfg["poissons_ratio_1"]
-    kappa = cfg["shear_area_ratio_1"]
-    dsec = {
-        STICK: vib.member_section(
-            st["E_pa"],
-            nu,
-            st["A_m2"],
-            st["I_m4"],
-            st["mass_per_length_kg_per_m"],
-            st["structural_mass_per_length_kg_per_m"],
-            kappa,
-        ),
-        CROSS: vib.member_section(
-            cr["E_pa"],
-            nu,
-            cr["A_m2"],
-            cr["I_m4"],
-            cr["mass_per_length_kg_per_m"],
-            cr["mass_per_length_kg_per_m"],
-            kappa,
-        ),
-        DIAGONAL: vib.member_section(
-            dg["E_pa"],
-            nu,
-            dg["A_m2"],
-            dg["I_m4"],
-            dg["mass_per_length_kg_per_m"],
-            dg["mass_per_length_kg_per_m"],
-            kappa,
-        ),
-        TENSION: vib.member_section(
-            cd["E_pa"],
-            nu,
-            cd["A_m2"],
-            cd["I_m4"],
-            cd["mass_per_length_kg_per_m"],
-            cd["mass_per_length_kg_per_m"],
-            kappa,
-        ),
-    }
-    s_d = float(stick_design["stick_length_m"]) / 2.0
-    r_d = float(stick_design["radius_m"])
-    dd = int(cfg["designed_divisions_1"])
-    divisions = {CROSS: dd, DIAGONAL: dd, TENSION: dd}
-    states = {}
-    for label, rate in (("at rest", 0.0), ("spinning", spin_rate)):
-        model = vib.designed_model(
-            s_d,
-            r_d,
-            dsec,
-            divisions,
-            tuple(cfg["cord_level_fractions_1"]),
-            float(cr["spin_tension_n"]),
-            theory=cfg["model_theory"],
-            mass=cfg["model_mass"],
-            spin_rate_rad_s=rate,
-            spin_terms=rate > 0.0,
-        )
-        modes = vib.solve(model, f"designed structure {label}", cfg["solved_modes_1"])
-        info = vib.classify(model, modes, share)
-        states[label] = (model, modes, info)
-    # The free spinning structure in its rotating frame, with the equal-share spin tension: is
-    # that preload in equilibrium with the centrifugal field? A growing mode says it is not.
-    lam, _vec, _free = fe.rotating_eigenvalues(
-        states["spinning"][0].assembled, spin_rate, "designed structure in the spinning frame"
+    designed = vibration_design.analyse_designed_structure(
+        stick_design, members_file, vibration_design.designed_settings({"vibration": cfg})
     )
-    lam = lam[np.isfinite(lam)]
-    free_growth = float(np.max(lam.real))
+    spin_rate = designed.spin_rate_rad_s
     n_des = int(cfg["designed_modes_1"])
     band = cfg["crowding_band_1"]
+    states = {"at rest": designed.at_rest, "spinning": designed.spinning}
+
+    def crowded_by(mode):
+        return ", ".join(f"{h.family} {h.harmonic}" for h in mode.crowded_by) or "--"
+
     des_rows = []
-    rest_struct = [i for i in states["at rest"][2] if i.structural][:n_des]
-    spin_struct = [i for i in states["spinning"][2] if i.structural][:n_des]
-    member_firsts = {}
-    for label, (_model, _modes, info) in states.items():
-        for g in (CROSS, DIAGONAL, TENSION, STICK):
-            member_firsts[(label, g)] = vib.first_modes_of(info, g, gap)
-    for j in range(min(len(rest_struct), len(spin_struct))):
-        row = {
-            "order": j + 1,
-            "rest_mode": rest_struct[j].number,
-            "rest_hz": rest_struct[j].frequency_hz,
-            "spin_mode": spin_struct[j].number,
-            "spin_hz": spin_struct[j].frequency_hz,
-        }
-        row["shift_percent"] = 100 * rel(row["spin_hz"], row["rest_hz"])
-        for label, key in (("at rest", "rest"), ("spinning", "spin")):
-            f = row[f"{key}_hz"]
-            near = []
-            for g in (CROSS, DIAGONAL, TENSION):
-                for h, m in enumerate(member_firsts[(label, g)], 1):
-                    if abs(m.frequency_hz / f - 1) <= band:
-                        near.append(f"{g} {h}")
-            row[f"{key}_crowded_by"] = ", ".join(near) if near else "--"
-        des_rows.append(row)
+    for j, (rest, spin) in enumerate(
+        zip(designed.at_rest.structural_modes, designed.spinning.structural_modes, strict=False)
+    ):
+        des_rows.append(
+            {
+                "order": j + 1,
+                "rest_mode": rest.number,
+                "rest_hz": rest.frequency_hz,
+                "spin_mode": spin.number,
+                "spin_hz": spin.frequency_hz,
+                "shift_percent": 100 * rel(spin.frequency_hz, rest.frequency_hz),
+                "rest_crowded_by": crowded_by(rest),
+                "spin_crowded_by": crowded_by(spin),
+            }
+        )
     des = pd.DataFrame(des_rows)
     io.write_csv(des, out.designed_csv)
     latex.write_table(
@@ -1440,50 +1373,24 @@ def main(sm):
     mem_rows = []
     for g in (DIAGONAL, CROSS, TENSION):
         for label in ("at rest", "spinning"):
-            lst = member_firsts[(label, g)]
+            lst = states[label].member_harmonics_hz[g]
             mem_rows.append(
                 {
                     "member": g,
                     "state": label,
-                    **{
-                        f"h{h}_hz": (lst[h - 1].frequency_hz if len(lst) >= h else np.nan)
-                        for h in (1, 2, 3)
-                    },
+                    **{f"h{h}_hz": (lst[h - 1] if len(lst) >= h else np.nan) for h in (1, 2, 3)},
                 }
             )
     io.write_csv(pd.DataFrame(mem_rows), out.designed_members_csv)
 
-    # Single members in the spinning frame: Coriolis and centrifugal terms of their own mass,
-    # ends held by the heavy sticks (a free structure would need a preload in equilibrium with
-    # the whole centrifugal field, which the equal-share spin tension is not).
-    joints_d = node_positions(s_d, r_d)
-    first_of = {kind: (a - 1, b - 1) for a, b, kind in reversed(MEMBERS)}  # first member of a type
-    spin_members = [
-        (DIAGONAL, first_of[DIAGONAL], 0.0, "beam"),
-        (CROSS, first_of[CROSS], float(cr["spin_tension_n"]), "beam"),
-        # a cord spans the same plan distance as a cross member, at another level
-        (TENSION, first_of[CROSS], float(cd["spin_tension_n"]), "bar"),
-    ]
+    # Single members in the spinning frame (ends held by the heavy sticks).
     srows = []
-    for g, (a, b), force, kind in spin_members:
-        rest_f, spin_f = vib.member_in_spinning_frame(
-            dsec[g],
-            joints_d[a],
-            joints_d[b],
-            int(cfg["spin_member_divisions_1"]),
-            force,
-            spin_rate,
-            4,
-            theory=cfg["model_theory"],
-            mass=cfg["model_mass"]
-            if cfg["model_mass"] not in fe.ROTATIONLESS_MASS_KINDS
-            else "consistent",
-            kind=kind,
-        )
+    for member in designed.spin_members:
+        rest_f, spin_f = member.rest_hz, member.spinning_hz
         srows.append(
             {
-                "member": SHORT[g],
-                "tension_n": force,
+                "member": SHORT[member.family],
+                "tension_n": member.tension_n,
                 "rest_1_hz": rest_f[0],
                 "rest_2_hz": rest_f[1],
                 "spin_1_hz": spin_f[0],
@@ -1531,11 +1438,10 @@ def main(sm):
 
     fig, ax = figures.new()
     for y, label in ((1.0, "at rest"), (0.0, "spinning")):
-        info = states[label][2]
-        sf = [i.frequency_hz for i in info if i.structural][:n_des]
+        sf = [mode.frequency_hz for mode in states[label].structural_modes]
         ax.plot(sf, [y] * len(sf), "k|", markersize=22)
         for k, (g, color) in enumerate(((CROSS, "C1"), (DIAGONAL, "C2"), (TENSION, "C3"))):
-            mf = [m.frequency_hz for m in member_firsts[(label, g)] if m.frequency_hz < 2 * sf[-1]]
+            mf = [f for f in states[label].member_harmonics_hz[g] if f < 2 * sf[-1]]
             ax.plot(mf, [y + 0.15 + 0.1 * k] * len(mf), "o", color=color, markersize=4)
     for g, color in ((CROSS, "C1"), (DIAGONAL, "C2"), (TENSION, "C3")):
         ax.plot([], [], "o", color=color, label=f"{LABEL[g]} harmonics")
@@ -1589,8 +1495,8 @@ def main(sm):
         label="tab:vibration-t53",
         size=r"\footnotesize",
     )
-    first_struct_rest = rest_struct[0] if rest_struct else None
-    first_struct_spin = spin_struct[0] if spin_struct else None
+    first_rest = designed.first_structural_hz_at_rest
+    first_spin = designed.first_structural_hz_spinning
     headline = {
         "stick_f1_hz": float(f51[STICK][0]),
         "cross_f1_hz": float(f51[CROSS][0]),
@@ -1602,19 +1508,16 @@ def main(sm):
         "model27_rigid_body_modes": rigid_count,
         "model162_dof": m162.dof,
         "model162_first_structural_mode": first_struct162,
-        "designed_first_structural_hz_at_rest": first_struct_rest.frequency_hz
-        if first_struct_rest
-        else None,
-        "designed_first_structural_hz_spinning": first_struct_spin.frequency_hz
-        if first_struct_spin
-        else None,
+        "designed_first_structural_hz_at_rest": first_rest,
+        "designed_first_structural_hz_spinning": first_spin,
         "spin_rate_rad_s": spin_rate,
     }
     io.write_json(headline, out.headline)
 
-    cross_rest = member_firsts[("at rest", CROSS)]
-    cross_spin = member_firsts[("spinning", CROSS)]
-    cord_spin = member_firsts[("spinning", TENSION)]
+    cross_rest = designed.at_rest.member_harmonics_hz[CROSS]
+    cross_spin = designed.spinning.member_harmonics_hz[CROSS]
+    cord_spin = designed.spinning.member_harmonics_hz[TENSION]
+    diagonal_spin = designed.spinning.member_harmonics_hz[DIAGONAL]
     crowded_rest = int(sum(1 for r in des_rows if r["rest_crowded_by"] != "--"))
     crowded_spin = int(sum(1 for r in des_rows if r["spin_crowded_by"] != "--"))
     macros.update(
@@ -1628,7 +1531,7 @@ def main(sm):
             "CrossFOne": float(f51[CROSS][0]),
             "DiagonalFOne": float(f51[DIAGONAL][0]),
             "CordFOne": float(f51[TENSION][0]),
-            "CordDesignedFOne": float(designed_cord[0]),
+            "CordDesignedFOne": designed.cord_f1_hz,
             "CordMassThesis": cfg["thesis_cord_mass_kg"],
             "CordMassDesigned": cd["mass_kg"],
             "CrossStringFOne": float(cross_string[0]),
@@ -1656,23 +1559,22 @@ def main(sm):
             "OmegaD": omega_d,
             "OmegaC": omega_c,
             "NineOmegaD": 9 * omega_d,
-            "DesignedDof": states["at rest"][0].dof,
-            "DesignedSpinDof": states["spinning"][0].dof,
-            "DesignedFirstRest": first_struct_rest.frequency_hz if first_struct_rest else np.nan,
-            "DesignedFirstSpin": first_struct_spin.frequency_hz if first_struct_spin else np.nan,
-            "DesignedShift": 100
-            * rel(first_struct_spin.frequency_hz, first_struct_rest.frequency_hz)
-            if first_struct_rest and first_struct_spin
+            "DesignedDof": designed.at_rest.dof,
+            "DesignedSpinDof": designed.spinning.dof,
+            "DesignedFirstRest": first_rest if first_rest is not None else np.nan,
+            "DesignedFirstSpin": first_spin if first_spin is not None else np.nan,
+            "DesignedShift": 100 * rel(first_spin, first_rest)
+            if first_rest is not None and first_spin is not None
             else np.nan,
-            "DesignedCrossRest": cross_rest[0].frequency_hz if cross_rest else np.nan,
-            "DesignedCrossSpin": cross_spin[0].frequency_hz if cross_spin else np.nan,
-            "DesignedCordSpin": cord_spin[0].frequency_hz if cord_spin else np.nan,
+            "DesignedCrossRest": cross_rest[0] if cross_rest else np.nan,
+            "DesignedCrossSpin": cross_spin[0] if cross_spin else np.nan,
+            "DesignedCordSpin": cord_spin[0] if cord_spin else np.nan,
             "CrowdedRest": crowded_rest,
             "CrowdedSpin": crowded_spin,
             "DesignedModes": n_des,
             "CrowdingBand": 100 * band,
             "SpinRate": spin_rate,
-            "DesignedDivisions": dd,
+            "DesignedDivisions": int(cfg["designed_divisions_1"]),
             "StructuralShare": share,
             # Size of the rotating-frame terms left out, (Omega / omega)^2.
             "SpinDiagonalLow": float(spin_df.spin_1_hz.iloc[0]),
@@ -1681,18 +1583,15 @@ def main(sm):
             "SpinCrossLow": float(spin_df.spin_1_hz.iloc[1]),
             "SpinCrossRest": float(spin_df.rest_1_hz.iloc[1]),
             "SpinFrameHz": spin_rate / (2 * np.pi),
-            "FreeGrowth": free_growth,
-            "FreeGrowthRatio": free_growth / spin_rate,
-            "SpinRatioStructural": (spin_rate / (2 * np.pi * first_struct_spin.frequency_hz)) ** 2
-            if first_struct_spin
+            "FreeGrowth": designed.free_growth_per_s,
+            "FreeGrowthRatio": designed.free_growth_per_s / spin_rate,
+            "SpinRatioStructural": (spin_rate / (2 * np.pi * first_spin)) ** 2
+            if first_spin is not None
             else np.nan,
-            "SpinRatioCross": (spin_rate / (2 * np.pi * cross_spin[0].frequency_hz)) ** 2
+            "SpinRatioCross": (spin_rate / (2 * np.pi * cross_spin[0])) ** 2
             if cross_spin
             else np.nan,
-            "SpinRatioDiagonal": (
-                spin_rate / (2 * np.pi * member_firsts[("spinning", DIAGONAL)][0].frequency_hz)
-            )
-            ** 2,
+            "SpinRatioDiagonal": (spin_rate / (2 * np.pi * diagonal_spin[0])) ** 2,
             "TableFiveTwoStick": stick52_w1,
             "StickNoElementsPercent": float(assume.loc[1, "f1_hz"] / assume.loc[0, "f1_hz"] - 1)
             * 100,
