@@ -69,9 +69,9 @@ def fixtures(tmp_path):
     }
     paths = {}
     for name, obj in (
-        ("members", {"members": members}),
+        # the spin rate of the spin tensions: seed 000 ch. 3, 12 rev/hr
+        ("members", {"members": members, "spin_rate_rad_s": 12 * 2 * math.pi / 3600}),
         ("stick", {"segment_length_m": 250.0, "stick_length_m": 1000.0, "radius_m": 577.35}),
-        ("selection", {"spin_rate_rad_s": 12 * 2 * math.pi / 3600}),
     ):
         paths[name] = tmp_path / f"{name}.json"
         paths[name].write_text(json.dumps(obj))
@@ -102,7 +102,6 @@ def test_script_writes_every_published_row_and_valid_ledger(tmp_path):
             published_sizing=str(ROOT / "workflow" / "resources" / "published" / "sizing.csv"),
             members=str(paths["members"]),
             stick=str(paths["stick"]),
-            selection=str(paths["selection"]),
         ),
     )
     spec = importlib.util.spec_from_file_location(

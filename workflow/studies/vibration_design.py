@@ -21,6 +21,7 @@ import numpy as np
 
 from lss import femodal as fe
 from lss import vibration as vib
+from lss.errors import SolverError
 from lss.loads import CROSS, DIAGONAL, MEMBERS, STICK, node_positions
 
 TENSION = vib.TENSION
@@ -329,18 +330,26 @@ def spinning_members(
     )
     out = []
     for family, (a, b), force, kind in cases:
-        rest, spinning = vib.member_in_spinning_frame(
-            sections[family],
-            joints[a],
-            joints[b],
-            settings.spin_member_divisions_1,
-            force,
-            spin_rate_rad_s,
-            settings.spin_member_modes_1,
-            theory=settings.model_theory,
-            mass=mass,
-            kind=kind,
-        )
+        try:
+            rest, spinning = vib.member_in_spinning_frame(
+                sections[family],
+                joints[a],
+                joints[b],
+                settings.spin_member_divisions_1,
+                force,
+                spin_rate_rad_s,
+                settings.spin_member_modes_1,
+                theory=settings.model_theory,
+                mass=mass,
+                kind=kind,
+            )
+        except SolverError as err:
+            # e.g. a member without tension whose fundamental lies below the spin rate: the
+            # centrifugal softening of its own mass exceeds its bending stiffness
+            raise SolverError(
+                f"designed {family} member (ends held, axial force {force} N) in the frame "
+                f"spinning at {spin_rate_rad_s} rad/s: {err}"
+            ) from err
         out.append(
             SpinningMember(
                 family,
