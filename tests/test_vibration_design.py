@@ -22,15 +22,15 @@ from lss import vibration as vib
 from lss.errors import SolverError
 from pipeline import configcheck
 from studies import vibration_design as vd
-from tests import test_interfaces, vibration_design_fixture
+from tests import vibration_design_fixture
+
+# the spin, sizing, loads and members stages chained in-process (tests/test_interfaces.py), for
+# the slow check of the fixture
+from tests.test_interfaces import built, config  # noqa: F401
 
 ROOT = Path(__file__).resolve().parents[1]
 CLOSED_FORM = 1e-12  # the same closed form evaluated two ways: a few ulps
 WRITTEN_DIGITS = 6  # pipeline.io.SIGNIFICANT_DIGITS, the digits of the stage's tables
-# the spin, sizing, loads and members stages chained in-process (fixtures `config` and `built` of
-# tests/test_interfaces.py), for the slow check of the fixture
-chained_config = test_interfaces.config
-chained_interfaces = test_interfaces.built
 SHORT = {"diagonal": "diagonal", "cross": "cross", "cord": vib.TENSION}
 
 
@@ -311,6 +311,6 @@ def _close(written, computed, path=""):
 
 @pytest.mark.slow
 def test_fixture_interfaces_are_the_chains(fixture, request):
-    built = request.getfixturevalue("built")
-    _close(fixture["stick_design"], built.stick, "stick_design")
-    _close(fixture["members"], built.members, "members")
+    chained = request.getfixturevalue("built")
+    _close(fixture["stick_design"], chained.stick, "stick_design")
+    _close(fixture["members"], chained.members, "members")
