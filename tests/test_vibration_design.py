@@ -148,6 +148,13 @@ def test_the_designed_structure_is_what_the_stage_reported(fixture, settings, sh
         assert_reported(spin.frequency_hz, row["spin_hz"], f"spinning mode {spin.number}")
         assert crowding_text(rest) == row["rest_crowded_by"]
         assert crowding_text(spin) == row["spin_crowded_by"]
+    # the families crowding the first structural frequency are those its row names
+    for families, row_text in (
+        (shipped.crowding_at_rest, rows[0]["rest_crowded_by"]),
+        (shipped.crowding_spinning, rows[0]["spin_crowded_by"]),
+    ):
+        named = {part.split()[0] for part in row_text.split(", ") if part != "--"}
+        assert set(families) == named
     # structural modes ascend, and every crowding harmonic lies within the band
     for state in (shipped.at_rest, shipped.spinning):
         frequencies = [m.frequency_hz for m in state.structural_modes]

@@ -169,6 +169,16 @@ class DesignedVibration:
     def first_structural_hz_spinning(self) -> float | None:
         return self.spinning.first_structural_hz
 
+    @property
+    def crowding_at_rest(self) -> tuple[str, ...]:
+        """Member types with a harmonic within the crowding band of the first structural
+        frequency at rest."""
+        return self.at_rest.crowding_families
+
+    @property
+    def crowding_spinning(self) -> tuple[str, ...]:
+        return self.spinning.crowding_families
+
 
 def member_sections(
     members: Mapping[str, Mapping[str, Any]], settings: DesignedVibrationSettings
