@@ -322,12 +322,26 @@ def study_member(
     spec: TrussColumnSpec, phi_grid_deg, bays_max: int, bay_step: int, phi_bounds_deg
 ) -> MemberStudy:
     """Design one member type the thesis's way, and without its discrete restrictions."""
-    if not phi_grid_deg:
-        raise DesignError("truss column: the grid of diagonal angles is empty")
-    best_b = {float(p): best_integer_bays(spec, float(p), bays_max) for p in phi_grid_deg}
-    best_m = {p: design(spec, b, p).mass_kg for p, b in best_b.items()}
-    phi = min(best_m, key=best_m.get)
+    best_b, best_m, phi = _grid_optimum(spec, phi_grid_deg, bays_max)
     optimum = design(spec, best_b[phi], phi)
     chosen = design(spec, rounded_bays(best_b[phi], bay_step), phi)
     continuous = continuous_optimum(spec, phi_bounds_deg, best_b[phi])
     return MemberStudy(spec, best_b, best_m, phi, optimum, chosen, continuous)
+
+
+def _grid_optimum(spec: TrussColumnSpec, phi_grid_deg, bays_max: int):
+    """The integer optimum over b at each angle of the grid, its mass, and the lightest angle."""
+    if not phi_grid_deg:
+        raise DesignError("truss column: the grid of diagonal angles is empty")
+    best_b = {float(p): best_integer_bays(spec, float(p), bays_max) for p in phi_grid_deg}
+    best_m = {p: design(spec, b, p).mass_kg for p, b in best_b.items()}
+    return best_b, best_m, min(best_m, key=best_m.get)
+
+
+def chosen_design(
+    spec: TrussColumnSpec, phi_grid_deg, bays_max: int, bay_step: int
+) -> TrussColumnDesign:
+    """The design :func:`study_member` chooses (the lightest angle of the grid, its integer
+    optimum b rounded as the thesis reports it), without the continuous optimum's search."""
+    best_b, _, phi = _grid_optimum(spec, phi_grid_deg, bays_max)
+    return design(spec, rounded_bays(best_b[phi], bay_step), phi)

@@ -7,7 +7,13 @@ rule loads:
         spin="results/spin/selection.json",
         published="workflow/resources/published/loads.csv",
         c11_printed="workflow/resources/loads/table_c11_printed.csv",
-        lib=lib_sources("lss/loads.py", "lss/loads_symbolic.py", "lss/femodal.py"),
+        lib=lib_sources(
+            "lss/loads.py",
+            "lss/loads_symbolic.py",
+            "lss/femodal.py",
+            "studies/__init__.py",
+            "studies/loads_interface.py",
+        ),
     output:
         reproduced="results/loads/reproduced.csv",
         ledger="results/loads/ledger.json",

@@ -5,7 +5,9 @@ rule sizing:
     input:
         published="workflow/resources/published/sizing.csv",
         selection="results/spin/selection.json",
-        lib=lib_sources("lss/sizing.py"),
+        lib=lib_sources(
+            "lss/sizing.py", "studies/__init__.py", "studies/stick_interface.py"
+        ),
     output:
         reproduced="results/sizing/reproduced.csv",
         ledger="results/sizing/ledger.json",

@@ -20,6 +20,7 @@ from pipeline.io import (
     write_csv,
     write_json,
 )
+from studies import loads_interface
 
 # figures are recorded as they are made and written side by side at the end
 figures.defer()
@@ -506,7 +507,7 @@ for row, value in c11.items():
             c11_ledger[row],
             abs_gap(f"C11_{row}") <= FE_LISTING_N and not c11_reproduces_all,
         )
-type_row = {"stick": "stick_min", "cross": "cross_min", "diagonal": "diag_min"}
+type_row = loads_interface.THESIS_CASE_ROWS
 s432 = {"stick": "S432_stick", "cross": "S432_cross", "diagonal": "S432_diag"}
 thesis_worst = {}
 for kind, row in type_row.items():
@@ -556,14 +557,15 @@ write_csv(summary_df, out.summary)
 
 # --- design loads for the members stage ------------------------------------------------------
 exact_worst = {kind: v["all"] for kind, v in by_type.items()}
-variants = {
-    "thesis": L.design_loads("thesis", factor, thesis_worst, exact_worst),
-    "exact": L.design_loads("exact", float(cfg["exact_factor"]), thesis_worst, exact_worst),
-}
-design = dict(variants[cfg["design_convention"]])
-design["variants"] = variants
-design["spin_rate_rad_s"] = omega_table
-design["thrust_n"] = T
+design = loads_interface.design_loads_record(
+    convention=cfg["design_convention"],
+    thesis_factor=factor,
+    exact_factor=float(cfg["exact_factor"]),
+    thesis_worst_n=thesis_worst,
+    exact_worst_n=exact_worst,
+    spin_rate_rad_s=omega_table,
+    thrust_n=T,
+)
 write_json(design, out.design, digits=INTERFACE_DIGITS)
 
 # --- ledger ------------------------------------------------------------------------------------

@@ -9,6 +9,7 @@ from lss import members as mem
 from lss import members_truss as truss
 from lss.errors import DesignError, SolverError
 from pipeline import figures, io, latex, scoring
+from studies import members_interface as interfaces
 
 TYPES = ("cross", "diagonal")
 LABEL = {"cross": "tension-compression cross member", "diagonal": "diagonal member"}
@@ -82,94 +83,6 @@ def design_row(kind, variant, d):
         "r_diagonal_mm": d.diagonal_radius_m * 1e3,
         "load_ratio_P_over_PE": d.load_ratio,
         "mass_kg": d.mass_kg,
-    }
-
-
-def truss_record(d, count, spin_tension_n=None):
-    rec = {
-        "length_m": d.spec.length_m,
-        "count": count,
-        "A_m2": d.axial_area_m2,
-        "I_m4": d.bending_inertia_m4,
-        "mass_per_length_kg_per_m": d.mass_per_length_kg_per_m,
-        "mass_kg": d.mass_kg,
-        "E_pa": d.spec.youngs_modulus_pa,
-        "construction": "three-longeron double-laced truss of solid rods",
-        "bays": d.bays,
-        "phi_deg": d.phi_deg,
-        "H_m": d.longeron_spacing_m,
-        "design_load_n": d.spec.load_n,
-        "rods": [
-            {
-                "role": "longeron",
-                "diameter_m": 2 * d.longeron_radius_m,
-                "count": truss.LONGERONS,
-                "length_m": d.spec.length_m,
-            },
-            {
-                "role": "diagonal",
-                "diameter_m": 2 * d.diagonal_radius_m,
-                "count": round(d.diagonal_count),
-                "length_m": d.diagonal_length_m,
-            },
-        ],
-    }
-    if spin_tension_n is not None:
-        rec["spin_tension_n"] = spin_tension_n
-    return rec
-
-
-def stick_record(stick, cfg, element_mpl):
-    """The antenna stick as sized upstream (tube or truss), in the members' common form."""
-    kind = stick["design"]
-    part = stick[kind]
-    length = stick["stick_length_m"]
-    segments = round(length / stick["segment_length_m"])
-    seg = stick["segment_length_m"]
-    if kind == "tube":
-        rods = [
-            {
-                "role": "tube",
-                "diameter_m": part["H_m"],
-                "count": segments,
-                "length_m": seg,
-                "wall_thickness_m": part["t_m"],
-            }
-        ]
-    else:
-        bays = int(part["bays"])
-        phi = math.radians(part["phi_deg"])
-        rods = [
-            {
-                "role": "longeron",
-                "diameter_m": part["D_longeron_m"],
-                "count": 3 * segments,
-                "length_m": seg,
-                "wall_thickness_m": part["t_m"],
-            },
-            {
-                "role": "diagonal",
-                "diameter_m": part["D_diagonal_m"],
-                "count": truss.DIAGONALS_PER_BAY * bays * segments,
-                "length_m": seg / (bays * math.sin(phi)),
-                "wall_thickness_m": part["t_m"],
-            },
-        ]
-    return {
-        "length_m": length,
-        "count": mem.STICKS,
-        "A_m2": part["A_m2"],
-        "I_m4": part["I_m4"],
-        # What vibrates: the stick's structure plus the antenna elements it carries.
-        "mass_per_length_kg_per_m": part["mass_kg"] / length + element_mpl,
-        "structural_mass_per_length_kg_per_m": part["mass_kg"] / length,
-        "element_mass_per_length_kg_per_m": element_mpl,
-        "mass_kg": part["mass_kg"],
-        "E_pa": cfg["truss_youngs_modulus_pa"],
-        "construction": kind,
-        "segment_length_m": seg,
-        "segments": segments,
-        "rods": rods,
     }
 
 
@@ -909,29 +822,14 @@ def main(sm):
     # --- members.json for the vibration and meteoroid stages
     t_spin = t_equal  # spin tension in every cross member and cord with all levels in place
     members = {
-        "stick": stick_record(stick, cfg, element_mpl),
-        "cross": truss_record(chosen["cross"], counts["cross"], spin_tension_n=t_spin),
-        "diagonal": truss_record(chosen["diagonal"], counts["diagonal"]),
-        "tension": {
-            "length_m": cord.length_m,
-            "count": geometry.tension_only_count,
-            "A_m2": cord.area_m2,
-            "I_m4": math.pi * cord.diameter_m**4 / 64.0,
-            "mass_per_length_kg_per_m": cord.mass_kg / cord.length_m,
-            "mass_kg": cord.mass_kg,
-            "E_pa": cfg["cord_youngs_modulus_pa"],
-            "construction": "Kevlar cord",
-            "design_load_n": cord.design_load_n,
-            "spin_tension_n": t_spin,
-            "rods": [
-                {
-                    "role": "cord",
-                    "diameter_m": cord.diameter_m,
-                    "count": 1,
-                    "length_m": cord.length_m,
-                }
-            ],
-        },
+        "stick": interfaces.stick_member_record(stick, cfg["truss_youngs_modulus_pa"]),
+        "cross": interfaces.truss_member_record(
+            chosen["cross"], counts["cross"], spin_tension_n=t_spin
+        ),
+        "diagonal": interfaces.truss_member_record(chosen["diagonal"], counts["diagonal"]),
+        "tension": interfaces.cord_member_record(
+            cord, geometry.tension_only_count, cfg["cord_youngs_modulus_pa"], t_spin
+        ),
     }
     prop_rows = []
     for kind, rec in members.items():
@@ -993,12 +891,7 @@ def main(sm):
         label="tab:members-properties",
     )
     io.write_json(
-        {
-            "members": members,
-            "load_convention": in_force,
-            "spin_rate_rad_s": omega,
-            "stick_mass_kg": m_s,
-        },
+        interfaces.members_record(members, in_force, omega, m_s),
         out.members,
         digits=io.INTERFACE_DIGITS,
     )

@@ -26,6 +26,7 @@ from pipeline.scoring import (
     write_ledger,
     write_reproduced,
 )
+from studies import stick_interface
 
 # factors that earlier jobs found: pint is imported only for a unit pair none has met
 unit_factors.install()
@@ -927,49 +928,21 @@ def main(snakemake):
     write_ledger(ledger, out.ledger)
 
     # --- stick design handed downstream
-    chosen = tube if cfg["downstream_design"] == "tube" else truss
     element_mass = basis.element_mass_kg
-    stick_design = {
-        "spin_rate_rad_s": spin,
-        "spin_rate_rev_per_hr": float(selection["spin_rate_rev_per_hr"]),
-        "segment_length_m": design_length,
-        "segments": segments_n,
-        "stick_length_m": basis.stick_length_m,
-        "radius_m": basis.radius_m,
-        "element_mass_per_length_kg_per_m": basis.element_mass_per_length_kg_per_m,
-        "element_mass_kg": element_mass,
-        "youngs_modulus_pa": cfg["youngs_modulus_pa"],
-        "density_kg_per_m3": basis.density_kg_per_m3,
-        "specific_stiffness_m2_per_s2": basis.specific_stiffness_m2_per_s2,
-        "mass_ratio_mode": mode,
-        "truss_load_model": load_model,
-        "joint_mass_fraction": cfg["joint_mass_fraction_1"],
-        "tube": {
-            "H_m": tube.H_m,
-            "t_m": tube.t_m,
-            "mass_kg": tube.mass_kg,
-            "A_m2": tube.A_m2,
-            "I_m4": tube.I_m4,
-            "mass_ratio": tube.mass_ratio,
-        },
-        "truss": {
-            "H_m": truss.H_m,
-            "bays": truss.bays,
-            "phi_deg": truss.phi_deg,
-            "D_longeron_m": truss.D_longeron_m,
-            "D_diagonal_m": truss.D_diagonal_m,
-            "t_m": truss.t_m,
-            "mass_kg": truss.mass_kg,
-            "A_m2": truss.A_m2,
-            "I_m4": truss.I_m4,
-            "mass_ratio": truss.mass_ratio,
-        },
-        "design": cfg["downstream_design"],
-        "stick_structure_mass_kg": chosen.mass_kg,
-        "stick_mass_includes_elements": cfg["downstream_mass_includes_elements"],
-        "stick_mass_kg": chosen.mass_kg
-        + (element_mass if cfg["downstream_mass_includes_elements"] else 0.0),
-    }
+    stick_design = stick_interface.stick_design_record(
+        basis=basis,
+        spin_rate_rad_s=spin,
+        spin_rate_rev_per_hr=float(selection["spin_rate_rev_per_hr"]),
+        segment_length_m=design_length,
+        youngs_modulus_pa=cfg["youngs_modulus_pa"],
+        mass_ratio_mode=mode,
+        truss_load_model=load_model,
+        joint_mass_fraction=cfg["joint_mass_fraction_1"],
+        tube=tube,
+        truss=truss,
+        construction=cfg["downstream_design"],
+        mass_includes_elements=cfg["downstream_mass_includes_elements"],
+    )
     write_json(stick_design, out.stick_design, digits=INTERFACE_DIGITS)
 
     # --- tables
