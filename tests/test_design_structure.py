@@ -429,3 +429,12 @@ def test_a_wall_thicker_than_the_tube_allows_is_refused(source, settings):
     assert ds.design_problems(thick) == []
     with pytest.raises(DesignError, match=r"design\.material\.wall_thickness_m"):
         ds.analyse_structure(thick, settings)
+
+
+def test_settings_without_a_thesis_case_are_refused(config):
+    changed = copy.deepcopy(config)
+    changed["loads"]["table_c11_cases"] = [
+        case for case in changed["loads"]["table_c11_cases"] if case["row"] != "diag_min"
+    ]
+    with pytest.raises(ValueError, match=r"loads\.table_c11_cases.*diag_min"):
+        ds.structure_settings(changed)

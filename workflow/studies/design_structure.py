@@ -107,6 +107,12 @@ def structure_settings(config: Mapping[str, Any]) -> StructureSettings:
             if match:
                 signs.append((int(match.group(1)), tuple(int(s) for s in entry)))
         cases.append(ThrusterCase(str(case["row"]), int(case["member"]), tuple(sorted(signs))))
+    missing = sorted(set(loads_interface.THESIS_CASE_ROWS.values()) - {c.row for c in cases})
+    if missing:
+        raise ValueError(
+            f"key 'loads.table_c11_cases' has no row {missing}: the thesis's design loads "
+            "scale those cases"
+        )
     return StructureSettings(
         speed_of_light_m_per_s=float(value["sizing.speed_of_light_m_per_s"]),
         load_case_spin_rate_rad_s=float(value["loads.table_spin_rate_rad_s"]),
@@ -394,12 +400,120 @@ def _level_layout(design: Design) -> members_lib.Geometry:
     )
 
 
+@dataclass(frozen=True)
+class _Loads:
+    """Compressive (negative) worst forces per member type and what follows from them."""
+
+    thesis_worst_n: dict  # Table C-11's case of each type
+    exact_worst_n: dict  # the exact envelope
+    required_factor: dict  # exact envelope over the thesis's case
+    covers_firing: dict  # most thrusters firing that the design's factor still covers
+    record: dict  # design_loads.json
+
+
+def _thruster_loads(design: Design, settings: StructureSettings, stick_mass_kg: float) -> _Loads:
+    """The nine-mass model's worst compressions (sec. 4.3, App. C) and the design loads."""
+    geometry, truss_inputs = design.geometry, design.support_truss
+    model = loads_lib.NineMassModel(geometry.half_stick_length_m, geometry.radius_m, stick_mass_kg)
+    thrust = truss_inputs.thrust_n
+    influence = loads_lib.influence_matrix(model)
+    preload = loads_lib.spin_preload(model, settings.load_case_spin_rate_rad_s)
+    every = loads_lib.all_thrusters()
+    exact_cases = loads_lib.worst_compression(
+        influence, thrust, every, preload, max_firing=settings.max_simultaneous_thrusters
+    )
+    envelope = loads_lib.envelope_by_count(influence, thrust, every, preload)
+    kinds = loads_lib.member_types()
+    exact_worst = {
+        kind: float(min(c.force_n for c in exact_cases if c.kind == kind))
+        for kind in loads_lib.MEMBER_TYPES
+    }
+    case_forces = _thesis_case_forces(model, settings, thrust)
+    thesis_worst = {
+        kind: case_forces[row] for kind, row in loads_interface.THESIS_CASE_ROWS.items()
+    }
+    factor = truss_inputs.thruster_load_factor_1
+    required, covers = {}, {}
+    for kind in loads_lib.MEMBER_TYPES:
+        compression = -thesis_worst[kind]
+        required[kind] = -exact_worst[kind] / compression if compression > 0 else math.inf
+        by_count = envelope[[j for j, k in enumerate(kinds) if k == kind]].min(axis=0)
+        slack = ROUND_OFF_RELATIVE * factor * abs(thesis_worst[kind])
+        covers[kind] = int(np.sum(by_count >= factor * thesis_worst[kind] - slack))
+    convention = truss_inputs.load_convention
+    record = loads_interface.design_loads_record(
+        convention=convention,
+        thesis_factor=factor,
+        exact_factor=settings.exact_load_factor_1,
+        thesis_worst_n=thesis_worst,
+        exact_worst_n=exact_worst,
+        spin_rate_rad_s=settings.load_case_spin_rate_rad_s,
+        thrust_n=thrust,
+    )
+    for kind in ("cross", "diagonal"):
+        if not record[f"{kind}_n"] > 0:
+            raise DesignError(
+                f"design.support_truss.load_convention = {convention!r}: the {kind} members of "
+                "this geometry take no compression under that convention, so no truss column "
+                "is sized for them (the exact convention covers every thruster combination)"
+            )
+    return _Loads(thesis_worst, exact_worst, required, covers, record)
+
+
+@dataclass(frozen=True)
+class _Support:
+    """The support truss as designed: its member types, their layout and the cords."""
+
+    layout: members_lib.Geometry
+    columns: dict  # "cross", "diagonal" -> lss.members_truss.TrussColumnDesign
+    spin_tension_n: float
+    cord: members_lib.CordDesign
+
+
+def _support_truss(
+    design: Design, settings: StructureSettings, loads: _Loads, stick_mass_kg: float
+) -> _Support:
+    """Truss columns for the design loads (Eqs 4.1-4.8) and the cords (Eqs 4.9-4.10)."""
+    truss_inputs = design.support_truss
+    layout = _level_layout(design)
+    lengths = {"cross": layout.cross_member_length_m, "diagonal": layout.diagonal_length_m}
+    columns = {}
+    for kind, length in lengths.items():
+        spec = truss_lib.TrussColumnSpec(
+            load_n=loads.record[f"{kind}_n"],
+            length_m=length,
+            imperfection_ratio=truss_inputs.member_imperfection_ratio_1,
+            youngs_modulus_pa=design.material.youngs_modulus_pa,
+            density_kg_per_m3=design.material.density_kg_per_m3,
+            joint_mass_fraction=truss_inputs.member_joint_mass_fraction_1,
+        )
+        columns[kind] = truss_lib.chosen_design(
+            spec,
+            settings.member_phi_grid_deg,
+            settings.member_bays_search_max,
+            settings.member_bay_count_step,
+        )
+    # every level's cross members carry the spin tension of an equal share of m_s
+    shares = members_lib.equal_level_shares(layout.levels_z_m)
+    spin_tension = members_lib.cross_member_spin_tension_n(
+        stick_mass_kg, design.spin.spin_rate_rad_s, design.geometry.radius_m, max(shares.values())
+    )
+    cord = members_lib.design_cord(
+        truss_inputs.cord_safety_factor_1 * spin_tension,
+        layout.cross_member_length_m,
+        truss_inputs.cord_tensile_strength_pa,
+        truss_inputs.cord_density_kg_per_m3,
+        truss_inputs.cord_diameter_step_m,
+    )
+    return _Support(layout, columns, spin_tension, cord)
+
+
 def analyse_structure(design: Design, settings: StructureSettings) -> StructureResults:
     """Size the design's stick, load its support truss and design the truss's members."""
     problems = design_problems(design)
     if problems:
         raise DesignError("; ".join(problems))
-    geometry, stick, truss_inputs = design.geometry, design.stick, design.support_truss
+    stick = design.stick
     basis = design_basis(design, settings)
     spin = design.spin.spin_rate_rad_s
 
@@ -409,7 +523,7 @@ def analyse_structure(design: Design, settings: StructureSettings) -> StructureR
         basis=basis,
         spin_rate_rad_s=spin,
         spin_rate_rev_per_hr=design.spin.spin_rate_rev_per_hr,
-        segment_length_m=geometry.segment_length_m,
+        segment_length_m=design.geometry.segment_length_m,
         youngs_modulus_pa=design.material.youngs_modulus_pa,
         mass_ratio_mode=stick.mass_ratio_mode,
         truss_load_model=stick.truss_load_model,
@@ -426,85 +540,10 @@ def analyse_structure(design: Design, settings: StructureSettings) -> StructureR
     else:
         longeron_factor = diagonal_factor = bays = None
 
-    # --- thruster loads on the nine-mass model (sec. 4.3, App. C)
-    model = loads_lib.NineMassModel(geometry.half_stick_length_m, geometry.radius_m, stick_mass)
-    thrust = truss_inputs.thrust_n
-    influence = loads_lib.influence_matrix(model)
-    preload = loads_lib.spin_preload(model, settings.load_case_spin_rate_rad_s)
-    every = loads_lib.all_thrusters()
-    exact_cases = loads_lib.worst_compression(
-        influence, thrust, every, preload, max_firing=settings.max_simultaneous_thrusters
-    )
-    envelope = loads_lib.envelope_by_count(influence, thrust, every, preload)
-    kinds = loads_lib.member_types()
-    exact_worst = {
-        kind: float(min(c.force_n for c in exact_cases if c.kind == kind))
-        for kind in loads_lib.MEMBER_TYPES
-    }
-    case_forces = _thesis_case_forces(model, settings, thrust)
-    rows = loads_interface.THESIS_CASE_ROWS
-    missing = [row for row in rows.values() if row not in case_forces]
-    if missing:
-        raise DesignError(f"loads.table_c11_cases has no row {missing}: no thesis case to scale")
-    thesis_worst = {kind: case_forces[row] for kind, row in rows.items()}
-    factor = truss_inputs.thruster_load_factor_1
-    required, covers = {}, {}
-    for kind in loads_lib.MEMBER_TYPES:
-        compression = -thesis_worst[kind]
-        required[kind] = -exact_worst[kind] / compression if compression > 0 else math.inf
-        of_kind = [j for j, k in enumerate(kinds) if k == kind]
-        by_count = envelope[of_kind].min(axis=0)
-        slack = ROUND_OFF_RELATIVE * factor * abs(thesis_worst[kind])
-        covers[kind] = int(np.sum(by_count >= factor * thesis_worst[kind] - slack))
-    convention = truss_inputs.load_convention
-    design_loads = loads_interface.design_loads_record(
-        convention=convention,
-        thesis_factor=factor,
-        exact_factor=settings.exact_load_factor_1,
-        thesis_worst_n=thesis_worst,
-        exact_worst_n=exact_worst,
-        spin_rate_rad_s=settings.load_case_spin_rate_rad_s,
-        thrust_n=thrust,
-    )
-    for kind in ("cross", "diagonal"):
-        if not design_loads[f"{kind}_n"] > 0:
-            raise DesignError(
-                f"design.support_truss.load_convention = {convention!r}: the {kind} members of "
-                "this geometry take no compression under that convention, so no truss column "
-                "is sized for them (the exact convention covers every thruster combination)"
-            )
-
-    # --- the support truss's members (sec. 4.4)
-    layout = _level_layout(design)
-    lengths = {"cross": layout.cross_member_length_m, "diagonal": layout.diagonal_length_m}
+    loads = _thruster_loads(design, settings, stick_mass)
+    support = _support_truss(design, settings, loads, stick_mass)
+    layout, columns, cord = support.layout, support.columns, support.cord
     counts = {"cross": layout.cross_member_count, "diagonal": layout.diagonal_count}
-    columns = {}
-    for kind in ("cross", "diagonal"):
-        spec = truss_lib.TrussColumnSpec(
-            load_n=design_loads[f"{kind}_n"],
-            length_m=lengths[kind],
-            imperfection_ratio=truss_inputs.member_imperfection_ratio_1,
-            youngs_modulus_pa=design.material.youngs_modulus_pa,
-            density_kg_per_m3=design.material.density_kg_per_m3,
-            joint_mass_fraction=truss_inputs.member_joint_mass_fraction_1,
-        )
-        columns[kind] = truss_lib.chosen_design(
-            spec,
-            settings.member_phi_grid_deg,
-            settings.member_bays_search_max,
-            settings.member_bay_count_step,
-        )
-    shares = members_lib.equal_level_shares(layout.levels_z_m)
-    spin_tension = members_lib.cross_member_spin_tension_n(
-        stick_mass, spin, geometry.radius_m, max(shares.values())
-    )
-    cord = members_lib.design_cord(
-        truss_inputs.cord_safety_factor_1 * spin_tension,
-        layout.cross_member_length_m,
-        truss_inputs.cord_tensile_strength_pa,
-        truss_inputs.cord_density_kg_per_m3,
-        truss_inputs.cord_diameter_step_m,
-    )
     budget = members_lib.mass_budget(
         chosen.mass_kg,
         stick.joint_mass_fraction_1,
@@ -516,13 +555,14 @@ def analyse_structure(design: Design, settings: StructureSettings) -> StructureR
         cord.mass_kg,
         layout.tension_only_count,
     )
+    convention = design.support_truss.load_convention
     members = members_interface.members_record(
         {
             "stick": members_interface.stick_member_record(
                 stick_design, design.material.youngs_modulus_pa
             ),
             "cross": members_interface.truss_member_record(
-                columns["cross"], counts["cross"], spin_tension_n=spin_tension
+                columns["cross"], counts["cross"], spin_tension_n=support.spin_tension_n
             ),
             "diagonal": members_interface.truss_member_record(
                 columns["diagonal"], counts["diagonal"]
@@ -530,21 +570,23 @@ def analyse_structure(design: Design, settings: StructureSettings) -> StructureR
             "tension": members_interface.cord_member_record(
                 cord,
                 layout.tension_only_count,
-                truss_inputs.cord_youngs_modulus_pa,
-                spin_tension,
+                design.support_truss.cord_youngs_modulus_pa,
+                support.spin_tension_n,
             ),
         },
         convention,
         spin,
         stick_mass,
     )
-    required_max = max(required.values())
+    factor = design.support_truss.thruster_load_factor_1
+    required_max = max(loads.required_factor.values())
+    thesis, exact = loads.thesis_worst_n, loads.exact_worst_n
     return StructureResults(
         stick_design=stick_design,
-        design_loads=design_loads,
+        design_loads=loads.record,
         members=members,
         construction=stick.construction,
-        stick_segments=geometry.segment_count,
+        stick_segments=design.geometry.segment_count,
         stick_structure_mass_kg=chosen.mass_kg,
         stick_mass_kg=stick_mass,
         stick_mass_with_joints_kg=stick_mass + stick.joint_mass_fraction_1 * chosen.mass_kg,
@@ -554,21 +596,21 @@ def analyse_structure(design: Design, settings: StructureSettings) -> StructureR
         longeron_buckling_factor_1=longeron_factor,
         diagonal_buckling_factor_1=diagonal_factor,
         load_convention=convention,
-        load_factor_1=float(design_loads["factor"]),
+        load_factor_1=float(loads.record["factor"]),
         thruster_load_factor_1=factor,
-        design_stick_load_n=design_loads["stick_n"],
-        design_cross_load_n=design_loads["cross_n"],
-        design_diagonal_load_n=design_loads["diagonal_n"],
-        thesis_case_stick_load_n=-thesis_worst["stick"],
-        thesis_case_cross_load_n=-thesis_worst["cross"],
-        thesis_case_diagonal_load_n=-thesis_worst["diagonal"],
-        exact_stick_load_n=-exact_worst["stick"],
-        exact_cross_load_n=-exact_worst["cross"],
-        exact_diagonal_load_n=-exact_worst["diagonal"],
-        required_load_factor_by_type=required,
+        design_stick_load_n=loads.record["stick_n"],
+        design_cross_load_n=loads.record["cross_n"],
+        design_diagonal_load_n=loads.record["diagonal_n"],
+        thesis_case_stick_load_n=-thesis["stick"],
+        thesis_case_cross_load_n=-thesis["cross"],
+        thesis_case_diagonal_load_n=-thesis["diagonal"],
+        exact_stick_load_n=-exact["stick"],
+        exact_cross_load_n=-exact["cross"],
+        exact_diagonal_load_n=-exact["diagonal"],
+        required_load_factor_by_type=dict(loads.required_factor),
         required_load_factor_1=required_max,
         load_factor_sufficient=bool(factor >= required_max * (1.0 - ROUND_OFF_RELATIVE)),
-        load_factor_covers_firing_by_type=covers,
+        load_factor_covers_firing_by_type=dict(loads.covers_firing),
         cross_member_mass_kg=columns["cross"].mass_kg,
         diagonal_member_mass_kg=columns["diagonal"].mass_kg,
         cross_member_bays=int(columns["cross"].bays),
@@ -576,7 +618,7 @@ def analyse_structure(design: Design, settings: StructureSettings) -> StructureR
         cross_member_count=counts["cross"],
         diagonal_member_count=counts["diagonal"],
         cord_count=layout.tension_only_count,
-        cross_spin_tension_n=spin_tension,
+        cross_spin_tension_n=support.spin_tension_n,
         cord_design_load_n=cord.design_load_n,
         cord_diameter_m=cord.diameter_m,
         cord_mass_kg=cord.mass_kg,
