@@ -97,6 +97,10 @@ def test_the_source_tube_stick_agrees_with_the_printed_values(config, at_source)
     gap = rounding_gap(config)
     assert 1e-5 < gap < 2e-4  # the gap the docstring states: a real, small difference
     assert at_source.construction == "tube"
+    # exact arithmetic, not the thesis's rounded R and E/rho
+    stick = at_source.stick_design
+    assert stick["radius_m"] == 1000.0 / math.sqrt(3.0)
+    assert stick["specific_stiffness_m2_per_s2"] == 1.102e11 / 1522.0
     assert near_printed(at_source.stick_width_m, "sizing", "s42_tube_H", gap)
     assert near_printed(at_source.stick_structure_mass_kg, "sizing", "s42_tube_ms", gap)
     assert near_printed(at_source.stick_mass_kg, "members", "s444_stick_mass", gap)
