@@ -390,6 +390,7 @@ def test_more_segments_put_cords_at_every_other_joint(source, settings):
     [
         ("geometry", {"segment_length_m": 1500.0}, "design.geometry.segment_length_m", "longer"),
         ("geometry", {"segment_length_m": 300.0}, "design.geometry.segment_length_m", "whole"),
+        ("geometry", {"segment_length_m": 249.999}, "design.geometry.segment_length_m", "whole"),
         ("geometry", {"segment_length_m": 1000.0 / 3}, "design.geometry.segment_length_m", "even"),
         ("geometry", {"stick_spacing_m": 0.0}, "design.geometry.stick_spacing_m", "positive"),
         ("spin", {"spin_rate_rev_per_hr": 0.0}, "design.spin.spin_rate_rev_per_hr", "no solution"),
