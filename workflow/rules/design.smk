@@ -1,29 +1,40 @@
-# The design part: the user's design (config["design"], from config/design.yaml or make report
-# DESIGN=PATH) sized and analysed by the library, beside the source's own design, which is read
-# from the reproduction's configuration (studies.design_inputs.SOURCE_KEYS) and so is not re-run
-# by a change of the user's design.
+# The design part: a design sized and analysed by the library, part by part, for two cases:
+# `yours`, the design given to the build (config["design"]: config/design.yaml, or make report
+# DESIGN=PATH), and `source`, the source's own design, read from the reproduction's inputs
+# (studies.design_inputs.SOURCE_KEYS). Each part's params carry only the design sections and
+# the reproduction keys it reads (studies.design_settings), so a design change re-runs the
+# parts that read it, and never the source's case or the reproduction.
 
 from pipeline.configcheck import lookup
-from studies.design_inputs import SOURCE_NAME, source_block
-from studies.design_settings import DESIGN_SETTINGS_KEYS
+from studies.design_inputs import SOURCE_NAME, design_sections, source_block
+from studies.design_settings import (
+    BOOM_CONFIG_KEYS,
+    DESIGNED_CONFIG_KEYS,
+    METEOROID_CONFIG_KEYS,
+    PART_SECTIONS,
+    POINTING_CONFIG_KEYS,
+    STRUCTURE_CONFIG_KEYS,
+)
 
-# The reproduction's keys the design analysis reads besides the design: physical constants and
-# numerical settings (studies.design_settings), each by its dotted name.
-DESIGN_SETTINGS = {key: lookup(config, key) for key in DESIGN_SETTINGS_KEYS}
+DESIGN_CASES = {"source": source_block(config, SOURCE_NAME), "yours": config["design"]}
 DESIGN_LIBRARY = [
     "studies/design.py",
     "studies/design_inputs.py",
     "studies/design_settings.py",
+    "studies/design_checks.py",
     "studies/design_structure.py",
+    "studies/stick_interface.py",
+    "studies/loads_interface.py",
+    "studies/members_interface.py",
     "studies/vibration_design.py",
     "studies/design_environment.py",
     "studies/design_booms.py",
     "studies/meteoroids.py",
     "lss/sizing.py",
     "lss/loads.py",
-    "lss/femodal.py",
     "lss/members.py",
     "lss/members_truss.py",
+    "lss/femodal.py",
     "lss/vibration.py",
     "lss/meteoroids.py",
     "lss/spin.py",
@@ -34,30 +45,105 @@ DESIGN_LIBRARY = [
 ]
 
 
-rule design_source:
+def design_part(part):
+    """The params function of a part's rule: the sections of the case's design it reads."""
+    return lambda wildcards: design_sections(
+        DESIGN_CASES[wildcards.case], PART_SECTIONS[part]
+    )
+
+
+def settings_of(*keys):
+    return {key: lookup(config, key) for key in keys}
+
+
+wildcard_constraints:
+    case="source|yours",
+
+
+rule design_structure:
     input:
-        lib=stage_sources("design", *DESIGN_LIBRARY),
+        lib=lib_sources(*DESIGN_LIBRARY),
     output:
-        analysis="results/design/source/analysis.json",
+        structure="results/design/{case}/structure.json",
     log:
-        "results/logs/design_source.log",
+        "results/logs/design_structure_{case}.log",
     benchmark:
-        "results/benchmarks/design_source.tsv"
+        "results/benchmarks/design_structure_{case}.tsv"
+    priority: 30
     conda:
         "../envs/pipeline.yaml"
     params:
-        design=source_block(config, SOURCE_NAME),
-        settings=DESIGN_SETTINGS,
+        design=design_part("structure"),
+        settings=settings_of(*STRUCTURE_CONFIG_KEYS),
     script:
-        "../scripts/design_source.py"
+        "../scripts/design_structure.py"
+
+
+rule design_vibration:
+    input:
+        structure=rules.design_structure.output.structure,
+        lib=lib_sources(*DESIGN_LIBRARY),
+    output:
+        vibration="results/design/{case}/vibration.json",
+    log:
+        "results/logs/design_vibration_{case}.log",
+    benchmark:
+        "results/benchmarks/design_vibration_{case}.tsv"
+    priority: 20
+    conda:
+        "../envs/pipeline.yaml"
+    params:
+        settings=settings_of(*DESIGNED_CONFIG_KEYS),
+    script:
+        "../scripts/design_vibration.py"
+
+
+rule design_environment:
+    input:
+        structure=rules.design_structure.output.structure,
+        lib=lib_sources(*DESIGN_LIBRARY),
+    output:
+        environment="results/design/{case}/environment.json",
+    log:
+        "results/logs/design_environment_{case}.log",
+    benchmark:
+        "results/benchmarks/design_environment_{case}.tsv"
+    conda:
+        "../envs/pipeline.yaml"
+    params:
+        design=design_part("environment"),
+        settings=settings_of(*METEOROID_CONFIG_KEYS, *POINTING_CONFIG_KEYS),
+    script:
+        "../scripts/design_environment.py"
+
+
+rule design_booms:
+    input:
+        lib=lib_sources(*DESIGN_LIBRARY),
+    output:
+        booms="results/design/{case}/booms.json",
+    log:
+        "results/logs/design_booms_{case}.log",
+    benchmark:
+        "results/benchmarks/design_booms_{case}.tsv"
+    conda:
+        "../envs/pipeline.yaml"
+    params:
+        design=design_part("booms"),
+        settings=settings_of(*BOOM_CONFIG_KEYS),
+    script:
+        "../scripts/design_booms.py"
 
 
 rule design:
     input:
-        source=rules.design_source.output.analysis,
+        **{
+            f"{case}_{part}": f"results/design/{case}/{part}.json"
+            for case in DESIGN_CASES
+            for part in ("structure", "vibration", "environment", "booms")
+        },
         lib=stage_sources("design", *DESIGN_LIBRARY),
     output:
-        analysis="results/design/analysis.json",
         macros="results/design/macros.tex",
         inputs_csv="results/design/inputs.csv",
         inputs_tex="results/design/inputs.tex",
@@ -67,13 +153,10 @@ rule design:
         "results/logs/design.log",
     benchmark:
         "results/benchmarks/design.tsv"
-    # the design part's only job on a design change besides the report: first
-    priority: 30
     conda:
         "../envs/pipeline.yaml"
     params:
         design=config["design"],
-        source=source_block(config, SOURCE_NAME),
-        settings=DESIGN_SETTINGS,
+        source=DESIGN_CASES["source"],
     script:
         "../scripts/design.py"

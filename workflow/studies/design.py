@@ -1,93 +1,91 @@
-"""The design part's analysis: one design sized and analysed by the library, stage by stage.
+"""The design part's analysis chain, as the design rules run it part by part.
 
-:func:`analyse` chains the structure (stick, thruster loads, support-truss members), its free
-vibration, the meteoroid risk, the spin-axis pointing and the booms, each from the design and
-the interfaces the one before it produced, in the shapes the reproduction's stages hand on
-(``stick_design.json``, ``design_loads.json``, ``members.json``). :func:`conclusions` turns the
-results into the yes/no findings the report words; no file I/O, no LaTeX.
+The structure (stick, thruster loads, support-truss members) gives the interfaces in the shapes
+the reproduction's stages hand on (``stick_design.json``, ``design_loads.json``,
+``members.json``); the free vibration and the environment (meteoroid risk, spin-axis pointing)
+take them; the booms stand apart. Each part is one rule (workflow/rules/design.smk) reading only
+its sections of the design; :func:`analyse` runs the whole chain in one process for tests.
 """
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Mapping
-from dataclasses import dataclass
 from typing import Any
 
 from studies import design_booms, design_environment, design_structure, vibration_design
-from studies.design_inputs import Design
+from studies.design_inputs import Design, as_plain
 from studies.design_settings import (
-    BOOM_KEYS,
-    METEOROID_KEYS,
-    POINTING_KEYS,
-    STRUCTURE_KEYS,
-    VIBRATION_KEYS,
+    BOOM_CONFIG_KEYS,
+    DESIGNED_CONFIG_KEYS,
+    METEOROID_CONFIG_KEYS,
+    POINTING_CONFIG_KEYS,
+    STRUCTURE_CONFIG_KEYS,
     nested,
 )
 
-
-@dataclass(frozen=True)
-class Settings:
-    """What the analysis takes from the reproduction's configuration (constants, numerics)."""
-
-    structure: Any
-    vibration: Any
-    meteoroids: Any
-    pointing: Any
-    booms: Any
+PARTS = ("structure", "vibration", "environment", "booms")
 
 
-def settings_from(flat: Mapping[str, Any]) -> Settings:
-    """The :class:`Settings` of the design rules' dotted params (studies.design_settings)."""
-    return Settings(
-        structure=design_structure.structure_settings(nested(flat, STRUCTURE_KEYS)),
-        vibration=vibration_design.designed_settings(nested(flat, VIBRATION_KEYS)),
-        meteoroids=design_environment.meteoroid_settings(nested(flat, METEOROID_KEYS)),
-        pointing=design_environment.pointing_settings(nested(flat, POINTING_KEYS)),
-        booms=design_booms.boom_settings(nested(flat, BOOM_KEYS)),
+def structure_part(design: Design, settings: Mapping[str, Any]) -> dict:
+    config = nested(settings, STRUCTURE_CONFIG_KEYS)
+    results = design_structure.analyse_structure(
+        design, design_structure.structure_settings(config)
     )
+    return as_plain(results)
 
 
-@dataclass(frozen=True)
-class DesignAnalysis:
-    design: Design
-    structure: Any
-    vibration: Any
-    meteoroids: Any
-    pointing: Any
-    booms: Any
-
-
-def analyse(design: Design, settings: Settings) -> DesignAnalysis:
-    structure = design_structure.analyse_structure(design, settings.structure)
-    vibration = vibration_design.analyse_designed_structure(
-        structure.stick_design, structure.members, settings.vibration
+def vibration_part(structure: Mapping, settings: Mapping[str, Any]) -> dict:
+    config = nested(settings, DESIGNED_CONFIG_KEYS)
+    results = vibration_design.analyse_designed_structure(
+        structure["stick_design"], structure["members"], vibration_design.designed_settings(config)
     )
+    return as_plain(results) | {
+        "first_structural_hz_at_rest": results.first_structural_hz_at_rest,
+        "first_structural_hz_spinning": results.first_structural_hz_spinning,
+    }
+
+
+def environment_part(design: Design, structure: Mapping, settings: Mapping[str, Any]) -> dict:
     meteoroids = design_environment.meteoroid_risk(
-        structure.members, design.meteoroids.mission_life_years, settings.meteoroids
+        structure["members"]["members"],
+        design.meteoroids.mission_life_years,
+        design_environment.meteoroid_settings(nested(settings, METEOROID_CONFIG_KEYS)),
     )
     pointing = design_environment.spin_axis_pointing(
-        design, structure.stick_design, settings.pointing
+        design,
+        structure["stick_design"],
+        design_environment.pointing_settings(nested(settings, POINTING_CONFIG_KEYS)),
     )
-    booms = design_booms.analyse_booms(design.booms, settings.booms)
-    return DesignAnalysis(design, structure, vibration, meteoroids, pointing, booms)
+    return {"meteoroids": as_plain(meteoroids), "pointing": as_plain(pointing)}
 
 
-def as_record(analysis: DesignAnalysis) -> dict[str, Any]:
-    """The analysis as plain data (the design's inputs and every result), for its JSON file."""
-    record = {"name": analysis.design.name, "inputs": analysis.design.inputs()}
-    for part in ("structure", "vibration", "meteoroids", "pointing", "booms"):
-        record[part] = _plain(getattr(analysis, part))
-    return record
+def booms_part(design: Design, settings: Mapping[str, Any]) -> dict:
+    config = nested(settings, BOOM_CONFIG_KEYS)
+    results = design_booms.analyse_booms(design.booms, design_booms.boom_settings(config))
+    return as_plain(results)
 
 
-def _plain(value):
-    if dataclasses.is_dataclass(value):
-        return {f.name: _plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
-    if isinstance(value, Mapping):
-        return {str(k): _plain(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_plain(v) for v in value]
-    if hasattr(value, "item"):  # numpy scalars
-        return value.item()
-    return value
+def analyse(design: Design, settings: Mapping[str, Any]) -> dict:
+    """Every part of ``design`` in one process: the record the design rules write, part by
+    part (``settings``: the dotted keys of studies.design_settings.DESIGN_SETTINGS_KEYS)."""
+    structure = structure_part(design, settings)
+    return record(
+        design,
+        structure,
+        vibration_part(structure, settings),
+        environment_part(design, structure, settings),
+        booms_part(design, settings),
+    )
+
+
+def record(design: Design, structure, vibration, environment, booms) -> dict:
+    """One design's analysis as the presentation reads it: its inputs and each part."""
+    return {
+        "name": design.name,
+        "inputs": design.inputs(),
+        "structure": structure,
+        "vibration": vibration,
+        "meteoroids": environment["meteoroids"],
+        "pointing": environment["pointing"],
+        "booms": booms,
+    }

@@ -29,27 +29,15 @@ from lss import booms
 from lss import booms_study as study
 from lss.booms_stability import chain_equilibrium, gyroscopic_stability
 from lss.units import to_si
+from studies import design_settings
 from studies.design_inputs import SOURCE_KEYS, Booms
 
 BLOCK = "booms"
 
-# Keys of the booms block read by :func:`settings_from_block` (the block's own names).
-_BLOCK_KEYS = (
-    "bending_stiffness_lbf_ft2",
-    "weight_per_length_lbf_per_ft",
-    "standard_gravity_m_per_s2",
-    "tube_diameter_in",
-    "thermal_expansion_per_degf",
-    "solar_pressure_lbf_per_ft2",
-    "earth_surface_gravity_km_per_s2",
-    "earth_radius_km",
-    "gravity_field",
-    "cases",
-    "linear_example_case",
-    "solver",
-    "v_angle_retained_1",
-)
-BOOM_CONFIG_KEYS: tuple[str, ...] = tuple(f"{BLOCK}.{key}" for key in _BLOCK_KEYS)
+# Keys of the booms block read by :func:`settings_from_block` (declared with the design
+# rules' other settings keys).
+_BLOCK_KEYS = design_settings.BOOM_BLOCK_KEYS
+BOOM_CONFIG_KEYS = design_settings.BOOM_CONFIG_KEYS
 
 # The boom analysed for the tip deflections, the linear theory and the stability (the note's
 # Appendix A boom: the upper V, on the velocity side).

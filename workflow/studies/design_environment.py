@@ -38,6 +38,7 @@ from lss import spin as spin_rules
 from lss import spin_precession as precession
 from lss.errors import DesignError
 from lss.units import to_si
+from studies import design_settings
 from studies import meteoroids as meteoroid_study
 from studies.design_inputs import Design
 
@@ -45,33 +46,9 @@ from studies.design_inputs import Design
 
 # Every key of the reproduction's configuration that each analysis reads, as ``block.key``: a
 # rule passes exactly these (``config_subset``), so that editing another key re-runs neither.
-METEOROID_CONFIG_KEYS: tuple[str, ...] = (
-    "meteoroids.flux_coefficient_per_m2_s",
-    "meteoroids.flux_mass_exponent",
-    "meteoroids.shadowing_factor",
-    "meteoroids.average_speed_m_per_s",
-    "meteoroids.penetration_k_cgs",
-    "meteoroids.penetration_mass_exponent",
-    "meteoroids.penetration_density_exponent",
-    "meteoroids.penetration_velocity_exponent",
-    "meteoroids.meteoroid_density_kg_per_m3",
-    "meteoroids.seconds_per_year_s",
-    "meteoroids.flux_model_min_mass_g",
-)
-POINTING_CONFIG_KEYS: tuple[str, ...] = (
-    "spin.solar_momentum_flux_pa",
-    "spin.opacity_1",
-    "spin.specular_reflection_1",
-    "spin.diffuse_reflection_1",
-    "spin.closed_ends",
-    "spin.first_cylinder_azimuth_deg",
-    "spin.epoch_utc",
-    "spin.duration_hr",
-    "spin.shadow_window_nodes",
-    "spin.shadow_circumference_nodes",
-    "spin.budget_rule",
-    "spin.extrapolation_rule",
-)
+# Declared with the design rules' other settings keys.
+METEOROID_CONFIG_KEYS = design_settings.METEOROID_CONFIG_KEYS
+POINTING_CONFIG_KEYS = design_settings.POINTING_CONFIG_KEYS
 
 
 def config_subset(config: Mapping[str, Any], keys: tuple[str, ...]) -> dict[str, dict[str, Any]]:

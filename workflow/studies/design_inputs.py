@@ -9,6 +9,7 @@ never moves when a user edits their design.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, fields
@@ -144,13 +145,23 @@ class Design:
         }
 
 
-def design_from_mapping(block: Mapping[str, Any]) -> Design:
-    """The :class:`Design` of a ``design`` block (checked against config/schema/design.yaml)."""
+def design_from_mapping(block: Mapping[str, Any], partial: bool = False) -> Design:
+    """The :class:`Design` of a ``design`` block (checked against config/schema/design.yaml).
+
+    ``partial``: the block may hold only some sections (what one analysis reads, as a design
+    rule passes it); the others are None, so that reading one fails at once."""
     parts = {
         section: kind(**{f.name: block[section][f.name] for f in fields(kind)})
+        if section in block or not partial
+        else None
         for section, kind in SECTIONS.items()
     }
     return Design(name=str(block["name"]), **parts)
+
+
+def design_sections(block: Mapping[str, Any], sections) -> dict[str, Any]:
+    """The name and the given ``sections`` of a design block: what one analysis reads."""
+    return {"name": block["name"], **{section: block[section] for section in sections}}
 
 
 # Where the source's design states each input in the reproduction's configuration: the
@@ -211,3 +222,16 @@ def source_block(reproduction: Mapping[str, Any], name: str) -> dict[str, Any]:
 def source_design(reproduction: Mapping[str, Any], name: str) -> Design:
     """:func:`design_from_mapping` of :func:`source_block`."""
     return design_from_mapping(source_block(reproduction, name))
+
+
+def as_plain(value):
+    """A result (dataclasses, mappings, sequences, numpy scalars) as plain JSON-able data."""
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {f.name: as_plain(getattr(value, f.name)) for f in fields(value)}
+    if isinstance(value, Mapping):
+        return {str(k): as_plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [as_plain(v) for v in value]
+    if hasattr(value, "item"):  # numpy scalars
+        return value.item()
+    return value

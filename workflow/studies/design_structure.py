@@ -41,7 +41,7 @@ from lss import members as members_lib
 from lss import members_truss as truss_lib
 from lss import sizing as sizing_lib
 from lss.errors import DesignError, SolverError
-from studies import loads_interface, members_interface, stick_interface
+from studies import design_settings, loads_interface, members_interface, stick_interface
 from studies.design_checks import CONSTRUCTIONS, design_problems
 from studies.design_inputs import Design
 
@@ -54,17 +54,9 @@ __all__ = [
     "structure_settings",
 ]
 
-# The dotted keys of the reproduction's configuration that :func:`structure_settings` reads.
-STRUCTURE_CONFIG_KEYS: tuple[str, ...] = (
-    "sizing.speed_of_light_m_per_s",
-    "loads.table_spin_rate_rad_s",
-    "loads.table_c11_cases",
-    "loads.max_simultaneous_thrusters",
-    "loads.exact_factor",
-    "members.phi_grid_deg",
-    "members.bays_search_max_1",
-    "members.bay_count_step_1",
-)
+# The dotted keys of the reproduction's configuration that :func:`structure_settings` reads
+# (declared with the design rules' other settings keys).
+STRUCTURE_CONFIG_KEYS = design_settings.STRUCTURE_CONFIG_KEYS
 _POINT_SIGNS = re.compile(r"^point(\d+)_signs$")
 # Superposed member forces that are equal in exact arithmetic (a factor times one thruster's
 # force against several thrusters' sum) differ by round-off: a comparison of loads allows this

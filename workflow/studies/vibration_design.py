@@ -23,6 +23,7 @@ from lss import femodal as fe
 from lss import vibration as vib
 from lss.errors import SolverError
 from lss.loads import CROSS, DIAGONAL, MEMBERS, STICK, node_positions
+from studies import design_settings
 
 TENSION = vib.TENSION
 # The member types whose harmonics may crowd a structural mode (a stick is one element between
@@ -31,23 +32,9 @@ CROWDING_FAMILIES = (CROSS, DIAGONAL, TENSION)
 # Frequencies of a single member tabulated at rest and spinning: its lowest lateral pair.
 SPIN_MEMBER_TABULATED = 2
 
-# Each setting's dotted configuration key.
-_SETTING_KEYS = {
-    "poissons_ratio_1": "vibration.poissons_ratio_1",
-    "shear_area_ratio_1": "vibration.shear_area_ratio_1",
-    "model_theory": "vibration.model_theory",
-    "model_mass": "vibration.model_mass",
-    "divisions_1": "vibration.designed_divisions_1",
-    "cord_level_fractions_1": "vibration.cord_level_fractions_1",
-    "solved_modes_1": "vibration.solved_modes_1",
-    "structural_share_1": "vibration.structural_share_1",
-    "harmonic_gap_1": "vibration.harmonic_gap_1",
-    "tabulated_modes_1": "vibration.designed_modes_1",
-    "crowding_band_1": "vibration.crowding_band_1",
-    "spin_member_divisions_1": "vibration.spin_member_divisions_1",
-    "spin_member_modes_1": "vibration.spin_member_modes_1",
-}
-DESIGNED_CONFIG_KEYS: tuple[str, ...] = tuple(_SETTING_KEYS.values())
+# Each setting's dotted configuration key (declared with the design rules' settings keys).
+_SETTING_KEYS = design_settings.VIBRATION_SETTING_KEYS
+DESIGNED_CONFIG_KEYS = design_settings.DESIGNED_CONFIG_KEYS
 
 
 @dataclass(frozen=True)
