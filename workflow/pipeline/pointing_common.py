@@ -64,12 +64,15 @@ class Book:
             return  # the configured inputs reach beyond the printed rows: nothing to score
         self.rows[key] = {"id": key, "reproduced": float(value), "ledger": ledger, "note": note}
 
-    def explain(self, key, ledger, accounted):
+    def explain(self, key, ledger, accounted, prediction):
         """Name ``ledger`` for the row ``key`` when the row disagrees and ``accounted`` (the gap
-        has the size that the entry's explanation accounts for); otherwise it stays as it is."""
+        has the size that the entry's explanation accounts for), with ``prediction``, what the
+        explanation predicts of the reproduced value (checked by the scorecard); otherwise the
+        row stays as it is."""
         row = self.rows.get(key)
         if row is not None and accounted and not self.matches(key, row["reproduced"]):
             row["ledger"] = ledger
+            row["prediction"] = prediction
 
     def slip_units(self, key):
         """The reproduced row's distance from the printed value, in units of its last digit."""

@@ -6,7 +6,9 @@ the stage contract (CONTRIBUTING.md, "Published values, scorecard, ledger") as i
 - a value is recorded only for an id of the stage's published rows, and once;
 - a ledger entry is recorded once per id, with exactly the fields of
   :data:`pipeline.scoring.LEDGER_KEYS`;
-- a value that names a ledger entry needs that entry by the time the files are written.
+- a value that names a ledger entry needs that entry by the time the files are written, and
+  states what the entry's explanation predicts of it (``prediction``, checked by the scorecard:
+  :func:`pipeline.scoring.check_prediction`); a prediction without a ledger entry is refused.
 
 A published id with no value is not an error here: a stage whose sub-studies have rules of
 their own records its ids in several parts, and the scorecard reports an id no part computed
@@ -18,7 +20,13 @@ from __future__ import annotations
 import os
 from collections.abc import Iterable, Mapping
 
-from pipeline.scoring import LEDGER_KEYS, read_published_rows, write_ledger, write_reproduced
+from pipeline.scoring import (
+    LEDGER_KEYS,
+    parse_prediction,
+    read_published_rows,
+    write_ledger,
+    write_reproduced,
+)
 
 FINDING_FIELDS = tuple(key for key in LEDGER_KEYS if key != "id")
 
@@ -40,13 +48,26 @@ class Recorder:
         """A recorder for the ids of a published-values file."""
         return cls(read_published_rows(path))
 
-    def value(self, id: str, reproduced, note: str = "", ledger: str = "") -> None:
-        """Record the value reproduced for published row ``id``."""
+    def value(
+        self, id: str, reproduced, note: str = "", ledger: str = "", prediction: str = ""
+    ) -> None:
+        """Record the value reproduced for published row ``id``; ``prediction`` (a spec of
+        :func:`pipeline.scoring.parse_prediction`) is what ``ledger``'s explanation predicts."""
         if id not in self._published:
             raise RecordError(f"reproduced id {id!r} is not a published id of this stage")
         if id in self._values:
             raise RecordError(f"reproduced id {id!r} recorded twice")
-        self._values[id] = {"id": id, "reproduced": reproduced, "ledger": ledger, "note": note}
+        if prediction and not ledger:
+            raise RecordError(f"reproduced id {id!r}: a prediction without a ledger entry")
+        if prediction:
+            parse_prediction(prediction)
+        self._values[id] = {
+            "id": id,
+            "reproduced": reproduced,
+            "ledger": ledger,
+            "prediction": prediction,
+            "note": note,
+        }
 
     def finding(self, id: str, **fields: str) -> None:
         """Record ledger entry ``id`` with the fields of :data:`FINDING_FIELDS`."""

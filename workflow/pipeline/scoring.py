@@ -7,7 +7,15 @@ import math
 import os
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
-from decimal import ROUND_HALF_UP, Decimal, InvalidOperation
+from decimal import (
+    ROUND_CEILING,
+    ROUND_DOWN,
+    ROUND_FLOOR,
+    ROUND_HALF_UP,
+    Decimal,
+    InvalidOperation,
+)
+from fractions import Fraction
 from typing import TYPE_CHECKING
 
 from pipeline.io import SCORED_FORMAT, read_json, write_csv, write_json, write_records_csv
@@ -25,7 +33,7 @@ PUBLISHED_COLUMNS = [
     "tolerance",
     "tolerance_reason",
 ]
-REPRODUCED_COLUMNS = ["id", "reproduced", "ledger", "note"]
+REPRODUCED_COLUMNS = ["id", "reproduced", "ledger", "prediction", "note"]
 LEDGER_KEYS = ("id", "topic", "source_says", "finding", "evidence")
 SCORECARD_COLUMNS = [
     "id",
@@ -39,13 +47,16 @@ SCORECARD_COLUMNS = [
     "rel_error",
     "status",
     "ledger",
+    "prediction",
     "note",
 ]
 STATUSES = ("match", "explained", "mismatch")
 
 
 def write_reproduced(rows: Iterable[Mapping], path: str | os.PathLike) -> None:
-    """Write a stage's reproduced values (dicts with id, reproduced, optional ledger and note)."""
+    """Write a stage's reproduced values (dicts with id, reproduced, optional ledger, prediction
+    and note). A prediction is checked here (:func:`parse_prediction`): a malformed one fails the
+    stage that states it, not the scorecard."""
     records = []
     seen = set()
     for row in rows:
@@ -55,11 +66,15 @@ def write_reproduced(rows: Iterable[Mapping], path: str | os.PathLike) -> None:
         seen.add(rid)
         value = row["reproduced"]
         value = float("nan") if value is None else float(value)
+        prediction = row.get("prediction", "") or ""
+        if prediction:
+            parse_prediction(prediction)
         records.append(
             {
                 "id": rid,
                 "reproduced": value,
                 "ledger": row.get("ledger", "") or "",
+                "prediction": prediction,
                 "note": row.get("note", "") or "",
             }
         )
@@ -150,6 +165,7 @@ def read_reproduced_rows(path: str | os.PathLike) -> list[dict]:
             "id": row["id"],
             "reproduced": float(row["reproduced"]) if row["reproduced"] else math.nan,
             "ledger": row["ledger"],
+            "prediction": row["prediction"],
             "note": row["note"],
         }
         for row in rows
@@ -200,6 +216,194 @@ def relative_error(reproduced: float, published: float) -> float:
     return (reproduced - published) / abs(published)
 
 
+# --- predictions: what an explanation says the reproduced value meets
+#
+# A row that names a ledger entry states, in its ``prediction`` column, what that entry's
+# explanation predicts of the reproduced value, as ``kind`` or ``kind:arg[:arg]``; the row is
+# explained only when the prediction holds. The kinds (arguments are decimal numbers; a factor
+# may also be a fraction p/q):
+PREDICTION_KINDS = {
+    "negated": 0,  # -reproduced rounds to the printed digits (a dropped minus sign)
+    "scaled": 1,  # factor x reproduced rounds to the printed digits (a slip by that factor)
+    "transposed": 0,  # reproduced at the printed precision, two adjacent digits swapped, is printed
+    "one_digit": 0,  # reproduced at the printed precision differs from printed in one digit
+    "truncated": 0,  # reproduced cut (not rounded) to the printed digits is printed
+    "digits": 1,  # |printed - reproduced| <= units x one unit of the printed last digit
+    "within": 1,  # |printed - reproduced| / |printed| <= rel
+    "within_abs": 1,  # |printed - reproduced| <= amount, in the row's unit
+    "equals": (2, 3),  # equals:<value>:<rel>[:<how>]: value (the source's procedure,
+    # recomputed) meets the printed digits (rounds to them, or as the argumentless kind <how>
+    # says: negated, transposed, one_digit, truncated), and |reproduced - value| <= rel |value|
+    "ratio_between": 2,  # lo <= printed / reproduced <= hi
+}
+
+
+class PredictionError(ValueError):
+    """A prediction of unknown kind, or with missing or unreadable arguments."""
+
+
+def _argument(text: str, spec: str, fraction: bool = False) -> float:
+    try:
+        number = float(Fraction(text)) if fraction else float(Decimal(text))
+    except (ValueError, ZeroDivisionError, InvalidOperation) as exc:
+        raise PredictionError(f"prediction {spec!r}: argument {text!r} is not a number") from exc
+    if not math.isfinite(number):
+        raise PredictionError(f"prediction {spec!r}: argument {text!r} is not finite")
+    return number
+
+
+VALUE_CHECKS = ("negated", "transposed", "one_digit", "truncated")  # how=<kind> of equals
+
+
+def parse_prediction(spec: str) -> tuple[str, tuple]:
+    """``spec`` as (kind, arguments); :class:`PredictionError` when it is not well formed."""
+    kind, *args = str(spec).strip().split(":")
+    if kind not in PREDICTION_KINDS:
+        raise PredictionError(
+            f"prediction {spec!r}: unknown kind {kind!r} (one of {sorted(PREDICTION_KINDS)})"
+        )
+    counts = PREDICTION_KINDS[kind]
+    counts = counts if isinstance(counts, tuple) else (counts,)
+    if len(args) not in counts:
+        raise PredictionError(
+            f"prediction {spec!r}: {kind} takes {' or '.join(map(str, counts))} argument(s)"
+        )
+    how = ()
+    if kind == "equals" and len(args) == 3:
+        if args[2] not in VALUE_CHECKS:
+            raise PredictionError(
+                f"prediction {spec!r}: how the value meets the printed digits, {args[2]!r}, is "
+                f"not one of {sorted(VALUE_CHECKS)}"
+            )
+        args, how = args[:2], (args[2],)
+    values = tuple(_argument(a, spec, fraction=kind == "scaled") for a in args) + how
+    if kind in ("digits", "within", "within_abs") and values[0] < 0:
+        raise PredictionError(f"prediction {spec!r}: a negative bound")
+    if kind == "equals" and values[1] < 0:
+        raise PredictionError(f"prediction {spec!r}: a negative bound")
+    if kind == "ratio_between" and not values[0] <= values[1]:
+        raise PredictionError(f"prediction {spec!r}: the low end exceeds the high end")
+    return kind, values
+
+
+def format_prediction(kind: str, *args: float | str) -> str:
+    """A prediction spec from a kind and its arguments (numbers to 10 significant digits, as the
+    scored values; a ``scaled`` factor may be given as a string fraction such as "4/9")."""
+    spec = ":".join([kind, *(a if isinstance(a, str) else f"{a:.10g}" for a in args)])
+    parse_prediction(spec)
+    return spec
+
+
+def _rounded(value: float, digits: int, rounding) -> float:
+    """``value`` rounded to ``digits`` significant digits in the direction ``rounding``."""
+    if value == 0 or not math.isfinite(value):
+        return value
+    exponent = math.floor(math.log10(abs(value))) - digits + 1
+    quantum = Decimal(1).scaleb(exponent)
+    return float(Decimal(repr(float(value))).quantize(quantum, rounding=rounding))
+
+
+def bound_up(value: float, digits: int = 2) -> float:
+    """``value`` rounded up to ``digits`` significant digits: a stated bound that the quantity
+    it was measured from meets, written short."""
+    return _rounded(value, digits, ROUND_CEILING)
+
+
+def _scored(value: float) -> float:
+    """``value`` as the scorecard reads it back (:data:`pipeline.io.SCORED_FORMAT`)."""
+    return float(SCORED_FORMAT % float(value))
+
+
+def equals_prediction(value: float, reproduced: float, how: str = "") -> str:
+    """``equals:<value>:<rel>``: the source's procedure, recomputed, gives ``value``; ``rel`` is
+    how far the stage's own value lies from it (rounded up to two digits): a reproduced value
+    that moves away from what the explanation accounts for no longer meets it."""
+    value, reproduced = _scored(value), _scored(reproduced)
+    apart = abs(reproduced - value) / abs(value) if value else abs(reproduced)
+    return format_prediction("equals", value, bound_up(apart), *([how] if how else []))
+
+
+def span_prediction(printed: float, readings) -> str:
+    """``ratio_between`` printed over the largest and the smallest of ``readings`` (the values
+    every reading the explanation searched gives, the reproduced one among them), widened
+    outward to 6 digits: the row meets it while its value stays among the readings' values."""
+    ratios = sorted(printed / _scored(v) for v in readings)
+    low = _rounded(ratios[0], 6, ROUND_FLOOR)
+    high = _rounded(ratios[-1], 6, ROUND_CEILING)
+    return format_prediction("ratio_between", low, high)
+
+
+def _at_printed_precision(reproduced: float, printed: str, rounding) -> Decimal:
+    target = printed_decimal(printed)
+    quantum = Decimal(1).scaleb(target.as_tuple().exponent)
+    return Decimal(repr(float(reproduced))).quantize(quantum, rounding=rounding)
+
+
+def _digits(number: Decimal) -> tuple[int, tuple[int, ...]]:
+    sign, digits, _ = number.as_tuple()
+    return sign, tuple(digits)
+
+
+def check_prediction(spec: str, reproduced: float, printed: str) -> tuple[bool, str]:
+    """Whether ``reproduced`` meets prediction ``spec`` against the printed value, and why
+    (for a failure: which prediction and by how much). A malformed spec raises."""
+    kind, args = parse_prediction(spec)
+    got = float(reproduced)
+    if not math.isfinite(got):
+        return False, f"prediction {spec} fails: nothing reproduced"
+    target = float(printed_decimal(printed))
+    unit = float(Decimal(1).scaleb(printed_decimal(printed).as_tuple().exponent))
+    gap = abs(got - target)
+    if kind in ("negated", "scaled"):
+        factor = -1.0 if kind == "negated" else args[0]
+        ok = rounds_to_printed(factor * got, printed)
+        return ok, f"{spec}: {factor * got:.10g} against printed {printed}"
+    if kind in ("transposed", "one_digit"):
+        sign_got, got_digits = _digits(_at_printed_precision(got, printed, ROUND_HALF_UP))
+        sign_pub, pub_digits = _digits(printed_decimal(printed))
+        ok = sign_got == sign_pub and len(got_digits) == len(pub_digits)
+        pairs = zip(got_digits, pub_digits, strict=False) if ok else ()
+        differ = [i for i, (a, b) in enumerate(pairs) if a != b]
+        if kind == "one_digit":
+            ok = ok and len(differ) == 1
+        else:
+            ok = (
+                ok
+                and len(differ) == 2
+                and differ[1] == differ[0] + 1
+                and got_digits[differ[0]] == pub_digits[differ[1]]
+                and got_digits[differ[1]] == pub_digits[differ[0]]
+            )
+        shown = "".join(map(str, got_digits))
+        return ok, f"{spec}: digits {shown} against printed {''.join(map(str, pub_digits))}"
+    if kind == "truncated":
+        cut = _at_printed_precision(got, printed, ROUND_DOWN)
+        return cut == printed_decimal(printed), f"{spec}: cut to {cut} against printed {printed}"
+    if kind == "digits":
+        units = gap / unit
+        return units <= args[0], f"{spec}: {units:.3g} units of the last printed digit"
+    if kind == "within":
+        rel = gap / abs(target) if target else gap
+        return rel <= args[0], f"{spec}: {rel:.3g} relative"
+    if kind == "within_abs":
+        return gap <= args[0], f"{spec}: {gap:.3g} apart"
+    if kind == "equals":
+        value, rel, *how = args
+        if how:
+            meets, _ = check_prediction(how[0], value, printed)
+        else:
+            meets = rounds_to_printed(value, printed)
+        if not meets:
+            shown = f"{value:.10g} {how[0] if how else 'rounded'}"
+            return False, f"{spec}: {shown} is not the printed {printed}"
+        apart = abs(got - value) / abs(value) if value else abs(got)
+        return apart <= rel, f"{spec}: reproduced {apart:.3g} relative from {value:.10g}"
+    # ratio_between
+    ratio = target / got if got else math.inf
+    low, high = args
+    return low <= ratio <= high, f"{spec}: printed / reproduced = {ratio:.4g}"
+
+
 def _text(value) -> str:
     """A cell as text: missing (None, NaN) as the empty string."""
     if value is None or (isinstance(value, float) and math.isnan(value)):
@@ -223,23 +427,32 @@ def score_rows(
         row = {c: pub[c] for c in ("id", "seed", "location", "quantity", "unit", "published")}
         row["stage"] = stage
         if pub["id"] not in by_id:
-            rows.append(row | _verdict(float("nan"), float("nan"), "mismatch", "", "not computed"))
+            verdict = _verdict(float("nan"), float("nan"), "mismatch", "", "not computed")
+            rows.append(row | verdict | {"prediction": ""})
             continue
         rep = by_id[pub["id"]]
         got = float(rep["reproduced"])
         rel = relative_error(got, float(value))
         tolerance = float(pub["tolerance"]) if pub["tolerance"] else None
         ledger, note = _text(rep["ledger"]), _text(rep["note"])
+        prediction = _text(rep.get("prediction", "")).strip()
         matched = _match(got, printed, rel, tolerance, pub["tolerance_reason"])
         if matched:
             status, why = "match", matched
-        elif ledger and ledger in known_ledger:
-            status, why = "explained", f"see ledger {ledger}"
-        elif ledger:
+        elif ledger and ledger not in known_ledger:
             status, why = "mismatch", f"ledger entry {ledger} does not exist"
+        elif ledger and not prediction:
+            status, why = "mismatch", f"ledger {ledger}: explanation states no prediction"
+        elif ledger:
+            holds, how = check_prediction(prediction, got, printed)
+            if holds:
+                status, why = "explained", f"see ledger {ledger} ({how})"
+            else:
+                status, why = "mismatch", f"ledger {ledger}: prediction fails, {how}"
         else:
             status, why = "mismatch", "no explanation"
-        rows.append(row | _verdict(got, rel, status, ledger, "; ".join(filter(None, [note, why]))))
+        verdict = _verdict(got, rel, status, ledger, "; ".join(filter(None, [note, why])))
+        rows.append(row | verdict | {"prediction": prediction})
     return [{c: r[c] for c in SCORECARD_COLUMNS} for r in rows]
 
 

@@ -503,11 +503,20 @@ def main(published_path, out, cfg):
             # named only if no reading of the error puts every peak at x = L as the text says
             off_centre = abs(x_at[n] - 1.0) > AT_CENTRE
             ledger = "imperfection-sine-peak-location" if off_centre and not any_reading else ""
+            # what it predicts: the peak stays inside the half-span, where the readings that
+            # put it off the centre put it (the thesis's first-order |eps| among them)
+            inner = [
+                by_n[n][f"x_{reading}"]
+                for reading in PEAK_READINGS
+                if abs(by_n[n][f"x_{reading}"] - 1.0) > AT_CENTRE
+            ]
+            prediction = scoring.span_prediction(1.0, [*inner, x_at[n]]) if ledger else ""
             reproduced.append(
                 {
                     "id": f"imperfection_a22_x_n{n}",
                     "reproduced": x_at[n],
                     "ledger": ledger,
+                    "prediction": prediction,
                     "note": "first order, largest |eps| over the half-beam",
                 }
             )

@@ -18,6 +18,7 @@ from pipeline import figures
 from pipeline.io import agreement, write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.pointing_common import KM, Book, Environment
+from pipeline.scoring import format_prediction, span_prediction
 
 TAGS = {0.5: "05", 1.0: "10", 2.0: "20"}
 
@@ -63,6 +64,7 @@ def main(snakemake):
         "s33_period_over_penumbra",
         "pointing-penumbra-fraction",
         pub("s33_period_over_penumbra") > max(ratios),
+        span_prediction(pub("s33_period_over_penumbra"), ratios),
     )
     finding(
         "pointing-penumbra-fraction",
@@ -142,15 +144,14 @@ def main(snakemake):
     # ------------------------------------------------------------- drag pressure
     ussa = pd.read_csv(snakemake.input.atmosphere)
     cn = cfg["normal_force_coefficient_1"]
-    pd_rows = []
+    pd_rows, pd_models = [], {}
     for h_km, rho in zip(ussa["altitude_km"], ussa["density_kg_per_m3"], strict=True):
         key = f"s32_pd_{int(h_km)}"
         speed = pt.circular_speed(env.mu, env.radius, h_km * KM)
         model = 0.5 * rho * speed**2 * cn
         if key in printed:
             put(key, model, note="1976 Standard Atmosphere, circular speed")
-            # the explanation: a denser (hotter) thermosphere than the 1976 standard
-            book.explain(key, "pointing-atmosphere", pub(key) > model)
+            pd_models[key] = model
             pd_rows.append(
                 {
                     "altitude_km": h_km,
@@ -161,6 +162,13 @@ def main(snakemake):
                 }
             )
     pd_table = pd.DataFrame(pd_rows)
+    # the explanation: a denser (hotter) thermosphere than the 1976 standard, by the factors
+    # the finding states (from the least to the most over the table's altitudes)
+    density_factors = format_prediction(
+        "ratio_between", pd_table.ratio.min() * (1 - 1e-6), pd_table.ratio.max() * (1 + 1e-6)
+    )
+    for key, model in pd_models.items():
+        book.explain(key, "pointing-atmosphere", pub(key) > model, density_factors)
     finding(
         "pointing-atmosphere",
         "Sec. 3.2 table of the drag pressure P_d",
@@ -220,9 +228,14 @@ def main(snakemake):
             put(key, cm_source, note=how)
             # the explanation: a cancellation done with too few digits, between the exact value
             # and the leading-order one
-            book.explain(key, "pointing-cm", min(cm, cm_lead) <= pub(key) <= max(cm, cm_lead))
+            book.explain(
+                key,
+                "pointing-cm",
+                min(cm, cm_lead) <= pub(key) <= max(cm, cm_lead),
+                span_prediction(pub(key), [cm, cm_lead]) if key in printed else "",
+            )
         put(f"appB_cd_{tag}", cd_book, note="Eq B-10 with App. B's printed C_m")
-        book.explain(f"appB_cd_{tag}", "pointing-cm", book.truncates(f"appB_cd_{tag}"))
+        book.explain(f"appB_cd_{tag}", "pointing-cm", book.truncates(f"appB_cd_{tag}"), "truncated")
         put(f"s33_ks_{tag}", ks, note="Eq 7")
     coefficients = pd.DataFrame(coefficient_rows)
     cm_ctrl = pt.drag_moment_coefficient(fd_ctrl)
@@ -326,8 +339,12 @@ def main(snakemake):
             moment_search.append((key, fd, d, nearest, variants[nearest], gap))
             # the explanation: a last-digit slip of the hand table, or the arithmetic of a C_m
             # close to the printed one
+            last_digit = book.slip_units(key) <= 1.0
             book.explain(
-                key, "pointing-moment-table", book.slip_units(key) <= 1.0 or abs(gap) <= slip
+                key,
+                "pointing-moment-table",
+                last_digit or abs(gap) <= slip,
+                "digits:1" if last_digit else format_prediction("within", slip),
             )
         moment_rows.append(row)
     moments = pd.DataFrame(moment_rows)
@@ -391,7 +408,12 @@ def main(snakemake):
     highest = max(crossings.values())
     for key in ("s45_solar_over_drag_km", "s54_harmonic_over_steady_km"):
         # the explanation: the threshold lies above every reading of the comparison
-        book.explain(key, "pointing-crossover", pub(key) > highest)
+        book.explain(
+            key,
+            "pointing-crossover",
+            pub(key) > highest,
+            span_prediction(pub(key), crossings.values()),
+        )
     finding(
         "pointing-crossover",
         "Secs. 4.5 and 5.4: where solar pressure overtakes drag",
@@ -427,7 +449,12 @@ def main(snakemake):
             key = f"{sec}_feed_{tag}"
             put(key, chosen, note=f"{feed_shape}, mass per unit {feed_dist} area")
             # the explanation: a loose rounding below every reflector model
-            book.explain(key, "pointing-feed-mass", pub(key) < min(models))
+            book.explain(
+                key,
+                "pointing-feed-mass",
+                pub(key) < min(models),
+                span_prediction(pub(key), models) if key in printed else "",
+            )
     feeds = pd.DataFrame(feed_rows)
     example = pt.reflector_feed_inertia(fd_ctrl, cfg["example_feed_ratio_1"], shape, dist)
     variants = {
@@ -467,7 +494,9 @@ def main(snakemake):
     )
     put("eq53_omega2", rate_table_ex, note="the Sec. 5.1 table's formula at 500 km")
     # the explanation: one misprinted digit of the table's value
-    book.explain("eq53_omega2", "pointing-eq53-omega", book.one_digit_apart("eq53_omega2"))
+    book.explain(
+        "eq53_omega2", "pointing-eq53-omega", book.one_digit_apart("eq53_omega2"), "one_digit"
+    )
     p_ex = env.pd(cfg["example_altitude_km"])
     theta0 = pt.steady_pitch_error(cm_stated, p_ex, example.coefficient, omega2_stated, 1.0)
     theta0_consistent = pt.steady_pitch_error(cm_ctrl, p_ex, example.coefficient, rate_ex, 1.0)
@@ -492,6 +521,8 @@ def main(snakemake):
         "eq59_ps",
         "pointing-eq59-ps",
         book.matches("eq60_pitch", theta2) and not book.matches("eq60_pitch", theta2_printed_ps),
+        # the printed p_s is the design value with its decimal point moved
+        format_prediction("scaled", 10.0 ** round(math.log10(pub("eq59_ps") / ps_design))),
     )
     finding(
         "pointing-eq53-omega",
@@ -555,7 +586,12 @@ def main(snakemake):
                 )
     anchor_best = max(anchor_readings.values())
     # the explanation: Figure 4 lies above every reading of Eq 68 with the chapter's atmosphere
-    book.explain("eq68_example", "pointing-anchor", pub("eq68_example") > anchor_best)
+    book.explain(
+        "eq68_example",
+        "pointing-anchor",
+        pub("eq68_example") > anchor_best,
+        span_prediction(pub("eq68_example"), anchor_readings.values()),
+    )
     # a figure drawn through the table's rows on either side of 400 km alone (log-linear, the
     # 400 km row left out): a reading that the text does not state, reported beside the others
     h_anchor = cfg["anchor_altitude_km"] * KM

@@ -12,7 +12,7 @@ from decimal import Decimal
 from lss import pointing as pt
 from pipeline.latex import number_tex, write_macros
 from pipeline.pointing_common import KM, Book, Environment
-from pipeline.scoring import printed_decimal
+from pipeline.scoring import printed_decimal, span_prediction
 
 
 def main(snakemake):
@@ -59,7 +59,7 @@ def main(snakemake):
     # App. B's printed C_d at f/D = 1: Eq B-10 of its printed C_m (a tie, printed rounded down)
     cd_book = pt.drag_coefficient_from_moment(fd_ctrl, cfg["example_moment_coefficient_1"])
     put("eq15_cd", cd_book, note="Eq B-10 with App. B's printed C_m")
-    book.explain("eq15_cd", "pointing-cm", book.truncates("eq15_cd"))
+    book.explain("eq15_cd", "pointing-cm", book.truncates("eq15_cd"), "truncated")
     cd_stated = cfg["example_drag_coefficient_1"]
     m_exp = cfg["expellant_per_area_kg_per_m2"]
     pd_exp = pt.drag_pressure_for_expellant(m_exp, cd_stated, mission, g0, isp)
@@ -101,7 +101,10 @@ def main(snakemake):
     g_needed = 4 * tip / (pub("eq19_coefficient") * isp)
     # the explanation: the coefficient is truncated, and the printed G is not the one used
     book.explain(
-        "eq19_coefficient", "pointing-eq19", not eq19_hits and book.truncates("eq19_coefficient")
+        "eq19_coefficient",
+        "pointing-eq19",
+        not eq19_hits and book.truncates("eq19_coefficient"),
+        "truncated",
     )
     book.explain(
         "eq19_gravity",
@@ -112,6 +115,7 @@ def main(snakemake):
             for k, v in eq19_readings.items()
             if k[1] == f"G = {say('eq19_gravity')}"
         ),
+        "one_digit",
     )
     finding(
         "pointing-eq19",
@@ -196,7 +200,10 @@ def main(snakemake):
     # the explanation (ledger pointing-cm): between Eq B-8's exact value and its leading term
     cm_lead = pt.drag_moment_coefficient_series(fd_ctrl, 1)
     book.explain(
-        "eq33_cm", "pointing-cm", min(cm_ctrl, cm_lead) <= pub("eq33_cm") <= max(cm_ctrl, cm_lead)
+        "eq33_cm",
+        "pointing-cm",
+        min(cm_ctrl, cm_lead) <= pub("eq33_cm") <= max(cm_ctrl, cm_lead),
+        span_prediction(pub("eq33_cm"), [cm_ctrl, cm_lead]),
     )
     arm = cfg["control_arm_over_diameter_1"]
     put("eq35_coefficient", cm_stated / arm, note="with the stated C_m")

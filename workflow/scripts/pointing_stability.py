@@ -17,6 +17,7 @@ from pipeline import figures
 from pipeline.io import write_csv, write_json
 from pipeline.latex import write_macros, write_table
 from pipeline.pointing_common import Book
+from pipeline.scoring import equals_prediction, format_prediction, span_prediction
 
 
 def main(snakemake):
@@ -36,8 +37,18 @@ def main(snakemake):
     put("s51_mathieu_band2_high", band2[1], note="Floquet multipliers")
     # the explanation: the printed second range is wider than the true one, and contains it
     wider = pub("s51_mathieu_band2_low") < band2[0] and pub("s51_mathieu_band2_high") > band2[1]
+    # what it predicts: each computed edge lies between the printed edge and the computed
+    # range's other edge (the computed range inside the printed one)
+    inside = {
+        "s51_mathieu_band2_low": span_prediction(
+            pub("s51_mathieu_band2_low"), [pub("s51_mathieu_band2_low"), band2[1]]
+        ),
+        "s51_mathieu_band2_high": span_prediction(
+            pub("s51_mathieu_band2_high"), [band2[0], pub("s51_mathieu_band2_high")]
+        ),
+    }
     for key in ("s51_mathieu_band2_low", "s51_mathieu_band2_high"):
-        book.explain(key, "pointing-mathieu", wider)
+        book.explain(key, "pointing-mathieu", wider, inside[key])
     finding(
         "pointing-mathieu",
         "Sec. 5.1, after Eq 61: Mathieu instability near omega_y = Omega",
@@ -132,7 +143,12 @@ def main(snakemake):
         # the explanation: the printed P_2 is Eq E-11 with theta_a/theta cut to two digits
         if math.isfinite(implied):
             two_digit = dyn.participation_factor_as_printed(alpha, 1 + ratio, round(implied, 2))
-            book.explain(key, "pointing-participation", matches(key, two_digit))
+            book.explain(
+                key,
+                "pointing-participation",
+                matches(key, two_digit),
+                equals_prediction(two_digit, printed_formula[1]),
+            )
     participation = pd.DataFrame(part_rows)
     pr = participation.set_index("harness_ratio")
     finding(
@@ -190,6 +206,7 @@ def main(snakemake):
                 key,
                 "pointing-damping",
                 abs(pub(key) / nearest - 1) <= cfg["damping_table_slip_1"],
+                format_prediction("within", cfg["damping_table_slip_1"]),
             )
         damping_rows.append(row)
     damping = pd.DataFrame(damping_rows)
@@ -266,6 +283,8 @@ def main(snakemake):
         "s54_amp_2omega",
         "pointing-amp2",
         amps.amp_2omega.min() <= pub("s54_amp_2omega") <= amps.amp_2omega.max(),
+        # the short-harness value is the printed round figure to within its last digit
+        "digits:1",
     )
     finding(
         "pointing-amp2",

@@ -20,9 +20,12 @@ from pipeline import figures, unit_factors
 from pipeline.io import INTERFACE_DIGITS, read_json, write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.scoring import (
+    bound_up,
+    format_prediction,
     printed_decimal,
     read_published,
     rounds_to_printed,
+    span_prediction,
     write_ledger,
     write_reproduced,
 )
@@ -539,6 +542,25 @@ def main(snakemake):
     density_for_printed = cfg["youngs_modulus_pa"] / printed_ratio
     modulus_for_printed = printed_ratio * cfg["density_kg_per_m3"]
     ratio_explained = by_name.loc["specific-stiffness-as-printed"].matched < found.matched
+    # what the misprint explanation predicts: the ratio of the stated inputs is the one the
+    # tables follow, at the digits they use it to
+    tables_ratio = basis.specific_stiffness_m2_per_s2
+    half_unit = 0.5 * 10.0 ** (
+        math.floor(math.log10(tables_ratio)) - cfg["specific_stiffness_significant_digits"] + 1
+    )
+    ratio_prediction = span_prediction(
+        printed_ratio, [tables_ratio - half_unit, tables_ratio + half_unit]
+    )
+    # what the qualitative example predicts: the printed size is beyond what the same stick
+    # needs at any spin rate of the tables
+    same_stick = [
+        r["H_m"]
+        for r in nominal_readings
+        if r["segment_length_m"] == design_length
+        and r["load_margin"] == basis.load_margin
+        and r["mode"] == mode
+    ]
+    nominal_prediction = span_prediction(target_width, same_stick)
 
     # --- reproduced rows
     rows = []
@@ -546,7 +568,7 @@ def main(snakemake):
     for cid, value in sorted(values.items()):
         if cid not in printed:
             continue
-        ledger = ""
+        ledger = prediction = ""
         if not rounds_to_printed(value, printed[cid]):
             unit = printed_unit(printed[cid])
             gap = abs(abs(value - float(printed_decimal(printed[cid]))) - 0.5 * unit)
@@ -556,8 +578,20 @@ def main(snakemake):
             if abs(value - float(printed_decimal(printed[cid]))) <= unit and shifts:
                 if max(shifts) >= gap:
                     ledger = "sizing-rounding-boundary"
+                    # what it predicts: the cell lies past the rounding boundary by no more
+                    # than an intermediate rounding moves it
+                    prediction = format_prediction("digits", bound_up(0.5 + max(shifts) / unit, 3))
                 boundary_cells.append((cid, value, printed[cid], unit))
-        rows.append({"id": cid, "reproduced": value, "ledger": ledger, "note": f"m_r: {mode}"})
+        rows.append(
+            {
+                "id": cid,
+                "reproduced": value,
+                "ledger": ledger,
+                "prediction": prediction,
+                "note": f"m_r: {mode}",
+            }
+        )
+
     to_cm = 100.0
     rows += [
         {"id": "s42_tube_H", "reproduced": tube.H_m, "note": f"m_r: {mode}"},
@@ -588,12 +622,14 @@ def main(snakemake):
             "id": "ch2_nominal_H",
             "reproduced": nominal_sel.H_m,
             "ledger": "" if nominal_hits else "sizing-nominal-deflection",
+            "prediction": "" if nominal_hits else nominal_prediction,
             "note": "at the selected spin rate",
         },
         {
             "id": "s22_specific_stiffness",
             "reproduced": unrounded_ratio,
             "ledger": "sizing-specific-stiffness" if ratio_explained else "",
+            "prediction": ratio_prediction if ratio_explained else "",
             "note": "E0/rho_s computed",
         },
         {

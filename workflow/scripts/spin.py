@@ -15,6 +15,8 @@ from pipeline import figures, unit_factors
 from pipeline.io import INTERFACE_DIGITS, write_csv, write_json
 from pipeline.latex import fmt, write_macros, write_table
 from pipeline.scoring import (
+    equals_prediction,
+    format_prediction,
     printed_decimal,
     read_published,
     rounds_to_printed,
@@ -562,6 +564,13 @@ for k in ixx_broken:
             ixx_transposed[k] = swapped
 LEDGER_STEP = "spin-appendix-b-step"
 LEDGER_IXX = "spin-appendix-b-ixx-11"
+# what the model entry predicts: the printed column lies above the model by the factors its
+# finding states (the least to the most over Appendix B's rows)
+model_gap = format_prediction(
+    "ratio_between",
+    float(np.min(gap_factor[in_b])) * (1 - 1e-6),
+    float(np.max(gap_factor[in_b])) * (1 + 1e-6),
+)
 reproduced = []
 for i, k in enumerate(rate_keys):
     if k not in appendix_b_rows:
@@ -577,6 +586,11 @@ for i, k in enumerate(rate_keys):
             "id": f"b-dt-{k}",
             "reproduced": steps[i],
             "ledger": step_ledger,
+            # what it predicts: the printed step is period / 40 rounded up, one whole second
+            # from the floor reproduced here
+            "prediction": equals_prediction(float(np.ceil(step_exact[i])), steps[i])
+            if step_ledger
+            else "",
             "note": "floor(spin period / 40)",
         },
         {
@@ -593,6 +607,13 @@ for i, k in enumerate(rate_keys):
             "id": f"b-ixx-{k}",
             "reproduced": model.inertia_xx_kg_m2[i] / SLUG_FT2 / 1e9,
             "ledger": LEDGER_IXX if k in ixx_transposed else "",
+            # what it predicts: the table's own rule, printed with two digits swapped, and the
+            # model's value close to that rule
+            "prediction": equals_prediction(
+                ixx_rule[k], model.inertia_xx_kg_m2[i] / SLUG_FT2 / 1e9, "transposed"
+            )
+            if k in ixx_transposed
+            else "",
             "note": "M (s^2/3 + R^2/2) = M s^2",
         },
         {
@@ -604,6 +625,9 @@ for i, k in enumerate(rate_keys):
             "id": f"b-precess-{k}",
             "reproduced": model_daily[i],
             "ledger": LEDGER_MODEL
+            if gap_factor[i] >= cfg["precession_model_gap_factor_min_1"]
+            else "",
+            "prediction": model_gap
             if gap_factor[i] >= cfg["precession_model_gap_factor_min_1"]
             else "",
             "note": "first-principles model, closed cylinders"
