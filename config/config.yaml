@@ -350,6 +350,10 @@ loads:
   # 0.012 N at 4.45 N thrust; the bound is an absolute force, so scale it with thrust_n).
   slip_last_digit_units_1: 3.0
   fe_listing_gap_n: 0.015
+  # A misprinted coefficient of the symbolic Tables C-2, C-4 and C-8 is explained as the exact
+  # one times a fraction with at most this denominator (assumption: the tables' own forms are
+  # over 36 at most, seed 000 App. C).
+  coefficient_misprint_denominator_max: 36
   # The geometry above must agree with the sizing stage's stick (results/sizing/stick_design.json)
   # to this relative tolerance, or the stage stops (assumption: sizing's R = 577.35 m is rounded
   # to 0.01 m; a user who changes the stick in one block must change it in the other).

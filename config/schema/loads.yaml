@@ -17,6 +17,7 @@ required:
   - fe_restraints
   - slip_last_digit_units_1
   - fe_listing_gap_n
+  - coefficient_misprint_denominator_max
   - geometry_rel_tolerance_1
   - fe_frame_sections
   - hand_readings
@@ -136,6 +137,10 @@ properties:
     description: largest gap (N) between the thesis's FE listing and the exact load that a ledger entry explains
     type: number
     exclusiveMinimum: 0
+  coefficient_misprint_denominator_max:
+    description: largest denominator of the fraction by which a misprinted symbolic coefficient differs from the exact one
+    type: integer
+    minimum: 1
   geometry_rel_tolerance_1:
     description: relative tolerance between this geometry and the sizing stage's stick
     type: number

@@ -27,6 +27,7 @@ PAGE_COLUMNS = (
     ("rel_error", "error (%)", True),
     ("status", "status", False),
     ("ledger", "ledger", False),
+    ("prediction", "prediction", False),
     ("note", "note", False),
 )
 DISPLAY_DIGITS = 6  # significant digits shown, as in the PDF; a column sorts by the full value

@@ -235,6 +235,8 @@ PREDICTION_KINDS = {
     # recomputed) meets the printed digits (rounds to them, or as the argumentless kind <how>
     # says: negated, transposed, one_digit, truncated), and |reproduced - value| <= rel |value|
     "ratio_between": 2,  # lo <= printed / reproduced <= hi
+    "undetermined": 2,  # undetermined:<lo>:<hi>: the inputs leave the value open (nothing is
+    # reproduced), and the candidates they admit, lo to hi, differ at the printed precision
 }
 
 
@@ -316,11 +318,11 @@ def _scored(value: float) -> float:
 
 def equals_prediction(value: float, reproduced: float, how: str = "") -> str:
     """``equals:<value>:<rel>``: the source's procedure, recomputed, gives ``value``; ``rel`` is
-    how far the stage's own value lies from it (rounded up to two digits): a reproduced value
+    how far the stage's own value lies from it (rounded up to three digits): a reproduced value
     that moves away from what the explanation accounts for no longer meets it."""
     value, reproduced = _scored(value), _scored(reproduced)
     apart = abs(reproduced - value) / abs(value) if value else abs(reproduced)
-    return format_prediction("equals", value, bound_up(apart), *([how] if how else []))
+    return format_prediction("equals", value, bound_up(apart, 3), *([how] if how else []))
 
 
 def span_prediction(printed: float, readings) -> str:
@@ -349,8 +351,13 @@ def check_prediction(spec: str, reproduced: float, printed: str) -> tuple[bool, 
     (for a failure: which prediction and by how much). A malformed spec raises."""
     kind, args = parse_prediction(spec)
     got = float(reproduced)
+    if kind == "undetermined":
+        low, high = (_at_printed_precision(v, printed, ROUND_HALF_UP) for v in args)
+        if math.isfinite(got):
+            return False, f"{spec}: a value was reproduced ({got:.10g})"
+        return low != high, f"{spec}: candidates {low} to {high} at the printed precision"
     if not math.isfinite(got):
-        return False, f"prediction {spec} fails: nothing reproduced"
+        return False, f"{spec}: nothing reproduced"
     target = float(printed_decimal(printed))
     unit = float(Decimal(1).scaleb(printed_decimal(printed).as_tuple().exponent))
     gap = abs(got - target)

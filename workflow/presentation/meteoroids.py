@@ -294,6 +294,8 @@ def record(
     if stale:
         raise ValueError(f"notes for ids that are not scored: {stale}")
     for key, value, ledger in rows:
-        recorder.value(key, value, note=notes.get(key, ""), ledger=ledger)
+        # a ledger entry here names the source's own procedure: it predicts the printed digits
+        prediction = "digits:0.5" if ledger else ""
+        recorder.value(key, value, note=notes.get(key, ""), ledger=ledger, prediction=prediction)
     for key, fields in entries.items():
         recorder.finding(key, **fields)

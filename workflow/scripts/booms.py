@@ -726,18 +726,24 @@ def main(snk):
             "id": "booms_lin_gg",
             "reproduced": ft(lin_note.gravity_term_m),
             "ledger": "booms-appA-rounding",
+            # what it predicts: the note's rounded constants give the printed digits
+            "prediction": "digits:0.5",
             "note": note_constants,
         },
         {
             "id": "booms_lin_th",
             "reproduced": ft(lin_note.thermal_term_m),
             "ledger": "booms-appA-rounding",
+            # what it predicts: the note's rounded constants give the printed digits
+            "prediction": "digits:0.5",
             "note": note_constants,
         },
         {
             "id": "booms_lin_total",
             "reproduced": abs(ft(lin_note.total_m)),
             "ledger": "booms-appA-sign",
+            # what it predicts: the magnitude of the sum gives the printed digits
+            "prediction": "digits:0.5",
             "note": f"magnitude of the sum of Eq A8, {note_constants} (the printed total drops "
             "the minus sign)",
         },
@@ -750,6 +756,10 @@ def main(snk):
             "id": "booms_a_tip",
             "reproduced": abs(ft(a_normal)),
             "ledger": "booms-case-a-150ft" if within_round_figure else "",
+            # what it predicts: the deflection lies within the round figure's half step
+            "prediction": scoring.format_prediction("within_abs", round_step_ft / 2)
+            if within_round_figure
+            else "",
             "note": "boom 1 normal tip deflection, elastica",
         },
     ]

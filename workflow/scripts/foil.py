@@ -13,10 +13,13 @@ from pipeline import figures, unit_factors
 from pipeline.io import write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.scoring import (
+    equals_prediction,
+    format_prediction,
     ledger_entry,
     printed_decimal,
     read_published,
     rounds_to_printed,
+    span_prediction,
     write_ledger,
     write_reproduced,
 )
@@ -73,8 +76,9 @@ class Recorder:
             "ledger": ledger,
         }
 
-    def cite(self, pid: str, ledger: str) -> None:
+    def cite(self, pid: str, ledger: str, prediction: str = "") -> None:
         self.rows[pid]["ledger"] = ledger
+        self.rows[pid]["prediction"] = prediction
 
     def value(self, pid: str) -> float:
         return self.rows[pid]["reproduced"]
@@ -655,13 +659,19 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
             and not status_of(rec, pid, tolerance)
         ]
 
-    def entry(eid, topic, source_says, finding, evidence, ids=(), always=False):
+    def entry(eid, topic, source_says, finding, evidence, ids=(), always=False, predict=None):
+        """Record entry ``eid`` and cite it on ``ids``; ``predict(pid)`` is what the entry's
+        explanation predicts of each cited row's value (a prediction spec)."""
         ids = [pid for pid in ids if pid in rec.rows]
         if not ids and not always:
             return
         for pid in ids:
-            rec.cite(pid, eid)
+            rec.cite(pid, eid, predict(pid) if predict else "")
         entries.append(ledger_entry(eid, topic, source_says, finding, evidence))
+
+    def slip_prediction(pid):
+        """A last-digit slip of the source's arithmetic: within the configured units."""
+        return format_prediction("digits", cfg["slip_last_digit_units_1"])
 
     def ocr_note(ids, quantity):
         """How many alignments of the OCR's per-fold columns would print each row as printed."""
@@ -792,6 +802,7 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
             for pid, (n, hits, best) in search.items()
         ),
         by_rounding + slips_eff,
+        predict=slip_prediction,
     )
     # The entry explains only a case-5 value that duplicates the printed case 4 while the
     # recomputed value lies between its neighbours; any other disagreement stays unexplained.
@@ -818,6 +829,10 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
             f"{rec.value('a7-05-eff'):.4g}, {rec.value('a7-06-eff'):.4g}; the other A-7 "
             f"effective loads agree in {a7_eff_agree} of {len(a7_eff_others)}",
             case5 if duplicate and between else [],
+            # what it predicts: the recomputed value continues the column between its neighbours
+            predict=lambda pid: span_prediction(
+                rec.printed_value(pid), [rec.value("a7-04-eff"), rec.value("a7-06-eff")]
+            ),
         )
     ids = [pid for pid in disagreeing({"a7"}, ("-height",)) if math.isfinite(rec.value(pid))]
     # Which load case's five-fold mean, read to the 0.5 mm resolution, prints as each
@@ -830,13 +845,25 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
     }
 
     def cases_printing_as(pid):
+        return ", ".join(f"case {c}" for c in case_means_printing_as(pid)) or "no case"
+
+    def case_means_printing_as(pid):
         target = rec.printed_value(pid)
-        found = [
-            c
+        return {
+            c: m
             for c, m in sorted(means.items())
             if abs(round(m / resolution) * resolution - target) < 0.5 * resolution
-        ]
-        return ", ".join(f"case {c}" for c in found) or "no case"
+        }
+
+    def shifted_prediction(pid):
+        """What the shifted column predicts: the printed value is the mean, read to the
+        resolution, of the case nearest this one that prints as it, and this case's mean lies
+        as far from it as computed."""
+        found = case_means_printing_as(pid)
+        here = int(pid.split("-")[1])
+        nearest = min(found, key=lambda c: abs(c - here))
+        read = round(found[nearest] / resolution) * resolution
+        return equals_prediction(read, rec.value(pid))
 
     entry(
         "foil-a7-heights",
@@ -853,6 +880,7 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
         + ocr_note(ids, "height"),
         # only a value that another case's mean prints as shows the shifted column
         [pid for pid in ids if cases_printing_as(pid) != "no case"],
+        predict=shifted_prediction,
     )
     # Table A-7 angles: which statistic of the five folds, written to whole degrees, the column
     # follows (cases whose five readings are all transcribed); the two outliers are attached
@@ -908,6 +936,8 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
         + f"; rows no statistic reproduces: {', '.join(unreached) or 'none'}"
         + ocr_note(ids, "angle"),
         ids,
+        # what it predicts: the mean lies within the stated reading accuracy of the printed one
+        predict=lambda pid: format_prediction("within_abs", accuracy),
     )
     # Table A-7 means that the transcribed per-fold tables leave open: every alignment of the
     # OCR's columns was tried (fill_from_ocr_alignments).
@@ -931,6 +961,11 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
             for pid, res in searched.items()
         ),
         ocr_ids,
+        # what it predicts: the alignments the OCR admits give means that differ at the
+        # printed precision, so no value is reproduced
+        predict=lambda pid: format_prediction(
+            "undetermined", min(searched[pid]["values"]), max(searched[pid]["values"])
+        ),
     )
 
     def slips(ids):
@@ -958,6 +993,17 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
     best_rounding = max(rounding_hits.items(), key=lambda kv: kv[1])
     grams_open = [pid for pid in gram_ids if not status_of(rec, pid, tolerance)]
     newton_ids = [pid.replace("-grams", "-newtons") for pid in grams_open]
+
+    def b2_grams_prediction(pid):
+        """A gram row: the recorded B-1 load stays between itself and the grams that B-2's own
+        newtons imply (the printed grams lie there); a newton row: B-2's grams give it."""
+        if pid.endswith("-newtons"):
+            return "digits:0.5"
+        implied = rec.printed_value(pid.replace("-grams", "-newtons")) / (
+            cfg["gravity_m_per_s2"] * G_TO_KG
+        )
+        return span_prediction(rec.printed_value(pid), [rec.value(pid), implied])
+
     entry(
         "foil-b2-grams",
         "Table B-2 loads against Table B-1",
@@ -979,6 +1025,7 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
         # the gram rows are explained by B-2's newtons following them
         [pid for pid in grams_open if status_of(rec, pid.replace("-grams", "-newtons"), tolerance)]
         + [pid for pid in newton_ids if status_of(rec, pid, tolerance)],
+        predict=b2_grams_prediction,
     )
     # Table B-3's effective load: the chains the source may have used, per case.
     radius = sq["radius_m"]
@@ -1036,6 +1083,16 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
         + ". Reproduced through B-2's grams only: "
         + ("; ".join(chain_report(pid) for pid in by_b2_grams) or "none"),
         slips(chain_open) + by_b2_grams,
+        # what it predicts: an open case stays among the chains' values (the printed one lies
+        # among them); a case through B-2's grams alone is reproduced
+        predict=lambda pid: (
+            span_prediction(
+                rec.printed_value(pid),
+                [values[int(pid.split("-")[1]) - 1] for values in chains.values()],
+            )
+            if pid in chain_open
+            else "digits:0.5"
+        ),
     )
     for pid in sorted(garbled):
         if pid not in rec.rows or status_of(rec, pid, tolerance):
@@ -1070,6 +1127,8 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
                 for k in across
             ),
             [pid],
+            # what it predicts: the printed value is the chain's with its first digit garbled
+            predict=lambda pid: "one_digit",
         )
     # Table B-3's original radius: the segment-area rules a hand computation may have used.
     side = sq["side_m"]
@@ -1097,6 +1156,9 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
         + ", ".join(f"{100 * v:.3f} % ({rule})" for rule, v in removed.items())
         + f" of the square (configured {100 * fraction:g} %)",
         disagreeing({"b3"}, ("orig-radius",)),
+        # what it predicts: the radius stays among the segment rules' radii (the printed one
+        # lies among them)
+        predict=lambda pid: span_prediction(rec.printed_value(pid), radii.values()),
     )
     # Table B-6 average length against the B-4 readings: statistics, and single readings off.
     ids = disagreeing({"b6"}, ("-lavg-in", "-lavg-m"))
@@ -1180,6 +1242,7 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
         + ". Tried: "
         + "; ".join(tried),
         ids,
+        predict=slip_prediction,
     )
     entry(
         "foil-eq8-factor",

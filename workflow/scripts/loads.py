@@ -2,6 +2,7 @@
 
 import itertools
 import math
+from fractions import Fraction
 
 import numpy as np
 import pandas as pd
@@ -82,6 +83,9 @@ def agrees(rid):
 # explanation accounts for; with other inputs the row stays a mismatch.
 SLIP_UNITS = float(cfg["slip_last_digit_units_1"])  # a hand-computed table's last-digit slip
 FE_LISTING_N = float(cfg["fe_listing_gap_n"])  # the thesis's FE listing error
+# the largest denominator of the rational factor by which a misprinted coefficient of the
+# symbolic tables differs from the exact one (the tables' forms are over 36 at most)
+COEFFICIENT_DENOMINATOR_MAX = int(cfg["coefficient_misprint_denominator_max"])
 
 
 def abs_gap(rid):
@@ -93,9 +97,32 @@ def slip_units(rid):
     return abs_gap(rid) / 10.0**exponent
 
 
-def explain(rid, lid, bound_ok):
+def explain(rid, lid, bound_ok, prediction):
+    """Name ledger entry ``lid`` for a disagreeing row while ``bound_ok``, with ``prediction``,
+    what the entry's explanation predicts of the reproduced value (checked by the scorecard)."""
     if not agrees(rid) and bound_ok:
         reproduced[rid]["ledger"] = lid
+        reproduced[rid]["prediction"] = prediction
+
+
+def slip_prediction():
+    """A last-digit slip of a hand-computed table: within the configured units."""
+    return scoring.format_prediction("digits", SLIP_UNITS)
+
+
+def fe_prediction():
+    """A value of the thesis's FE listing: within the configured listing error."""
+    return scoring.format_prediction("within_abs", FE_LISTING_N)
+
+
+def coefficient_prediction(rid):
+    """A misprinted rational coefficient: the printed one is a small fraction of the exact
+    one (a dropped sign, or another numerator or denominator)."""
+    factor = Fraction(float(printed[rid]["published"]) / reproduced[rid]["reproduced"])
+    factor = factor.limit_denominator(COEFFICIENT_DENOMINATOR_MAX)
+    if factor == -1:
+        return "negated"
+    return scoring.format_prediction("scaled", f"{factor.numerator}/{factor.denominator}")
 
 
 # --- geometry, determinacy, inertia (Fig. 4-2, Tables C-1 and C-7) ---------------------------
@@ -505,6 +532,7 @@ for row, value in c11.items():
             f"C11_{row}",
             c11_ledger[row],
             abs_gap(f"C11_{row}") <= FE_LISTING_N and not c11_reproduces_all,
+            fe_prediction(),
         )
 type_row = {"stick": "stick_min", "cross": "cross_min", "diagonal": "diag_min"}
 s432 = {"stick": "S432_stick", "cross": "S432_cross", "diagonal": "S432_diag"}
@@ -519,6 +547,7 @@ for kind, row in type_row.items():
             s432[kind],
             c11_ledger[row],
             abs_gap(s432[kind]) <= FE_LISTING_N and not c11_reproduces_all,
+            fe_prediction(),
         )
 
 by_type = {}
@@ -630,6 +659,7 @@ if wrong_c4:
             rid,
             "loads-c4-coefficients",
             c6_follows_exact and not scoring.rounds_to_printed(with_typo, c6_printed),
+            coefficient_prediction(rid),
         )
     entry(
         "loads-c4-coefficients",
@@ -670,6 +700,7 @@ for table, nodal, lid, topic in (
             lid,
             all(slip_units(r) <= SLIP_UNITS for r in numeric_rows)
             and not scoring.rounds_to_printed(with_printed[entry_id], numeric_printed),
+            coefficient_prediction(rid),
         )
         k = L.AXES.index(axis)
         lines.append(
@@ -735,7 +766,10 @@ if c5_wrong:
             f"({units:.2f} units of the last printed digit)"
         )
         explain(
-            rid, "loads-c5-last-digit", slip_units(rid) <= SLIP_UNITS and not hand_reproduces_all
+            rid,
+            "loads-c5-last-digit",
+            slip_units(rid) <= SLIP_UNITS and not hand_reproduces_all,
+            slip_prediction(),
         )
     same = [
         f"C9_n5_Fy exact {loads3_nodal[4, 1]:.6f} N" if "C5_n4_Fy" in c5_wrong else "",
@@ -761,6 +795,7 @@ if not agrees("C6_conv_P5"):
         "C6_conv_P5",
         "loads-c6-p5",
         slip_units("C6_conv_P5") <= SLIP_UNITS and not hand_reproduces_all,
+        slip_prediction(),
     )
     entry(
         "loads-c6-p5",
@@ -780,7 +815,12 @@ fe_rows = [f"C6_fe_P{j + 1}" for j in range(21)] + [f"C10_P{j + 1}" for j in ran
 fe_wrong = [rid for rid in fe_rows if not agrees(rid)]
 if fe_wrong:
     for rid in fe_wrong:
-        explain(rid, "loads-fe-listing", abs_gap(rid) <= FE_LISTING_N and not fe_reproduces_all)
+        explain(
+            rid,
+            "loads-fe-listing",
+            abs_gap(rid) <= FE_LISTING_N and not fe_reproduces_all,
+            fe_prediction(),
+        )
     diffs = [
         f"{rid.replace('C6_fe_', 'C-6 FE ').replace('C10_', 'C-10 ')}: printed "
         f"{printed[rid]['published']}, exact {reproduced[rid]['reproduced']:.4f}"

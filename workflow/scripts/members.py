@@ -837,6 +837,21 @@ def main(sm):
             return "members-diagonal-inputs"
         return ""
 
+    # What members-diagonal-inputs predicts of a radius: the input that, solved for, gives the
+    # published mass reproduces the printed value, and the stated inputs' value lies that far
+    # from it.
+    best_field = max(inferred, key=lambda field: inferred[field][2])
+    best_trial = inferred[best_field][1]
+    inferred_value = {
+        i: getattr(best_trial, attr) * scale for i, attr, scale in printed_checks if best_trial
+    }
+
+    def explanation_prediction(k, q, value):
+        rid = f"{sec_of[k]}_{q}_{k}"
+        if not explanation(k, q) or rid not in inferred_value:
+            return ""
+        return scoring.equals_prediction(inferred_value[rid], value)
+
     scoring.write_ledger(ledger, out.ledger)
 
     # --- reproduced values
@@ -845,6 +860,13 @@ def main(sm):
             "id": f"{sec_of[k]}_load_{k}",
             "reproduced": procedure_load[k],
             "ledger": "members-design-loads" if procedure_ok[k] or load_explained[k] else "",
+            # what it predicts: the printed load is the factor times a compression that prints
+            # as the printed one, so within the factor times its half unit of the procedure's
+            "prediction": scoring.format_prediction(
+                "within_abs", factor * half_unit(compression[k])
+            )
+            if load_explained[k]
+            else "",
             "note": f"the thesis's procedure: {factor:g} x the printed sec. 4.3.2 compression "
             f"{compression[k]} N (loads.csv {compression_id[k]}); loads in force "
             f"({in_force}): {specs[k].load_n:.6g} N",
@@ -871,6 +893,8 @@ def main(sm):
                 "id": f"{sec}_bays_{k}",
                 "reproduced": d.bays,
                 "ledger": "members-bays",
+                # what it predicts: the rounded integer optimum is the printed count
+                "prediction": "digits:0.5",
                 "note": f"integer optimum {st_k.optimum.bays:.0f} rounded",
             },
         ]
@@ -880,6 +904,7 @@ def main(sm):
                 "id": f"{sec}_{q}_{k}",
                 "reproduced": v,
                 "ledger": explanation(k, q),
+                "prediction": explanation_prediction(k, q, v),
                 "note": f"at the printed inputs (P = {thesis_specs[k].load_n:.4g} N); "
                 + (notes[q] + "; " if q in notes else "")
                 + f"at the loads in force {run_values[k][q]:.6g}",
@@ -888,6 +913,10 @@ def main(sm):
                 row.update(
                     reproduced=radii_mass,
                     ledger="members-diagonal-mass-from-radii"
+                    if radii_band[0] <= m_d <= radii_band[2]
+                    else "",
+                    # what it predicts: the printed radii's rounding band holds the mass
+                    prediction=scoring.span_prediction(m_d, [radii_band[0], radii_band[2]])
                     if radii_band[0] <= m_d <= radii_band[2]
                     else "",
                     note="Eqs 4.3, 4.7, 4.8 rolled up from the printed radii (members.csv "

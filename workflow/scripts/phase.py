@@ -473,6 +473,8 @@ for _, r in table.iterrows():
             "id": f"t1-hpw-p{p}",
             "reproduced": r["half_power_width_lambda_over_d"],
             "ledger": "phase-table1-hpw-p0" if p == 0 and hpw0_explained else "",
+            # what it predicts: the width cut (not rounded) to the printed digits
+            "prediction": "truncated" if p == 0 and hpw0_explained else "",
             "note": "2 u_1/2 / pi, D >> lambda",
         }
     )
@@ -487,6 +489,7 @@ rows.append(
         "id": "s6-loss-lambda50",
         "reproduced": 100 * (1 - ruze50),
         "ledger": "phase-surface-to-phase",
+        "prediction": "digits:0.5",  # the source's Ruze reading gives the printed digits
         "note": f"e^(-rms^2), rms = {phase50:.4f} rad; exact range over error types "
         f"{losses[losses.rms_rad == phase50].loss_exact_pct.min():.2f}-"
         f"{losses[losses.rms_rad == phase50].loss_exact_pct.max():.2f} %",

@@ -58,6 +58,7 @@ atomic_write_text(
             "reproduced",
             "rel_error",
             "status",
+            "prediction",
         ],
         headers={
             "id": "id",
@@ -68,6 +69,7 @@ atomic_write_text(
             "reproduced": "reproduced",
             "rel_error": r"error (\%)",
             "status": "status",
+            "prediction": "prediction",
         },
         formats={
             "id": breakable,
@@ -78,19 +80,21 @@ atomic_write_text(
             "reproduced": number,
             "rel_error": percent,
             "status": status_cell,
+            "prediction": breakable,
         },
         # Fixed widths (ragged-right text, flush-right numbers): a longtable keeps natural column
         # widths in the .aux, and a value that widened one would cost every rebuild a second pass.
         align="".join(
             [
                 latex.fixed_column(1.9),
-                latex.fixed_column(2.3),
-                latex.fixed_column(2.1),
-                latex.fixed_column(1.3),
+                latex.fixed_column(1.9),
+                latex.fixed_column(1.8),
+                latex.fixed_column(1.1),
+                latex.fixed_column(1.6, "r"),
                 latex.fixed_column(1.8, "r"),
-                latex.fixed_column(2.2, "r"),
-                latex.fixed_column(1.8, "r"),
+                latex.fixed_column(1.2, "r"),
                 latex.fixed_column(1.3),
+                latex.fixed_column(2.6),
             ]
         ),
         caption="The published values that this run does not reproduce to their printed digits or tolerance.",

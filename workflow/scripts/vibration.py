@@ -333,6 +333,8 @@ def main(sm):
             "id": "s52_tube_conventional",
             "reproduced": tube_conventional,
             "ledger": "vibration-tube-conventional",
+            # what it predicts: the thesis's procedure (cut digits) gives the printed digits
+            "prediction": "digits:0.5",
             "note": f"Eq 5.1, Table 5-2 stick over {cfg['thesis_stick_span_m']:g} m, cut to "
             f"{tube_digits} decimals",
         }
@@ -454,6 +456,10 @@ def main(sm):
                         "id": key,
                         "reproduced": found[name],
                         "ledger": "" if hits or not bracketed else "vibration-element-properties",
+                        # what it predicts: the value stays among the candidates' values
+                        "prediction": ""
+                        if hits or not bracketed
+                        else scoring.span_prediction(pub(key), found.values()),
                         "note": f"the thesis's printed chapter 4 design: {name}",
                     }
                 )
@@ -683,6 +689,8 @@ def main(sm):
                 "id": key,
                 "reproduced": fe_scored(r["ours_hz"]),
                 "ledger": "vibration-structural-modes",
+                # what it predicts: this mass reproduces the printed digits
+                "prediction": "digits:0.5",
                 "note": f"{cfg['model_joints']} joints, {thesis_mass.replace('_', ' ')} mass "
                 f"(the thesis's single-element members), {cfg['model_theory']}",
             }
@@ -876,6 +884,11 @@ def main(sm):
                 "id": fea_key,
                 "reproduced": fe_scored(ours),
                 "ledger": why,
+                # what it predicts: the mode stays among the values the formulations searched
+                # give (the printed one lies among them)
+                "prediction": scoring.span_prediction(pub(fea_key), [*spread, fe_scored(ours)])
+                if why and spread and math.isfinite(ours)
+                else "",
                 "note": f"{d_ref} elements per member, {m162.dof} DOF, single-element sticks "
                 f"with {thesis_mass.replace('_', ' ')} mass; our mode {n}: {kind}",
             }
@@ -885,6 +898,10 @@ def main(sm):
                 "id": pred_key,
                 "reproduced": fe_scored(as_printed),
                 "ledger": "vibration-predicted"
+                if not pred_ok and scoring.rounds_to_printed(as_printed, printed[pred_key])
+                else "",
+                # what it predicts: the column as the thesis filled it gives the printed digits
+                "prediction": "digits:0.5"
                 if not pred_ok and scoring.rounds_to_printed(as_printed, printed[pred_key])
                 else "",
                 "note": how,
