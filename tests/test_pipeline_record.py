@@ -50,21 +50,33 @@ def test_a_row_naming_a_missing_ledger_entry_is_refused_at_write(tmp_path):
 
 def test_written_files_are_those_of_the_scoring_writers(tmp_path):
     recorder = Recorder(PUBLISHED)
-    recorder.value("a-two", 2.5, note="second", ledger="led-x")
+    recorder.value("a-two", 2.5, note="second", ledger="led-x", prediction="negated")
     recorder.value("a-one", 0.125)
     recorder.finding("led-x", **ENTRY)
     recorder.write(tmp_path / "reproduced.csv", tmp_path / "ledger.json")
 
     rows = [
         {"id": "a-one", "reproduced": 0.125},
-        {"id": "a-two", "reproduced": 2.5, "note": "second", "ledger": "led-x"},
+        {
+            "id": "a-two",
+            "reproduced": 2.5,
+            "note": "second",
+            "ledger": "led-x",
+            "prediction": "negated",
+        },
     ]
     write_reproduced(rows, tmp_path / "direct.csv")
     write_ledger([{"id": "led-x", **ENTRY}], tmp_path / "direct.json")
     assert (tmp_path / "reproduced.csv").read_bytes() == (tmp_path / "direct.csv").read_bytes()
     assert (tmp_path / "ledger.json").read_bytes() == (tmp_path / "direct.json").read_bytes()
     back = {row["id"]: row for row in read_reproduced_rows(tmp_path / "reproduced.csv")}
-    assert back["a-two"] == {"id": "a-two", "reproduced": 2.5, "ledger": "led-x", "note": "second"}
+    assert back["a-two"] == {
+        "id": "a-two",
+        "reproduced": 2.5,
+        "ledger": "led-x",
+        "prediction": "negated",
+        "note": "second",
+    }
     assert set(back) == {"a-one", "a-two"}  # a published id left out is the scorecard's to flag
     assert json.loads((tmp_path / "ledger.json").read_text())[0]["id"] == "led-x"
 

@@ -22,13 +22,22 @@ def test_write_reproduced_sorts_fills_and_keeps_nan(tmp_path):
     path = tmp_path / "r.csv"
     scoring.write_reproduced(
         [
-            {"id": "b", "reproduced": 2.5, "ledger": "L1", "note": "variant"},
+            {
+                "id": "b",
+                "reproduced": 2.5,
+                "ledger": "L1",
+                "prediction": "within:1",
+                "note": "variant",
+            },
             {"id": "a", "reproduced": None},
             {"id": 7, "reproduced": "3", "ledger": None, "note": None},
         ],
         path,
     )
-    assert path.read_text() == "id,reproduced,ledger,note\n7,3,,\na,,,\nb,2.5,L1,variant\n"
+    assert (
+        path.read_text()
+        == "id,reproduced,ledger,prediction,note\n7,3,,,\na,,,,\nb,2.5,L1,within:1,variant\n"
+    )
 
 
 def test_write_reproduced_refuses_a_repeated_id(tmp_path):
@@ -122,9 +131,9 @@ def test_score_rows_carry_the_published_fields_and_say_why():
     )
     reproduced = pd.DataFrame(
         [
-            ["a", 10.04, "", "exact solve"],
-            ["b", 2.09, "", None],
-            ["c", 4.0, "L9", ""],
+            ["a", 10.04, "", "", "exact solve"],
+            ["b", 2.09, "", "", None],
+            ["c", 4.0, "L9", "ratio_between:0.7:0.8", ""],
         ],
         columns=scoring.REPRODUCED_COLUMNS,
     )
@@ -147,14 +156,14 @@ def test_score_rows_carry_the_published_fields_and_say_why():
 
 def test_score_outside_tolerance_without_ledger_is_a_mismatch():
     published = _published([["b", "0", "F", "x", "m", "2.00", "0.05", "plot"]])
-    reproduced = pd.DataFrame([["b", 2.2, "", ""]], columns=scoring.REPRODUCED_COLUMNS)
+    reproduced = pd.DataFrame([["b", 2.2, "", "", ""]], columns=scoring.REPRODUCED_COLUMNS)
     row = scoring.score(published, reproduced, [], "demo").iloc[0]
     assert (row["status"], row["note"], row["ledger"]) == ("mismatch", "no explanation", "")
 
 
 def test_a_nan_reproduced_value_is_never_a_match():
     published = _published([["b", "0", "F", "x", "m", "2.00", "1.0", "anything"]])
-    reproduced = pd.DataFrame([["b", math.nan, "", ""]], columns=scoring.REPRODUCED_COLUMNS)
+    reproduced = pd.DataFrame([["b", math.nan, "", "", ""]], columns=scoring.REPRODUCED_COLUMNS)
     assert scoring.score(published, reproduced, [], "demo").iloc[0]["status"] == "mismatch"
 
 
@@ -173,7 +182,10 @@ def test_collect_scores_every_stage_and_joins_the_ledgers(tmp_path):
         tmp_path,
         "one",
         [["a", "000", "T", "x", "m", "1.0", "", ""], ["b", "000", "T", "y", "m", "5", "", ""]],
-        [{"id": "a", "reproduced": 1.02}, {"id": "b", "reproduced": 7.0, "ledger": "L1"}],
+        [
+            {"id": "a", "reproduced": 1.02},
+            {"id": "b", "reproduced": 7.0, "ledger": "L1", "prediction": "ratio_between:0:1e9"},
+        ],
         [_entry("L1")],
     )
     two = _stage_files(
@@ -214,7 +226,10 @@ def test_a_stage_ledger_may_come_in_parts_listed_together_by_id(tmp_path):
         tmp_path,
         "one",
         [["a", "0", "T", "x", "m", "5", "", ""], ["b", "0", "T", "y", "m", "5", "", ""]],
-        [{"id": "a", "reproduced": 7.0, "ledger": "L3"}, {"id": "b", "reproduced": 7.0}],
+        [
+            {"id": "a", "reproduced": 7.0, "ledger": "L3", "prediction": "ratio_between:0:1e9"},
+            {"id": "b", "reproduced": 7.0},
+        ],
         [_entry("L1"), _entry("L4")],
     )
     part = tmp_path / "one_part_ledger.json"
@@ -239,7 +254,9 @@ def test_a_stage_reproduced_values_may_come_in_parts(tmp_path):
         [_entry("L1")],
     )
     part = tmp_path / "one_part_reproduced.csv"
-    scoring.write_reproduced([{"id": "b", "reproduced": 7.0, "ledger": "L1"}], part)
+    scoring.write_reproduced(
+        [{"id": "b", "reproduced": 7.0, "ledger": "L1", "prediction": "ratio_between:0:1e9"}], part
+    )
     card, _ = scoring.collect_rows(["one"], [pub], [[rep, part]], [led])
     assert {r["id"]: r["status"] for r in card} == {"a": "match", "b": "explained"}
     assert [r["reproduced"] for r in card] == [5.0, 7.0]  # in the published order
@@ -284,7 +301,7 @@ def test_a_stage_cannot_explain_with_another_stages_ledger(tmp_path):
         tmp_path,
         "one",
         [["a", "0", "T", "x", "m", "1", "", ""]],
-        [{"id": "a", "reproduced": 2, "ledger": "L2"}],
+        [{"id": "a", "reproduced": 2, "ledger": "L2", "prediction": "ratio_between:0:1e9"}],
         [],
     )
     two = _stage_files(
@@ -307,7 +324,7 @@ def test_a_missing_row_anywhere_is_not_computed_and_the_rest_still_scored():
         ]
     )
     reproduced = pd.DataFrame(
-        [["a", 1.0, "", ""], ["c", 3.0, "", ""]], columns=scoring.REPRODUCED_COLUMNS
+        [["a", 1.0, "", "", ""], ["c", 3.0, "", "", ""]], columns=scoring.REPRODUCED_COLUMNS
     )
     card = scoring.score(published, reproduced, [], "demo")
     assert card["status"].tolist() == ["match", "mismatch", "match"]
@@ -318,14 +335,14 @@ def test_a_missing_row_anywhere_is_not_computed_and_the_rest_still_scored():
 
 def test_a_relative_error_equal_to_the_tolerance_is_a_match():
     published = _published([["a", "0", "T", "x", "m", "4", "0.25", "coarse plot"]])
-    reproduced = pd.DataFrame([["a", 5.0, "", ""]], columns=scoring.REPRODUCED_COLUMNS)
+    reproduced = pd.DataFrame([["a", 5.0, "", "", ""]], columns=scoring.REPRODUCED_COLUMNS)
     row = scoring.score(published, reproduced, [], "demo").iloc[0]
     assert row["rel_error"] == 0.25 and row["status"] == "match"
 
 
 def test_counts_report_absent_statuses_as_zero(tmp_path):
     published = _published([["a", "0", "T", "x", "m", "1", "", ""]])
-    reproduced = pd.DataFrame([["a", 1.0, "", ""]], columns=scoring.REPRODUCED_COLUMNS)
+    reproduced = pd.DataFrame([["a", 1.0, "", "", ""]], columns=scoring.REPRODUCED_COLUMNS)
     card = scoring.score(published, reproduced, [], "demo")
     assert scoring.summary_line(card) == "scorecard: 1 match, 0 explained, 0 mismatch"
     by_stage = scoring.summary_by_stage(card)
@@ -360,7 +377,7 @@ def test_collect_reads_ids_ledgers_and_notes_as_text(tmp_path):
         [["010", "000", "T", "x", "m", "1", "", ""], ["1.50", "000", "T", "x", "m", "9", "", ""]],
         [
             {"id": "010", "reproduced": 1.0, "note": "007"},
-            {"id": "1.50", "reproduced": 2.0, "ledger": "020"},
+            {"id": "1.50", "reproduced": 2.0, "ledger": "020", "prediction": "ratio_between:0:1e9"},
         ],
         [_entry("020")],
     )
@@ -438,7 +455,13 @@ def _two_stages(tmp_path):
         ],
         [
             {"id": "a", "reproduced": 1.0200000001234},
-            {"id": "b", "reproduced": 7.0, "ledger": "L1", "note": 'a note, "quoted"'},
+            {
+                "id": "b",
+                "reproduced": 7.0,
+                "ledger": "L1",
+                "note": 'a note, "quoted"',
+                "prediction": "ratio_between:0:1e9",
+            },
             {"id": "n", "reproduced": None},
         ],
         [_entry("L1")],

@@ -45,11 +45,11 @@ def test_score_statuses():
     )
     reproduced = pd.DataFrame(
         [
-            ["a", 1.004, "", ""],
-            ["b", 2.2, "", ""],
-            ["c", 3.5, "typo", ""],
-            ["d", 4.5, "nonexistent", ""],
-            ["e", 5.5, "", ""],
+            ["a", 1.004, "", "", ""],
+            ["b", 2.2, "", "", ""],
+            ["c", 3.5, "typo", "within:0.2", ""],
+            ["d", 4.5, "nonexistent", "", ""],
+            ["e", 5.5, "", "", ""],
         ],
         columns=scoring.REPRODUCED_COLUMNS,
     )
@@ -69,13 +69,13 @@ def test_score_statuses():
 
 def test_tolerance_gives_match():
     published = _published([["b", "000", "T", "x", "m", "2.00", "0.05", "figure"]])
-    reproduced = pd.DataFrame([["b", 2.04, "", ""]], columns=scoring.REPRODUCED_COLUMNS)
+    reproduced = pd.DataFrame([["b", 2.04, "", "", ""]], columns=scoring.REPRODUCED_COLUMNS)
     assert scoring.score(published, reproduced, [], "demo")["status"].tolist() == ["match"]
 
 
 def test_reproduced_without_published_row_is_an_error():
     published = _published([["a", "000", "T", "x", "m", "1", "", ""]])
-    reproduced = pd.DataFrame([["zz", 1.0, "", ""]], columns=scoring.REPRODUCED_COLUMNS)
+    reproduced = pd.DataFrame([["zz", 1.0, "", "", ""]], columns=scoring.REPRODUCED_COLUMNS)
     with pytest.raises(ValueError, match="zz"):
         scoring.score(published, reproduced, [], "demo")
 
@@ -118,12 +118,12 @@ def test_bounds_are_scored_by_their_side():
     )
     reproduced = pd.DataFrame(
         [
-            ["above", 36.0, "", ""],
-            ["below", 0.49, "", ""],
-            ["short", 29.9, "", ""],
-            ["edge", 30.0, "", ""],  # 'more than 30': 30 itself does not meet it
-            ["noted", 12.0, "weak", ""],
-            ["nan", math.nan, "", ""],
+            ["above", 36.0, "", "", ""],
+            ["below", 0.49, "", "", ""],
+            ["short", 29.9, "", "", ""],
+            ["edge", 30.0, "", "", ""],  # 'more than 30': 30 itself does not meet it
+            ["noted", 12.0, "weak", "ratio_between:2:3", ""],
+            ["nan", math.nan, "", "", ""],
             ["lt-edge", 0.5, "", ""],  # 'less than 0.5': 0.5 itself does not meet it
         ],
         columns=scoring.REPRODUCED_COLUMNS,

@@ -47,14 +47,14 @@ def test_slip_units_count_the_printed_last_digit(book):
 
 def test_explain_names_the_entry_only_for_a_disagreeing_row_whose_gap_is_accounted_for(book):
     book.put("table", 435.11)
-    book.explain("table", "entry", accounted=False)
+    book.explain("table", "entry", accounted=False, prediction="negated")
     assert book.rows["table"]["ledger"] == ""
-    book.explain("table", "entry", accounted=True)
+    book.explain("table", "entry", accounted=True, prediction="negated")
     assert book.rows["table"]["ledger"] == "entry"
     book.put("table", 434.52)  # rounds to the print: no entry, whatever the condition
-    book.explain("table", "entry", accounted=True)
+    book.explain("table", "entry", accounted=True, prediction="negated")
     assert book.rows["table"]["ledger"] == ""
     # rows the configured inputs do not reach are left alone
-    book.explain("missing", "entry", accounted=True)
+    book.explain("missing", "entry", accounted=True, prediction="negated")
     assert "missing" not in book.rows
     assert not book.truncates("missing") and not book.one_digit_apart("missing")

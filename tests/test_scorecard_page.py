@@ -28,6 +28,7 @@ def card_row(rid, stage, status, published, reproduced, rel, ledger="", note="")
         "rel_error": rel,
         "status": status,
         "ledger": ledger,
+        "prediction": "",
         "note": note,
     }
 

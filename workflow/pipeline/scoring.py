@@ -451,9 +451,9 @@ def score_rows(
         elif ledger and not prediction:
             status, why = "mismatch", f"ledger {ledger}: explanation states no prediction"
         elif ledger:
-            holds, how = check_prediction(prediction, got, printed)
+            holds, how = check_prediction(prediction, got, printed)  # the spec is its column
             if holds:
-                status, why = "explained", f"see ledger {ledger} ({how})"
+                status, why = "explained", f"see ledger {ledger}"
             else:
                 status, why = "mismatch", f"ledger {ledger}: prediction fails, {how}"
         else:
