@@ -94,7 +94,7 @@ atomic_write_text(
                 latex.fixed_column(1.8, "r"),
                 latex.fixed_column(1.2, "r"),
                 latex.fixed_column(1.3),
-                latex.fixed_column(2.6),
+                latex.fixed_column(1.8),
             ]
         ),
         caption="The published values that this run does not reproduce to their printed digits or tolerance.",
