@@ -92,3 +92,17 @@ for stage in STAGES + DESIGN_STAGES:
 
 
 include: "workflow/rules/report.smk"
+
+
+# Every stage output is a target too: Snakemake does not re-make a deleted intermediate file
+# whose dependants are up to date, but it always re-makes a missing target.
+rule all:
+    default_target: True
+    input:
+        "results/report/report.pdf",
+        rules.scorecard.output,
+        rules.scorecard_page.output,
+        rules.last_good.output,
+        rules.provenance.output,
+        stage_outputs,
+        design_outputs,

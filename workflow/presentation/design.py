@@ -57,7 +57,78 @@ class Headline:
     macro: str
 
 
-HEADLINE: tuple[Headline, ...] = ()
+HEADLINE: tuple[Headline, ...] = (
+    Headline("stick mass, with its elements", "kg", "structure.stick_mass_kg", "StickMass"),
+    Headline(
+        "stick diameter (tube) or width (truss)", "m", "structure.stick_width_m", "StickWidth"
+    ),
+    Headline(
+        "accuracy margin at the stick's own mass",
+        "1",
+        "structure.accuracy_margin_1",
+        "AchievedMargin",
+    ),
+    Headline("design load, stick", "N", "structure.design_stick_load_n", "StickLoad"),
+    Headline("design load, cross member", "N", "structure.design_cross_load_n", "CrossLoad"),
+    Headline("design load, diagonal", "N", "structure.design_diagonal_load_n", "DiagonalLoad"),
+    Headline(
+        "load factor the exact envelope needs",
+        "1",
+        "structure.required_load_factor_1",
+        "RequiredLoadFactor",
+    ),
+    Headline("cross member mass", "kg", "structure.cross_member_mass_kg", "CrossMemberMass"),
+    Headline(
+        "diagonal member mass", "kg", "structure.diagonal_member_mass_kg", "DiagonalMemberMass"
+    ),
+    Headline("cord diameter", "mm", "structure.cord_diameter_m", "CordDiameter"),
+    Headline("support truss mass", "kg", "structure.support_truss_mass_kg", "SupportTrussMass"),
+    Headline("structure mass", "kg", "structure.total_structure_mass_kg", "StructureMass"),
+    Headline(
+        "first structural frequency, at rest",
+        "Hz",
+        "vibration.first_structural_hz_at_rest",
+        "FirstStructuralHz",
+    ),
+    Headline(
+        "first structural frequency, spinning",
+        "Hz",
+        "vibration.first_structural_hz_spinning",
+        "FirstStructuralSpinningHz",
+    ),
+    Headline("stick segment fundamental", "Hz", "vibration.stick_f1_hz", "StickFundamentalHz"),
+    Headline("cross member fundamental", "Hz", "vibration.cross_f1_hz", "CrossFundamentalHz"),
+    Headline("diagonal fundamental", "Hz", "vibration.diagonal_f1_hz", "DiagonalFundamentalHz"),
+    Headline("cord fundamental, spinning", "Hz", "vibration.cord_f1_hz", "CordFundamentalHz"),
+    Headline(
+        "meteoroid fractures expected over the life",
+        "1",
+        "meteoroids.expected_fractures_1",
+        "ExpectedFractures",
+    ),
+    Headline(
+        "probability of at least one fracture",
+        "1",
+        "meteoroids.fracture_probability_1",
+        "FractureProbability",
+    ),
+    Headline(
+        "spin-axis drift between adjustments", "deg", "pointing.drift_per_interval_deg", "Drift"
+    ),
+    Headline("pointing budget between adjustments", "deg", "pointing.budget_deg", "PointingBudget"),
+    Headline(
+        "boom tip deflection, worst case", "ft", "booms.worst_tip_normal_ft", "BoomTipDeflection"
+    ),
+    Headline(
+        "smallest V half-angle, Sun on",
+        "deg",
+        "booms.smallest_half_angle_deg",
+        "BoomSmallestHalfAngle",
+    ),
+    Headline("share of the V half-angle kept", "1", "booms.half_angle_kept_1", "BoomRetained"),
+)
+# Units a headline shows in other than the record's SI (the record's unit, the factor to it).
+SHOWN_IN = {"mm": 1e3}
 
 
 def value_at(record: Mapping[str, Any], path: str):
@@ -65,6 +136,14 @@ def value_at(record: Mapping[str, Any], path: str):
     for part in path.split("."):
         node = node[part]
     return node
+
+
+def shown(record: Mapping, row: Headline):
+    """A headline's value in the unit it is shown in."""
+    value = value_at(record, row.path)
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return value * SHOWN_IN.get(row.unit, 1.0)
+    return value
 
 
 def _number(value) -> str:
@@ -94,7 +173,7 @@ def inputs_frame(record: Mapping, source: Mapping) -> pd.DataFrame:
 def headline_frame(record: Mapping, source: Mapping) -> pd.DataFrame:
     rows = []
     for row in HEADLINE:
-        ours, theirs = value_at(record, row.path), value_at(source, row.path)
+        ours, theirs = shown(record, row), shown(source, row)
         ratio = (
             ours / theirs
             if isinstance(ours, (int, float))
@@ -184,3 +263,36 @@ def input_macros(record: Mapping) -> dict[str, object]:
 
 def differing_inputs(record: Mapping, source: Mapping) -> list[str]:
     return [k for k, v in record["inputs"].items() if source["inputs"][k] != v]
+
+
+# The probability above which the section calls a meteoroid fracture more likely than not.
+LIKELY_1 = 0.5
+
+
+def macros(record: Mapping, source: Mapping) -> tuple[dict[str, object], dict[str, bool]]:
+    """The section's numbers (``\\Design<Name>``) and conclusions (``\\ifDesign<Name>``)."""
+    differing = differing_inputs(record, source)
+    structure, vibration = record["structure"], record["vibration"]
+    inputs = record["inputs"]
+    spin_hz = inputs["spin.spin_rate_rev_per_hr"] / 3600.0
+    values: dict[str, object] = {
+        "Name": latex.escape(record["name"]),
+        "InputCount": len(inputs),
+        "DifferingInputs": len(differing),
+        "Radius": vibration["radius_m"],
+        "SegmentCount": structure["stick_segments"],
+        "FrequencyGHz": inputs["antenna.wave_frequency_hz"] / 1e9,
+        "FrequencyOverSpin": vibration["first_structural_hz_spinning"] / spin_hz,
+        "BoomRetainedRequired": record["booms"]["required_half_angle_kept_1"],
+        **input_macros(record),
+        **{row.macro: shown(record, row) for row in HEADLINE},
+    }
+    switches = {
+        "IsSource": not differing,
+        "MeetsAccuracy": structure["accuracy_margin_1"] >= inputs["stick.load_margin_1"],
+        "LoadFactorEnough": bool(structure["load_factor_sufficient"]),
+        "MeetsPointing": bool(record["pointing"]["meets_pointing_budget"]),
+        "FractureLikely": record["meteoroids"]["fracture_probability_1"] > LIKELY_1,
+        "BoomsKeepV": bool(record["booms"]["v_angle_retained"]),
+    }
+    return values, switches

@@ -129,5 +129,6 @@ def stage_outputs(wildcards=None, stages=None):
 
 
 def design_outputs(wildcards=None):
-    """Every file the design part writes: the design's rules and the trade study's."""
-    return stage_outputs(stages=DESIGN_STAGES)
+    """Every file the design part writes: each case's analysis parts (design.smk), the design
+    rule's tables and the trade study's."""
+    return DESIGN_PART_FILES + stage_outputs(stages=DESIGN_STAGES)

@@ -45,6 +45,13 @@ DESIGN_LIBRARY = [
 ]
 
 
+DESIGN_PART_FILES = [
+    f"results/design/{case}/{part}.json"
+    for case in DESIGN_CASES
+    for part in ("structure", "vibration", "environment", "booms")
+]
+
+
 def design_part(part):
     """The params function of a part's rule: the sections of the case's design it reads."""
     return lambda wildcards: design_sections(

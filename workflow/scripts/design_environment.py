@@ -1,7 +1,7 @@
 """Design part: the meteoroid risk and the spin-axis pointing of one design."""
 
 from pipeline import unit_factors
-from pipeline.io import read_json, write_json
+from pipeline.io import INTERFACE_DIGITS, read_json, write_json
 from studies import design
 from studies.design_inputs import design_from_mapping
 
@@ -12,7 +12,9 @@ def main(smk) -> None:
     given = design_from_mapping(smk.params.design, partial=True)
     structure = read_json(smk.input.structure)
     write_json(
-        design.environment_part(given, structure, smk.params.settings), smk.output.environment
+        design.environment_part(given, structure, smk.params.settings),
+        smk.output.environment,
+        digits=INTERFACE_DIGITS,
     )
 
 

@@ -137,10 +137,12 @@ class Design:
     booms: Booms
 
     def inputs(self) -> dict[str, Any]:
-        """Every input as ``section.key -> value``, in the file's order."""
+        """Every input as ``section.key -> value``, in the file's order (of a partial design:
+        of its sections)."""
         return {
             f"{section}.{field.name}": getattr(getattr(self, section), field.name)
             for section in SECTIONS
+            if getattr(self, section) is not None
             for field in fields(SECTIONS[section])
         }
 
