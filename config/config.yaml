@@ -731,15 +731,16 @@ pointing:
   feedback_mode_damping_1: 0.05  # assumption: g_i, a lightly damped structure
 
 trade:
-  # Design-space study (beyond the sources). Each point is sized with the `sizing`
-  # block's basis (material, stick, margins, c, lambda fraction, diagonal angle); this block
-  # gives the grid, the sizing variant, the budgets and how the sweep is cut into jobs.
+  # Design-space study (beyond the sources) around the design of config/design.yaml: each point
+  # is sized with the design's basis (material, antenna, geometry, stick settings); this block
+  # gives the grid around the design, the sizing variant, the budgets and how the sweep is cut
+  # into jobs. The design's own spin rate, segment count, imperfection and frequency are always
+  # points of the grid.
   spin_rates_rev_per_hr: [0.5, 1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 15.0]  # assumption: Tables 2-1/2-2 span 1-15 rev/hr; 0.5 lies below the pointing floor
-  segment_lengths_m: [100.0, 125.0, 200.0, 250.0, 500.0, 1000.0]  # assumption: the 1000 m stick in 10, 8, 5, 4, 2 and 1 segments
-  imperfections_1: [0.05, 0.10, 0.20]  # assumption: around seed 000 sec. 2.4's delta = 10 %
-  wave_frequencies_hz: [7.5e+9, 1.5e+10, 3.0e+10]  # assumption: half, once and twice seed 000 ch. 1's 15 GHz
-  nominal_imperfection_1: 0.10  # seed 000 sec. 2.4: delta = 10 % (the tables and maps are drawn at it)
-  nominal_frequency_hz: 1.5e+10  # seed 000 ch. 1: 15 GHz
+  segment_counts: [1, 2, 4, 5, 8, 10]  # assumption: the design's stick cut into 1 to 10 equal segments
+  imperfection_factors_1: [0.5, 1.0, 2.0]  # assumption: half, once and twice the design's delta
+  frequency_factors_1: [0.5, 1.0, 2.0]  # assumption: half, once and twice the design's frequency
+  speed_of_light_m_per_s: 2.99792458e+8  # SI definition (c = lambda f: the allowed error and the phase tolerance)
   # fixed_point: m_r consistent with the mass it produces, so that the design meets the margin
   # with its own mass (lss.sizing.MASS_RATIO_MODES; single_update is the thesis's shortcut)
   mass_ratio_mode: fixed_point

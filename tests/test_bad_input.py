@@ -280,16 +280,17 @@ def _yte(marker: str) -> str:
 
 
 def _grid(spins: int, segments: int, imperfections: int = 1, frequencies: int = 1) -> str:
-    """A trade grid of spins x segments x imperfections x frequencies points."""
+    """A trade grid of spins x segments x imperfections x frequencies points around the shipped
+    design (whose own values, 12 rev/hr, 4 segments and factor 1, are points of these axes)."""
 
     def values(count, start, step):
-        return "[" + ", ".join(repr(float(start + i * step)) for i in range(count)) + "]"
+        return "[" + ", ".join(repr(start + i * step) for i in range(count)) + "]"
 
     return (
-        f"trade:\n  spin_rates_rev_per_hr: {values(spins, 1.0, 1.0)}\n"
-        f"  segment_lengths_m: {values(segments, 100.0, 1.0)}\n"
-        f"  imperfections_1: {values(imperfections, 0.01, 0.001)}\n"
-        f"  wave_frequencies_hz: {values(frequencies, 1.0e10, 1.0e8)}\n"
+        f"trade:\n  spin_rates_rev_per_hr: {values(spins, 12.0, 1.0)}\n"
+        f"  segment_counts: {values(segments, 4, 1)}\n"
+        f"  imperfection_factors_1: {values(imperfections, 1.0, 0.01)}\n"
+        f"  frequency_factors_1: {values(frequencies, 1.0, 0.01)}\n"
     )
 
 
@@ -570,13 +571,6 @@ BUILD_CATALOGUE = [
         ["key 'trade.sweep_chunks' = 100000", "more than 1000 chunk jobs"],
     ),
     (
-        "trade nominal frequency off its grid",
-        None,
-        "trade:\n  nominal_frequency_hz: 2.0e+10\n",
-        None,
-        ["key 'trade.nominal_frequency_hz' = 20000000000.0", "not a point of"],
-    ),
-    (
         "monte_carlo_chunks 100000",
         None,
         "trade:\n  monte_carlo_chunks: 100000\n",
@@ -740,7 +734,10 @@ def test_each_case_is_refused_before_any_job(
         started = time.perf_counter()
         with pytest.raises(configcheck.ConfigError) as caught:
             configcheck.build_config(
-                "config/config.yaml", setup.given, project / "config" / "schema.yaml"
+                "config/config.yaml",
+                setup.given,
+                project / "config" / "schema.yaml",
+                design_default=configcheck.DESIGN_FILE,
             )
         elapsed = time.perf_counter() - started
         ran = (project / MARKER).exists()

@@ -30,7 +30,6 @@ from dataclasses import dataclass, replace
 
 from lss import sizing
 from lss.errors import DesignError
-from lss.trade_keys import SIZING_KEYS  # noqa: F401 (part of this module's API)
 from lss.units import rev_per_hr_to_rad_s
 
 SHAPES = ("tube", "truss")
@@ -48,6 +47,10 @@ ROW_COLUMNS = (
     "margin",
     "bays",
     "smallest_diameter_m",
+    "sized",
+    "meets_margin",
+    "thin_walled",
+    "above_pointing_floor",
     "feasible",
     "reason",
 )
@@ -63,7 +66,8 @@ class SweepPoint:
 
 @dataclass(frozen=True)
 class StudySettings:
-    """How each point is sized and judged (the `trade` config block, in SI)."""
+    """How each point is sized and judged: the study's variants and budgets, with the diagonal
+    angle, the wavelength fraction and c of the basis the points are sized on (SI)."""
 
     mass_ratio_mode: str
     truss_load_model: str
@@ -74,43 +78,6 @@ class StudySettings:
     minimum_spin_rate_rev_per_hr: float
     speed_of_light_m_per_s: float
     accuracy_wavelength_fraction: float
-
-
-def settings_from_config(trade_cfg: dict, sizing_cfg: dict) -> StudySettings:
-    """The study settings from the `trade` block, with c, the wavelength fraction and the
-    diagonal angle from the `sizing` block that also gives the stick basis."""
-    return StudySettings(
-        mass_ratio_mode=trade_cfg["mass_ratio_mode"],
-        truss_load_model=trade_cfg["truss_load_model"],
-        diagonal_angle_deg=sizing_cfg["diagonal_angle_deg"],
-        required_margin=trade_cfg["required_margin_1"],
-        margin_tolerance=trade_cfg["margin_tolerance_1"],
-        minimum_diameter_to_wall=trade_cfg["minimum_diameter_to_wall_1"],
-        minimum_spin_rate_rev_per_hr=trade_cfg["minimum_spin_rate_rev_per_hr"],
-        speed_of_light_m_per_s=sizing_cfg["speed_of_light_m_per_s"],
-        accuracy_wavelength_fraction=sizing_cfg["accuracy_wavelength_fraction_1"],
-    )
-
-
-def basis_from_config(trade_cfg: dict, sizing_keys: dict) -> sizing.StickBasis:
-    """The stick basis from the :data:`SIZING_KEYS` of the `sizing` block, at the nominal
-    frequency and imperfection of the study (each point replaces both)."""
-    return sizing.basis_from_config(
-        dict(sizing_keys)
-        | {
-            "wave_frequency_hz": trade_cfg["nominal_frequency_hz"],
-            "imperfection_1": trade_cfg["nominal_imperfection_1"],
-        }
-    )
-
-
-def grid_from_config(trade_cfg: dict) -> list[SweepPoint]:
-    return sweep_grid(
-        trade_cfg["spin_rates_rev_per_hr"],
-        trade_cfg["segment_lengths_m"],
-        trade_cfg["imperfections_1"],
-        trade_cfg["wave_frequencies_hz"],
-    )
 
 
 def sweep_grid(
@@ -166,6 +133,7 @@ def evaluate(base: sizing.StickBasis, point: SweepPoint, settings: StudySettings
             settings.accuracy_wavelength_fraction,
         ),
     )
+    above_floor = point.spin_rate_rev_per_hr >= settings.minimum_spin_rate_rev_per_hr
     rows = []
     for shape in SHAPES:
         row = {
@@ -180,19 +148,32 @@ def evaluate(base: sizing.StickBasis, point: SweepPoint, settings: StudySettings
         try:
             design = _design(basis, point, shape, settings)
         except DesignError as error:
-            rows.append(row | _empty() | {"feasible": False, "reason": f"no design: {error}"})
+            rows.append(
+                row
+                | _empty()
+                | {
+                    "sized": False,
+                    "meets_margin": False,
+                    "thin_walled": False,
+                    "above_pointing_floor": above_floor,
+                    "feasible": False,
+                    "reason": f"no design: {error}",
+                }
+            )
             continue
         margin = sizing.achieved_margin(basis, design)
-        reasons = []
-        if margin < settings.required_margin * (1.0 - settings.margin_tolerance):
-            reasons.append(f"accuracy margin {margin:.4g} < {settings.required_margin:.4g}")
         smallest = smallest_diameter_m(design)
-        if smallest < settings.minimum_diameter_to_wall * design.t_m:
+        meets_margin = margin >= settings.required_margin * (1.0 - settings.margin_tolerance)
+        thin_walled = smallest >= settings.minimum_diameter_to_wall * design.t_m
+        reasons = []
+        if not meets_margin:
+            reasons.append(f"accuracy margin {margin:.4g} < {settings.required_margin:.4g}")
+        if not thin_walled:
             reasons.append(
                 f"thinnest tube D/t = {smallest / design.t_m:.3g} < "
                 f"{settings.minimum_diameter_to_wall:.3g} (not thin-walled)"
             )
-        if point.spin_rate_rev_per_hr < settings.minimum_spin_rate_rev_per_hr:
+        if not above_floor:
             reasons.append(
                 f"spin {point.spin_rate_rev_per_hr:.4g} rev/hr below the pointing floor "
                 f"{settings.minimum_spin_rate_rev_per_hr:.4g}"
@@ -204,6 +185,10 @@ def evaluate(base: sizing.StickBasis, point: SweepPoint, settings: StudySettings
             "margin": margin,
             "bays": getattr(design, "bays", math.nan),
             "smallest_diameter_m": smallest,
+            "sized": True,
+            "meets_margin": meets_margin,
+            "thin_walled": thin_walled,
+            "above_pointing_floor": above_floor,
             "feasible": not reasons,
             "reason": "; ".join(reasons),
         }

@@ -295,6 +295,11 @@ def validate(config: dict, schema_path: str | Path, lines: dict[str, str] | None
     _raise(found)
 
 
+def design_study_problems(config: dict, lines: dict[str, str] | None = None) -> list[str]:
+    """Every precondition of :data:`DESIGN_STUDY_PRECONDITIONS` that ``config`` breaks."""
+    return [problem for check in DESIGN_STUDY_PRECONDITIONS for problem in check(config, lines)]
+
+
 # --- preconditions of the jobs ------------------------------------------------------------------
 # What the schema cannot say, one key at a time: the ranges that each stage's solvers handle
 # (found by trying them), keys of different blocks that describe one object, the work and memory
@@ -509,17 +514,43 @@ def _stick_geometry(config, lines):
             )
 
 
+def trade_grid_axes(trade: dict, design: dict | None) -> dict[str, int]:
+    """How many values each axis of the trade grid holds, as studies.trade.grid_axes builds it:
+    the configured spin rates, segment counts, imperfection and frequency factors, each with the
+    design's own value added (a factor of 1 is the design's value). Without a design (a
+    reproduction checked alone), each axis may gain one value."""
+    counts = {
+        "spin_rates_rev_per_hr": set(trade.get("spin_rates_rev_per_hr") or []),
+        "segment_counts": set(trade.get("segment_counts") or []),
+        "imperfection_factors_1": set(trade.get("imperfection_factors_1") or []),
+        "frequency_factors_1": set(trade.get("frequency_factors_1") or []),
+    }
+    if design is None:
+        return {key: len(values) + 1 for key, values in counts.items()}
+    geometry = design.get("geometry", {})
+    stick, segment = geometry.get("stick_length_m"), geometry.get("segment_length_m")
+    own = {
+        "spin_rates_rev_per_hr": design.get("spin", {}).get("spin_rate_rev_per_hr"),
+        "segment_counts": round(stick / segment) if _number(stick) and _number(segment) else None,
+        "imperfection_factors_1": 1.0,
+        "frequency_factors_1": 1.0,
+    }
+    return {
+        key: len({float(v) for v in values} | {float(own[key])})
+        if _number(own[key])
+        else len(values) + 1
+        for key, values in counts.items()
+    }
+
+
 def _trade_work(config, lines):
+    """The work and memory the trade grid around the design asks of its rules."""
     trade = config.get("trade")
     if not isinstance(trade, dict):
         return
-    grid_keys = [
-        "spin_rates_rev_per_hr",
-        "segment_lengths_m",
-        "imperfections_1",
-        "wave_frequencies_hz",
-    ]
-    points = math.prod(len(trade.get(k) or []) for k in grid_keys)
+    axes = trade_grid_axes(trade, config.get(DESIGN_KEY))
+    grid_keys = list(axes)
+    points = math.prod(axes.values())
     chunks = trade.get("sweep_chunks")
     at = _at(lines, "trade.sweep_chunks")
     for key in ("sweep_chunks", "monte_carlo_chunks"):
@@ -585,32 +616,16 @@ def _spin_revolutions(config, lines):
             )
 
 
-def _trade_nominal(config, lines):
-    """The trade tables and maps are drawn at the nominal imperfection and frequency: each must
-    be a point of its grid axis (matched as the gather matches them, numpy.isclose)."""
-    trade = config.get("trade", {})
-    for nominal, axis in (
-        ("nominal_imperfection_1", "imperfections_1"),
-        ("nominal_frequency_hz", "wave_frequencies_hz"),
-    ):
-        value, grid = trade.get(nominal), trade.get(axis) or []
-        if _number(value) and not any(abs(value - g) <= 1e-8 + 1e-5 * abs(g) for g in grid):
-            key = f"trade.{nominal}"
-            yield (
-                f"key '{key}' = {value!r}: not a point of 'trade.{axis}' = {grid!r}; the "
-                f"tables and maps are drawn at it{_at(lines, key)}"
-            )
-
-
 PRECONDITIONS = [
     _solver_ranges,
     _ranges,
     _dates,
     _stick_geometry,
     _spin_revolutions,
-    _trade_work,
-    _trade_nominal,
 ]
+# Preconditions of the reproduction's configuration with the design (block ``design``): checked
+# once the design is read, or on the reproduction alone when no design is.
+DESIGN_STUDY_PRECONDITIONS = [_trade_work]
 
 
 def precondition_problems(config: dict, lines: dict[str, str] | None = None) -> list[str]:
@@ -706,6 +721,7 @@ def build_config(
         lines.update(more)
         validate_design(design, Path(schema_path).parent / "schema" / "design.yaml", lines)
         config[DESIGN_KEY] = design
+    _raise(design_study_problems(config, lines))
     return config, lines
 
 

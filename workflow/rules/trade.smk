@@ -1,8 +1,20 @@
-# Design-space study: the stick sizing over spin rate x segment length x
+# Design-space study around the design: the stick sizing over spin rate x segment length x
 # imperfection x antenna frequency, cut into chunk jobs and merged by the gather rule `trade`.
 
-from lss.trade_keys import SIZING_KEYS as TRADE_SIZING_KEYS
 from pipeline.configcheck import DECLARED_RESOURCES
+
+# The sections of the design (config/design.yaml) that the study reads (studies.trade
+# SECTION_TYPES): a change of any of their keys re-runs the sweep, a key of another section or
+# of the reproduction's blocks does not.
+TRADE_DESIGN_SECTIONS = ("antenna", "geometry", "material", "stick", "spin")
+TRADE_DESIGN = {section: config["design"][section] for section in TRADE_DESIGN_SECTIONS}
+TRADE_LIB = (
+    "studies/__init__.py",
+    "studies/trade.py",
+    "studies/design_inputs.py",
+    "lss/trade.py",
+    "lss/sizing.py",
+)
 
 TRADE_CHUNKS = range(config["trade"]["sweep_chunks"])
 TRADE_MC_CHUNKS = range(config["trade"]["monte_carlo_chunks"])
@@ -10,7 +22,7 @@ TRADE_MC_CHUNKS = range(config["trade"]["monte_carlo_chunks"])
 
 rule trade_sweep_chunk:
     input:
-        lib=lib_sources("lss/trade.py", "lss/trade_keys.py", "lss/sizing.py"),
+        lib=lib_sources(*TRADE_LIB),
     output:
         rows="results/trade/chunks/sweep_{chunk}.json",
     log:
@@ -29,7 +41,7 @@ rule trade_sweep_chunk:
         **DECLARED_RESOURCES["trade_sweep_chunk"],
     params:
         cfg=config["trade"],
-        sizing={key: config["sizing"][key] for key in TRADE_SIZING_KEYS},
+        design=TRADE_DESIGN,
     script:
         "../scripts/trade_sweep_chunk.py"
 
@@ -64,10 +76,10 @@ rule trade:
             "results/trade/chunks/montecarlo_{chunk}.json", chunk=TRADE_MC_CHUNKS
         ),
         published="workflow/resources/published/trade.csv",
-        lib=lib_sources(
-            "lss/trade.py",
-            "lss/trade_keys.py",
-            "lss/sizing.py",
+        lib=stage_sources(
+            "trade",
+            *TRADE_LIB,
+            "studies/trade_phase.py",
             "lss/trade_montecarlo.py",
             "lss/phase_array.py",
         ),
@@ -99,6 +111,6 @@ rule trade:
         **DECLARED_RESOURCES["trade"],
     params:
         cfg=config["trade"],
-        speed_of_light_m_per_s=config["sizing"]["speed_of_light_m_per_s"],
+        design=TRADE_DESIGN,
     script:
         "../scripts/trade.py"
