@@ -216,8 +216,9 @@ def scale(args) -> None:
                 load = load_average()
                 wall, cpu = run(work, target, "--config", f"override={override}")
                 grid = changed["trade"]
-                points = len(grid["spin_rates_rev_per_hr"]) * len(grid["segment_lengths_m"])
-                points *= len(grid["imperfections_1"]) * len(grid["wave_frequencies_hz"])
+                # the grid around the design, as the gather counted it
+                headline = json.loads((work / target).read_text())
+                points = headline["points"]
                 rows.append(
                     {
                         "study": study,

@@ -1,4 +1,7 @@
-"""Design-space study (lss.trade): the chunking covers the grid once, and each budget bites."""
+"""Design-space study (lss.trade): the chunking covers the grid once, and each budget bites.
+
+The points are sized with the shipped design's basis (studies.trade.build_inputs), as the
+sweep jobs size them."""
 
 import math
 from dataclasses import replace
@@ -12,12 +15,15 @@ from hypothesis import strategies as st
 from lss import sizing, trade
 from lss import trade_montecarlo as mc
 from lss.units import rev_per_hr_to_rad_s
+from studies import trade as study
 from tests.workflow_util import ROOT
 
-CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-CFG, SIZING = CONFIG["trade"], CONFIG["sizing"]
-BASIS = sizing.basis_from_config(SIZING)
-SETTINGS = trade.settings_from_config(CFG, SIZING)
+CFG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["trade"]
+DESIGN = yaml.safe_load((ROOT / "config" / "design.yaml").read_text())["design"]
+INPUTS = study.build_inputs(CFG, DESIGN)
+BASIS, SETTINGS = INPUTS.basis, INPUTS.settings
+DELTA = DESIGN["stick"]["imperfection_1"]
+FREQUENCY = DESIGN["antenna"]["wave_frequency_hz"]
 
 
 def by_shape(rows):
@@ -39,15 +45,16 @@ def test_chunk_index_outside_range_is_refused():
 
 
 def test_grid_is_the_full_product_in_fixed_order():
-    grid = trade.grid_from_config(CFG)
-    sizes = [len(CFG[k]) for k in ("spin_rates_rev_per_hr", "segment_lengths_m")]
-    sizes += [len(CFG[k]) for k in ("imperfections_1", "wave_frequencies_hz")]
+    grid = study.grid(INPUTS)
+    axes = INPUTS.axes
+    sizes = [len(axes.spin_rates_rev_per_hr), len(axes.segment_lengths_m)]
+    sizes += [len(axes.imperfections), len(axes.frequencies_hz)]
     assert len(grid) == math.prod(sizes) == len(set(grid))
     assert grid == sorted(grid, key=lambda p: tuple(vars(p).values()))
 
 
 def test_row_is_the_sizing_library_design():
-    point = trade.SweepPoint(12.0, 250.0, SIZING["imperfection_1"], SIZING["wave_frequency_hz"])
+    point = trade.SweepPoint(12.0, 250.0, DELTA, FREQUENCY)
     rows = by_shape(trade.evaluate(BASIS, point, SETTINGS))
     spin = rev_per_hr_to_rad_s(12.0)
     tube = sizing.design_tube(BASIS, spin, 250.0, CFG["mass_ratio_mode"])
@@ -56,14 +63,14 @@ def test_row_is_the_sizing_library_design():
 
 
 def test_self_consistent_tube_meets_the_margin_exactly():
-    point = trade.SweepPoint(6.0, 500.0, 0.1, 1.5e10)
+    point = trade.SweepPoint(6.0, 500.0, DELTA, FREQUENCY)
     row = by_shape(trade.evaluate(BASIS, point, SETTINGS))["tube"]
     assert row["margin"] == pytest.approx(CFG["required_margin_1"], rel=1e-9)
     assert row["feasible"], row["reason"]
 
 
 def test_spin_below_the_pointing_floor_is_infeasible():
-    point = trade.SweepPoint(0.5 * CFG["minimum_spin_rate_rev_per_hr"], 500.0, 0.1, 1.5e10)
+    point = trade.SweepPoint(0.5 * CFG["minimum_spin_rate_rev_per_hr"], 500.0, DELTA, FREQUENCY)
     for row in trade.evaluate(BASIS, point, SETTINGS):
         assert not row["feasible"]
         assert "pointing floor" in row["reason"]
@@ -72,9 +79,10 @@ def test_spin_below_the_pointing_floor_is_infeasible():
 def test_thin_wall_bound_removes_slender_trusses():
     """At 1 rev/hr and 2L = 100 m the minimum-mass truss's diagonals are about as thick as the
     wall: the bound rejects it, and the tube, far thicker than its wall, survives."""
-    point = trade.SweepPoint(1.0, 100.0, 0.1, 1.5e10)
+    point = trade.SweepPoint(1.0, 100.0, DELTA, FREQUENCY)
     rows = by_shape(trade.evaluate(BASIS, point, SETTINGS))
-    assert rows["truss"]["smallest_diameter_m"] < 10 * SIZING["wall_thickness_m"]
+    assert rows["truss"]["smallest_diameter_m"] < 10 * DESIGN["material"]["wall_thickness_m"]
+    assert rows["truss"]["sized"] and not rows["truss"]["thin_walled"]
     assert not rows["truss"]["feasible"] and "thin-walled" in rows["truss"]["reason"]
     assert rows["tube"]["feasible"]
     loose = replace(SETTINGS, minimum_diameter_to_wall=0.0)
@@ -87,20 +95,20 @@ def test_thesis_truss_shortcut_can_miss_the_accuracy_budget():
     thesis = replace(SETTINGS, truss_load_model="thesis", minimum_diameter_to_wall=0.0)
     misses = [
         row
-        for point in trade.grid_from_config(CFG)
-        if point.imperfection == CFG["nominal_imperfection_1"]
-        and point.frequency_hz == CFG["nominal_frequency_hz"]
+        for point in study.grid(INPUTS)
+        if point.imperfection == DELTA and point.frequency_hz == FREQUENCY
         for row in trade.evaluate(BASIS, point, thesis)
         if row["shape"] == "truss" and "accuracy margin" in row["reason"]
     ]
     assert misses
     assert all(row["margin"] < CFG["required_margin_1"] for row in misses)
+    assert not any(row["meets_margin"] for row in misses)
 
 
 def test_higher_frequency_needs_a_heavier_stick():
     rows = [
-        by_shape(trade.evaluate(BASIS, trade.SweepPoint(12.0, 250.0, 0.1, f), SETTINGS))["tube"]
-        for f in (7.5e9, 1.5e10, 3.0e10)
+        by_shape(trade.evaluate(BASIS, trade.SweepPoint(12.0, 250.0, DELTA, f), SETTINGS))["tube"]
+        for f in (0.5 * FREQUENCY, FREQUENCY, 2.0 * FREQUENCY)
     ]
     masses = [row["mass_kg"] for row in rows]
     assert masses == sorted(masses) and masses[0] < masses[-1]
@@ -159,17 +167,5 @@ def test_largest_rms_phase_inverts_eq_65():
 
 def test_displacement_of_a_quarter_wave_phase():
     """A displacement of lambda/4 along the beam is a phase of pi/2."""
-    c, f = SIZING["speed_of_light_m_per_s"], 1.5e10
+    c, f = CFG["speed_of_light_m_per_s"], FREQUENCY
     assert mc.displacement_for_phase(math.pi / 2, c, f) == pytest.approx(c / f / 4)
-
-
-def test_the_sizing_keys_the_rules_pass_give_the_full_basis():
-    """The rules hand the study only lss.trade.SIZING_KEYS of the sizing block (so that other
-    sizing values re-run nothing); the basis must be the one the whole block gives."""
-    subset = {key: SIZING[key] for key in trade.SIZING_KEYS}
-    nominal = CFG | {
-        "nominal_frequency_hz": SIZING["wave_frequency_hz"],
-        "nominal_imperfection_1": SIZING["imperfection_1"],
-    }
-    assert trade.basis_from_config(nominal, subset) == BASIS
-    assert trade.settings_from_config(CFG, subset) == SETTINGS

@@ -391,6 +391,9 @@ def macros(results: TradeResults, cfg: Mapping, montecarlo: pd.DataFrame) -> dic
         "TrussWins": facts["truss_wins"],
         "ThinWallRejects": facts["thin_wall_truss_rejects"],
         "ThinWallBites": _flag(facts["thin_wall_truss_rejects"] > 0),
+        "GridBelowFloor": _flag(
+            min(axes.spin_rates_rev_per_hr) < cfg["minimum_spin_rate_rev_per_hr"]
+        ),
         "MonteCarloJobs": int(cfg["monte_carlo_chunks"]),
         "MonteCarloRealisations": int(montecarlo["trials"].iloc[0]),
         "MonteCarloMaxZ": float(montecarlo["z"].abs().max()),
