@@ -10,6 +10,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
+import yaml
 
 from pipeline import configcheck
 from tests.snakemake_rules import rule_table
@@ -351,6 +352,35 @@ def stamped(tmp_path_factory):
     snakemake(work, "--touch", cores=1)
     assert planned_rules(work) == set()
     return work
+
+
+def _design_file(work: Path, section: str, key: str, factor: float) -> Path:
+    """A copy of the shipped design with one key scaled, beside the project."""
+    design = configcheck.read_design_file(work / configcheck.DESIGN_FILE)[0]
+    changed = copy.deepcopy(design)
+    changed[section][key] *= factor
+    path = work.parent / f"design-{section}-{key}.yaml"
+    path.write_text(yaml.safe_dump({"design": changed}, sort_keys=False))
+    return path
+
+
+@pytest.mark.slow
+def test_the_trade_reruns_for_the_design_keys_it_reads_alone(built):
+    """The trade sweeps around the design: a design key it reads re-runs the sweep and the
+    gather (not the Monte Carlo, which reads none); a design key of a section it does not read,
+    and a key of the reproduction's sizing block that it no longer reads, re-run none of it.
+    On a build (the stamped copy holds no record of the chunk jobs' params)."""
+    stamped, trade = built, stage_rules("trade")
+    frequency = _design_file(stamped, "antenna", "wave_frequency_hz", 1.01)
+    planned = planned_rules(stamped, "--config", f"design={frequency}")
+    assert planned & trade == {"trade_sweep_chunk", "trade"}
+    booms = _design_file(stamped, "booms", "length_ft", 1.01)
+    assert not planned_rules(stamped, "--config", f"design={booms}") & trade
+    config = load_config(stamped)
+    config["sizing"]["wave_frequency_hz"] *= 1.01
+    override = write_config(stamped, config, name="override-sizing-frequency.yaml")
+    planned = planned_rules(stamped, *override_args(override))
+    assert "sizing" in planned and not planned & trade
 
 
 @pytest.mark.slow
