@@ -369,17 +369,17 @@ def test_the_trade_reruns_for_the_design_keys_it_reads_alone(built):
     """The trade sweeps around the design: a design key it reads re-runs the sweep and the
     gather (not the Monte Carlo, which reads none); a design key of a section it does not read,
     and a key of the reproduction's sizing block that it no longer reads, re-run none of it.
-    On a build (the stamped copy holds no record of the chunk jobs' params)."""
-    stamped, trade = built, stage_rules("trade")
-    frequency = _design_file(stamped, "antenna", "wave_frequency_hz", 1.01)
-    planned = planned_rules(stamped, "--config", f"design={frequency}")
+    On a build (the built copy holds no record of the chunk jobs' params)."""
+    trade = stage_rules("trade")
+    frequency = _design_file(built, "antenna", "wave_frequency_hz", 1.01)
+    planned = planned_rules(built, "--config", f"design={frequency}")
     assert planned & trade == {"trade_sweep_chunk", "trade"}
-    booms = _design_file(stamped, "booms", "length_ft", 1.01)
-    assert not planned_rules(stamped, "--config", f"design={booms}") & trade
-    config = load_config(stamped)
+    booms = _design_file(built, "booms", "length_ft", 1.01)
+    assert not planned_rules(built, "--config", f"design={booms}") & trade
+    config = load_config(built)
     config["sizing"]["wave_frequency_hz"] *= 1.01
-    override = write_config(stamped, config, name="override-sizing-frequency.yaml")
-    planned = planned_rules(stamped, *override_args(override))
+    override = write_config(built, config, name="override-sizing-frequency.yaml")
+    planned = planned_rules(built, *override_args(override))
     assert "sizing" in planned and not planned & trade
 
 
