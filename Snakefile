@@ -19,6 +19,7 @@ os.environ.update(
 )
 
 from pipeline.configcheck import DESIGN_FILE, ConfigError, build_config
+from studies.design_checks import block_problems
 from pipeline.scheduling import (
     params_check_without_pandas,
     quiet_rate_limiter_timer,
@@ -47,6 +48,7 @@ try:
         dict(config),
         ROOT / "config" / "schema.yaml",
         design_default=DESIGN_FILE,
+        design_checks=block_problems,
     )
 except ConfigError as error:
     sys.exit(f"config error: {error}")

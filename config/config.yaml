@@ -7,6 +7,11 @@ report:
   # 1986-06-01, the month of the Freeman thesis (seed 000).
   source_date_epoch: 517968000
 
+constants:
+  # Physical constants that more than one analysis uses where the sources give none (a source's
+  # own rounded value stays in its stage's block: seed 000 takes c = 3e8 m/s, sizing block).
+  speed_of_light_m_per_s: 2.99792458e+8  # SI definition (exact)
+
 sizing:
   # --- requirement and material (seed 000 = Freeman 1986) ---
   wave_frequency_hz: 1.5e+10  # seed 000 ch. 1: 15 GHz phased-array antennas
@@ -603,7 +608,6 @@ pointing:
   # 3rd CGPM (1901): standard acceleration of gravity, a reading searched for ledger pointing-eq19
   standard_gravity_exact_m_per_s2: 9.80665
   year_s: 3.1536e+7  # 365 days; seed 003 Sec. 4.1 writes 10 years = 3.15e8 s
-  speed_of_light_m_per_s: 2.99792458e+8  # SI definition
   solar_constant_w_per_m2: 1361.0  # Kopp and Lean 2011 (total solar irradiance at 1 au)
   sun_radius_m: 6.957e+8  # IAU 2015 Resolution B3, nominal solar radius
   astronomical_unit_m: 1.495978707e+11  # IAU 2012 Resolution B2
@@ -748,7 +752,6 @@ trade:
   segment_counts: [1, 2, 4, 5, 8, 10]  # assumption: the design's stick cut into 1 to 10 equal segments
   imperfection_factors_1: [0.5, 1.0, 2.0]  # assumption: half, once and twice the design's delta
   frequency_factors_1: [0.5, 1.0, 2.0]  # assumption: half, once and twice the design's frequency
-  speed_of_light_m_per_s: 2.99792458e+8  # SI definition (c = lambda f: the allowed error and the phase tolerance)
   # fixed_point: m_r consistent with the mass it produces, so that the design meets the margin
   # with its own mass (lss.sizing.MASS_RATIO_MODES; single_update is the thesis's shortcut)
   mass_ratio_mode: fixed_point

@@ -5,6 +5,7 @@ additionalProperties: false
 # Every block listed under properties is required (pipeline.configcheck).
 properties:
   report: {$ref: "schema/report.yaml"}
+  constants: {$ref: "schema/constants.yaml"}
   sizing: {$ref: "schema/sizing.yaml"}
   spin: {$ref: "schema/spin.yaml"}
   imperfection: {$ref: "schema/imperfection.yaml"}

@@ -10,6 +10,7 @@ import yaml
 
 from pipeline import configcheck
 from studies import design_inputs
+from studies.design_checks import block_problems
 from tests.workflow_util import ROOT
 
 SCHEMA = ROOT / "config" / "schema.yaml"
@@ -29,7 +30,9 @@ def _shipped_block():
 def _build(tmp_path, block, name="design.yaml"):
     path = tmp_path / name
     path.write_text(yaml.safe_dump({"design": block}, sort_keys=False))
-    return configcheck.build_config(CONFIG, {"design": str(path)}, SCHEMA)
+    return configcheck.build_config(
+        CONFIG, {"design": str(path)}, SCHEMA, design_checks=block_problems
+    )
 
 
 def test_the_shipped_design_is_the_sources_design():
@@ -90,8 +93,9 @@ def test_a_build_without_a_design_argument_reads_the_shipped_design():
 @pytest.mark.parametrize(
     ("section", "key", "value", "says"),
     [
-        ("geometry", "segment_length_m", 5000.0, "longer than 'design.geometry.stick_length_m'"),
-        ("geometry", "segment_length_m", 300.0, "not a whole number"),
+        ("geometry", "segment_length_m", 5000.0, "must not be longer than the stick"),
+        ("geometry", "segment_length_m", 300.0, "must be a whole number of segments"),
+        ("geometry", "segment_length_m", 1000.0 / 3, "even number of segments"),
         ("geometry", "stick_length_m", -1.0, "minimum"),
         ("antenna", "wave_frequency_hz", "15 GHz", "type"),
         ("stick", "construction", "cable", "enum"),

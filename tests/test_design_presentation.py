@@ -108,9 +108,10 @@ def test_the_example_designs_headline_follows_its_inputs(source, source_block_, 
     for row in presentation.HEADLINE:
         assert values[row.macro] == presentation.shown(record, row)
     # the meteoroid exposure grows with the life (the rods are thinner, too)
-    assert record["meteoroids"]["expected_fractures_1"] > source["meteoroids"][
-        "expected_fractures_1"
-    ] * (15.0 / 10.0) * 0.5
+    assert (
+        record["meteoroids"]["expected_fractures_1"]
+        > source["meteoroids"]["expected_fractures_1"] * (15.0 / 10.0) * 0.5
+    )
 
 
 @pytest.mark.parametrize(

@@ -69,7 +69,13 @@ def rounding_gap(config):
     digits = sizing["specific_stiffness_significant_digits"]
     rounded_ratio = float(f"{exact_ratio:.{digits}g}")
     exact_radius = config["members"]["stick_spacing_m"] / math.sqrt(3.0)
-    return abs(exact_ratio / rounded_ratio - 1) + abs(exact_radius / sizing["radius_m"] - 1)
+    # and the speed of light: exact (constants block) against the thesis's 3e8 m/s
+    exact_light = config["constants"]["speed_of_light_m_per_s"]
+    return (
+        abs(exact_ratio / rounded_ratio - 1)
+        + abs(exact_radius / sizing["radius_m"] - 1)
+        + abs(exact_light / sizing["speed_of_light_m_per_s"] - 1)
+    )
 
 
 def near_printed(value, stage, key, extra=0.0):
@@ -83,7 +89,7 @@ def test_settings_come_from_the_listed_keys(config, settings):
     for key in ds.STRUCTURE_CONFIG_KEYS:
         block, name = key.split(".")
         assert name in config[block], key
-    assert settings.speed_of_light_m_per_s == config["sizing"]["speed_of_light_m_per_s"]
+    assert settings.speed_of_light_m_per_s == config["constants"]["speed_of_light_m_per_s"]
     assert settings.max_simultaneous_thrusters == config["loads"]["max_simultaneous_thrusters"]
     assert len(settings.thesis_cases) == len(config["loads"]["table_c11_cases"])
     changed = copy.deepcopy(config)
@@ -93,9 +99,9 @@ def test_settings_come_from_the_listed_keys(config, settings):
 
 def test_the_source_tube_stick_agrees_with_the_printed_values(config, at_source):
     """Sec. 4.2 and 4.4.4: H = 6.452 m, m_s = 11,753 kg, with elements 12,573 kg; within half
-    the printed last digit plus the exact-versus-rounded gap of E/rho and R (about 7e-5)."""
+    the printed last digit plus the exact-versus-rounded gap of E/rho, R and c (about 8e-4)."""
     gap = rounding_gap(config)
-    assert 1e-5 < gap < 2e-4  # the gap the docstring states: a real, small difference
+    assert 1e-5 < gap < 1e-3  # the gap the docstring states: a real, small difference
     assert at_source.construction == "tube"
     # exact arithmetic, not the thesis's rounded R and E/rho
     stick = at_source.stick_design

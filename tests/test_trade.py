@@ -18,7 +18,9 @@ from lss.units import rev_per_hr_to_rad_s
 from studies import trade as study
 from tests.workflow_util import ROOT
 
-CFG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["trade"]
+_CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+# the trade rules pass the trade block and the shared constants (workflow/rules/trade.smk)
+CFG = _CONFIG["trade"] | _CONFIG["constants"]
 DESIGN = yaml.safe_load((ROOT / "config" / "design.yaml").read_text())["design"]
 INPUTS = study.build_inputs(CFG, DESIGN)
 BASIS, SETTINGS = INPUTS.basis, INPUTS.settings

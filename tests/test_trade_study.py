@@ -19,7 +19,8 @@ from studies import trade_phase
 from tests.workflow_util import ROOT
 
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-CFG = CONFIG["trade"]
+# the trade rules pass the trade block and the shared constants (workflow/rules/trade.smk)
+CFG = CONFIG["trade"] | CONFIG["constants"]
 SHIPPED = yaml.safe_load((ROOT / "config" / "design.yaml").read_text())["design"]
 SECTION = (ROOT / "paper" / "sections" / "trade.tex").read_text()
 

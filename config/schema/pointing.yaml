@@ -8,7 +8,6 @@ required:
   - standard_gravity_m_per_s2
   - standard_gravity_exact_m_per_s2
   - year_s
-  - speed_of_light_m_per_s
   - solar_constant_w_per_m2
   - sun_radius_m
   - astronomical_unit_m
@@ -123,7 +122,6 @@ properties:
   standard_gravity_m_per_s2: {type: number, exclusiveMinimum: 0}
   standard_gravity_exact_m_per_s2: {type: number, exclusiveMinimum: 0}
   year_s: {type: number, exclusiveMinimum: 0}
-  speed_of_light_m_per_s: {type: number, exclusiveMinimum: 0}
   solar_constant_w_per_m2: {type: number, exclusiveMinimum: 0}
   sun_radius_m: {type: number, exclusiveMinimum: 0}
   astronomical_unit_m: {type: number, exclusiveMinimum: 0}

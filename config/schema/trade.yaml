@@ -3,7 +3,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 type: object
 additionalProperties: false
 required: [spin_rates_rev_per_hr, segment_counts, imperfection_factors_1, frequency_factors_1,
-  speed_of_light_m_per_s, mass_ratio_mode, truss_load_model,
+  mass_ratio_mode, truss_load_model,
   required_margin_1, margin_tolerance_1, minimum_diameter_to_wall_1, minimum_spin_rate_rev_per_hr, sweep_chunks,
   monte_carlo_elements_per_side, monte_carlo_rms_phase_rad, monte_carlo_chunks,
   monte_carlo_trials_per_chunk, monte_carlo_seed, gain_loss_budgets_db]
@@ -28,7 +28,6 @@ properties:
     minItems: 1
     uniqueItems: true
     items: {type: number, minimum: 0.01, maximum: 100}
-  speed_of_light_m_per_s: {type: number, minimum: 2.9e+8, maximum: 3.1e+8}
   mass_ratio_mode: {enum: [none, single_update, fixed_point]}
   truss_load_model: {enum: [thesis, consistent]}
   required_margin_1: {type: number, exclusiveMinimum: 0, maximum: 100}

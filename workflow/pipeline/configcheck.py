@@ -12,6 +12,7 @@ checked with jsonschema, and every problem is reported with the dotted key and t
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from pathlib import Path
 
 import jsonschema
@@ -707,12 +708,18 @@ def read_design_file(path: str | Path) -> tuple[dict, dict[str, str]]:
 
 
 def build_config(
-    base_path: str | Path, given: dict, schema_path: str | Path, design_default=None
+    base_path: str | Path,
+    given: dict,
+    schema_path: str | Path,
+    design_default=None,
+    design_checks: Callable[[dict], list[str]] | None = None,
 ) -> tuple[dict, dict[str, str]]:
     """The configuration of a build, and where each key was given: ``base_path`` read as data,
     each override file named in ``given`` merged over it in turn, the design file (``--config
     design=PATH``, else ``design_default``, else none) as block ``design``, then validated
-    (schema and job preconditions). Raises :class:`ConfigError` before any job can start."""
+    (schema, job preconditions, and ``design_checks`` of the design block: what a design must be
+    to be built, each problem a sentence that starts with its dotted key). Raises
+    :class:`ConfigError` before any job can start."""
     config, lines = read_config_file(base_path)
     for path in override_paths(given):
         data, more = read_config_file(path)
@@ -727,15 +734,22 @@ def build_config(
     if design_default is not None or DESIGN_KEY in dict(given or {}):
         design, more = read_design_file(design_path(given, design_default))
         lines.update(more)
-        validate_design(design, Path(schema_path).parent / "schema" / "design.yaml", lines)
+        validate_design(
+            design, Path(schema_path).parent / "schema" / "design.yaml", lines, design_checks
+        )
         config[DESIGN_KEY] = design
     _raise(design_study_problems(config, lines))
     return config, lines
 
 
-def validate_design(design: dict, schema_path: str | Path, lines: dict[str, str] | None = None):
+def validate_design(
+    design: dict,
+    schema_path: str | Path,
+    lines: dict[str, str] | None = None,
+    design_checks: Callable[[dict], list[str]] | None = None,
+):
     """Raise :class:`ConfigError` naming every bad key of a ``design`` block: its schema, then
-    what a design must be to be built (:data:`DESIGN_PRECONDITIONS`)."""
+    ``design_checks`` (the Snakefile passes studies.design_checks's)."""
     found = problems(
         {DESIGN_KEY: design},
         {
@@ -744,30 +758,8 @@ def validate_design(design: dict, schema_path: str | Path, lines: dict[str, str]
         },
         lines,
     )
-    if not found:
-        found = [problem for check in DESIGN_PRECONDITIONS for problem in check(design, lines)]
+    if not found and design_checks is not None:
+        for problem in design_checks(design):
+            key = problem.split(" ", 1)[0]
+            found.append(f"key '{key}': {problem}{_at(lines, key)}")
     _raise(found)
-
-
-def _design_geometry(design: dict, lines):
-    """A stick holds a whole number of segments, each no longer than the stick."""
-    geometry = design["geometry"]
-    stick, segment = geometry["stick_length_m"], geometry["segment_length_m"]
-    key = "design.geometry.segment_length_m"
-    if segment > stick:
-        yield (
-            f"key '{key}' = {segment:g} m: longer than 'design.geometry.stick_length_m' = "
-            f"{stick:g} m (a segment lies between two joints of one stick){_at(lines, key)}"
-        )
-    elif abs(stick / segment - round(stick / segment)) > DESIGN_SEGMENT_COUNT_TOLERANCE:
-        yield (
-            f"key '{key}' = {segment:g} m: 'design.geometry.stick_length_m' = {stick:g} m is "
-            f"{stick / segment:.6g} segments, not a whole number (the joints cut the stick into "
-            f"equal segments){_at(lines, key)}"
-        )
-
-
-# stick length / segment length may miss a whole number by this much (a length typed to a
-# millimetre on a kilometre stick)
-DESIGN_SEGMENT_COUNT_TOLERANCE = 1e-6
-DESIGN_PRECONDITIONS = [_design_geometry]

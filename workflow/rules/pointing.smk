@@ -106,6 +106,7 @@ rule pointing:
             and key not in CONTROL_KEYS
             and key not in STABILITY_KEYS
         },
+        constants=config["constants"],
     script:
         "../scripts/pointing.py"
 

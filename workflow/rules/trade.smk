@@ -41,6 +41,7 @@ rule trade_sweep_chunk:
         **DECLARED_RESOURCES["trade_sweep_chunk"],
     params:
         cfg=config["trade"],
+        constants=config["constants"],
         design=TRADE_DESIGN,
     script:
         "../scripts/trade_sweep_chunk.py"
@@ -111,6 +112,7 @@ rule trade:
         **DECLARED_RESOURCES["trade"],
     params:
         cfg=config["trade"],
+        constants=config["constants"],
         design=TRADE_DESIGN,
     script:
         "../scripts/trade.py"

@@ -34,6 +34,7 @@ def fd_tag(focal_ratio):
 
 def main(snakemake):
     cfg = snakemake.params.cfg
+    constants = snakemake.params.constants
     out = snakemake.output
     env = Environment(cfg)
     book = Book(snakemake.input.published)
@@ -79,7 +80,7 @@ def main(snakemake):
         f"= 1/{period / pen_time:.0f}; from perihelion to aphelion 1/{min(ratios):.0f} to "
         f"1/{max(ratios):.0f}, at any altitude.",
     )
-    solar_check = 2 * cfg["solar_constant_w_per_m2"] / cfg["speed_of_light_m_per_s"]
+    solar_check = 2 * cfg["solar_constant_w_per_m2"] / constants["speed_of_light_m_per_s"]
     put("s33_ps", solar_check, note="2 S / c, perfect reflection at 1 au")
 
     # the Sec. 5.1 table: Omega^2 = G R^2/(R + h)^3 with the chapter's G and a round radius

@@ -18,7 +18,7 @@ from studies import trade_phase
 def main(smk) -> None:
     # factors that earlier jobs found: pint is imported only for a unit pair none has met
     unit_factors.install()
-    cfg, out = smk.params.cfg, smk.output
+    cfg, out = smk.params.cfg | smk.params.constants, smk.output
     inputs = study.build_inputs(cfg, smk.params.design)
     rows = study.merge_chunks(inputs, [read_json(path) for path in smk.input.chunks])
     results = study.run(inputs, rows)

@@ -16,7 +16,7 @@ def main(smk) -> None:
     # factors that earlier jobs found: pint is imported only for a unit pair none has met
     unit_factors.install()
     index = int(smk.wildcards.chunk)
-    inputs = study.build_inputs(smk.params.cfg, smk.params.design)
+    inputs = study.build_inputs(smk.params.cfg | smk.params.constants, smk.params.design)
     write_json({"chunk": index, "rows": study.sweep_chunk(inputs, index)}, smk.output.rows)
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 
 from lss import sizing as sizing_lib
-from studies.design_inputs import Design
+from studies.design_inputs import Design, design_from_mapping
 
 CONSTRUCTIONS = ("tube", "truss")
 LOAD_CONVENTIONS = ("thesis", "exact")
@@ -123,3 +123,9 @@ def design_problems(design: Design) -> list[str]:
                 "middle level sits on a joint"
             )
     return found
+
+
+def block_problems(block: dict) -> list[str]:
+    """:func:`design_problems` of a ``design`` block that its schema accepts (the loader's
+    check, before any job)."""
+    return design_problems(design_from_mapping(block))

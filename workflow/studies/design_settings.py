@@ -13,7 +13,7 @@ from typing import Any
 
 # The dotted keys of the reproduction's configuration that :func:`structure_settings` reads.
 STRUCTURE_CONFIG_KEYS: tuple[str, ...] = (
-    "sizing.speed_of_light_m_per_s",
+    "constants.speed_of_light_m_per_s",
     "loads.table_spin_rate_rad_s",
     "loads.table_c11_cases",
     "loads.max_simultaneous_thrusters",

@@ -9,9 +9,10 @@ unchanged.
 
 Exact arithmetic where the reproduction follows the thesis's rounding: the reproduction's
 sizing stage uses R = 577.35 m and E/rho rounded to 4 significant digits (7.240e7 m^2/s^2,
-the values Tables 2-1 and 2-2 were computed with); the design uses R = spacing / sqrt(3) and the
-exact E/rho of its material. At the source's design the two differ by about 1e-4 relative in
-the stick (the E/rho rounding dominates); the thruster loads at the spin-up case (Omega = 0) do
+the values Tables 2-1 and 2-2 were computed with) and c = 3e8 m/s; the design uses
+R = spacing / sqrt(3), the exact E/rho of its material and the SI speed of light. At the source's
+design the two differ by a few 1e-4 relative in the stick (the speed of light dominates); the
+thruster loads at the spin-up case (Omega = 0) do
 not depend on the stick mass, so they and the members sized from them agree exactly.
 
 Geometry comes only from ``design.geometry``: R = spacing / sqrt(3), s = length / 2, the
@@ -110,7 +111,7 @@ def structure_settings(config: Mapping[str, Any]) -> StructureSettings:
             "scale those cases"
         )
     return StructureSettings(
-        speed_of_light_m_per_s=float(value["sizing.speed_of_light_m_per_s"]),
+        speed_of_light_m_per_s=float(value["constants.speed_of_light_m_per_s"]),
         load_case_spin_rate_rad_s=float(value["loads.table_spin_rate_rad_s"]),
         thesis_cases=tuple(cases),
         max_simultaneous_thrusters=int(value["loads.max_simultaneous_thrusters"]),
