@@ -22,6 +22,7 @@ INPUTS = types.SimpleNamespace(
     a4_ocr=DATA / "table_a4_ocr_fold_angle_columns.csv",
     a8=DATA / "table_a8_third_test_recorded.csv",
     b1=DATA / "table_b1_square_recorded.csv",
+    b2=DATA / "table_b2_square_derived.csv",
     b3=DATA / "table_b3_square_area.csv",
     b4=DATA / "table_b4_wrinkle_test_lengths.csv",
     b5=DATA / "table_b5_wrinkle_heights.csv",

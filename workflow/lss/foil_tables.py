@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from decimal import ROUND_HALF_UP, Decimal
 
 import numpy as np
@@ -220,3 +222,159 @@ def consistent_scale(inputs, printed: list[str]) -> dict:
             best, best_lo = depth, k
             best_hi = events[i + 1][0]
     return {"rows": len(events) // 2, "covered": best, "low": best_lo, "high": best_hi}
+
+
+# Slips a hand computation of an average can make, in the order `averaging_slips` lists them.
+AVERAGING_SLIP_KINDS = (
+    "one digit misread",
+    "adjacent digits transposed",
+    "digit left out",
+    "reading left out",
+    "reading counted twice",
+    "reading of a neighbouring row",
+    "reading of another column",
+    "sum over another count",
+    "average copied from elsewhere",
+)
+# How an average is turned into another unit: the mean itself, or the mean already written to
+# its printed digits.
+CONVERSIONS = ("exact mean", "rounded mean")
+
+
+@dataclass(frozen=True)
+class AveragingSlip:
+    """One slip in averaging printed readings, and the average it gives.
+
+    ``reading`` is the 1-based position of the reading the slip touches (0 when none);
+    ``used`` what stood in its place (the misread or borrowed reading, the count divided by, or
+    the label of the copied average; empty when the reading was left out or counted twice).
+    """
+
+    kind: str
+    reading: int
+    used: str
+    mean: Decimal
+
+
+def prints_as(value: Decimal, printed: str) -> bool:
+    """``value`` rounded half up to the decimals of ``printed`` is ``printed``."""
+    target = Decimal(printed)
+    return value.quantize(Decimal(1).scaleb(target.as_tuple().exponent), ROUND_HALF_UP) == target
+
+
+def _mean(values) -> Decimal:
+    values = [Decimal(v) for v in values]
+    return sum(values, Decimal(0)) / len(values)
+
+
+def _digit_variants(reading: str):
+    """(kind, text) of every reading one misread digit, one adjacent transposition or one left-out
+    digit away from ``reading`` (the decimal point stays where it is)."""
+    places = [i for i, ch in enumerate(reading) if ch.isdigit()]
+    for i in places:
+        for digit in "0123456789":
+            if digit != reading[i]:
+                yield AVERAGING_SLIP_KINDS[0], reading[:i] + digit + reading[i + 1 :]
+    for a, b in itertools.pairwise(places):
+        if reading[a] != reading[b]:
+            swapped = list(reading)
+            swapped[a], swapped[b] = swapped[b], swapped[a]
+            yield AVERAGING_SLIP_KINDS[1], "".join(swapped)
+    for i in places:
+        shortened = (reading[:i] + reading[i + 1 :]).rstrip(".")
+        if shortened.strip("."):
+            yield AVERAGING_SLIP_KINDS[2], shortened
+
+
+def averaging_slips(
+    readings: Sequence[str],
+    neighbour_rows: Sequence[Sequence[str]] = (),
+    other_averages: Mapping[str, str] | None = None,
+) -> list[AveragingSlip]:
+    """Every average that one slip in averaging ``readings`` (printed strings) gives.
+
+    The slips (``AVERAGING_SLIP_KINDS``): one reading with one digit misread (each digit place,
+    each other value), two adjacent digits swapped or one digit left out; one reading left out
+    of the average or counted twice; one reading replaced by the same column's reading of a
+    neighbouring row (``neighbour_rows``, each as long as ``readings``) or by another reading of
+    the row; the sum divided by one count too few or too many; and an average printed elsewhere
+    (``other_averages``, label -> printed string) copied instead. Exact decimal arithmetic.
+    """
+    count = len(readings)
+    if count < 2:
+        raise ValueError(f"an average of {count} reading(s) has no slips to search")
+    for row in neighbour_rows:
+        if len(row) != count:
+            raise ValueError(f"a neighbouring row of {len(row)} readings for a row of {count}")
+    found = []
+
+    def replaced(j: int, text: str) -> Decimal:
+        return _mean([*readings[:j], text, *readings[j + 1 :]])
+
+    for j, reading in enumerate(readings):
+        for kind, text in _digit_variants(reading):
+            found.append(AveragingSlip(kind, j + 1, text, replaced(j, text)))
+    for j in range(count):
+        found.append(
+            AveragingSlip(
+                AVERAGING_SLIP_KINDS[3], j + 1, "", _mean(readings[:j] + readings[j + 1 :])
+            )
+        )
+    for j, reading in enumerate(readings):
+        found.append(AveragingSlip(AVERAGING_SLIP_KINDS[4], j + 1, "", _mean([*readings, reading])))
+    for row in neighbour_rows:
+        for j, text in enumerate(row):
+            if Decimal(text) != Decimal(readings[j]):
+                found.append(AveragingSlip(AVERAGING_SLIP_KINDS[5], j + 1, text, replaced(j, text)))
+    for j in range(count):
+        for k, text in enumerate(readings):
+            if k != j and Decimal(text) != Decimal(readings[j]):
+                found.append(AveragingSlip(AVERAGING_SLIP_KINDS[6], j + 1, text, replaced(j, text)))
+    total = sum((Decimal(v) for v in readings), Decimal(0))
+    for divisor in (count - 1, count + 1):
+        found.append(AveragingSlip(AVERAGING_SLIP_KINDS[7], 0, str(divisor), total / divisor))
+    for label, text in (other_averages or {}).items():
+        found.append(AveragingSlip(AVERAGING_SLIP_KINDS[8], 0, label, Decimal(text)))
+    return found
+
+
+def converted_average(
+    mean: Decimal, printed_mean: str, factor: Decimal, conversion: str
+) -> Decimal:
+    """``mean`` in another unit: ``factor`` times the mean (``exact mean``) or times the mean
+    written to the decimals of ``printed_mean`` (``rounded mean``)."""
+    if conversion == CONVERSIONS[0]:
+        return mean * factor
+    if conversion == CONVERSIONS[1]:
+        quantum = Decimal(1).scaleb(Decimal(printed_mean).as_tuple().exponent)
+        return mean.quantize(quantum, ROUND_HALF_UP) * factor
+    raise ValueError(f"unknown conversion {conversion!r}; expected one of {CONVERSIONS}")
+
+
+def conversions_printing_as(
+    mean: Decimal, printed_mean: str, printed_converted: str, factor: Decimal
+) -> tuple[str, ...]:
+    """The conversions (``CONVERSIONS``) of ``mean`` that print as ``printed_converted``."""
+    return tuple(
+        conversion
+        for conversion in CONVERSIONS
+        if prints_as(converted_average(mean, printed_mean, factor, conversion), printed_converted)
+    )
+
+
+def slips_reproducing(
+    slips: Sequence[AveragingSlip],
+    printed_mean: str,
+    printed_converted: str,
+    factor: Decimal,
+    conversions: Sequence[str] = CONVERSIONS,
+) -> list[AveragingSlip]:
+    """The ``slips`` whose average prints as ``printed_mean`` and, converted by ``factor`` in one
+    of ``conversions``, as ``printed_converted``: those that reproduce both printed values."""
+    return [
+        slip
+        for slip in slips
+        if prints_as(slip.mean, printed_mean)
+        and set(conversions_printing_as(slip.mean, printed_mean, printed_converted, factor))
+        & set(conversions)
+    ]

@@ -13,6 +13,7 @@ rule foil:
         a4_ocr=f"{FOIL_DATA}/table_a4_ocr_fold_angle_columns.csv",
         a8=f"{FOIL_DATA}/table_a8_third_test_recorded.csv",
         b1=f"{FOIL_DATA}/table_b1_square_recorded.csv",
+        b2=f"{FOIL_DATA}/table_b2_square_derived.csv",
         b3=f"{FOIL_DATA}/table_b3_square_area.csv",
         b4=f"{FOIL_DATA}/table_b4_wrinkle_test_lengths.csv",
         b5=f"{FOIL_DATA}/table_b5_wrinkle_heights.csv",

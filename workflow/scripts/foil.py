@@ -318,6 +318,16 @@ def derived_tables(inp, cfg, rec: Recorder) -> dict:
     out["wrinkle"]["area_pct_source"] = pct6_source
     out["wrinkle"]["printed_b3_eff"] = np.array(printed_eff3)
     out["wrinkle"]["lengths_in"] = len4
+    # The readings as printed (their digits, for the search over averaging slips).
+    out["wrinkle"]["length_readings"] = [
+        list(b4.loc[b4["load_case"] == str(c), "center_to_corner_length_in"]) for c in b4_cases
+    ]
+    # Table B-2's average of the first test's sheet rolled flat: a measured average that no
+    # published row scores, among the averages the source could have copied.
+    b2 = read_table(inp.b2)
+    out["b2_rolled_flat_lavg_in"] = b2.loc[
+        b2["load_case"] == "rolled_flat", "average_length_in"
+    ].iloc[0]
 
     rec.put("s3-folded-length", cfg["strip_fold_count"] * cfg["fold_spacing_m"])
     rec.put("a-flat-shortening", ref - cfg["strip_rolled_flat_length_m"])
@@ -420,6 +430,78 @@ def fill_from_ocr_alignments(inp, rec, tolerance) -> tuple[dict, dict]:
                     "do not all agree (ledger foil-a-ocr-alignment)",
                 )
     return found, searches
+
+
+def averaging_slip_search(
+    rec: Recorder, inch_id: str, metre_id: str, readings_by_case, rolled_flat_in: str, factor
+) -> dict:
+    """The single slips in averaging one case's B-4 readings that print as B-6's inch and metre
+    averages (``foil_tables.averaging_slips``): with the neighbouring rows, and the averages
+    Tables B-2 and B-6 print elsewhere as the ones that could have been copied."""
+    case = int(inch_id.split("-")[1])
+    readings = readings_by_case[case - 1]
+    neighbours = [
+        readings_by_case[k - 1] for k in (case - 1, case + 1) if 1 <= k <= len(readings_by_case)
+    ]
+    others = {
+        f"Table B-2 case {int(pid.split('-')[1])} average": rec.printed[pid]
+        for pid in sorted(rec.printed)
+        if pid.startswith("b2-") and pid.endswith("-lavg") and pid.split("-")[1].isdigit()
+    }
+    others["Table B-2 original length"] = rec.printed["b2-orig-lavg"]
+    others["Table B-2 rolled-flat average"] = rolled_flat_in
+    others |= {
+        f"Table B-6 case {k} average": rec.printed[f"b6-{k:02d}-lavg-in"]
+        for k in range(1, len(readings_by_case) + 1)
+        if k != case and f"b6-{k:02d}-lavg-in" in rec.printed
+    }
+    slips = foil_tables.averaging_slips(readings, neighbours, others)
+    printed_in, printed_m = rec.printed[inch_id], rec.printed[metre_id]
+    both = foil_tables.slips_reproducing(slips, printed_in, printed_m, factor)
+    exact = foil_tables.slips_reproducing(
+        slips, printed_in, printed_m, factor, foil_tables.CONVERSIONS[:1]
+    )
+    # Slips of the averaging itself; a copied average explains nothing of the readings and is
+    # reported beside them as a rival.
+    copied = foil_tables.AVERAGING_SLIP_KINDS[8]
+    of_readings = [slip for slip in both if slip.kind != copied]
+    means = [slip.mean for slip in of_readings]
+    # the average most candidates give; ties to the first listed
+    value = max(dict.fromkeys(means), key=means.count) if means else None
+    return {
+        "readings": readings,
+        "searched": len(slips),
+        "inch": sum(foil_tables.prints_as(slip.mean, printed_in) for slip in slips),
+        "both": both,
+        "of_readings": of_readings,
+        "copies": [slip for slip in both if slip.kind == copied],
+        "exact": exact,
+        "classes": list(dict.fromkeys(slip.kind for slip in of_readings)),
+        "low": min(means) if means else None,
+        "high": max(means) if means else None,
+        "value": value,
+        "value_count": means.count(value),
+        "printed_in": printed_in,
+        "printed_m": printed_m,
+    }
+
+
+def conversions_of_the_other_rows(rec: Recorder, readings_by_case, factor, skip) -> dict:
+    """Which conversion of the mean (``foil_tables.CONVERSIONS``) prints as B-6's metre average,
+    for each case whose inch average is reproduced: conversion -> the cases, as text."""
+    cases = {}
+    for k, readings in enumerate(readings_by_case, start=1):
+        inch_id, metre_id = f"b6-{k:02d}-lavg-in", f"b6-{k:02d}-lavg-m"
+        if k in skip or inch_id not in rec.printed or metre_id not in rec.printed:
+            continue
+        mean = sum((Decimal(r) for r in readings), Decimal(0)) / len(readings)
+        if not foil_tables.prints_as(mean, rec.printed[inch_id]):
+            continue
+        for conversion in foil_tables.conversions_printing_as(
+            mean, rec.printed[inch_id], rec.printed[metre_id], factor
+        ):
+            cases.setdefault(conversion, []).append(str(k))
+    return {f"the {name}": ", ".join(found) for name, found in cases.items()}
 
 
 def written_like(value: float, printed: str) -> float:
@@ -1160,11 +1242,16 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
         # lies among them)
         predict=lambda pid: span_prediction(rec.printed_value(pid), radii.values()),
     )
-    # Table B-6 average length against the B-4 readings: statistics, and single readings off.
+    # Table B-6 average length against the B-4 readings: statistics, and every single slip in
+    # averaging the printed readings (foil_tables.averaging_slips), kept when it reproduces both
+    # the inch and the metre column.
     ids = disagreeing({"b6"}, ("-lavg-in", "-lavg-m"))
-    length_search = []
+    length_search, slip_search = [], {}
+    readings_by_case = wr["length_readings"]
+    factor = Decimal(repr(IN_TO_M))
     for pid in [p for p in ids if p.endswith("-in")]:
-        row = wr["lengths_in"][int(pid.split("-")[1]) - 1]
+        case = int(pid.split("-")[1])
+        row = wr["lengths_in"][case - 1]
         stats = {
             "mean": float(np.mean(row)),
             "median": float(np.median(row)),
@@ -1175,18 +1262,85 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
         stat_hits = [n for n, v in stats.items() if agrees_value(rec, pid, v, tolerance)]
         needed = rec.printed_value(pid) * len(row) - row.sum()
         length_search.append(
-            f"{pid}: {len(stat_hits)} of {len(stats)} statistics agree; a single reading "
-            f"{needed:+.3f} in off (any of L1-L{len(row)}) would give the printed mean"
+            f"{pid}: {len(stat_hits)} of {len(stats)} statistics agree; the four readings sum "
+            f"{-needed:.3f} in more than {len(row)} times the printed mean"
         )
+        metre_id = pid.replace("-in", "-m")
+        if metre_id not in rec.printed:
+            continue
+        slip_search[case] = averaging_slip_search(
+            rec, pid, metre_id, readings_by_case, data["b2_rolled_flat_lavg_in"], factor
+        )
+    conversion_rows = conversions_of_the_other_rows(rec, readings_by_case, factor, slip_search)
+
+    def slip_text(slip, readings) -> str:
+        where = f"L{slip.reading} {readings[slip.reading - 1]}"
+        if slip.kind == foil_tables.AVERAGING_SLIP_KINDS[4]:
+            return f"{where} counted twice (five values averaged): {slip.mean:f}"
+        if slip.kind == foil_tables.AVERAGING_SLIP_KINDS[8]:
+            return f"{slip.used} copied: {slip.mean:f}"
+        return f"{slip.kind}, {where} read {slip.used}: {slip.mean:f}"
+
+    slip_evidence = []
+    for case, found in slip_search.items():
+        both, of_readings = found["both"], found["of_readings"]
+        not_exact = [slip for slip in both if slip not in found["exact"]]
+        slip_evidence.append(
+            f"case {case}: {found['searched']} single slips searched (each digit of each reading "
+            "misread as each other digit, adjacent digits transposed, a digit left out, a reading "
+            "left out or counted twice, a reading of the neighbouring row or of another column, "
+            f"the sum divided by {len(found['readings']) - 1} or {len(found['readings']) + 1}, an "
+            f"average printed elsewhere copied); {found['inch']} print the inch average as "
+            f"{found['printed_in']}, and {len(both)} of these the metre average as "
+            f"{found['printed_m']} when the inch average written to its printed digits is "
+            "converted: "
+            + "; ".join(slip_text(slip, found["readings"]) for slip in both)
+            + (
+                ". Converting the exact mean instead rules out "
+                + "; ".join(slip_text(slip, found["readings"]) for slip in not_exact)
+                if not_exact
+                else ""
+            )
+            + f". Slips of the averaging left: {len(of_readings)} in {len(found['classes'])} "
+            f"classes ({', '.join(found['classes'])}), averages {found['low']:f} to "
+            f"{found['high']:f} in, all printing as the source's; the prediction takes the "
+            f"average {found['value']:f} in that {found['value_count']} of them give"
+            + (
+                "; besides, "
+                + ", ".join(slip.used for slip in found["copies"])
+                + " prints the same digits"
+                if found["copies"]
+                else ""
+            )
+        )
+    classes = sorted({kind for found in slip_search.values() for kind in found["classes"]})
     entry(
         "foil-b4-row5",
         "Table B-6 average length against Table B-4",
         "average of the four centre-to-corner lengths of B-4",
-        "the B-4 readings of this case sum to more than B-6's average implies; no statistic of "
-        "the four readings gives it, one reading must be off, and which cannot be told; the run "
-        "keeps B-4 as printed",
-        _pairs(rec, ids) + "; " + "; ".join(length_search),
-        ids,
+        "the B-4 readings of this case (the OCR prints them as transcribed) sum to more than "
+        "B-6's average implies, and no statistic of the four gives it: the source averaged them "
+        "with a slip. Several single slips reproduce both the inch and the metre value ("
+        + ", ".join(classes)
+        + "), and every one "
+        "gives the printed digits: the printed average is accounted for, but which slip the "
+        "source made cannot be told (an average printed elsewhere with the same digits is a "
+        "rival the readings cannot rule out). The run keeps B-4 as printed; its average lies as "
+        "far from the slipped one as the slips account for",
+        _pairs(rec, ids)
+        + "; "
+        + "; ".join(length_search)
+        + ". "
+        + ". ".join(slip_evidence)
+        + ". B-6's other metre averages are converted from "
+        + "; ".join(f"{name} (cases {cases})" for name, cases in conversion_rows.items()),
+        # explained only while slips of the averaging reproduce both printed values of the case
+        [pid for pid in ids if slip_search.get(int(pid.split("-")[1]), {}).get("of_readings")],
+        predict=lambda pid: equals_prediction(
+            float(slip_search[int(pid.split("-")[1])]["value"])
+            * (1.0 if pid.endswith("-in") else IN_TO_M),
+            rec.value(pid),
+        ),
     )
     # Table B-6 "based on load": the source interpolates, in B-2's loads, the columns B-3 prints.
     b6_ids = sorted(p for p in rec.rows if p.startswith("b6-") and p.endswith(("-eff", "-pct")))
