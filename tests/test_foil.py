@@ -1,8 +1,10 @@
 """Foil stage library: Section 2's fold model against analytic limits, the derived-table
 arithmetic against the published tables, and the deployment-law fit."""
 
+import csv
 import itertools
 import math
+from decimal import Decimal
 
 import numpy as np
 import pytest
@@ -283,3 +285,101 @@ def test_catenary_radius_under_each_rule_has_its_closed_form():
     )
     exact = foil_tables.catenary_radius(side, fraction, "exact")
     assert 4 * foil_tables.segment_area(exact, side) / side**2 == pytest.approx(fraction, rel=1e-12)
+
+
+def _b4_readings() -> dict[int, list[str]]:
+    """Table B-4's centre-to-corner readings by load case, as printed."""
+    path = ROOT / "workflow" / "resources" / "foil" / "table_b4_wrinkle_test_lengths.csv"
+    rows: dict[int, list[str]] = {}
+    with open(path, encoding="utf-8") as handle:
+        for row in csv.DictReader(handle):
+            rows.setdefault(int(row["load_case"]), []).append(row["center_to_corner_length_in"])
+    return rows
+
+
+INCH = Decimal("0.0254")  # m per inch, by definition
+
+
+def test_averaging_slips_of_b4_case5_are_the_only_ones_printing_as_b6():
+    rows, pub = _b4_readings(), published("foil")
+    printed_in, printed_m = (pub[p]["published"] for p in ("b6-05-lavg-in", "b6-05-lavg-m"))
+    slips = foil_tables.averaging_slips(rows[5], [rows[4]])
+    found = foil_tables.slips_reproducing(slips, printed_in, printed_m, INCH)
+    assert {(s.kind, s.reading, s.used) for s in found} == {
+        ("one digit misread", 1, "12.15"),
+        ("one digit misread", 2, "12.55"),
+        ("one digit misread", 3, "12.30"),
+        ("one digit misread", 4, "12.55"),
+        ("adjacent digits transposed", 2, "12.57"),
+        ("adjacent digits transposed", 4, "12.57"),
+        ("reading counted twice", 1, ""),
+    }
+    total = sum(Decimal(r) for r in rows[5])
+    # By hand: 0.20 in short, 0.18 in short (12.75 -> 12.57), and 12.35 as a fifth value.
+    assert {s.mean for s in found} == {
+        (total - Decimal("0.20")) / 4,
+        (total - Decimal("0.18")) / 4,
+        (total + Decimal("12.35")) / 5,
+    }
+    # The readings as printed do not print as the source's average.
+    assert not foil_tables.prints_as(total / 4, printed_in)
+    # Converting the exact mean (not the mean written to 0.01 in) rules the transpositions out.
+    exact = foil_tables.slips_reproducing(
+        slips, printed_in, printed_m, INCH, foil_tables.CONVERSIONS[:1]
+    )
+    assert {s.kind for s in exact} == {"one digit misread", "reading counted twice"}
+
+
+def test_a_perturbed_reading_leaves_no_averaging_slip():
+    rows, pub = _b4_readings(), published("foil")
+    printed_in, printed_m = (pub[p]["published"] for p in ("b6-05-lavg-in", "b6-05-lavg-m"))
+    perturbed = list(rows[5])
+    perturbed[2] = "12.58"  # L3: the sum is then 0.25-0.29 in too large, which no slip removes
+    slips = foil_tables.averaging_slips(perturbed, [rows[4]])
+    assert foil_tables.slips_reproducing(slips, printed_in, printed_m, INCH) == []
+    # an average copied from elsewhere does not depend on the readings
+    copied = foil_tables.averaging_slips(perturbed, [rows[4]], {"elsewhere": printed_in})
+    assert [s.kind for s in foil_tables.slips_reproducing(copied, printed_in, printed_m, INCH)] == [
+        "average copied from elsewhere"
+    ]
+
+
+def test_averaging_slips_enumerate_each_kind_once():
+    slips = foil_tables.averaging_slips(["1.5", "2.0"], [["1.0", "2.5"]], {"other": "3.0"})
+    by_kind = {k: [s for s in slips if s.kind == k] for k in foil_tables.AVERAGING_SLIP_KINDS}
+    # two readings of two digits: 2 x 2 x 9 misreads, one transposition each ("5.1", "0.2"), two
+    # digits left out each
+    assert len(by_kind["one digit misread"]) == 36
+    assert [(s.reading, s.used) for s in by_kind["adjacent digits transposed"]] == [
+        (1, "5.1"),
+        (2, "0.2"),
+    ]
+    assert [s.used for s in by_kind["digit left out"]] == [".5", "1", ".0", "2"]
+    assert [s.mean for s in by_kind["reading left out"]] == [Decimal("2.0"), Decimal("1.5")]
+    assert [s.mean for s in by_kind["reading counted twice"]] == [
+        Decimal("5.0") / 3,
+        Decimal("5.5") / 3,
+    ]
+    assert [s.mean for s in by_kind["reading of a neighbouring row"]] == [
+        Decimal("1.5"),
+        Decimal("2.0"),
+    ]
+    assert [s.mean for s in by_kind["reading of another column"]] == [
+        Decimal("2.0"),
+        Decimal("1.5"),
+    ]
+    assert [s.mean for s in by_kind["sum over another count"]] == [
+        Decimal("3.5"),
+        Decimal("3.5") / 3,
+    ]
+    assert [s.mean for s in by_kind["average copied from elsewhere"]] == [Decimal("3.0")]
+    with pytest.raises(ValueError, match="neighbouring row"):
+        foil_tables.averaging_slips(["1.5", "2.0"], [["1.0"]])
+    with pytest.raises(ValueError, match="unknown conversion"):
+        foil_tables.converted_average(Decimal(1), "1.0", INCH, "rounded twice")
+
+
+def test_prints_as_rounds_half_up_at_the_printed_decimals():
+    assert foil_tables.prints_as(Decimal("12.525"), "12.53")
+    assert not foil_tables.prints_as(Decimal("12.5249"), "12.53")
+    assert foil_tables.prints_as(Decimal("0.31845"), "0.3185")

@@ -5,11 +5,12 @@ import copy
 import importlib.util
 import math
 import types
+from decimal import Decimal
 
 import pytest
 import yaml
 
-from pipeline.scoring import read_published
+from pipeline.scoring import check_prediction, parse_prediction, read_published, rounds_to_printed
 from tests.workflow_util import ROOT
 
 DATA = ROOT / "workflow" / "resources" / "foil"
@@ -44,13 +45,13 @@ def cfg():
         return yaml.safe_load(handle)["foil"]
 
 
-def run(stage, cfg):
-    published = read_published(INPUTS.published)
+def run(stage, cfg, inputs=INPUTS):
+    published = read_published(inputs.published)
     tolerance = {r["id"]: float(r["tolerance"]) for _, r in published.iterrows() if r["tolerance"]}
     rec = stage.Recorder(published)
-    data = stage.derived_tables(INPUTS, cfg, rec)
+    data = stage.derived_tables(inputs, cfg, rec)
     data["ocr_search"], data["ocr_search_all"] = stage.fill_from_ocr_alignments(
-        INPUTS, rec, tolerance
+        inputs, rec, tolerance
     )
     scan = stage.gravity_scan(published, data, cfg)
     model = stage.fold_model(cfg, data)
@@ -151,6 +152,7 @@ def test_rows_that_stay_explained_carry_their_search(stage, baseline):
     assert "a7-06-height 0 of 12, a7-07-height 0 of 12" in ledger["foil-a7-heights"]["evidence"]
     assert "reproduces 13 of 17 B-2 gram values" in ledger["foil-b2-grams"]["evidence"]
     assert "0 of 6 statistics agree" in ledger["foil-b4-row5"]["evidence"]
+    assert "Slips of the averaging left: 7 in 3 classes" in ledger["foil-b4-row5"]["evidence"]
     assert "(closest parabolic)" in ledger["foil-b3-radius"]["evidence"]
 
 
@@ -183,3 +185,46 @@ def test_without_the_source_procedure_the_row_is_left_unexplained(stage, cfg, ke
     rec, tolerance, _, _, _ = run(stage, changed)
     assert not stage.status_of(rec, pid, tolerance)
     assert not rec.rows[pid]["ledger"]
+
+
+def test_b6_case5_lengths_are_explained_by_the_slips_that_print_as_the_source(stage, baseline):
+    rec, _, _, _, ledger = baseline
+    printed = {pid: rec.printed[pid] for pid in ("b6-05-lavg-in", "b6-05-lavg-m")}
+    readings = [Decimal(r) for r in ("12.35", "12.75", "12.50", "12.75")]  # Table B-4, case 5
+    # By hand: one reading 0.20 in short gives the mean the prediction names, and it prints as
+    # the source's inch and metre values; the readings as printed do not.
+    slipped = (sum(readings) - Decimal("0.20")) / 4
+    assert not rounds_to_printed(float(sum(readings) / 4), printed["b6-05-lavg-in"])
+    assert rounds_to_printed(float(slipped), printed["b6-05-lavg-in"])
+    assert rounds_to_printed(float(slipped) * 0.0254, printed["b6-05-lavg-m"])
+    for pid, value in (("b6-05-lavg-in", slipped), ("b6-05-lavg-m", slipped * Decimal("0.0254"))):
+        row = rec.rows[pid]
+        assert row["ledger"] == "foil-b4-row5"
+        kind, (predicted, rel) = parse_prediction(row["prediction"])
+        assert kind == "equals" and predicted == pytest.approx(float(value), rel=1e-12)
+        # the bound is the gap between the stage's value and the slipped one, rounded up
+        gap = abs(row["reproduced"] - predicted) / predicted
+        assert gap <= rel < gap * 1.01
+        assert check_prediction(row["prediction"], row["reproduced"], printed[pid])[0]
+        # negative control: a reproduced value moved by a tenth of the gap no longer meets it
+        moved = row["reproduced"] + 0.1 * (row["reproduced"] - predicted)
+        assert not check_prediction(row["prediction"], moved, printed[pid])[0]
+    evidence = ledger["foil-b4-row5"]["evidence"]
+    assert "L3 12.50 read 12.30: 12.5375" in evidence
+    assert "rules out adjacent digits transposed, L2 12.75 read 12.57" in evidence
+    assert "Table B-2 rolled-flat average prints the same digits" in evidence
+
+
+def test_a_perturbed_b4_reading_leaves_case5_unexplained(stage, cfg, tmp_path):
+    # Case 5's L3 read 12.58 instead of 12.50: no single slip of the averaging prints as B-6.
+    lines = INPUTS.b4.read_text(encoding="utf-8").splitlines()
+    perturbed = [line.replace("5,6804,3,12.50", "5,6804,3,12.58") for line in lines]
+    assert perturbed != lines
+    b4 = tmp_path / "b4.csv"
+    b4.write_text("\n".join(perturbed) + "\n", encoding="utf-8")
+    inputs = types.SimpleNamespace(**{**vars(INPUTS), "b4": b4})
+    rec, tolerance, _, _, ledger = run(stage, cfg, inputs)
+    for pid in ("b6-05-lavg-in", "b6-05-lavg-m"):
+        assert not stage.status_of(rec, pid, tolerance), pid
+        assert rec.rows[pid]["ledger"] == "", pid
+    assert "foil-b4-row5" not in ledger

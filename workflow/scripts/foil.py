@@ -1301,10 +1301,14 @@ def build_ledger(rec: Recorder, tolerance, scan, model, cfg, data) -> list[dict]
                 if not_exact
                 else ""
             )
-            + f". Slips of the averaging left: {len(of_readings)} in {len(found['classes'])} "
-            f"classes ({', '.join(found['classes'])}), averages {found['low']:f} to "
-            f"{found['high']:f} in, all printing as the source's; the prediction takes the "
-            f"average {found['value']:f} in that {found['value_count']} of them give"
+            + (
+                f". Slips of the averaging left: {len(of_readings)} in {len(found['classes'])} "
+                f"classes ({', '.join(found['classes'])}), averages {found['low']:f} to "
+                f"{found['high']:f} in, all printing as the source's; the prediction takes the "
+                f"average {found['value']:f} in that {found['value_count']} of them give"
+                if of_readings
+                else ". No slip of the averaging is left"
+            )
             + (
                 "; besides, "
                 + ", ".join(slip.used for slip in found["copies"])
