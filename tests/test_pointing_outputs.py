@@ -30,7 +30,10 @@ KEYS = {name: set(RULES[name]["params"]["cfg"]) for name in RULE_NAMES}
 SCORED_PARTS = [
     (part["reproduced"], part["ledger"]) for part in (OUTPUTS, CONTROL_OUTPUTS, STABILITY_OUTPUTS)
 ]
-CFG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["pointing"]
+_CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+CFG = _CONFIG["pointing"]
+# the chapter's rule also passes the shared physical constants
+CONSTANTS = _CONFIG["constants"]
 PUBLISHED = ROOT / "workflow" / "resources" / "published" / "pointing.csv"
 
 
@@ -42,7 +45,9 @@ def run(cfg, out):
     """The chapter's rule, Chapter 4's and the stability appendices', each script given only the
     keys its rule passes it (a key read elsewhere fails here)."""
     fake = types.SimpleNamespace(
-        params=Namespace(cfg={k: v for k, v in cfg.items() if k in KEYS["pointing"]}),
+        params=Namespace(
+            cfg={k: v for k, v in cfg.items() if k in KEYS["pointing"]}, constants=CONSTANTS
+        ),
         input=Namespace(
             published=str(PUBLISHED),
             atmosphere=str(ROOT / "workflow" / "resources" / "pointing" / "ussa1976_density.csv"),

@@ -25,6 +25,8 @@ SIUNITX_BUILT_IN = {
     "tesla",
     "decibel",
     "percent",
+    "day",
+    "pascal",
 }
 
 

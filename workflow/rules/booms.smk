@@ -11,6 +11,7 @@ rule booms:
             "studies/__init__.py",
             "studies/design_inputs.py",
             "studies/design_booms.py",
+            "studies/design_settings.py",
         ),
     output:
         reproduced="results/booms/reproduced.csv",

@@ -18,6 +18,7 @@ from studies.design_settings import (
 
 DESIGN_CASES = {"source": source_block(config, SOURCE_NAME), "yours": config["design"]}
 DESIGN_LIBRARY = [
+    "studies/__init__.py",
     "studies/design.py",
     "studies/design_inputs.py",
     "studies/design_settings.py",

@@ -17,6 +17,7 @@ rule vibration:
             "lss/loads.py",
             "studies/__init__.py",
             "studies/vibration_design.py",
+            "studies/design_settings.py",
         ),
     output:
         reproduced="results/vibration/reproduced.csv",
