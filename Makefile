@@ -79,11 +79,15 @@ BENCH_PARAMS := booms.length_ft sizing.wave_frequency_hz members.cord_safety_fac
 	meteoroids.mission_life_years foil.yield_stress_pa phase.requirement_sidelobe_db \
 	pointing.mission_years pointing.feedback_mode_damping_1 pointing.earth_radius_m \
 	pointing.mathieu_epsilon_1 phase.harmonic_tol vibration.poissons_ratio_1
+# keys of the design (config/design.yaml): a user's one-key change of their design
+BENCH_DESIGN_PARAMS := meteoroids.mission_life_years spin.attitude_adjustment_interval_days \
+	booms.length_ft antenna.wave_frequency_hz
 # The floor pipeline (a toy of this project's shape) runs beside ours when it is there: the
 # bench then reports our builds as ratios to its cold, no-op and one-job builds.
 FLOOR ?= ../shared/floor
 bench: venv tex
 	$(BIN)/python bench/bench.py --runs 3 $(addprefix --param ,$(BENCH_PARAMS)) \
+	  $(addprefix --design-param ,$(BENCH_DESIGN_PARAMS)) \
 	  $(if $(wildcard $(FLOOR)/Snakefile),--floor $(FLOOR))
 
 # The design sweep alone, cut into 1..16 jobs: per-job overhead and jobs per second.

@@ -4,6 +4,7 @@ and the scale-out of the design sweep (stage `trade`) with its number of jobs.
 Runs on a throw-away copy of the project so that results/ is left alone:
 
     .venv/bin/python bench/bench.py [--runs 3] [--param sizing.delta_1]
+        [--design-param meteoroids.mission_life_years]
     .venv/bin/python bench/bench.py --scale [--chunks 1 2 4 8 16]
 
 Every timing is given as wall time and as CPU time (user + system of Snakemake and every job
@@ -115,11 +116,18 @@ def builds(args) -> None:
         work = fresh_copy(tmp)
         floor = floor_copy(tmp, args.floor) if args.floor else None
         config = yaml.safe_load((work / "config" / "config.yaml").read_text())
-        params = args.param or [default_param(config)]
-        samples = {"cold": [], "noop": [], **{f"one_param:{p}": [] for p in params}}
+        design = yaml.safe_load((work / "config" / "design.yaml").read_text())
+        params = args.param or ([] if args.design_param else [default_param(config)])
+        designs = args.design_param or []
+        samples = {
+            "cold": [],
+            "noop": [],
+            **{f"one_param:{p}": [] for p in params},
+            **{f"one_design_key:{p}": [] for p in designs},
+        }
         if floor is not None:
             samples |= {"floor:cold": [], "floor:noop": [], "floor:one_job": []}
-        rerun = {p: [] for p in params}
+        rerun = {p: [] for p in params + designs}
         loads = []
         for i in range(args.runs):
             # A cold build is what `make clean` leaves: no results and no job records, but the
@@ -152,6 +160,21 @@ def builds(args) -> None:
                     run(work, "--config", f"override={override}", jobs=rerun[param])
                 )
                 run(work)  # back to the shipped configuration for the next parameter
+            for param in designs:
+                # a key of the design (config/design.yaml), given as a design file of one's own
+                if floor is not None:
+                    samples["floor:one_job"].append(
+                        floor_one_job(floor, len(samples["floor:one_job"]))
+                    )
+                section, key = param.split(".")
+                changed = copy.deepcopy(design)
+                changed["design"][section][key] *= 1.0 + 1e-3 * (i + 1)
+                given = work / "bench-design.yaml"
+                given.write_text(yaml.safe_dump(changed, sort_keys=False))
+                samples[f"one_design_key:{param}"].append(
+                    run(work, "--config", f"design={given}", jobs=rerun[param])
+                )
+                run(work)  # back to the shipped design for the next key
 
     def median(kind, index):
         return statistics.median(s[index] for s in samples[kind])
@@ -161,8 +184,7 @@ def builds(args) -> None:
         # ours over the floor's, by the medians of runs made side by side
         ratios["cold"] = median("cold", 0) / median("floor:cold", 0)
         ratios["noop"] = median("noop", 0) / median("floor:noop", 0)
-        for param in params:
-            kind = f"one_param:{param}"
+        for kind in [f"one_param:{p}" for p in params] + [f"one_design_key:{p}" for p in designs]:
             ratios[kind] = median(kind, 0) / median("floor:one_job", 0)
     results = {
         "runs": args.runs,
@@ -266,6 +288,11 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument(
         "--param", action="append", help="dotted key of a parameter to change (repeatable)"
+    )
+    parser.add_argument(
+        "--design-param",
+        action="append",
+        help="section.key of the design (config/design.yaml) to change (repeatable)",
     )
     parser.add_argument("--scale", action="store_true", help="the sweep's scale-out instead")
     parser.add_argument(

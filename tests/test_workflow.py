@@ -13,6 +13,8 @@ import pytest
 import yaml
 
 from pipeline import configcheck, manifest
+from studies.design_inputs import SOURCE_KEYS
+from studies.design_settings import DESIGN_SETTINGS_KEYS
 from tests.snakemake_rules import rule_table
 from tests.workflow_util import (
     ROOT,
@@ -31,6 +33,8 @@ from tests.workflow_util import (
 # The scorecard (its CSV, the PDF's tables) and the browsable page made from it; the copy of the
 # last good build, made after them.
 SCORECARD_RULES = {"scorecard", "scorecard_page", "last_good"}
+# The reproduction's keys the design part reads: the source's design, constants and numerics.
+DESIGN_READS = set(SOURCE_KEYS.values()) | set(DESIGN_SETTINGS_KEYS)
 REPORT_RULES = SCORECARD_RULES | {"provenance", "report"}
 
 
@@ -206,6 +210,9 @@ def test_one_parameter_reruns_exactly_the_dependants(built, stage, tmp_path):
     allowed = set(REPORT_RULES)
     for name in {stage} | _dependants(stage, deps):
         allowed |= stage_rules(name)
+    # the design part reads the source's design and some constants from the reproduction
+    if f"{stage}.{key}" in DESIGN_READS:
+        allowed |= stage_rules("design")
     assert planned, f"changing {stage}.{key} re-runs nothing"
     assert planned & stage_rules(stage), f"changing {stage}.{key} does not re-run {stage}"
     assert planned <= allowed, f"changing {stage}.{key} also re-runs {sorted(planned - allowed)}"

@@ -132,3 +132,34 @@ def design_outputs(wildcards=None):
     """Every file the design part writes: each case's analysis parts (design.smk), the design
     rule's tables and the trade study's."""
     return DESIGN_PART_FILES + stage_outputs(stages=DESIGN_STAGES)
+
+
+# --- the design part (workflow/rules/design.smk) ---
+from pipeline.configcheck import lookup
+from studies.design_inputs import SOURCE_NAME, design_sections, source_block
+from studies.design_settings import (
+    BOOM_CONFIG_KEYS,
+    DESIGNED_CONFIG_KEYS,
+    METEOROID_CONFIG_KEYS,
+    PART_SECTIONS,
+    POINTING_CONFIG_KEYS,
+    STRUCTURE_CONFIG_KEYS,
+)
+
+DESIGN_CASES = {"source": source_block(config, SOURCE_NAME), "yours": config["design"]}
+DESIGN_PART_FILES = [
+    f"results/design/{case}/{part}.json"
+    for case in DESIGN_CASES
+    for part in ("structure", "vibration", "environment", "booms")
+]
+
+
+def design_part(part):
+    """The params function of a part's rule: the sections of the case's design it reads."""
+    return lambda wildcards: design_sections(
+        DESIGN_CASES[wildcards.case], PART_SECTIONS[part]
+    )
+
+
+def settings_of(*keys):
+    return {key: lookup(config, key) for key in keys}

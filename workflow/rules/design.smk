@@ -5,18 +5,6 @@
 # the reproduction keys it reads (studies.design_settings), so a design change re-runs the
 # parts that read it, and never the source's case or the reproduction.
 
-from pipeline.configcheck import lookup
-from studies.design_inputs import SOURCE_NAME, design_sections, source_block
-from studies.design_settings import (
-    BOOM_CONFIG_KEYS,
-    DESIGNED_CONFIG_KEYS,
-    METEOROID_CONFIG_KEYS,
-    PART_SECTIONS,
-    POINTING_CONFIG_KEYS,
-    STRUCTURE_CONFIG_KEYS,
-)
-
-DESIGN_CASES = {"source": source_block(config, SOURCE_NAME), "yours": config["design"]}
 DESIGN_LIBRARY = [
     "studies/__init__.py",
     "studies/design.py",
@@ -44,24 +32,6 @@ DESIGN_LIBRARY = [
     "lss/booms_study.py",
     "lss/booms_stability.py",
 ]
-
-
-DESIGN_PART_FILES = [
-    f"results/design/{case}/{part}.json"
-    for case in DESIGN_CASES
-    for part in ("structure", "vibration", "environment", "booms")
-]
-
-
-def design_part(part):
-    """The params function of a part's rule: the sections of the case's design it reads."""
-    return lambda wildcards: design_sections(
-        DESIGN_CASES[wildcards.case], PART_SECTIONS[part]
-    )
-
-
-def settings_of(*keys):
-    return {key: lookup(config, key) for key in keys}
 
 
 wildcard_constraints:
