@@ -63,9 +63,12 @@ config.update(_settings)
 # study around it; nothing of the reproduction reads the design, so a design change re-runs
 # only the design's part.
 #
-#   sizing <- spin(selection) -> loads -> members -> vibration, meteoroids, spin_stability
-#   imperfection, booms, pointing (+ control, feedback, stability), phase (+ requirements), foil
-#   every stage -> scorecard -> scorecard page;  design_source, design, trade -> report
+#   spin (the selection) -> sizing -> loads -> members -> vibration, meteoroids, spin_stability
+#   spin -> loads; sizing -> members, vibration; on their own: imperfection, booms, foil,
+#   pointing (+ control, stability, feedback), phase (+ requirements)
+#   every stage -> scorecard -> scorecard page, report
+#   design_structure -> design_vibration, design_environment; design_booms  (each for the
+#   source's design and yours) -> design -> report;  trade chunks -> trade -> report
 STAGES = [
     "sizing",
     "imperfection",

@@ -140,6 +140,23 @@ def test_each_conclusion_is_the_computed_result(
     assert switches[switch] is expected
 
 
+def test_a_spin_faster_than_the_diagonals_vibrate_is_said_to_make_them_diverge(
+    source, source_block_, settings
+):
+    """At 30 rev/hr the untensioned diagonal's fundamental lies below the spin rate: the
+    analysis records the member as unstable (it does not stop) and the section says so."""
+    assert presentation.macros(source, source)[1]["MembersStableSpinning"]
+    block = copy.deepcopy(source_block_)
+    block["spin"]["spin_rate_rev_per_hr"] = 30.0
+    record = _analyse(block, settings)
+    values, switches = presentation.macros(record, source)
+    assert not switches["MembersStableSpinning"]
+    assert values["UnstableMembers"] == "diagonal"
+    # the diagonal's fundamental (untensioned, pinned ends) is below the spin rate there
+    spin_hz = 30.0 / 3600.0
+    assert record["vibration"]["diagonal_f1_hz"] < spin_hz < source["vibration"]["stick_f1_hz"]
+
+
 def test_booms_that_lose_their_v_are_said_to(source, source_block_, settings):
     block = copy.deepcopy(source_block_)
     block["booms"].update(length_ft=1000.0, altitude_km=2000.0)

@@ -284,6 +284,7 @@ def macros(record: Mapping, source: Mapping) -> tuple[dict[str, object], dict[st
         "FrequencyGHz": inputs["antenna.wave_frequency_hz"] / 1e9,
         "FrequencyOverSpin": vibration["first_structural_hz_spinning"] / spin_hz,
         "BoomRetainedRequired": record["booms"]["required_half_angle_kept_1"],
+        "UnstableMembers": latex.escape(", ".join(vibration["members_unstable_spinning"])),
         **input_macros(record),
         **{row.macro: shown(record, row) for row in HEADLINE},
     }
@@ -294,5 +295,6 @@ def macros(record: Mapping, source: Mapping) -> tuple[dict[str, object], dict[st
         "MeetsPointing": bool(record["pointing"]["meets_pointing_budget"]),
         "FractureLikely": record["meteoroids"]["fracture_probability_1"] > LIKELY_1,
         "BoomsKeepV": bool(record["booms"]["v_angle_retained"]),
+        "MembersStableSpinning": bool(vibration["members_stable_spinning"]),
     }
     return values, switches

@@ -37,11 +37,17 @@ def structure_part(design: Design, settings: Mapping[str, Any]) -> dict:
 def vibration_part(structure: Mapping, settings: Mapping[str, Any]) -> dict:
     config = nested(settings, DESIGNED_CONFIG_KEYS)
     results = vibration_design.analyse_designed_structure(
-        structure["stick_design"], structure["members"], vibration_design.designed_settings(config)
+        structure["stick_design"],
+        structure["members"],
+        vibration_design.designed_settings(config),
+        record_instability=True,
     )
+    unstable = [member.family for member in results.spin_members if not member.stable]
     return as_plain(results) | {
         "first_structural_hz_at_rest": results.first_structural_hz_at_rest,
         "first_structural_hz_spinning": results.first_structural_hz_spinning,
+        "members_stable_spinning": not unstable,
+        "members_unstable_spinning": unstable,
     }
 
 

@@ -124,6 +124,9 @@ class SpinningMember:
     tension_n: float
     rest_hz: tuple[float, ...]  # lowest SPIN_MEMBER_TABULATED lateral frequencies
     spinning_hz: tuple[float, ...]
+    # False: the member diverges in the spinning frame (its centrifugal softening exceeds its
+    # stiffness), recorded with no frequencies when the analysis is asked to record it
+    stable: bool = True
 
 
 @dataclass(frozen=True)
@@ -234,8 +237,13 @@ def analyse_designed_structure(
     stick_design: Mapping[str, Any],
     members: Mapping[str, Any],
     settings: DesignedVibrationSettings,
+    record_instability: bool = False,
 ) -> DesignedVibration:
     """The free vibration of the structure that ``stick_design`` and ``members`` describe.
+
+    ``record_instability``: a member held in the spinning frame that diverges is recorded as
+    unstable (:attr:`SpinningMember.stable`) instead of stopping the analysis (a design may
+    spin faster than its members allow; the reproduction's stage stops).
 
     ``members`` is the whole ``members.json`` mapping: its ``members`` records (stick, cross,
     diagonal, tension) and the ``spin_rate_rad_s`` its spin tensions belong to. The model's
@@ -295,7 +303,14 @@ def analyse_designed_structure(
         spinning=states["spinning"][1],
         free_growth_per_s=free_growth,
         spin_members=spinning_members(
-            sections, half_length, radius, cross_tension, cord_tension, spin_rate, settings
+            sections,
+            half_length,
+            radius,
+            cross_tension,
+            cord_tension,
+            spin_rate,
+            settings,
+            record_instability,
         ),
     )
 
@@ -308,6 +323,7 @@ def spinning_members(
     cord_tension_n: float,
     spin_rate_rad_s: float,
     settings: DesignedVibrationSettings,
+    record_instability: bool = False,
 ) -> tuple[SpinningMember, ...]:
     """A diagonal, a cross member and a cord with held ends (the heavy sticks hold them), at
     rest and in the frame spinning at ``spin_rate_rad_s``. A free structure would need a
@@ -343,6 +359,9 @@ def spinning_members(
         except SolverError as err:
             # e.g. a member without tension whose fundamental lies below the spin rate: the
             # centrifugal softening of its own mass exceeds its bending stiffness
+            if record_instability:
+                out.append(SpinningMember(family, force, (), (), stable=False))
+                continue
             raise SolverError(
                 f"designed {family} member (ends held, axial force {force} N) in the frame "
                 f"spinning at {spin_rate_rad_s} rad/s: {err}"
