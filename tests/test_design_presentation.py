@@ -69,9 +69,10 @@ def _changed(block, key, factor=1.1):
 def test_the_source_design_agrees_with_itself(source):
     values, switches = presentation.macros(source, source)
     assert switches["IsSource"] and values["DifferingInputs"] == 0
-    frame = presentation.headline_frame(source, source)
-    assert (frame["source"] == frame["design"]).all()
-    assert not presentation.inputs_frame(source, source)["differs"].any()
+    rows = presentation.headline_rows(source, source)
+    assert len(rows) == len(presentation.HEADLINE)
+    assert all(row["source"] == row["design"] for row in rows)
+    assert not any(row["differs"] for row in presentation.inputs_rows(source, source))
 
 
 def test_each_input_changed_alone_is_marked_and_its_macro_follows(source, source_block_):
@@ -79,8 +80,8 @@ def test_each_input_changed_alone_is_marked_and_its_macro_follows(source, source
     for key in source["inputs"]:
         record = copy.deepcopy(source)
         record["inputs"] = design_from_mapping(_changed(source_block_, key)).inputs()
-        frame = presentation.inputs_frame(record, source)
-        assert frame.loc[frame["differs"], "input"].tolist() == [key]
+        rows = presentation.inputs_rows(record, source)
+        assert [row["input"] for row in rows if row["differs"]] == [key]
         values, switches = presentation.macros(record, source)
         assert values["DifferingInputs"] == 1 and not switches["IsSource"]
         section, name = key.split(".")
@@ -99,9 +100,9 @@ def test_the_example_designs_headline_follows_its_inputs(source, source_block_, 
     block["meteoroids"]["mission_life_years"] = 15.0
     block["booms"]["length_ft"] = 900.0
     record = _analyse(block, settings)
-    frame = presentation.headline_frame(record, source).set_index("result")
-    assert frame.loc["stick mass, with its elements", "ratio"] < 0.5  # lighter stick
-    assert frame.loc["boom tip deflection, worst case", "ratio"] > 1  # longer boom
+    ratio = {row["result"]: row["ratio"] for row in presentation.headline_rows(record, source)}
+    assert ratio["stick mass, with its elements"] < 0.5  # lighter stick
+    assert ratio["boom tip deflection, worst case"] > 1  # longer boom
     values, _ = presentation.macros(record, source)
     assert values["Radius"] == pytest.approx(800.0 / 3**0.5, rel=1e-12)
     assert values["FrequencyGHz"] == pytest.approx(8.0)

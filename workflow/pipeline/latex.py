@@ -398,6 +398,22 @@ class Table:
     columns: tuple[str, ...] | None = None
     headers: Mapping[str, str] = field(default_factory=dict)
     formats: Mapping[str, str | Callable] = field(default_factory=dict)
+    align: str | None = None  # needed by write_records (no frame to read the columns' types)
+
+    def write_records(self, records: Iterable[Mapping], path: str | os.PathLike) -> None:
+        """:meth:`write` of rows given as mappings, without pandas (``columns`` and ``align``
+        must be given)."""
+        if self.columns is None or self.align is None:
+            raise ValueError("a table written from records needs its columns and align")
+        text = records_table_tex(
+            records,
+            columns=self.columns,
+            align=self.align,
+            headers=self.headers,
+            formats=self.formats,
+            body_only=True,
+        )
+        atomic_write_text(path, text)
 
     def write(self, frame: pd.DataFrame, path: str | os.PathLike) -> None:
         write_table(

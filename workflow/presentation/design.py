@@ -14,8 +14,6 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-import pandas as pd
-
 from pipeline import latex
 
 # A key's unit, from its name's suffix (config/README.md: the unit is in the key name).
@@ -154,7 +152,11 @@ def _number(value) -> str:
     return rf"\texttt{{{latex.escape(str(value))}}}"
 
 
-def inputs_frame(record: Mapping, source: Mapping) -> pd.DataFrame:
+INPUT_COLUMNS = ("input", "unit", "source", "design", "differs")
+HEADLINE_COLUMNS = ("result", "unit", "source", "design", "ratio")
+
+
+def inputs_rows(record: Mapping, source: Mapping) -> list[dict]:
     rows = []
     for key, value in record["inputs"].items():
         theirs = source["inputs"][key]
@@ -167,10 +169,10 @@ def inputs_frame(record: Mapping, source: Mapping) -> pd.DataFrame:
                 "differs": value != theirs,
             }
         )
-    return pd.DataFrame(rows, columns=["input", "unit", "source", "design", "differs"])
+    return rows
 
 
-def headline_frame(record: Mapping, source: Mapping) -> pd.DataFrame:
+def headline_rows(record: Mapping, source: Mapping) -> list[dict]:
     rows = []
     for row in HEADLINE:
         ours, theirs = shown(record, row), shown(source, row)
@@ -191,11 +193,12 @@ def headline_frame(record: Mapping, source: Mapping) -> pd.DataFrame:
                 "ratio": ratio,
             }
         )
-    return pd.DataFrame(rows, columns=["result", "unit", "source", "design", "ratio"])
+    return rows
 
 
-def frames(record: Mapping, source: Mapping) -> dict[str, pd.DataFrame]:
-    return {"inputs": inputs_frame(record, source), "headline": headline_frame(record, source)}
+def tables(record: Mapping, source: Mapping) -> dict[str, list[dict]]:
+    """Each table's rows (the CSV and the LaTeX body are written from them)."""
+    return {"inputs": inputs_rows(record, source), "headline": headline_rows(record, source)}
 
 
 def _unit_cell(unit: str) -> str:
@@ -204,7 +207,8 @@ def _unit_cell(unit: str) -> str:
 
 TABLES = {
     "inputs": latex.Table(
-        columns=("input", "unit", "source", "design", "differs"),
+        columns=INPUT_COLUMNS,
+        align="llllc",
         headers={
             "input": "input",
             "unit": "unit",
@@ -221,7 +225,8 @@ TABLES = {
         },
     ),
     "headline": latex.Table(
-        columns=("result", "unit", "source", "design", "ratio"),
+        columns=HEADLINE_COLUMNS,
+        align="llrrr",
         headers={
             "result": "result",
             "unit": "unit",

@@ -136,7 +136,7 @@ def design_outputs(wildcards=None):
 
 # --- the design part (workflow/rules/design.smk) ---
 from pipeline.configcheck import lookup
-from studies.design_inputs import SOURCE_NAME, design_sections, source_block
+from studies.design_inputs import PARTS, SOURCE_NAME, design_sections, source_block
 from studies.design_settings import (
     BOOM_CONFIG_KEYS,
     DESIGNED_CONFIG_KEYS,
@@ -144,13 +144,25 @@ from studies.design_settings import (
     PART_SECTIONS,
     POINTING_CONFIG_KEYS,
     STRUCTURE_CONFIG_KEYS,
+    sections_read,
 )
 
 DESIGN_CASES = {"source": source_block(config, SOURCE_NAME), "yours": config["design"]}
-DESIGN_PART_FILES = [
-    f"results/design/{case}/{part}.json"
-    for case in DESIGN_CASES
-    for part in ("structure", "vibration", "environment", "booms")
+
+
+def part_case(part):
+    """Where the given design's result of ``part`` comes from: the source's case when every
+    section it depends on is the source's (the same function of the same inputs: computed
+    once), else its own."""
+    same = all(
+        DESIGN_CASES["yours"][section] == DESIGN_CASES["source"][section]
+        for section in sections_read(part)
+    )
+    return "source" if same else "yours"
+
+
+DESIGN_PART_FILES = [f"results/design/source/{part}.json" for part in PARTS] + [
+    f"results/design/yours/{part}.json" for part in PARTS if part_case(part) == "yours"
 ]
 
 
@@ -163,3 +175,10 @@ def design_part(part):
 
 def settings_of(*keys):
     return {key: lookup(config, key) for key in keys}
+
+
+def structure_of_case(wildcards):
+    """The structure a case's downstream parts read: the given design's own, or the source's
+    when the given design's structure is the source's (:func:`part_case`)."""
+    case = "source" if wildcards.case == "source" else part_case("structure")
+    return f"results/design/{case}/structure.json"

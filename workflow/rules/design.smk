@@ -59,7 +59,7 @@ rule design_structure:
 
 rule design_vibration:
     input:
-        structure=rules.design_structure.output.structure,
+        structure=structure_of_case,
         lib=lib_sources(*DESIGN_LIBRARY),
     output:
         vibration="results/design/{case}/vibration.json",
@@ -78,7 +78,7 @@ rule design_vibration:
 
 rule design_environment:
     input:
-        structure=rules.design_structure.output.structure,
+        structure=structure_of_case,
         lib=lib_sources(*DESIGN_LIBRARY),
     output:
         environment="results/design/{case}/environment.json",
@@ -115,10 +115,10 @@ rule design_booms:
 
 rule design:
     input:
+        **{f"source_{part}": f"results/design/source/{part}.json" for part in PARTS},
         **{
-            f"{case}_{part}": f"results/design/{case}/{part}.json"
-            for case in DESIGN_CASES
-            for part in ("structure", "vibration", "environment", "booms")
+            f"yours_{part}": f"results/design/{part_case(part)}/{part}.json"
+            for part in PARTS
         },
         lib=stage_sources("design", *DESIGN_LIBRARY),
     output:

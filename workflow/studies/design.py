@@ -13,7 +13,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from studies import design_booms, design_environment, design_structure, vibration_design
-from studies.design_inputs import Design, as_plain
+from studies.design_inputs import PARTS, Design, analysis_record, as_plain
 from studies.design_settings import (
     BOOM_CONFIG_KEYS,
     DESIGNED_CONFIG_KEYS,
@@ -23,7 +23,7 @@ from studies.design_settings import (
     nested,
 )
 
-PARTS = ("structure", "vibration", "environment", "booms")
+__all__ = ["PARTS", "analyse", "booms_part", "environment_part", "structure_part", "vibration_part"]
 
 
 def structure_part(design: Design, settings: Mapping[str, Any]) -> dict:
@@ -75,23 +75,10 @@ def analyse(design: Design, settings: Mapping[str, Any]) -> dict:
     """Every part of ``design`` in one process: the record the design rules write, part by
     part (``settings``: the dotted keys of studies.design_settings.DESIGN_SETTINGS_KEYS)."""
     structure = structure_part(design, settings)
-    return record(
+    return analysis_record(
         design,
         structure,
         vibration_part(structure, settings),
         environment_part(design, structure, settings),
         booms_part(design, settings),
     )
-
-
-def record(design: Design, structure, vibration, environment, booms) -> dict:
-    """One design's analysis as the presentation reads it: its inputs and each part."""
-    return {
-        "name": design.name,
-        "inputs": design.inputs(),
-        "structure": structure,
-        "vibration": vibration,
-        "meteoroids": environment["meteoroids"],
-        "pointing": environment["pointing"],
-        "booms": booms,
-    }

@@ -237,3 +237,21 @@ def as_plain(value):
     if hasattr(value, "item"):  # numpy scalars
         return value.item()
     return value
+
+
+# The analysis parts of a design, each one rule (workflow/rules/design.smk).
+PARTS = ("structure", "vibration", "environment", "booms")
+
+
+def analysis_record(design: Design, structure, vibration, environment, booms) -> dict:
+    """One design's analysis as the presentation reads it: its inputs and each part's record
+    (as the design rules write them)."""
+    return {
+        "name": design.name,
+        "inputs": design.inputs(),
+        "structure": structure,
+        "vibration": vibration,
+        "meteoroids": environment["meteoroids"],
+        "pointing": environment["pointing"],
+        "booms": booms,
+    }

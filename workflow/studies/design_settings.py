@@ -108,6 +108,23 @@ PART_SECTIONS: dict[str, tuple[str, ...]] = {
 }
 
 
+# The parts whose results each part reads (workflow/rules/design.smk).
+PART_INPUTS: dict[str, tuple[str, ...]] = {
+    "structure": (),
+    "vibration": ("structure",),
+    "environment": ("structure",),
+    "booms": (),
+}
+
+
+def sections_read(part: str) -> tuple[str, ...]:
+    """Every design section a part's result depends on: its own and its inputs' (vibration
+    reads none of its own, only the structure's interfaces)."""
+    own = PART_SECTIONS.get(part, ())
+    upstream = tuple(s for p in PART_INPUTS[part] for s in sections_read(p))
+    return tuple(dict.fromkeys(upstream + own))
+
+
 def nested(flat: Mapping[str, Any], keys: Iterable[str] | None = None) -> dict[str, Any]:
     """The dotted ``flat`` mapping (``{"sizing.wave_frequency_hz": ...}``), or only its
     ``keys``, as the nested configuration the analysis modules read."""
