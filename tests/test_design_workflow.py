@@ -33,19 +33,24 @@ def built(tmp_path_factory):
 
 @pytest.mark.slow
 @pytest.mark.parametrize(
-    ("section", "key", "value"),
+    ("section", "key", "value", "parts"),
     [
-        ("meteoroids", "mission_life_years", 15.0),
-        ("booms", "length_ft", 900.0),
-        ("spin", "attitude_adjustment_interval_days", 3.5),
+        # the environment part alone reads the mission life; the structure stays the source's
+        ("meteoroids", "mission_life_years", 15.0, {"design_environment"}),
+        ("booms", "length_ft", 900.0, {"design_booms"}),
+        # the spin section: the structure (spin loads), hence everything downstream of it
+        (
+            "spin",
+            "attitude_adjustment_interval_days",
+            3.5,
+            {"design_structure", "design_vibration", "design_environment"},
+        ),
     ],
 )
-def test_a_design_input_the_trade_does_not_read_reruns_the_design_alone(
-    built, tmp_path, section, key, value
-):
+def test_a_design_input_reruns_the_parts_that_read_it(built, tmp_path, section, key, value, parts):
     path = _design_with(tmp_path, section, key, value)
     planned = planned_rules(built, "--config", f"design={path}")
-    assert planned == {"design"} | REPORT_RULES
+    assert planned == parts | {"design"} | REPORT_RULES
 
 
 @pytest.mark.slow

@@ -177,8 +177,10 @@ def settings_of(*keys):
     return {key: lookup(config, key) for key in keys}
 
 
-def structure_of_case(wildcards):
-    """The structure a case's downstream parts read: the given design's own, or the source's
-    when the given design's structure is the source's (:func:`part_case`)."""
-    case = "source" if wildcards.case == "source" else part_case("structure")
-    return f"results/design/{case}/structure.json"
+# The structure both cases' downstream parts read: each case's own, or the source's for both
+# when the given design's structure is the source's (a pattern fixed when the workflow is read).
+STRUCTURE_OF_CASE = (
+    "results/design/{case}/structure.json"
+    if part_case("structure") == "yours"
+    else "results/design/source/structure.json"
+)

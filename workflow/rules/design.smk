@@ -59,7 +59,7 @@ rule design_structure:
 
 rule design_vibration:
     input:
-        structure=structure_of_case,
+        structure=STRUCTURE_OF_CASE,
         lib=lib_sources(*DESIGN_LIBRARY),
     output:
         vibration="results/design/{case}/vibration.json",
@@ -78,7 +78,7 @@ rule design_vibration:
 
 rule design_environment:
     input:
-        structure=structure_of_case,
+        structure=STRUCTURE_OF_CASE,
         lib=lib_sources(*DESIGN_LIBRARY),
     output:
         environment="results/design/{case}/environment.json",
