@@ -38,12 +38,13 @@ def built(tmp_path_factory):
         # the environment part alone reads the mission life; the structure stays the source's
         ("meteoroids", "mission_life_years", 15.0, {"design_environment"}),
         ("booms", "length_ft", 900.0, {"design_booms"}),
-        # the spin section: the structure (spin loads), hence everything downstream of it
+        # the spin section is read whole by the structure (its spin loads) and the trade
         (
             "spin",
             "attitude_adjustment_interval_days",
             3.5,
-            {"design_structure", "design_vibration", "design_environment"},
+            {"design_structure", "design_vibration", "design_environment"}
+            | {"trade_sweep_chunk", "trade"},
         ),
     ],
 )
