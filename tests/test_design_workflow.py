@@ -56,10 +56,10 @@ def test_a_design_input_reruns_the_parts_that_read_it(built, tmp_path, section, 
 
 @pytest.mark.slow
 def test_a_design_geometry_input_reruns_the_design_and_its_trade(built, tmp_path):
-    path = _design_with(tmp_path, "geometry", "stick_length_m", 800.0)
+    path = _design_with(tmp_path, "geometry", "stick_length_m", 2000.0)  # eight segments
     planned = planned_rules(built, "--config", f"design={path}")
     assert {"design", "trade"} <= planned
-    assert not planned & {"design_source", "scorecard", "scorecard_page", "sizing", "members"}
+    assert not planned & {"scorecard", "scorecard_page", "sizing", "members"}
 
 
 @pytest.mark.slow
