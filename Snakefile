@@ -18,7 +18,13 @@ os.environ.update(
     ),
 )
 
-from pipeline.configcheck import DESIGN_FILE, ConfigError, build_config
+from pipeline.configcheck import (
+    DESIGN_FILE,
+    ConfigError,
+    build_config,
+    changed_keys,
+    read_config_file,
+)
 from studies.design_checks import block_problems
 from pipeline.scheduling import (
     params_check_without_pandas,
@@ -54,6 +60,12 @@ except ConfigError as error:
     sys.exit(f"config error: {error}")
 config.clear()
 config.update(_settings)
+# The reproduction's keys an override changed: the report says so (its prose and scorecard are
+# written for the sources' own inputs).
+REPRODUCTION_OVERRIDES = changed_keys(
+    read_config_file(CONFIG_FILE)[0],
+    {block: value for block, value in config.items() if block != "design"},
+)
 
 # The report's two parts. The reproduction: every stage of the three sources at the sources' own
 # inputs (config/config.yaml), scored against their published values; a stage `s` brings

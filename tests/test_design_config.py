@@ -159,3 +159,19 @@ def test_the_source_design_ignores_the_users_design():
     reproduction = _reproduction()
     edited = copy.deepcopy(reproduction) | {"design": {"geometry": {"stick_length_m": 1.0}}}
     assert design_inputs.source_block(edited, "x") == design_inputs.source_block(reproduction, "x")
+
+
+def test_the_reproductions_overridden_keys_are_found():
+    """The report says when an override changed the reproduction's inputs (the Snakefile's
+    REPRODUCTION_OVERRIDES): every changed, added or removed key is named, nothing else."""
+    shipped = _reproduction()
+    assert configcheck.changed_keys(shipped, copy.deepcopy(shipped)) == []
+    edited = copy.deepcopy(shipped)
+    edited["sizing"]["imperfection_1"] = 0.2
+    edited["booms"]["cases"]["a"]["sun_angle_deg"] = 1.0
+    del edited["members"]["cord_safety_factor_1"]
+    assert configcheck.changed_keys(shipped, edited) == [
+        "booms.cases.a.sun_angle_deg",
+        "members.cord_safety_factor_1",
+        "sizing.imperfection_1",
+    ]

@@ -375,6 +375,17 @@ def _lookup(config: dict, dotted: str):
     return node
 
 
+def changed_keys(base, given, path=()) -> list[str]:
+    """The dotted keys whose value in ``given`` differs from ``base`` (or that only one has)."""
+    if isinstance(base, dict) and isinstance(given, dict):
+        return [
+            key
+            for name in sorted(set(base) | set(given), key=str)
+            for key in changed_keys(base.get(name), given.get(name), (*path, name))
+        ]
+    return [] if base == given else [_dotted(path)]
+
+
 def lookup(config: dict, dotted: str):
     """The value of a dotted key (``sizing.wave_frequency_hz``); KeyError names a missing one."""
     value = _lookup(config, dotted)

@@ -93,6 +93,7 @@ rule provenance:
         config=config,
         stages=STAGES,
         design_stages=DESIGN_STAGES,
+        overridden=REPRODUCTION_OVERRIDES,
     script:
         "../scripts/provenance.py"
 
