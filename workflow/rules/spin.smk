@@ -25,12 +25,15 @@ SPIN_SIZING_KEYS = [
 rule spin:
     input:
         published="workflow/resources/published/spin.csv",
-        lib=lib_sources(
+        lib=stage_sources(
+            "spin",
             "lss/spin.py",
             "lss/spin_precession.py",
             "lss/sizing.py",
             "lss/imperfection.py",
         ),
+        ledger_text="paper/ledger/spin.yaml",
+        notes_text="paper/notes/spin.yaml",
     output:
         reproduced="results/spin/reproduced.csv",
         ledger="results/spin/ledger.json",
@@ -74,7 +77,14 @@ rule spin_stability:
     input:
         members="results/members/members.json",
         selection="results/spin/selection.json",
-        lib=lib_sources("lss/spin.py", "lss/sizing.py"),
+        # the stability study is a function of the stage's study module (and its imports)
+        lib=stage_sources(
+            "spin",
+            "lss/spin.py",
+            "lss/spin_precession.py",
+            "lss/sizing.py",
+            "lss/imperfection.py",
+        ),
     output:
         json="results/spin/stability.json",
         csv="results/spin/stability.csv",
