@@ -16,6 +16,7 @@ import pandas as pd
 from lss.units import to_si
 from pipeline import figures, latex
 from pipeline.record import Recorder
+from pipeline.scoring import equals_prediction, format_prediction
 from studies.spin import APPENDIX_B_COLUMNS, SpinResults, StabilityResults
 
 TABLES = {
@@ -362,6 +363,17 @@ def note_key(published_id: str) -> str:
     return column if column in APPENDIX_B_COLUMNS else published_id
 
 
+def prediction_spec(prediction: tuple | None, reproduced: float) -> str:
+    """The scorecard's spec of a prediction the study states as data (``studies.spin``)."""
+    if prediction is None:
+        return ""
+    kind, *args = prediction
+    if kind == "equals":
+        value, how = args
+        return equals_prediction(value, reproduced, how)
+    return format_prediction(kind, *args)
+
+
 def record(
     recorder: Recorder,
     results: SpinResults,
@@ -380,7 +392,7 @@ def record(
             row["reproduced"],
             note=notes.get(note_key(row["id"]), ""),
             ledger=row["ledger"],
-            prediction=row["prediction"],
+            prediction=prediction_spec(row["prediction"], row["reproduced"]),
         )
     unknown = sorted(set(results.recorded_ledger) - set(entries))
     if unknown:

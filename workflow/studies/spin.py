@@ -22,12 +22,6 @@ from lss import spin as sp
 from lss import spin_precession as pm
 from lss.sizing import StickBasis, basis_from_config
 from lss.units import to_si
-from pipeline.scoring import (
-    equals_prediction,
-    format_prediction,
-    printed_decimal,
-    rounds_to_printed,
-)
 
 # Sun directions sampled over the run to bound the declinations of the load table.
 SUN_SAMPLES = 25
@@ -351,7 +345,7 @@ def half_units(inputs: SpinInputs, column: str) -> np.ndarray:
     """Half a unit of the last printed digit of each Appendix B row of ``column``."""
     return np.array(
         [
-            0.5 * 10.0 ** printed_decimal(inputs.printed[f"{column}-{k}"]).as_tuple().exponent
+            0.5 * 10.0 ** sp.printed_exponent(inputs.printed[f"{column}-{k}"])
             for k in appendix_b_keys(inputs)
         ]
     )
@@ -403,13 +397,13 @@ def inertia_search(inputs: SpinInputs, model) -> InertiaSearch:
     keys, all_keys = appendix_b_keys(inputs), rate_keys(inputs)
     ratio = model.inertia_xx_kg_m2 / model.inertia_zz_kg_m2
     rule = {k: float(ratio[all_keys.index(k)]) * printed_value(inputs, f"b-izz-{k}") for k in keys}
-    broken = [k for k in keys if not rounds_to_printed(rule[k], inputs.printed[f"b-ixx-{k}"])]
+    broken = [k for k in keys if not sp.rounds_to_print(rule[k], inputs.printed[f"b-ixx-{k}"])]
     transposed = {}
     for k in broken:
         text = inputs.printed[f"b-ixx-{k}"]
         for swapped in sp.adjacent_digit_swaps(text):
-            exponent = printed_decimal(text).as_tuple().exponent
-            if rounds_to_printed(rule[k], f"{swapped:.{-exponent}f}"):
+            exponent = sp.printed_exponent(text)
+            if sp.rounds_to_print(rule[k], f"{swapped:.{-exponent}f}"):
                 transposed[k] = swapped
     return InertiaSearch(ratio, rule, broken, transposed)
 
@@ -519,11 +513,11 @@ class SpinResults:
         return self.selection.index
 
 
-def precession_gap(published_daily, model_daily, in_b) -> str:
+def precession_gap(published_daily, model_daily, in_b) -> tuple:
     """What the model entry predicts: the printed column lies above the model by the factors
     its finding states (the least to the most over Appendix B's rows)."""
     gap = published_daily / model_daily
-    return format_prediction(
+    return (
         "ratio_between",
         float(np.min(gap[in_b])) * (1 - GAP_SPAN_WIDENING),
         float(np.max(gap[in_b])) * (1 + GAP_SPAN_WIDENING),
@@ -531,7 +525,10 @@ def precession_gap(published_daily, model_daily, in_b) -> str:
 
 
 def scored_rows(inputs: SpinInputs, parts: Mapping) -> list[dict]:
-    """Every scored row (id, value in the row's unit, ledger id and prediction), in order."""
+    """Every scored row, in order: its id, its value in the row's unit, the ledger entry that
+    explains it (or "") and what that entry predicts, as data: ``("equals", value, how)``
+    (the source's procedure recomputed gives ``value``, which meets the print as ``how`` says)
+    or ``("ratio_between", low, high)`` (printed / value), or None."""
     inch = to_si(1.0, "inch", "m")
     slug = to_si(1.0, "slug", "kg")
     slug_ft2 = to_si(1.0, "slug * foot ** 2", "kg * m ** 2")
@@ -556,9 +553,9 @@ def scored_rows(inputs: SpinInputs, parts: Mapping) -> list[dict]:
                 "reproduced": steps[i],
                 "ledger": LEDGER_STEP if step_explained else "",
                 # the printed step is period / 40 rounded up, one whole second from the floor
-                "prediction": equals_prediction(float(np.ceil(steps_found.exact_s[i])), steps[i])
+                "prediction": ("equals", float(np.ceil(steps_found.exact_s[i])), "")
                 if step_explained
-                else "",
+                else None,
             },
             {"id": f"b-radius-{k}", "reproduced": model.cylinder_radius_m[i] / inch},
             {"id": f"b-mass-{k}", "reproduced": model.total_mass_kg[i] / slug},
@@ -568,16 +565,16 @@ def scored_rows(inputs: SpinInputs, parts: Mapping) -> list[dict]:
                 "ledger": LEDGER_IXX if k in inertia.transposed else "",
                 # the table's own rule, printed with two digits swapped, and the model's value
                 # close to that rule
-                "prediction": equals_prediction(inertia.rule[k], ixx, "transposed")
+                "prediction": ("equals", inertia.rule[k], "transposed")
                 if k in inertia.transposed
-                else "",
+                else None,
             },
             {"id": f"b-izz-{k}", "reproduced": model.inertia_zz_kg_m2[i] / slug_ft2 / 1e9},
             {
                 "id": f"b-precess-{k}",
                 "reproduced": parts["model_daily"][i],
                 "ledger": LEDGER_MODEL if model_explained else "",
-                "prediction": model_gap if model_explained else "",
+                "prediction": model_gap if model_explained else None,
             },
         ]
     selection, chosen = parts["selection"], parts["selection"].index
@@ -593,7 +590,7 @@ def scored_rows(inputs: SpinInputs, parts: Mapping) -> list[dict]:
     ]
     for row in rows:
         row.setdefault("ledger", "")
-        row.setdefault("prediction", "")
+        row.setdefault("prediction", None)
     return rows
 
 
