@@ -165,7 +165,11 @@ def built(config, tmp_path_factory):
         spin = _run_stage(
             "spin",
             tmp,
-            {"published": PUBLISHED / "spin.csv"},
+            {
+                "published": PUBLISHED / "spin.csv",
+                "ledger_text": ROOT / "paper/ledger/spin.yaml",
+                "notes_text": ROOT / "paper/notes/spin.yaml",
+            },
             {"cfg": config["spin"], "sizing": config["sizing"]},
         )
         sizing = _run_stage(

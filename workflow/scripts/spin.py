@@ -25,12 +25,12 @@ def main(smk) -> None:
     with figures.batch():
         tables = presentation.tables(results)
         for name, frame in presentation.frames(results).items():
-            write_csv(frame, out[presentation.CSV_OUTPUTS[name]])
+            write_csv(frame, getattr(out, presentation.CSV_OUTPUTS[name]))
             if name in tables:
-                tables[name].write(frame, out[presentation.TABLE_OUTPUTS[name]])
+                tables[name].write(frame, getattr(out, presentation.TABLE_OUTPUTS[name]))
         labels = presentation.figure_labels(results)
         for name, draw in presentation.FIGURES.items():
-            figures.save(draw(results, labels), out[name])
+            figures.save(draw(results, labels), getattr(out, name))
 
         write_json(
             presentation.selection_interface(results), out.selection, digits=INTERFACE_DIGITS
@@ -48,4 +48,5 @@ def main(smk) -> None:
         latex.write_macros(out.macros, "Spin", presentation.macros(results))
 
 
-main(snakemake)  # noqa: F821  (injected by Snakemake)
+if __name__ == "__main__":
+    main(snakemake)  # noqa: F821  (injected by Snakemake)

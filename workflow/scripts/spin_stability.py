@@ -24,4 +24,5 @@ def main(smk) -> None:
     )
 
 
-main(snakemake)  # noqa: F821  (injected by Snakemake)
+if __name__ == "__main__":
+    main(snakemake)  # noqa: F821  (injected by Snakemake)
