@@ -1,12 +1,12 @@
 """The phase-error study of seed 003 ch. 2 assembled from the aperture, array and random models.
 
-Each function takes the stage's configuration block (plain values, units in the key names) and
-returns plain rows (lists of dicts) or dicts of numbers; the stage script only writes them.
+Each function takes the study's settings (:class:`PhaseSettings`, typed; units in the field
+names) and returns plain rows (lists of dicts) or dicts of numbers.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from dataclasses import dataclass
 
 import numpy as np
 from scipy import optimize, special
@@ -17,26 +17,88 @@ from lss import phase_random as pr
 from lss.errors import SolverError
 
 
-def cases(cfg: Mapping) -> dict[str, pa.ErrorCase]:
+@dataclass(frozen=True)
+class CaseShape:
+    """An error delta = c (rho^k cos(n phi') - mean) on a (1 - rho^2)^p taper (sec. 3)."""
+
+    illumination_p: int
+    radial_power: int
+    azimuthal_order: int
+
+
+@dataclass(frozen=True)
+class PhaseSettings:
+    """The inputs of the phase-error study: the source's levels and the numerics."""
+
+    surface_rms_over_wavelength: tuple[float, ...]
+    table_illumination_p: tuple[int, ...]
+    radial_nodes: int
+    azimuth_nodes: int
+    scallop_azimuth_nodes: int
+    harmonic_tol: float
+    zero_search_u_max: float
+    zero_search_step: float
+    hpw_search_level_db: float
+    hpw_search_table_step_u: float
+    pattern_u_max: float
+    pattern_points: int
+    expansion_rms_rad: tuple[float, ...]
+    spherical_rms_rad: tuple[float, ...]
+    spherical_focal_ratio: tuple[float, ...]
+    spherical_diameter_over_wavelength: float
+    scallop_rms_rad: tuple[float, ...]
+    scallop_order: int
+    cases: dict[str, CaseShape]
+    gain_curve_rms_max_rad: float
+    gain_curve_points: int
+    sidelobe_curve_points: int
+    sidelobe_window_points: int
+    array_elements_per_side: int
+    array_pattern_u_max: float
+    checkerboard_phase_rad: tuple[float, ...]
+    random_phase_rms_rad: float
+    random_trials: int
+    random_seed: int
+    surface_path_factor: float
+    local_error_area_ratio: float
+    ruze_c_over_d: tuple[float, ...]
+    ruze_rms_rad: tuple[float, ...]
+    ruze_grid: int
+    ruze_trials: int
+    ruze_seed: int
+    ruze_u_max: float
+    ruze_wide_angle_u: float
+    ruze_points: int
+
+
+@dataclass(frozen=True)
+class RequirementLimits:
+    """The limits of the surface-accuracy requirement table (sec. 6)."""
+
+    gain_loss_db: tuple[float, ...]
+    sidelobe_db: float
+
+
+def cases(settings: PhaseSettings) -> dict[str, pa.ErrorCase]:
     """The configured study cases (sec. 3) plus the scallop error of sec. 4."""
     found = {
-        name: pa.ErrorCase(name, c["illumination_p"], c["radial_power"], c["azimuthal_order"])
-        for name, c in cfg["cases"].items()
+        name: pa.ErrorCase(name, c.illumination_p, c.radial_power, c.azimuthal_order)
+        for name, c in settings.cases.items()
     }
-    found["scallop"] = pa.scallop_case(cfg["scallop_order"])
+    found["scallop"] = pa.scallop_case(settings.scallop_order)
     return found
 
 
-def grid_for(cfg: Mapping, case: pa.ErrorCase) -> pa.Grid:
-    n_phi = cfg["scallop_azimuth_nodes"] if case.azimuthal_order > 4 else cfg["azimuth_nodes"]
-    return pa.Grid(cfg["radial_nodes"], n_phi, cfg["harmonic_tol"])
+def grid_for(settings: PhaseSettings, case: pa.ErrorCase) -> pa.Grid:
+    n_phi = settings.scallop_azimuth_nodes if case.azimuthal_order > 4 else settings.azimuth_nodes
+    return pa.Grid(settings.radial_nodes, n_phi, settings.harmonic_tol)
 
 
-def surface_phases(cfg: Mapping) -> list[float]:
+def surface_phases(settings: PhaseSettings) -> list[float]:
     """rms phase (rad) of the lambda/50 and lambda/16 surfaces of sec. 6."""
     return [
-        pa.surface_to_phase_rms(r, cfg["surface_path_factor"])
-        for r in cfg["surface_rms_over_wavelength"]
+        pa.surface_to_phase_rms(r, settings.surface_path_factor)
+        for r in settings.surface_rms_over_wavelength
     ]
 
 
@@ -45,11 +107,11 @@ def surface_phases(cfg: Mapping) -> list[float]:
 # --------------------------------------------------------------------------------------------
 
 
-def table_one(cfg: Mapping) -> list[dict]:
+def table_one(settings: PhaseSettings) -> list[dict]:
     rows = []
-    for p in cfg["table_illumination_p"]:
+    for p in settings.table_illumination_p:
         r = pa.table_one_row(
-            p, cfg["radial_nodes"], cfg["zero_search_u_max"], cfg["zero_search_step"]
+            p, settings.radial_nodes, settings.zero_search_u_max, settings.zero_search_step
         )
         rows.append(
             {
@@ -67,22 +129,22 @@ def table_one(cfg: Mapping) -> list[dict]:
     return rows
 
 
-def half_power_width_search(cfg: Mapping) -> list[dict]:
+def half_power_width_search(settings: PhaseSettings) -> list[dict]:
     """Table I's half-power widths (lambda/D) under each plausible way of working them out.
 
     The exact half-power point; the width read 3 dB down (``hpw_search_level_db``); the
     half-power point read from a table of the pattern at steps of ``hpw_search_table_step_u``
     in u, at its nearest entry and by linear interpolation. Rows: formulation, p, width.
     """
-    level = 10.0 ** (-cfg["hpw_search_level_db"] / 10.0)
-    step = cfg["hpw_search_table_step_u"]
-    n_rho = cfg["radial_nodes"]
-    args = (n_rho, cfg["zero_search_u_max"], cfg["zero_search_step"])
+    level = 10.0 ** (-settings.hpw_search_level_db / 10.0)
+    step = settings.hpw_search_table_step_u
+    n_rho = settings.radial_nodes
+    args = (n_rho, settings.zero_search_u_max, settings.zero_search_step)
     rows = []
-    for p in cfg["table_illumination_p"]:
+    for p in settings.table_illumination_p:
         u = {
             "exact half-power point": pa.table_one_row(p, *args).half_power_u,
-            f"{cfg['hpw_search_level_db']:g} dB below the peak": pa.table_one_row(
+            f"{settings.hpw_search_level_db:g} dB below the peak": pa.table_one_row(
                 p, *args, half_power_level=level
             ).half_power_u,
             f"table at step {step:g} in u, nearest entry": pa.tabulated_half_power_u(
@@ -99,14 +161,18 @@ def half_power_width_search(cfg: Mapping) -> list[dict]:
     return rows
 
 
-def sidelobe_position(cfg: Mapping, p: int) -> float:
+def sidelobe_position(settings: PhaseSettings, p: int) -> float:
     """u of the error-free first side-lobe peak of the (1-rho^2)^p taper."""
-    r = pa.table_one_row(p, cfg["radial_nodes"], cfg["zero_search_u_max"], cfg["zero_search_step"])
+    r = pa.table_one_row(
+        p, settings.radial_nodes, settings.zero_search_u_max, settings.zero_search_step
+    )
     return r.first_sidelobe_u
 
 
-def sidelobe_window(cfg: Mapping, p: int) -> tuple[float, float]:
-    r = pa.table_one_row(p, cfg["radial_nodes"], cfg["zero_search_u_max"], cfg["zero_search_step"])
+def sidelobe_window(settings: PhaseSettings, p: int) -> tuple[float, float]:
+    r = pa.table_one_row(
+        p, settings.radial_nodes, settings.zero_search_u_max, settings.zero_search_step
+    )
     return r.first_zero_u, r.second_zero_u
 
 
@@ -115,22 +181,22 @@ def sidelobe_window(cfg: Mapping, p: int) -> tuple[float, float]:
 # --------------------------------------------------------------------------------------------
 
 
-def pattern_curves(cfg: Mapping) -> list[dict]:
+def pattern_curves(settings: PhaseSettings) -> list[dict]:
     """Rows (figure, case, rms_rad, method, u, gain) for the Figure 2-6 patterns at phi = 0."""
-    u = np.linspace(0.0, cfg["pattern_u_max"], cfg["pattern_points"])
-    study = cases(cfg)
-    n_rho = cfg["radial_nodes"]
+    u = np.linspace(0.0, settings.pattern_u_max, settings.pattern_points)
+    study = cases(settings)
+    n_rho = settings.radial_nodes
     plan = [
-        ("fig2", "linear_uniform", cfg["expansion_rms_rad"]),
-        ("fig3", "linear_quadratic", cfg["expansion_rms_rad"]),
-        ("fig4", "quadratic_quadratic", cfg["expansion_rms_rad"]),
-        ("fig5", "spherical", cfg["spherical_rms_rad"]),
-        ("fig6", "scallop", cfg["scallop_rms_rad"]),
+        ("fig2", "linear_uniform", settings.expansion_rms_rad),
+        ("fig3", "linear_quadratic", settings.expansion_rms_rad),
+        ("fig4", "quadratic_quadratic", settings.expansion_rms_rad),
+        ("fig5", "spherical", settings.spherical_rms_rad),
+        ("fig6", "scallop", settings.scallop_rms_rad),
     ]
     rows = []
     for figure, name, levels in plan:
         case = study[name]
-        grid = grid_for(cfg, case)
+        grid = grid_for(settings, case)
         for rms in [0.0, *levels]:
             curves = {
                 "direct": case.gain(rms, u, 0.0, grid),
@@ -153,18 +219,18 @@ def pattern_curves(cfg: Mapping) -> list[dict]:
     return rows
 
 
-def expansion_accuracy(cfg: Mapping) -> list[dict]:
+def expansion_accuracy(settings: PhaseSettings) -> list[dict]:
     """How far the small-error expansion is from direct integration, per case and rms: on-axis
     gain, and the level at the error-free first side-lobe peak relative to the main lobe."""
-    study = cases(cfg)
+    study = cases(settings)
     rows = []
-    levels = sorted(set(cfg["expansion_rms_rad"]) | set(surface_phases(cfg)))
+    levels = sorted(set(settings.expansion_rms_rad) | set(surface_phases(settings)))
     for name, case in study.items():
-        grid = grid_for(cfg, case)
-        u = np.array([0.0, sidelobe_position(cfg, case.illumination_p)])
+        grid = grid_for(settings, case)
+        u = np.array([0.0, sidelobe_position(settings, case.illumination_p)])
         for rms in levels:
             direct = case.gain(rms, u, 0.0, grid)
-            expansion = pa.expansion_gain(case, rms, u, 0.0, cfg["radial_nodes"])
+            expansion = pa.expansion_gain(case, rms, u, 0.0, settings.radial_nodes)
             rows.append(
                 {
                     "case": name,
@@ -187,10 +253,10 @@ def _db_ratio(value: float, reference: float) -> float:
     return float(10 * np.log10(value / reference))
 
 
-def mainlobe_curves(cfg: Mapping) -> list[dict]:
+def mainlobe_curves(settings: PhaseSettings) -> list[dict]:
     """Main-lobe gain relative to the error-free taper, against rms phase error."""
-    rms = np.linspace(0.0, cfg["gain_curve_rms_max_rad"], cfg["gain_curve_points"])
-    n = cfg["array_elements_per_side"]
+    rms = np.linspace(0.0, settings.gain_curve_rms_max_rad, settings.gain_curve_points)
+    n = settings.array_elements_per_side
     curves = {
         "ruze_random": np.exp(-(rms**2)),
         "spencer_one_minus": 1.0 - rms**2,
@@ -198,9 +264,9 @@ def mainlobe_curves(cfg: Mapping) -> list[dict]:
         "scallop_eq52": pa.eq52_gain(rms),
         "checkerboard_eq75": ar.checkerboard_mainlobe_gain(rms),
     }
-    for name, case in cases(cfg).items():
-        grid = grid_for(cfg, case)
-        ideal = pa.gain_factor(case.illumination_p, cfg["radial_nodes"])
+    for name, case in cases(settings).items():
+        grid = grid_for(settings, case)
+        ideal = pa.gain_factor(case.illumination_p, settings.radial_nodes)
         curves[f"exact_{name}"] = np.array(
             [case.gain(r, np.array([0.0]), 0.0, grid)[0] / ideal for r in rms]
         )
@@ -222,17 +288,19 @@ def relative_half_power_u(case: pa.ErrorCase, rms: float, grid: pa.Grid, u_hi: f
         ) from exc
 
 
-def surface_losses(cfg: Mapping) -> list[dict]:
+def surface_losses(settings: PhaseSettings) -> list[dict]:
     """Main-lobe gain, loss and beam broadening at the lambda/50 and lambda/16 surfaces."""
     rows = []
-    study = cases(cfg)
-    for ratio, rms in zip(cfg["surface_rms_over_wavelength"], surface_phases(cfg), strict=False):
+    study = cases(settings)
+    for ratio, rms in zip(
+        settings.surface_rms_over_wavelength, surface_phases(settings), strict=False
+    ):
         ruze = float(np.exp(-(rms**2)))
         for name, case in study.items():
-            grid = grid_for(cfg, case)
-            ideal = pa.gain_factor(case.illumination_p, cfg["radial_nodes"])
+            grid = grid_for(settings, case)
+            ideal = pa.gain_factor(case.illumination_p, settings.radial_nodes)
             exact = case.gain(rms, np.array([0.0]), 0.0, grid)[0] / ideal
-            zero = sidelobe_window(cfg, case.illumination_p)[0]
+            zero = sidelobe_window(settings, case.illumination_p)[0]
             hp0 = relative_half_power_u(case, 0.0, grid, zero)
             hp = relative_half_power_u(case, rms, grid, zero)
             rows.append(
@@ -252,13 +320,13 @@ def surface_losses(cfg: Mapping) -> list[dict]:
     return rows
 
 
-def sidelobe_curves(cfg: Mapping) -> list[dict]:
+def sidelobe_curves(settings: PhaseSettings) -> list[dict]:
     """Relative side-lobe increment (Eq. 66 sense) against rms phase error, per error type."""
-    rms = np.linspace(0.0, cfg["gain_curve_rms_max_rad"], cfg["sidelobe_curve_points"] + 1)[1:]
+    rms = np.linspace(0.0, settings.gain_curve_rms_max_rad, settings.sidelobe_curve_points + 1)[1:]
     rows = []
-    for name, case in cases(cfg).items():
-        grid = grid_for(cfg, case)
-        u_sl = sidelobe_position(cfg, case.illumination_p)
+    for name, case in cases(settings).items():
+        grid = grid_for(settings, case)
+        u_sl = sidelobe_position(settings, case.illumination_p)
         for r in rms:
             rows.append(
                 {
@@ -268,10 +336,10 @@ def sidelobe_curves(cfg: Mapping) -> list[dict]:
                     "increment": pa.sidelobe_increment(case, r, 0.0, u_sl, grid),
                 }
             )
-    n = cfg["array_elements_per_side"]
-    n_local = 1.0 / np.sqrt(cfg["local_error_area_ratio"])
+    n = settings.array_elements_per_side
+    n_local = 1.0 / np.sqrt(settings.local_error_area_ratio)
     x_lobe = first_sidelobe_x()
-    dense = np.linspace(0.0, cfg["gain_curve_rms_max_rad"], cfg["gain_curve_points"])[1:]
+    dense = np.linspace(0.0, settings.gain_curve_rms_max_rad, settings.gain_curve_points)[1:]
     analytic = {
         ("grating_eq85", "overall"): ar.checkerboard_grating_increment_limit(dense),
         ("checkerboard_first_eq79", "local"): ar.checkerboard_first_sidelobe_approx(n, dense),
@@ -291,14 +359,14 @@ def sidelobe_curves(cfg: Mapping) -> list[dict]:
     return rows
 
 
-def surface_requirements(cfg: Mapping) -> list[dict]:
+def surface_requirements(settings: PhaseSettings, limits: RequirementLimits) -> list[dict]:
     """Largest surface rms (in wavelengths) meeting each gain-loss and side-lobe requirement.
 
     Exact main-lobe gain and side-lobe increment (direct integration) inverted by Brent's method
     on rms phase in (0, gain_curve_rms_max_rad]; NaN where the requirement is not reached there.
     """
-    per_phase = 1.0 / (2.0 * np.pi * cfg["surface_path_factor"])
-    top = cfg["gain_curve_rms_max_rad"]
+    per_phase = 1.0 / (2.0 * np.pi * settings.surface_path_factor)
+    top = settings.gain_curve_rms_max_rad
     rows = []
 
     def invert(fn, target):
@@ -307,11 +375,11 @@ def surface_requirements(cfg: Mapping) -> list[dict]:
             return float("nan")
         return float(optimize.brentq(lambda r: fn(r) - target, lo, hi, xtol=1e-4))
 
-    for name, case in cases(cfg).items():
-        grid = grid_for(cfg, case)
-        ideal = pa.gain_factor(case.illumination_p, cfg["radial_nodes"])
+    for name, case in cases(settings).items():
+        grid = grid_for(settings, case)
+        ideal = pa.gain_factor(case.illumination_p, settings.radial_nodes)
         row = {"case": name}
-        for loss_db in cfg["requirement_gain_loss_db"]:
+        for loss_db in limits.gain_loss_db:
             rms = invert(
                 lambda r, case=case, grid=grid, ideal=ideal: (
                     -10 * np.log10(case.gain(r, np.array([0.0]), 0.0, grid)[0] / ideal)
@@ -319,8 +387,8 @@ def surface_requirements(cfg: Mapping) -> list[dict]:
                 loss_db,
             )
             row[f"loss_{loss_db:g}_db"] = rms * per_phase
-        u_sl = sidelobe_position(cfg, case.illumination_p)
-        target = 10 ** (-cfg["requirement_sidelobe_db"] / 10)
+        u_sl = sidelobe_position(settings, case.illumination_p)
+        target = 10 ** (-limits.sidelobe_db / 10)
         rms = invert(
             lambda r, case=case, grid=grid, u_sl=u_sl: pa.sidelobe_increment(
                 case, r, 0.0, u_sl, grid
@@ -330,14 +398,14 @@ def surface_requirements(cfg: Mapping) -> list[dict]:
         row["sidelobe"] = rms * per_phase
         rows.append(row)
     # random errors: Ruze's e^{-rms^2}, and Eq. 67 for local errors of the configured area
-    n_local = 1.0 / np.sqrt(cfg["local_error_area_ratio"])
+    n_local = 1.0 / np.sqrt(settings.local_error_area_ratio)
     x = np.array([first_sidelobe_x()])
     row = {"case": "random"}
-    for loss_db in cfg["requirement_gain_loss_db"]:
+    for loss_db in limits.gain_loss_db:
         row[f"loss_{loss_db:g}_db"] = np.sqrt(loss_db * np.log(10) / 10) * per_phase
     rms = invert(
         lambda r: ar.random_sidelobe_increment(x, 0 * x, n_local, r)[0],
-        10 ** (-cfg["requirement_sidelobe_db"] / 10),
+        10 ** (-limits.sidelobe_db / 10),
     )
     row["sidelobe"] = rms * per_phase
     rows.append(row)
@@ -350,18 +418,18 @@ def first_sidelobe_x(order: int = 1) -> float:
     return float(optimize.brentq(lambda x: np.tan(x) - x, lo, (order + 0.5) * np.pi - 1e-9))
 
 
-def overall_sidelobe_at(cfg: Mapping, rms: float) -> dict[str, float]:
+def overall_sidelobe_at(settings: PhaseSettings, rms: float) -> dict[str, float]:
     """Side-lobe increment (linear) of every overall error type at one rms phase."""
     out = {}
-    for name, case in cases(cfg).items():
-        u_sl = sidelobe_position(cfg, case.illumination_p)
-        out[name] = pa.sidelobe_increment(case, rms, 0.0, u_sl, grid_for(cfg, case))
+    for name, case in cases(settings).items():
+        u_sl = sidelobe_position(settings, case.illumination_p)
+        out[name] = pa.sidelobe_increment(case, rms, 0.0, u_sl, grid_for(settings, case))
     out["grating_eq85"] = float(ar.checkerboard_grating_increment_limit(rms))
     return out
 
 
-def local_sidelobe_at(cfg: Mapping, rms: float) -> dict[str, float]:
-    n_local = 1.0 / np.sqrt(cfg["local_error_area_ratio"])
+def local_sidelobe_at(settings: PhaseSettings, rms: float) -> dict[str, float]:
+    n_local = 1.0 / np.sqrt(settings.local_error_area_ratio)
     x = first_sidelobe_x()
     return {
         "eq67": float(
@@ -373,15 +441,15 @@ def local_sidelobe_at(cfg: Mapping, rms: float) -> dict[str, float]:
     }
 
 
-def spherical_eq37_check(cfg: Mapping) -> list[dict]:
+def spherical_eq37_check(settings: PhaseSettings) -> list[dict]:
     """Eq. (37)'s rms phase and the Eq. (36) rho^4 model against the exact path error."""
-    grid = pa.Grid(cfg["radial_nodes"], 16, cfg["harmonic_tol"])
-    case = cases(cfg)["spherical"]
+    grid = pa.Grid(settings.radial_nodes, 16, settings.harmonic_tol)
+    case = cases(settings)["spherical"]
     taper = case.taper()
-    ideal = pa.gain_factor(case.illumination_p, cfg["radial_nodes"])
-    d_over_lambda = cfg["spherical_diameter_over_wavelength"]
+    ideal = pa.gain_factor(case.illumination_p, settings.radial_nodes)
+    d_over_lambda = settings.spherical_diameter_over_wavelength
     rows = []
-    for f_over_d in cfg["spherical_focal_ratio"]:
+    for f_over_d in settings.spherical_focal_ratio:
         approx = pa.eq37_rms(f_over_d, d_over_lambda)
 
         def exact_phase(rho, phi, f_over_d=f_over_d):
@@ -408,9 +476,9 @@ def spherical_eq37_check(cfg: Mapping) -> list[dict]:
 # --------------------------------------------------------------------------------------------
 
 
-def array_curves(cfg: Mapping) -> list[dict]:
-    n = cfg["array_elements_per_side"]
-    u = np.linspace(0.0, cfg["array_pattern_u_max"], cfg["pattern_points"] * 2 + 1)
+def array_curves(settings: PhaseSettings) -> list[dict]:
+    n = settings.array_elements_per_side
+    u = np.linspace(0.0, settings.array_pattern_u_max, settings.pattern_points * 2 + 1)
     rows = []
     for label, phi in (("phi0", 0.0), ("phi45", np.pi / 4)):
         x, y = ar.direction(u, phi)
@@ -432,7 +500,7 @@ def array_curves(cfg: Mapping) -> list[dict]:
             for a, b in zip(u, direct, strict=False)
         ]
     x, y = ar.direction(u, np.pi / 4)
-    for delta in cfg["checkerboard_phase_rad"]:
+    for delta in settings.checkerboard_phase_rad:
         closed = ar.checkerboard_pattern(x, y, n, delta)
         direct = ar.array_pattern(np.ones((n, n)), ar.checkerboard_phases(n, delta), x, y)
         rows += [
@@ -458,10 +526,10 @@ def array_curves(cfg: Mapping) -> list[dict]:
             for a, b in zip(u, direct, strict=False)
         ]
     # random element phases: Eq. 64 against the Monte Carlo mean of the array sum (phi = 0)
-    sigma = cfg["random_phase_rms_rad"]
+    sigma = settings.random_phase_rms_rad
     x, y = ar.direction(u, 0.0)
     mc = ar.monte_carlo_random_array(
-        x, y, n, sigma, cfg["random_trials"], np.random.default_rng(cfg["random_seed"])
+        x, y, n, sigma, settings.random_trials, np.random.default_rng(settings.random_seed)
     )
     curves = {
         "eq64": ar.random_expected_pattern(x, y, n, sigma),
@@ -483,20 +551,20 @@ def array_curves(cfg: Mapping) -> list[dict]:
     return rows
 
 
-def array_checks(cfg: Mapping) -> dict:
+def array_checks(settings: PhaseSettings) -> dict:
     """Closed forms of sec. 5 against the direct array sum and a Monte Carlo expectation."""
-    n = cfg["array_elements_per_side"]
-    u = np.linspace(0.0, cfg["array_pattern_u_max"], cfg["pattern_points"] * 2 + 1)
+    n = settings.array_elements_per_side
+    u = np.linspace(0.0, settings.array_pattern_u_max, settings.pattern_points * 2 + 1)
     worst = 0.0
     for phi in (0.0, np.pi / 8, np.pi / 4):
         x, y = ar.direction(u, phi)
-        for delta in cfg["checkerboard_phase_rad"]:
+        for delta in settings.checkerboard_phase_rad:
             closed = ar.checkerboard_pattern(x, y, n, delta)
             direct = ar.array_pattern(np.ones((n, n)), ar.checkerboard_phases(n, delta), x, y)
             worst = max(worst, float(np.max(np.abs(closed - direct))))
     xg = n * np.pi / 2
     grating = []
-    for delta in cfg["checkerboard_phase_rad"]:
+    for delta in settings.checkerboard_phase_rad:
         direct = ar.array_pattern(
             np.ones((n, n)), ar.checkerboard_phases(n, delta), np.array([xg]), np.array([xg])
         )[0]
@@ -510,7 +578,7 @@ def array_checks(cfg: Mapping) -> dict:
     # Eq. (84) along tan(phi) = 1/2, where printed and corrected forms part company
     t = 0.5
     eq84 = []
-    for delta in cfg["checkerboard_phase_rad"]:
+    for delta in settings.checkerboard_phase_rad:
         direct = ar.array_pattern(
             np.ones((n, n)), ar.checkerboard_phases(n, delta), np.array([xg]), np.array([xg * t])
         )[0]
@@ -529,12 +597,12 @@ def array_checks(cfg: Mapping) -> dict:
                 "printed": float(common / np.tan(delta) ** 2),
             }
         )
-    rng = np.random.default_rng(cfg["random_seed"])
-    sigma = cfg["random_phase_rms_rad"]
+    rng = np.random.default_rng(settings.random_seed)
+    sigma = settings.random_phase_rms_rad
     x_lobe = first_sidelobe_x()
     u_mc = np.array([0.0, np.pi / 2, np.pi, x_lobe, 2 * np.pi, first_sidelobe_x(2), 3 * np.pi])
     x, y = ar.direction(u_mc, 0.0)
-    mc = ar.monte_carlo_random_array(x, y, n, sigma, cfg["random_trials"], rng)
+    mc = ar.monte_carlo_random_array(x, y, n, sigma, settings.random_trials, rng)
     expected = ar.random_expected_pattern(x, y, n, sigma)
     monte_carlo = [
         {
@@ -578,17 +646,19 @@ def distribution_check(sigma: float) -> dict[str, float]:
 # --------------------------------------------------------------------------------------------
 
 
-def ruze_study(cfg: Mapping) -> list[dict]:
+def ruze_study(settings: PhaseSettings) -> list[dict]:
     """Per (c/D, rms) and u: Ruze's formula, the exact expectation for the sampled aperture,
     and the Monte Carlo mean that checks the latter."""
-    u = np.linspace(0.0, cfg["ruze_u_max"], cfg["ruze_points"])
-    rng = np.random.default_rng(cfg["ruze_seed"])
+    u = np.linspace(0.0, settings.ruze_u_max, settings.ruze_points)
+    rng = np.random.default_rng(settings.ruze_seed)
     rows = []
-    for c in cfg["ruze_c_over_d"]:
-        for sigma in cfg["ruze_rms_rad"]:
-            mc = pr.monte_carlo_correlated(u, sigma, c, cfg["ruze_grid"], cfg["ruze_trials"], rng)
+    for c in settings.ruze_c_over_d:
+        for sigma in settings.ruze_rms_rad:
+            mc = pr.monte_carlo_correlated(
+                u, sigma, c, settings.ruze_grid, settings.ruze_trials, rng
+            )
             ruze = pr.ruze_expected_gain(u, sigma, c)
-            exact = pr.exact_expected_gain(u, sigma, c, cfg["ruze_grid"])
+            exact = pr.exact_expected_gain(u, sigma, c, settings.ruze_grid)
             loss = np.exp(-(sigma**2))
             for i in range(u.size):
                 rows.append(
@@ -641,24 +711,24 @@ def ruze_summary(rows: list[dict], wide_angle_u: float) -> list[dict]:
 # --------------------------------------------------------------------------------------------
 
 
-def equation_checks(cfg: Mapping) -> dict:
+def equation_checks(settings: PhaseSettings) -> dict:
     """Printed against corrected closed forms, each against direct integration."""
-    n_rho = cfg["radial_nodes"]
-    grid = pa.Grid(n_rho, cfg["azimuth_nodes"], cfg["harmonic_tol"])
-    rms = min(cfg["expansion_rms_rad"])
+    n_rho = settings.radial_nodes
+    grid = pa.Grid(n_rho, settings.azimuth_nodes, settings.harmonic_tol)
+    rms = min(settings.expansion_rms_rad)
     out: dict = {"rms_rad": rms}
 
     # Eq. 35: side-lobe peak of the quadratic error (first side-lobe window of the p = 1 taper)
-    window = sidelobe_window(cfg, 1)
+    window = sidelobe_window(settings, 1)
     peak = {
         "direct": pa.sidelobe_peak(
-            lambda x: pa.EQ35_CASE.gain(rms, x, 0.0, grid), window, cfg["sidelobe_window_points"]
+            lambda x: pa.EQ35_CASE.gain(rms, x, 0.0, grid), window, settings.sidelobe_window_points
         ),
         "corrected": pa.sidelobe_peak(
-            lambda x: pa.eq35_gain(rms, x, 2.0, n_rho), window, cfg["sidelobe_window_points"]
+            lambda x: pa.eq35_gain(rms, x, 2.0, n_rho), window, settings.sidelobe_window_points
         ),
         "printed": pa.sidelobe_peak(
-            lambda x: pa.eq35_gain(rms, x, 1.0, n_rho), window, cfg["sidelobe_window_points"]
+            lambda x: pa.eq35_gain(rms, x, 1.0, n_rho), window, settings.sidelobe_window_points
         ),
     }
     out["eq35"] = {k: {"u": v[0], "gain": v[1]} for k, v in peak.items()}
@@ -690,14 +760,14 @@ def equation_checks(cfg: Mapping) -> dict:
     }
 
     # Eqs. 51-53: the large-n scallop limit
-    s = max(cfg["scallop_rms_rad"])
-    scallop = pa.scallop_case(cfg["scallop_order"])
-    sgrid = pa.Grid(n_rho, cfg["scallop_azimuth_nodes"], cfg["harmonic_tol"])
+    s = max(settings.scallop_rms_rad)
+    scallop = pa.scallop_case(settings.scallop_order)
+    sgrid = pa.Grid(n_rho, settings.scallop_azimuth_nodes, settings.harmonic_tol)
     u_probe = np.array([0.0, 3.0, 7.0])
     out["eq51"] = {
         "rms_rad": s,
         "u": u_probe.tolist(),
-        "direct_n": float(cfg["scallop_order"]),
+        "direct_n": float(settings.scallop_order),
         "direct": scallop.gain(s, u_probe, 0.0, sgrid).tolist(),
         "corrected": pa.eq51_gain(s, u_probe, 4.0).tolist(),
         "printed": pa.eq51_gain(s, u_probe, 2.0).tolist(),
@@ -713,7 +783,7 @@ def equation_checks(cfg: Mapping) -> dict:
         ).tolist(),
     }
     # On-axis gain of the linear cos(2 phi') error equals Eq. 52 for every rms (n-independent)
-    levels = np.array(cfg["scallop_rms_rad"])
+    levels = np.array(settings.scallop_rms_rad)
     lin = pa.EQ26_CASE
     out["axis_equivalence"] = {
         "rms_rad": levels.tolist(),
@@ -723,10 +793,10 @@ def equation_checks(cfg: Mapping) -> dict:
     # Table I formula of the gain factor, (2p+1)/(p+1)^2, against the quadrature
     out["gain_formula"] = [
         {"p": p, "quadrature": pa.gain_factor(p, n_rho), "formula": (2 * p + 1) / (p + 1) ** 2}
-        for p in cfg["table_illumination_p"]
+        for p in settings.table_illumination_p
     ]
     # Error-shape normalisations of Eqs. 26-36, from the weighted rms
-    out["amplitudes"] = {name: c.amplitude(1.0, n_rho) for name, c in cases(cfg).items()}
+    out["amplitudes"] = {name: c.amplitude(1.0, n_rho) for name, c in cases(settings).items()}
     out["bessel_series_max_difference"] = float(
         max(
             np.max(
@@ -745,7 +815,7 @@ def equation_checks(cfg: Mapping) -> dict:
     }
     # Eqs. 82-83: the limit of sin X / cos(X/N) at X/N -> pi/2 (printed with cos^2 and
     # N(-1)^(N/2)); evaluated just below the grating lobe
-    n = cfg["array_elements_per_side"]
+    n = settings.array_elements_per_side
     x = n * (np.pi / 2 - 1e-7)
     out["eq82"] = {
         "elements_per_side": n,

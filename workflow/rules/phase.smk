@@ -7,30 +7,33 @@ PHASE_REQUIREMENT_KEYS = ("requirement_gain_loss_db", "requirement_sidelobe_db")
 rule phase:
     input:
         published="workflow/resources/published/phase.csv",
-        lib=lib_sources(
+        lib=stage_sources(
+            "phase",
             "lss/phase_aperture.py",
             "lss/phase_array.py",
             "lss/phase_random.py",
             "lss/phase_study.py",
         ),
+        ledger_text="paper/ledger/phase.yaml",
+        notes_text="paper/notes/phase.yaml",
     output:
         reproduced="results/phase/reproduced.csv",
         ledger="results/phase/ledger.json",
         macros="results/phase/macros.tex",
         headline="results/phase/headline.json",
-        table_csv="results/phase/table_one.csv",
-        table_tex="results/phase/table_one.tex",
-        patterns="results/phase/patterns.csv",
+        table_one_csv="results/phase/table_one.csv",
+        table_one_tex="results/phase/table_one.tex",
+        patterns_csv="results/phase/patterns.csv",
         accuracy_csv="results/phase/expansion_accuracy.csv",
         accuracy_tex="results/phase/expansion_accuracy.tex",
-        mainlobe="results/phase/mainlobe_gain.csv",
+        mainlobe_csv="results/phase/mainlobe_gain.csv",
         losses_csv="results/phase/surface_losses.csv",
         losses_tex="results/phase/surface_losses.tex",
-        sidelobes="results/phase/sidelobe_increment.csv",
-        array="results/phase/array_patterns.csv",
+        sidelobes_csv="results/phase/sidelobe_increment.csv",
+        array_csv="results/phase/array_patterns.csv",
         array_checks="results/phase/array_checks.json",
         ruze_csv="results/phase/ruze.csv",
-        ruze_tex="results/phase/ruze.tex",
+        ruze_summary_tex="results/phase/ruze.tex",
         equation_checks="results/phase/equation_checks.json",
         spherical_csv="results/phase/spherical_eq37.csv",
         spherical_tex="results/phase/spherical_eq37.tex",
@@ -64,7 +67,8 @@ REPORT_EXTRA_RULES["phase"] = ["phase_requirements"]
 
 rule phase_requirements:
     input:
-        lib=lib_sources(
+        lib=stage_sources(
+            "phase",
             "lss/phase_aperture.py",
             "lss/phase_array.py",
             "lss/phase_random.py",
