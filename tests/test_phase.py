@@ -16,6 +16,7 @@ from lss import phase_random as pr
 from lss import phase_study as ps
 from lss.errors import SolverError
 from pipeline.scoring import rounds_to_printed
+from studies import phase as study
 from tests.published import published
 from tests.workflow_util import ROOT
 
@@ -24,9 +25,15 @@ GRID = pa.Grid(48, 128, 1e-10)
 
 
 @pytest.fixture(scope="module")
-def cfg():
+def block():
     with open(ROOT / "config" / "config.yaml", encoding="utf-8") as handle:
         return yaml.safe_load(handle)["phase"]
+
+
+@pytest.fixture(scope="module")
+def cfg(block):
+    """The study's typed settings at the shipped configuration."""
+    return study.settings_from_block(block)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -403,10 +410,11 @@ def test_overall_sidelobes_about_20_db_and_local_more_than_30(cfg):
     assert -10 * math.log10(local["eq68"]) > PUB["s6-sl-local-lambda16"]["value"]
 
 
-def test_surface_requirements_invert_the_gain_curves(cfg):
-    rows = {r["case"]: r for r in ps.surface_requirements(cfg)}
-    per_phase = 1 / (2 * math.pi * cfg["surface_path_factor"])
-    for loss_db in cfg["requirement_gain_loss_db"]:
+def test_surface_requirements_invert_the_gain_curves(cfg, block):
+    limits = study.limits_from_block(block)
+    rows = {r["case"]: r for r in ps.surface_requirements(cfg, limits)}
+    per_phase = 1 / (2 * math.pi * cfg.surface_path_factor)
+    for loss_db in limits.gain_loss_db:
         key = f"loss_{loss_db:g}_db"
         target = 10 ** (-loss_db / 10)
         # the exact on-axis gain of the linear cos 2phi' error is Eq. 52
