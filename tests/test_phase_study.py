@@ -84,7 +84,8 @@ def test_a_formulation_that_gives_the_whole_column_leaves_nothing_to_explain():
         }
     )
     search = study.width_search(rows, printed, 1.02899)
-    assert search.whole_column == ["other (rounded)", "other (truncated)"]
+    whole = [(o["formulation"], o["rule"]) for o in search.whole_column]
+    assert whole == [("other", "rounded"), ("other", "truncated")]
     assert search.uniform_truncated and not search.uniform_explained
 
 
@@ -158,9 +159,8 @@ def test_every_scored_row_meets_its_printed_value(results):
 
 
 def test_the_uniform_row_names_no_entry_when_a_formulation_gives_the_column(results):
-    search = dataclasses.replace(
-        results.width_search, whole_column=["any (rounded)"], uniform_explained=False
-    )
+    whole = [{"formulation": "level", "rule": "rounded", "hits": [0, 1, 2, 3, 4]}]
+    search = dataclasses.replace(results.width_search, whole_column=whole, uniform_explained=False)
     rows = presentation.scored_values(dataclasses.replace(results, width_search=search))
     assert next(r for r in rows if r[0] == "t1-hpw-p0")[2:] == ("", "")
 
@@ -216,6 +216,20 @@ def test_ledger_and_notes_render_from_the_facts_and_record(results, tmp_path):
     recorder = Recorder(PUB.values())
     presentation.record(recorder, results, notes, entries)
     recorder.write(tmp_path / "reproduced.csv", tmp_path / "ledger.json")
+
+
+def test_the_entry_names_a_formulation_that_gives_the_whole_column(results):
+    whole = [{"formulation": "level", "rule": "rounded", "hits": [0, 1, 2, 3, 4]}]
+    search = dataclasses.replace(results.width_search, whole_column=whole)
+    facts = {**results.facts, "width_search": search, "printed": PRINTED}
+    finding = ledger_text.ledger_entries(ROOT / "paper/ledger/phase.yaml", facts)[
+        "phase-table1-hpw-p0"
+    ]["finding"]
+    level = BLOCK["hpw_search_level_db"]
+    assert f"; {level:g} dB below the peak (rounded) would give the whole printed column" in (
+        finding
+    )
+    assert "cut-off last digit" not in finding
 
 
 def test_a_missing_fact_stops_the_ledger(results):

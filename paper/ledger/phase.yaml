@@ -1,24 +1,28 @@
 # Ledger entries of the phase stage (seed 003 ch. 2): for each ledger id, its topic, what the
 # source says, what we found and the evidence, as Jinja2 templates filled from the facts that
 # workflow/studies/phase.py computes (`printed` holds the published values as printed,
-# workflow/resources/published/phase.csv). Plain text: the ledger is escaped for LaTeX.
+# workflow/resources/published/phase.csv). Plain text: the ledger is escaped for LaTeX. The
+# words of the searched Table I formulations (lss.phase_study.half_power_width_search's keys)
+# are set at the head of each field that names them.
 phase-table1-hpw-p0:
   topic: Table I, half-power width of the uniform aperture
   source_says: '{{ printed["t1-hpw-p0"] }} lambda/D for p = 0'
   finding: >-
+    {% set formulations = {"exact": "exact half-power point", "level": "%g dB below the peak"|format(settings.hpw_search_level_db), "table_nearest": "table at step %g in u, nearest entry"|format(settings.hpw_search_table_step_u), "table_interpolated": "table at step %g in u, interpolated"|format(settings.hpw_search_table_step_u)} -%}
     the half-power width of (2 J1(u)/u)^2 is
     {{ "%.3f"|format(uniform.half_power_width_lambda_over_d) }} lambda/D, which
     {{ "cut off at" if width_search.uniform_truncated else "neither rounds nor cuts off to" }}
     the printed digits gives the printed value;
-    {% if width_search.whole_column %}{{ width_search.whole_column|join(", ") }} would give the
-    whole printed column{% else %}no formulation searched gives the whole printed column (cut
+    {% if width_search.whole_column %}{% for o in width_search.whole_column %}{{ formulations[o.formulation] }} ({{ o.rule }}){% if not loop.last %}, {% endif %}{% endfor %}
+    would give the whole printed column{% else %}no formulation searched gives the whole printed column (cut
     off, the exact widths miss p = {{ width_search.exact_cut_misses|join(", ") }}), so this
     entry alone has a cut-off last digit{% endif %}
   evidence: >-
+    {% set formulations = {"exact": "exact half-power point", "level": "%g dB below the peak"|format(settings.hpw_search_level_db), "table_nearest": "table at step %g in u, nearest entry"|format(settings.hpw_search_table_step_u), "table_interpolated": "table at step %g in u, interpolated"|format(settings.hpw_search_table_step_u)} -%}
     half-power point u = {{ "%.5f"|format(uniform.half_power_u) }}, width 2u/pi =
     {{ "%.5f"|format(uniform.half_power_width_lambda_over_d) }} lambda/D. Printed widths of
     p = {{ width_search.printed_p|join(", ") }} reproduced by:
-    {% for o in width_search.outcomes %}{{ o.formulation }}, {{ o.rule }}: {% if o.hits %}{% for p in o.hits %}p = {{ p }}{% if not loop.last %}, {% endif %}{% endfor %}{% else %}none{% endif %}{% if not loop.last %}; {% endif %}{% endfor %}
+    {% for o in width_search.outcomes %}{{ formulations[o.formulation] }}, {{ o.rule }}: {% if o.hits %}{% for p in o.hits %}p = {{ p }}{% if not loop.last %}, {% endif %}{% endfor %}{% else %}none{% endif %}{% if not loop.last %}; {% endif %}{% endfor %}
 phase-eq35:
   topic: Eq. 35, gain of quadratic errors with quadratic illumination
   source_says: >-

@@ -134,7 +134,8 @@ def half_power_width_search(settings: PhaseSettings) -> list[dict]:
 
     The exact half-power point; the width read 3 dB down (``hpw_search_level_db``); the
     half-power point read from a table of the pattern at steps of ``hpw_search_table_step_u``
-    in u, at its nearest entry and by linear interpolation. Rows: formulation, p, width.
+    in u, at its nearest entry and by linear interpolation. Rows: formulation (``exact``,
+    ``level``, ``table_nearest``, ``table_interpolated``), p, width.
     """
     level = 10.0 ** (-settings.hpw_search_level_db / 10.0)
     step = settings.hpw_search_table_step_u
@@ -143,16 +144,10 @@ def half_power_width_search(settings: PhaseSettings) -> list[dict]:
     rows = []
     for p in settings.table_illumination_p:
         u = {
-            "exact half-power point": pa.table_one_row(p, *args).half_power_u,
-            f"{settings.hpw_search_level_db:g} dB below the peak": pa.table_one_row(
-                p, *args, half_power_level=level
-            ).half_power_u,
-            f"table at step {step:g} in u, nearest entry": pa.tabulated_half_power_u(
-                p, step, n_rho
-            ),
-            f"table at step {step:g} in u, interpolated": pa.tabulated_half_power_u(
-                p, step, n_rho, interpolate=True
-            ),
+            "exact": pa.table_one_row(p, *args).half_power_u,
+            "level": pa.table_one_row(p, *args, half_power_level=level).half_power_u,
+            "table_nearest": pa.tabulated_half_power_u(p, step, n_rho),
+            "table_interpolated": pa.tabulated_half_power_u(p, step, n_rho, interpolate=True),
         }
         rows.extend(
             {"formulation": name, "p": p, "width_lambda_over_d": 2.0 * value / np.pi}

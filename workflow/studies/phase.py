@@ -20,8 +20,8 @@ from lss import phase_study as ps
 from pipeline.io import snap_round_off
 from pipeline.scoring import printed_decimal, rounds_to_printed
 
-# The exact half-power point among the searched formulations (lss.phase_study's name of it).
-EXACT_HALF_POWER = "exact half-power point"
+# The exact half-power point among the searched formulations (lss.phase_study's key of it).
+EXACT_HALF_POWER = "exact"
 # The requirement limits are read by the requirement study alone (rule phase_requirements).
 REQUIREMENT_KEYS = {
     "requirement_gain_loss_db": "gain_loss_db",
@@ -44,7 +44,7 @@ class WidthSearch:
     printed: dict[int, str]  # the printed widths, by taper p
     printed_p: list[int]  # the tapers whose width is printed
     outcomes: list[dict]  # formulation, rule ("rounded" or "truncated"), hits (p reproduced)
-    whole_column: list[str]  # "formulation (rule)" of those that give every printed width
+    whole_column: list[dict]  # the outcomes that give every printed width
     exact_cut_misses: list[int]  # p whose exact width cut off misses the print
     uniform_truncated: bool  # the exact uniform width cut off gives its print
     uniform_explained: bool  # ... and no formulation gives the whole column
@@ -136,9 +136,7 @@ def width_search(rows: list[dict], printed: Mapping[int, str], uniform_width: fl
                 if r["p"] in printed and agrees(r["width_lambda_over_d"], printed[r["p"]])
             ]
             outcomes.append({"formulation": name, "rule": rule, "hits": hits})
-    whole = [
-        f"{o['formulation']} ({o['rule']})" for o in outcomes if len(o["hits"]) == len(printed)
-    ]
+    whole = [o for o in outcomes if len(o["hits"]) == len(printed)]
     exact_cut = next(
         o["hits"]
         for o in outcomes
