@@ -10,7 +10,7 @@ SNAKEMAKE := $(BIN)/snakemake --cores $(CORES)
 TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-science \
 	texlive-fonts-recommended lmodern
 
-.PHONY: report build test test-slow coverage mutation lint format bench bench-scale bench-record \
+.PHONY: report build test test-slow coverage mutation mutation-table mutation-check lint format bench bench-scale bench-record \
 	clean venv tex browser poppler dry-run check-scorecard scorecard-expect check-manifest \
 	manifest-expect
 
@@ -53,11 +53,21 @@ build:
 coverage: venv tex
 	$(BIN)/pytest -q -m "not slow" --cov=workflow/lss --cov=workflow/pipeline --cov-report=term
 
-# Mutation testing with mutmut, module by module (minutes each; see tests/mutation.py). Scores
-# land in results/mutation/<target>.json. One target: make mutation TARGETS=units
+# Mutation testing with mutmut, module by module (minutes each; see tests/mutation.py). Each
+# mutated module's result is written to docs/mutation/<module>.json (to be committed) and the
+# table docs/mutation.md is generated again. One target: make mutation TARGETS=units
+# mutation-table regenerates the table from the records (after any change to them);
+# mutation-check fails when a record is inconsistent, when a module changed since its run and
+# the table does not list it stale, or when the table is not what the records generate.
 TARGETS ?= --all
 mutation: venv
 	$(BIN)/python tests/mutation.py $(TARGETS)
+
+mutation-table: venv
+	$(BIN)/python tests/mutation.py --table
+
+mutation-check: venv
+	$(BIN)/python tests/mutation.py --check
 
 dry-run: venv
 	$(SNAKEMAKE) -n $(OVERRIDE)
