@@ -126,6 +126,7 @@ TARGETS = {
 
 # How mutmut runs the tests against each mutant (recorded with every result).
 PYTEST_ARGS = ["-q", "-x", "-m", "not slow and not workflow", "-p", "no:randomly"]
+STAGED_PACKAGES = ("lss", "pipeline", "studies", "presentation")
 # Test files that take part in every run besides the target's own.
 SHARED_TEST_FILES = ["tests/conftest.py"]
 
@@ -139,7 +140,7 @@ source_paths = ["lss", "pipeline"]
 only_mutate = {sources}
 pytest_add_cli_args_test_selection = {tests}
 pytest_add_cli_args = {pytest_args}
-also_copy = ["workflow", "config", "Snakefile"]
+also_copy = ["workflow", "config", "Snakefile", "studies", "presentation"]
 """
 
 
@@ -158,7 +159,8 @@ def stage(name: str, workdir: Path) -> Path:
     if where.exists():
         shutil.rmtree(where)
     where.mkdir(parents=True)
-    for package in ("lss", "pipeline"):
+    # The library and the packages the tests import beside it (only the library is mutated).
+    for package in STAGED_PACKAGES:
         shutil.copytree(ROOT / "workflow" / package, where / package)
     shutil.copytree(ROOT / "tests", where / "tests", ignore=shutil.ignore_patterns("__pycache__"))
     # Data the tests read through ROOT-relative paths; the library itself lives at the top.

@@ -209,6 +209,7 @@ def build_record(
                 "mutated": mutant.mutated,
             }
         )
+    survivors.sort(key=lambda entry: (entry["line"] is None, entry["line"] or 0, entry["id"]))
     value = score(killed, total, timeout)
     return {
         "module": module,
