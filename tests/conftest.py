@@ -1,7 +1,12 @@
 """Suite-wide guards for the tests themselves."""
 
+import os
+import sys
+
 import numpy as np
 import pytest
+
+from tests import mutation_record
 
 _approx = pytest.approx
 _DEFAULT_ABS = 1e-12  # pytest.approx's absolute tolerance when none is given
@@ -35,3 +40,14 @@ def _guarded_approx(expected, rel=None, abs=None, nan_ok=False):
 
 
 pytest.approx = _guarded_approx
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _library_caches_cleared_for_each_mutant():
+    """Under mutmut, each mutant's tests run in a process forked from one that has already run
+    them: a result the library cached there (``functools.cache``) is the original code's and
+    would hide the mutant from every test that reads it. mutmut names the mutant under test in
+    ``MUTANT_UNDER_TEST``; its test session then starts with the library's result caches empty."""
+    if "__mutmut_" in os.environ.get("MUTANT_UNDER_TEST", ""):
+        mutation_record.clear_result_caches(sys.modules)
+    yield

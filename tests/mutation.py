@@ -229,7 +229,8 @@ def record(name: str, where: Path, seconds: float, max_children: int) -> list[di
         raise SystemExit(f"{name}: {len(unfinished)} mutants were not checked; nothing recorded")
     not_killed = [m for m, status in verdicts.items() if status not in ("killed", "timeout")]
     diffs = _diffs(where, sorted(not_killed))
-    test_files = {path: (ROOT / path).read_bytes() for path in [*tests, *SHARED_TEST_FILES]}
+    # The test files as staged: the ones that judged the mutants.
+    test_files = {path: (where / path).read_bytes() for path in [*tests, *SHARED_TEST_FILES]}
     date = datetime.now(UTC).strftime("%Y-%m-%d %H:%M")
     written = []
     for path in modules:

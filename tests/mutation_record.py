@@ -16,12 +16,14 @@ segfault, not checked) counts against the score.
 
 from __future__ import annotations
 
+import ast
 import hashlib
 import json
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from types import ModuleType
 
 RECORD_DIR = Path("docs") / "mutation"
 TABLE = Path("docs") / "mutation.md"
@@ -55,6 +57,26 @@ RECORD_KEYS = (
     "survivors",
     "timeouts",
 )
+
+
+# Library modules whose caches hold shared objects rather than results: the pint registry
+# (quantities made from it before would not combine with a new registry's).
+SHARED_CACHES = ("lss.units",)
+
+
+def clear_result_caches(modules: Mapping[str, ModuleType], package: str = "lss") -> list[str]:
+    """Empty the ``functools`` caches of the functions each module of ``package`` defines (not
+    those it imports), except the modules in SHARED_CACHES; the names of those cleared."""
+    cleared = []
+    for name, module in sorted(modules.items()):
+        if not (name == package or name.startswith(package + ".")) or name in SHARED_CACHES:
+            continue
+        for attribute, value in sorted(vars(module).items()):
+            clear = getattr(value, "cache_clear", None)
+            if callable(clear) and getattr(value, "__module__", None) == name:
+                clear()
+                cleared.append(f"{name}.{attribute}")
+    return cleared
 
 
 def sha256_of(data: bytes) -> str:
@@ -100,8 +122,6 @@ def function_of(mutant_id: str, module: str) -> tuple[str | None, str]:
 
 def function_line(source: str, class_name: str | None, function_name: str) -> int | None:
     """The line of the ``def`` of a module-level function or a method, 1-based."""
-    import ast
-
     body = ast.parse(source).body
     if class_name is not None:
         classes = [n for n in body if isinstance(n, ast.ClassDef) and n.name == class_name]

@@ -9,8 +9,10 @@ from __future__ import annotations
 
 import ast
 import difflib
+import functools
 import json
 import shutil
+import types
 from pathlib import Path
 
 import pytest
@@ -211,3 +213,27 @@ def test_targets_name_existing_modules_and_tests():
             assert (ROOT / "workflow" / path).is_file(), path
         for path in tests:
             assert (ROOT / path).is_file(), path
+
+
+def test_result_caches_are_cleared_but_not_the_shared_or_imported_ones():
+    def make(name: str) -> tuple[types.ModuleType, object]:
+        module = types.ModuleType(name)
+
+        @functools.cache
+        def compute(x):
+            return x
+
+        compute.__module__ = name
+        module.compute = compute
+        compute(1)
+        return module, compute
+
+    own, own_compute = make("lss.fake")
+    shared, shared_compute = make("lss.units")
+    elsewhere, elsewhere_compute = make("studies.fake")
+    own.borrowed = elsewhere_compute  # imported into lss.fake: its cache is not lss.fake's
+    modules = {"lss.fake": own, "lss.units": shared, "studies.fake": elsewhere}
+    assert mutation_record.clear_result_caches(modules) == ["lss.fake.compute"]
+    assert own_compute.cache_info().currsize == 0
+    assert shared_compute.cache_info().currsize == 1
+    assert elsewhere_compute.cache_info().currsize == 1
