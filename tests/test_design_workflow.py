@@ -69,13 +69,19 @@ def test_the_reproduction_is_byte_identical_whatever_the_design(built, tmp_path)
     other = copy_project(tmp_path / "example")
     snakemake(other, "--config", f"design={EXAMPLE}")
     shipped, example = artefact_hashes(built), artefact_hashes(other)
-    assert shipped.keys() == example.keys()
     reproduction = [k for k in shipped if not k.startswith(DESIGN_DIRS) and "report/" not in k]
+    assert reproduction == [
+        k for k in example if not k.startswith(DESIGN_DIRS) and "report/" not in k
+    ]
     assert "scorecard.csv" in reproduction and "ledger.csv" in reproduction
     differing = sorted(k for k in reproduction if shipped[k] != example[k])
     assert not differing, f"the design changed the reproduction: {differing}"
     scorecard = [k for k in shipped if k.startswith("report/scorecard")]
     assert scorecard and all(shipped[k] == example[k] for k in scorecard)
     # and the design part did follow the design
-    for artefact in ("design/analysis.json", "design/macros.tex", "design/headline.csv"):
+    for artefact in ("design/macros.tex", "design/headline.csv", "design/inputs.csv"):
         assert shipped[artefact] != example[artefact], artefact
+    # every part of the example differs from the source's, so each ran for it
+    assert {k for k in example if k.startswith("design/yours/")} == {
+        f"design/yours/{part}.json" for part in ("structure", "vibration", "environment", "booms")
+    }
