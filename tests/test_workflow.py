@@ -33,6 +33,9 @@ from tests.workflow_util import (
 # The scorecard (its CSV, the PDF's tables) and the browsable page made from it; the copy of the
 # last good build, made after them.
 SCORECARD_RULES = {"scorecard", "scorecard_page", "last_good"}
+# What a study may import of the pipeline: pure functions of numbers.
+PURE_SCORING = {"printed_decimal", "printed_bound", "rounds_to_printed", "satisfies_bound"}
+PURE_IO = {"snap_round_off", "resolve", "ROUND_OFF_RELATIVE"}
 # The reproduction's keys the design part reads: the source's design, constants and numerics.
 DESIGN_READS = set(SOURCE_KEYS.values()) | set(DESIGN_SETTINGS_KEYS)
 REPORT_RULES = SCORECARD_RULES | {"provenance", "report"}
@@ -50,11 +53,21 @@ def test_scripts_read_no_config_and_library_has_no_io():
     for script in (ROOT / "workflow" / "scripts").glob("*.py"):
         assert "snakemake.config" not in script.read_text(), f"{script.name} reads the config"
     forbidden = re.compile(r"^\s*(import|from)\s+(snakemake|matplotlib|pipeline)\b", re.MULTILINE)
-    studies = (ROOT / "workflow" / "studies").rglob("*.py")
-    for module in [*(ROOT / "workflow" / "lss").rglob("*.py"), *studies]:
+    for module in (ROOT / "workflow" / "lss").rglob("*.py"):
         text = module.read_text()
         assert not forbidden.search(text), f"{module.name} imports I/O or Snakemake"
         assert "open(" not in text, f"{module.name} opens files"
+    # a study may use the pure rules it shares with the scorer and the precision policy (the
+    # printed digits, pipeline.scoring; the round-off snap, pipeline.io), nothing else of them
+    pure = {"pipeline.scoring": PURE_SCORING, "pipeline.io": PURE_IO}
+    for module in (ROOT / "workflow" / "studies").rglob("*.py"):
+        text = module.read_text()
+        assert not re.search(r"^\s*(import|from)\s+(snakemake|matplotlib)\b", text, re.M)
+        assert "open(" not in text, f"{module.name} opens files"
+        for source, names in re.findall(r"^from (pipeline\.\w+) import ([\w, ]+)$", text, re.M):
+            used = {name.strip() for name in names.split(",")}
+            assert used <= pure.get(source, set()), f"{module.name} imports {source}: {used}"
+        assert not re.search(r"^import pipeline", text, re.M), module.name
 
 
 def _stage_dependencies():
@@ -443,7 +456,8 @@ def _reads_output_of(table, name, rules, seen=None):
     """Whether rule ``name`` reads, directly or through other rules, an output of ``rules``."""
     seen = set() if seen is None else seen
     patterns = [  # an output with wildcards stands for every path that fits it
-        (re.compile(re.sub(r"\\\{\w+\\\}", ".+", re.escape(path)) + "$"), rule)
+        # a wildcard may carry its constraint: {case,source|yours}
+        (re.compile(re.sub(r"\\\{\w+(?:,[^{}]*?)?\\\}", ".+", re.escape(path)) + "$"), rule)
         for rule, r in table.items()
         for path in r["output"].values()
     ]
