@@ -11,7 +11,8 @@ TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-sc
 	texlive-fonts-recommended lmodern
 
 .PHONY: report build test test-slow coverage mutation mutation-table mutation-check lint format bench bench-scale bench-record \
-	clean venv tex browser poppler dry-run check-scorecard scorecard-expect check-manifest \
+	clean venv tex browser poppler dry-run check-scorecard check-explanations scorecard-expect \
+	check-manifest \
 	manifest-expect
 
 # An override of config/config.yaml: make report CONFIG=my-case.yaml. It reaches Snakemake as
@@ -138,6 +139,11 @@ tex:
 EXPECTED_SCORECARD := tests/expected/scorecard_status.csv
 check-scorecard: venv
 	$(BIN)/python workflow/pipeline/scorecard_gate.py check results/scorecard.csv $(EXPECTED_SCORECARD)
+
+# The negative controls over the built scorecard (every explained row becomes a mismatch when
+# its value moves); the fast suite skips them in a tree that has no build.
+check-explanations: venv
+	LSS_REQUIRE_BUILD=1 $(BIN)/pytest -q -p no:cacheprovider tests/test_predictions.py
 
 scorecard-expect: venv
 	$(BIN)/python workflow/pipeline/scorecard_gate.py write results/scorecard.csv $(EXPECTED_SCORECARD)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import csv
 import math
+import os
 from pathlib import Path
 
 import pytest
@@ -164,6 +165,9 @@ def built_explained_rows() -> list[dict]:
     """The explained rows of the last build in this tree, with their published rows."""
     card = ROOT / "results" / "scorecard.csv"
     if not card.exists():
+        # CI runs these after its build (make check-explanations), where a missing build fails
+        if os.environ.get("LSS_REQUIRE_BUILD"):
+            pytest.fail("LSS_REQUIRE_BUILD is set but results/scorecard.csv is missing")
         pytest.skip("no build in this tree (make report writes results/scorecard.csv)")
     with open(card, encoding="utf-8", newline="") as handle:
         rows = [row for row in csv.DictReader(handle) if row["status"] == "explained"]
