@@ -138,7 +138,9 @@ def test_killed_builds_complete_to_the_clean_artefacts(tmp_path):
         )
         assert time.monotonic() < deadline, "LaTeX never started"
         time.sleep(0.05)
-    time.sleep(rng.uniform(0.2, 2.0))
+    # a pass over the report takes about a second, and a design change needs one pass: kill
+    # well inside it
+    time.sleep(rng.uniform(0.05, 0.4))
     assert _latex_running(build.proc, work), "LaTeX finished before its kill"
     _kill(build, signal.SIGKILL)
     kills.append("SIGKILL during pdflatex")
