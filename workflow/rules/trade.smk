@@ -12,6 +12,7 @@ TRADE_LIB = (
     "studies/__init__.py",
     "studies/trade.py",
     "studies/design_inputs.py",
+    "studies/stick_interface.py",
     "lss/trade.py",
     "lss/sizing.py",
 )

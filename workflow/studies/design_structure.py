@@ -184,26 +184,11 @@ class StructureResults:
 
 def design_basis(design: Design, settings: StructureSettings) -> sizing_lib.StickBasis:
     """The Chapter-2 sizing basis of the design, in exact arithmetic (module docstring)."""
-    antenna, material, stick = design.antenna, design.material, design.stick
-    return sizing_lib.StickBasis(
-        specific_stiffness_m2_per_s2=sizing_lib.specific_stiffness(
-            material.youngs_modulus_pa, material.density_kg_per_m3
-        ),
-        density_kg_per_m3=material.density_kg_per_m3,
-        wall_thickness_m=material.wall_thickness_m,
-        stick_length_m=design.geometry.stick_length_m,
-        element_mass_per_length_kg_per_m=antenna.element_mass_per_length_kg_per_m,
-        radius_m=design.geometry.radius_m,
-        allowed_error_m=sizing_lib.allowed_displacement_error(
-            settings.speed_of_light_m_per_s,
-            antenna.wave_frequency_hz,
-            antenna.accuracy_wavelength_fraction_1,
-        ),
-        load_margin=stick.load_margin_1,
-        buckling_safety_factor=stick.buckling_safety_factor_1,
-        error_coefficient=stick.error_coefficient_1,
-        imperfection=stick.imperfection_1,
-        imperfection_law=stick.imperfection_law,
+    return stick_interface.design_stick_basis(
+        design,
+        design.antenna.wave_frequency_hz,
+        design.stick.imperfection_1,
+        settings.speed_of_light_m_per_s,
     )
 
 

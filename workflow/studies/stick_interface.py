@@ -13,6 +13,34 @@ from typing import Any
 from lss import sizing as sizing_lib
 
 
+def design_stick_basis(
+    design: Any, frequency_hz: float, imperfection: float, speed_of_light_m_per_s: float
+) -> sizing_lib.StickBasis:
+    """The Chapter-2 sizing basis of a design (its ``material``, ``stick``, ``antenna`` and
+    ``geometry`` sections) at a frequency and an imperfection, in exact arithmetic: E/rho as the
+    material gives it (unrounded), R = spacing / sqrt(3), the allowed error a fraction of the
+    wavelength c / f. The design part sizes its stick with it, the trade every grid point."""
+    material, stick, antenna = design.material, design.stick, design.antenna
+    return sizing_lib.StickBasis(
+        specific_stiffness_m2_per_s2=sizing_lib.specific_stiffness(
+            material.youngs_modulus_pa, material.density_kg_per_m3
+        ),
+        density_kg_per_m3=material.density_kg_per_m3,
+        wall_thickness_m=material.wall_thickness_m,
+        stick_length_m=design.geometry.stick_length_m,
+        element_mass_per_length_kg_per_m=antenna.element_mass_per_length_kg_per_m,
+        radius_m=design.geometry.radius_m,
+        allowed_error_m=sizing_lib.allowed_displacement_error(
+            speed_of_light_m_per_s, frequency_hz, antenna.accuracy_wavelength_fraction_1
+        ),
+        load_margin=stick.load_margin_1,
+        buckling_safety_factor=stick.buckling_safety_factor_1,
+        error_coefficient=stick.error_coefficient_1,
+        imperfection=imperfection,
+        imperfection_law=stick.imperfection_law,
+    )
+
+
 def tube_record(tube: sizing_lib.TubeDesign) -> dict[str, float]:
     """The ``tube`` entry of stick_design.json."""
     return {

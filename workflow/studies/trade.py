@@ -19,6 +19,7 @@ from typing import Any
 
 from lss import sizing, trade
 from studies.design_inputs import Antenna, Geometry, Material, Spin, Stick
+from studies.stick_interface import design_stick_basis
 
 # The sections of the design that the study reads, and the type of each.
 SECTION_TYPES: dict[str, type] = {
@@ -96,28 +97,9 @@ def design_from_sections(sections: Mapping[str, Mapping[str, Any]]) -> TradeDesi
 def stick_basis(
     design: TradeDesign, frequency_hz: float, imperfection: float, speed_of_light_m_per_s: float
 ) -> sizing.StickBasis:
-    """The Chapter-2 stick basis of the design at a frequency and an imperfection: E/rho as the
-    material gives it (unrounded), R = spacing / sqrt(3), the allowed error a fraction of the
-    wavelength c / f."""
-    material, stick, antenna = design.material, design.stick, design.antenna
-    return sizing.StickBasis(
-        specific_stiffness_m2_per_s2=sizing.specific_stiffness(
-            material.youngs_modulus_pa, material.density_kg_per_m3
-        ),
-        density_kg_per_m3=material.density_kg_per_m3,
-        wall_thickness_m=material.wall_thickness_m,
-        stick_length_m=design.geometry.stick_length_m,
-        element_mass_per_length_kg_per_m=antenna.element_mass_per_length_kg_per_m,
-        radius_m=design.geometry.radius_m,
-        allowed_error_m=sizing.allowed_displacement_error(
-            speed_of_light_m_per_s, frequency_hz, antenna.accuracy_wavelength_fraction_1
-        ),
-        load_margin=stick.load_margin_1,
-        buckling_safety_factor=stick.buckling_safety_factor_1,
-        error_coefficient=stick.error_coefficient_1,
-        imperfection=imperfection,
-        imperfection_law=stick.imperfection_law,
-    )
+    """The design's stick basis at a grid point's frequency and imperfection
+    (:func:`studies.stick_interface.design_stick_basis`)."""
+    return design_stick_basis(design, frequency_hz, imperfection, speed_of_light_m_per_s)
 
 
 def study_settings(cfg: Mapping[str, Any], design: TradeDesign) -> trade.StudySettings:
