@@ -2,8 +2,6 @@
 columns, its presentation's scored rows, ledger and notes, and the stability study."""
 
 import dataclasses
-import math
-from decimal import Decimal
 from pathlib import Path
 
 import numpy as np
@@ -191,15 +189,6 @@ def test_a_stale_note_is_refused(results):
     entries, notes = rendered(results)
     with pytest.raises(ValueError, match="not scored"):
         presentation.record(Recorder(PUB.values()), results, {**notes, "b-nothing": "x"}, entries)
-
-
-def test_printed_digit_readings_agree_with_the_scorecard():
-    cases = [("4.196", 4.1955), ("4.196", 4.19549), ("0.117", 0.1175), ("1,234", 1234.4)]
-    for printed, value in cases:
-        assert sp.rounds_to_print(value, printed) == rounds_to_printed(value, printed)
-    assert not sp.rounds_to_print(math.nan, "1.0")
-    assert sp.printed_exponent("0.117") == -3
-    assert sp.printed_exponent("1,234") == Decimal("1234").as_tuple().exponent == 0
 
 
 def test_figure_labels_follow_the_configured_surfaces(results):

@@ -17,9 +17,7 @@ ends. The variant that reproduces its columns (found by this stage, see the repo
 from __future__ import annotations
 
 import itertools
-import math
 from dataclasses import dataclass
-from decimal import ROUND_HALF_UP, Decimal
 
 import numpy as np
 
@@ -294,22 +292,6 @@ def step_rounding_search(spin_rad_s, steps_per_spin_period: int, printed_steps_s
         ]
         for rule in STEP_ROUNDING_RULES
     }
-
-
-def printed_exponent(printed: str) -> int:
-    """The power of ten of the last printed digit of ``printed`` ("0.117": -3)."""
-    return Decimal(str(printed).replace(",", "").strip()).as_tuple().exponent
-
-
-def rounds_to_print(value: float, printed: str) -> bool:
-    """True when ``value`` rounded half up at the last printed digit is ``printed``: the
-    reading of a printed number that the scorecard calls a match."""
-    value = float(value)
-    if not math.isfinite(value):
-        return False
-    target = Decimal(str(printed).replace(",", "").strip())
-    quantum = Decimal(1).scaleb(target.as_tuple().exponent)
-    return Decimal(repr(value)).quantize(quantum, rounding=ROUND_HALF_UP) == target
 
 
 def adjacent_digit_swaps(printed: str) -> list[float]:

@@ -22,6 +22,7 @@ from lss import spin as sp
 from lss import spin_precession as pm
 from lss.sizing import StickBasis, basis_from_config
 from lss.units import to_si
+from pipeline.scoring import printed_decimal, rounds_to_printed
 
 # Sun directions sampled over the run to bound the declinations of the load table.
 SUN_SAMPLES = 25
@@ -345,7 +346,7 @@ def half_units(inputs: SpinInputs, column: str) -> np.ndarray:
     """Half a unit of the last printed digit of each Appendix B row of ``column``."""
     return np.array(
         [
-            0.5 * 10.0 ** sp.printed_exponent(inputs.printed[f"{column}-{k}"])
+            0.5 * 10.0 ** _printed_exponent(inputs.printed[f"{column}-{k}"])
             for k in appendix_b_keys(inputs)
         ]
     )
@@ -397,13 +398,13 @@ def inertia_search(inputs: SpinInputs, model) -> InertiaSearch:
     keys, all_keys = appendix_b_keys(inputs), rate_keys(inputs)
     ratio = model.inertia_xx_kg_m2 / model.inertia_zz_kg_m2
     rule = {k: float(ratio[all_keys.index(k)]) * printed_value(inputs, f"b-izz-{k}") for k in keys}
-    broken = [k for k in keys if not sp.rounds_to_print(rule[k], inputs.printed[f"b-ixx-{k}"])]
+    broken = [k for k in keys if not rounds_to_printed(rule[k], inputs.printed[f"b-ixx-{k}"])]
     transposed = {}
     for k in broken:
         text = inputs.printed[f"b-ixx-{k}"]
         for swapped in sp.adjacent_digit_swaps(text):
-            exponent = sp.printed_exponent(text)
-            if sp.rounds_to_print(rule[k], f"{swapped:.{-exponent}f}"):
+            exponent = _printed_exponent(text)
+            if rounds_to_printed(rule[k], f"{swapped:.{-exponent}f}"):
                 transposed[k] = swapped
     return InertiaSearch(ratio, rule, broken, transposed)
 
@@ -974,3 +975,8 @@ def stability(inputs: StabilityInputs) -> StabilityResults:
         sticks_ratio_x=sticks_x,
         spin_rate_rev_per_hr=inputs.spin_rate_rev_per_hr,
     )
+
+
+def _printed_exponent(printed: str) -> int:
+    """The power of ten of the last printed digit ("0.117": -3), as the scorer reads it."""
+    return printed_decimal(printed).as_tuple().exponent
