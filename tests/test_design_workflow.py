@@ -43,8 +43,7 @@ def built(tmp_path_factory):
             "spin",
             "attitude_adjustment_interval_days",
             3.5,
-            {"design_structure", "design_vibration", "design_environment"}
-            | {"trade_sweep_chunk", "trade"},
+            {"design_structure", "design_environment"} | {"trade_sweep_chunk", "trade"},
         ),
     ],
 )

@@ -38,9 +38,9 @@ def test_cluster_generic_run_matches_the_local_run(tmp_path):
     submitted = sorted(
         p.name for p in (tmp_path / "cluster" / ".snakemake" / "cluster-generic").iterdir()
     )
-    # three sweep chunks, the Monte Carlo chunks and the gather, each its own process
+    # three sweep chunks, the Monte Carlo chunks and the two gathers, each its own process
     montecarlo = load_config(tmp_path / "cluster")["trade"]["monte_carlo_chunks"]
-    assert len(submitted) == 3 + montecarlo + 1, submitted
+    assert len(submitted) == 3 + montecarlo + 2, submitted
     assert sum("trade_sweep_chunk" in name for name in submitted) == 3
 
     one_job = build(tmp_path / "one", 1)

@@ -43,6 +43,9 @@ rule design_structure:
         lib=lib_sources(*DESIGN_LIBRARY),
     output:
         structure="results/design/{case}/structure.json",
+        # the free vibration reads nothing but the structure's interfaces: one job, not a
+        # second process on the chain of every structural change
+        vibration="results/design/{case}/vibration.json",
     log:
         "results/logs/design_structure_{case}.log",
     benchmark:
@@ -52,28 +55,9 @@ rule design_structure:
         "../envs/pipeline.yaml"
     params:
         design=design_part("structure"),
-        settings=settings_of(*STRUCTURE_CONFIG_KEYS),
+        settings=settings_of(*STRUCTURE_CONFIG_KEYS, *DESIGNED_CONFIG_KEYS),
     script:
         "../scripts/design_structure.py"
-
-
-rule design_vibration:
-    input:
-        structure=STRUCTURE_OF_CASE,
-        lib=lib_sources(*DESIGN_LIBRARY),
-    output:
-        vibration="results/design/{case}/vibration.json",
-    log:
-        "results/logs/design_vibration_{case}.log",
-    benchmark:
-        "results/benchmarks/design_vibration_{case}.tsv"
-    priority: 20
-    conda:
-        "../envs/pipeline.yaml"
-    params:
-        settings=settings_of(*DESIGNED_CONFIG_KEYS),
-    script:
-        "../scripts/design_vibration.py"
 
 
 rule design_environment:

@@ -71,12 +71,47 @@ rule trade_montecarlo_chunk:
         "../scripts/trade_montecarlo_chunk.py"
 
 
-rule trade:
+# The Monte Carlo realisations pooled: their table, figure and summary do not depend on the
+# design, so a design change does not redo them.
+REPORT_EXTRA_RULES["trade"] = ["trade_montecarlo"]
+
+
+rule trade_montecarlo:
     input:
-        chunks=expand("results/trade/chunks/sweep_{chunk}.json", chunk=TRADE_CHUNKS),
         montecarlo=expand(
             "results/trade/chunks/montecarlo_{chunk}.json", chunk=TRADE_MC_CHUNKS
         ),
+        lib=stage_sources(
+            "trade",
+            *TRADE_LIB,
+            "studies/trade_phase.py",
+            "lss/trade_montecarlo.py",
+            "lss/phase_array.py",
+        ),
+    output:
+        summary="results/trade/montecarlo.json",
+        montecarlo="results/trade/montecarlo.csv",
+        montecarlo_tex="results/trade/montecarlo.tex",
+        fig_montecarlo="results/trade/montecarlo.pdf",
+    log:
+        "results/logs/trade_montecarlo.log",
+    benchmark:
+        "results/benchmarks/trade_montecarlo.tsv"
+    conda:
+        "../envs/pipeline.yaml"
+    threads: 1
+    resources:
+        **DECLARED_RESOURCES["trade"],
+    params:
+        cfg=config["trade"],
+    script:
+        "../scripts/trade_montecarlo.py"
+
+
+rule trade:
+    input:
+        chunks=expand("results/trade/chunks/sweep_{chunk}.json", chunk=TRADE_CHUNKS),
+        montecarlo="results/trade/montecarlo.json",
         published="workflow/resources/published/trade.csv",
         lib=stage_sources(
             "trade",
@@ -97,11 +132,8 @@ rule trade:
         feasible_tex="results/trade/feasible.tex",
         fig_mass="results/trade/mass_vs_spin.pdf",
         fig_region="results/trade/feasible_region.pdf",
-        montecarlo="results/trade/montecarlo.csv",
-        montecarlo_tex="results/trade/montecarlo.tex",
         tolerance="results/trade/phase_tolerance.csv",
         tolerance_tex="results/trade/phase_tolerance.tex",
-        fig_montecarlo="results/trade/montecarlo.pdf",
     log:
         "results/logs/trade.log",
     benchmark:

@@ -1,5 +1,5 @@
-"""Stage `trade`, gather: merge the sweep and Monte Carlo chunks into the design-space tables,
-figures, macros and headline.
+"""Stage `trade`, gather: merge the sweep chunks into the design-space tables and figures, and
+with the pooled Monte Carlo summary into the macros and headline.
 
 The analysis is `studies.trade` (the grid around the design, the tables, the conclusions) and
 `studies.trade_phase` (the phase-error Monte Carlo and tolerances); the tables, figures and
@@ -22,9 +22,8 @@ def main(smk) -> None:
     inputs = study.build_inputs(cfg, smk.params.design)
     rows = study.merge_chunks(inputs, [read_json(path) for path in smk.input.chunks])
     results = study.run(inputs, rows)
-    montecarlo = presentation.montecarlo_frame(
-        trade_phase.montecarlo_summary(cfg, [read_json(p) for p in smk.input.montecarlo])
-    )
+    # pooled by the Monte Carlo gather (rule trade_montecarlo), which a design change leaves be
+    montecarlo = presentation.montecarlo_frame(read_json(smk.input.montecarlo))
     tolerance = presentation.tolerance_frame(
         trade_phase.phase_tolerance(
             cfg, inputs.axes.frequencies_hz, inputs.design_point.frequency_hz
@@ -37,15 +36,12 @@ def main(smk) -> None:
         presentation.write_mass_table(results, out.mass_table_tex)
         write_csv(presentation.feasible_frame(results), out.feasible)
         presentation.write_feasible_table(results, out.feasible_tex)
-        write_csv(montecarlo, out.montecarlo)
-        presentation.MONTECARLO_TABLE.write(montecarlo, out.montecarlo_tex)
         write_csv(tolerance, out.tolerance)
         presentation.write_tolerance_table(tolerance, out.tolerance_tex)
         figures.save(
             presentation.plot_mass(results, cfg["minimum_spin_rate_rev_per_hr"]), out.fig_mass
         )
         figures.save(presentation.plot_region(results), out.fig_region)
-        figures.save(presentation.plot_montecarlo(montecarlo, cfg), out.fig_montecarlo)
         write_json(presentation.headline(results, cfg, montecarlo), out.headline)
         write_reproduced([], out.reproduced)
         write_ledger([], out.ledger)

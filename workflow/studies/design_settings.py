@@ -108,7 +108,8 @@ PART_SECTIONS: dict[str, tuple[str, ...]] = {
 }
 
 
-# The parts whose results each part reads (workflow/rules/design.smk).
+# The parts whose results each part reads (workflow/rules/design.smk; the vibration is
+# written by the structure's rule, which its result alone feeds).
 PART_INPUTS: dict[str, tuple[str, ...]] = {
     "structure": (),
     "vibration": ("structure",),
