@@ -4,15 +4,17 @@
 rule booms:
     input:
         published="workflow/resources/published/booms.csv",
-        lib=lib_sources(
+        lib=stage_sources(
+            "booms",
             "lss/booms.py",
             "lss/booms_stability.py",
             "lss/booms_study.py",
-            "studies/__init__.py",
             "studies/design_inputs.py",
             "studies/design_booms.py",
             "studies/design_settings.py",
         ),
+        ledger_text="paper/ledger/booms.yaml",
+        notes_text="paper/notes/booms.yaml",
     output:
         reproduced="results/booms/reproduced.csv",
         ledger="results/booms/ledger.json",
