@@ -546,6 +546,49 @@ def note_constants(
     return solar, gravity, thermal
 
 
+@dataclass(frozen=True)
+class AppendixA:
+    """Appendix A's linear analysis of boom 1 in the example case, and its elastica tip."""
+
+    omega_sq_per_s2: float  # Eq A9
+    gravity_parameter: float  # 3 rho omega^2 l^4 / EI
+    constants_source_units: tuple[float, float, float]  # A (lbf/ft), B (lbf/ft^2), C (1/ft)
+    note_constants: tuple[float, float, float]  # the same, rounded as the note prints them
+    linear: booms.LinearTip  # Eq A8 from the unrounded constants
+    linear_note: booms.LinearTip  # Eq A8 from the rounded constants: the note's arithmetic
+    elastica_tip_m: float  # boom 1 normal tip deflection of the same case, elastica
+
+
+def appendix_a(inputs: BoomsInputs, elastica_tip_m: float) -> AppendixA:
+    """The linear analysis of boom 1 in the configured example case (no solve: the elastica's
+    tip of the same boom is given)."""
+    design = inputs.design
+    environment = case_study.environment(design, inputs.case_map[inputs.example_case])
+    linear = booms.linear_tip(design.boom, environment, inputs.lead_root_angle_rad)
+    constants = (
+        to_si(linear.solar_load_n_per_m, "N/m", "lbf/ft"),
+        to_si(linear.gravity_load_gradient_n_per_m2, "N/m**2", "lbf/ft**2"),
+        to_si(linear.thermal_curvature_per_m, "1/m", "1/ft"),
+    )
+    # The note's arithmetic: Eq A8 from A, B and C rounded as it prints them (source units).
+    rounded = note_constants(constants, inputs.note_constant_digits)
+    linear_note = booms.linear_tip_from_constants(
+        design.boom,
+        to_si(rounded[0], "lbf/ft", "N/m"),
+        to_si(rounded[1], "lbf/ft**2", "N/m**2"),
+        to_si(rounded[2], "1/ft", "1/m"),
+    )
+    return AppendixA(
+        omega_sq_per_s2=design.orbit_rate_rad_s**2,
+        gravity_parameter=booms.gravity_parameter(design.boom, environment),
+        constants_source_units=constants,
+        note_constants=rounded,
+        linear=linear,
+        linear_note=linear_note,
+        elastica_tip_m=elastica_tip_m,
+    )
+
+
 def search_row(name: str, found, lead_tip) -> dict:
     return {
         "case": name,
@@ -567,29 +610,14 @@ def run(inputs: BoomsInputs, runner: Callable = run_in_turn) -> BoomsResults:
     example = cases[inputs.example_case]
     analysed = {name: done[f"case {name}"] for name in cases}
     results = {name: case.result for name, case in analysed.items()}
-    root_angle = inputs.lead_root_angle_rad
 
-    # Appendix A: the linear analysis of boom 1 in the configured example case.
-    example_environment = case_study.environment(design, example)
-    linear = booms.linear_tip(design.boom, example_environment, root_angle)
     elastica_tip_m = results[example.name].solutions[LEAD_BOOM].tip_deflection_m()[0]
-    omega_sq = design.orbit_rate_rad_s**2
-    constants = (
-        to_si(linear.solar_load_n_per_m, "N/m", "lbf/ft"),
-        to_si(linear.gravity_load_gradient_n_per_m2, "N/m**2", "lbf/ft**2"),
-        to_si(linear.thermal_curvature_per_m, "1/m", "1/ft"),
-    )
-    # The note's arithmetic: Eq A8 from A, B and C rounded as it prints them (source units).
-    rounded = note_constants(constants, inputs.note_constant_digits)
-    linear_note = booms.linear_tip_from_constants(
-        design.boom,
-        to_si(rounded[0], "lbf/ft", "N/m"),
-        to_si(rounded[1], "lbf/ft**2", "N/m**2"),
-        to_si(rounded[2], "1/ft", "1/m"),
-    )
+    appendix = appendix_a(inputs, elastica_tip_m)
+    linear, linear_note = appendix.linear, appendix.linear_note
+    constants, rounded = appendix.constants_source_units, appendix.note_constants
+    omega_sq, gravity_parameter = appendix.omega_sq_per_s2, appendix.gravity_parameter
 
     branch = done["load branch"]
-    gravity_parameter = booms.gravity_parameter(design.boom, example_environment)
     branch_rows = [
         {
             **point.__dict__,
