@@ -1,8 +1,8 @@
 """How the booms stage's results are shown: its tables declared as data, its figures as
 functions of the results, its macros, its headline and its scored rows.
 
-The words are the paper's: the ledger's in ``paper/ledger/booms.yaml``, the scored rows' notes
-in ``paper/notes/booms.yaml``.
+The words are the paper's: table and figure captions in ``paper/sections/booms.tex``, the
+ledger's in ``paper/ledger/booms.yaml``, the scored rows' notes in ``paper/notes/booms.yaml``.
 """
 
 from __future__ import annotations
@@ -64,7 +64,7 @@ CASE_COLUMNS = (
     "boom1_tip_normal_ft",
 )
 
-# (frame, output, Table, size of the float) of each LaTeX table
+# The frame and the tabular body of each LaTeX table, by output (captions: the section's)
 TABLES = {
     "cases_tex": (
         "cases",
@@ -188,50 +188,6 @@ TABLES = {
         ),
     ),
 }
-
-
-def captions(results: BoomsResults) -> dict[str, tuple[str, str, str]]:
-    """(caption, label, size) of each table's float."""
-    nominal = latex.fmt(deg(results.inputs.design.half_angle_rad))
-    return {
-        "cases_tex": (
-            "The five cases of Figure 23: V half-angles (nominal "
-            + nominal
-            + r"$^\circ$) and axes from the root-to-tip chords, in degrees, and the normal "
-            "tip deflection of boom 1.",
-            "tab:booms-cases",
-            r"\footnotesize",
-        ),
-        "booms_tex": (
-            "Tip positions, tip deflections and root loads of every boom (each solved "
-            "directly at its own root angle).",
-            "tab:booms-booms",
-            r"\footnotesize",
-        ),
-        "appendix_tex": (
-            "Appendix A's linear analysis of boom 1 (case "
-            + results.inputs.example_case
-            + r"), recomputed, against the elastica.",
-            "tab:booms-appendix",
-            r"\small",
-        ),
-        "checks_tex": (
-            "Cross-checks: tip distance of boom 1 between collocation and shooting, between "
-            "direct and Table 1 solutions (largest along any boom), mirror asymmetry of the tips "
-            "about each axis, the rigid-link model (Richardson-extrapolated), and the unexpanded "
-            "gravity field.",
-            "tab:booms-checks",
-            r"\footnotesize",
-        ),
-        "stability_tex": (
-            "Small motions of boom 1 about its equilibrium (rigid-link model, "
-            + str(results.inputs.solver.chain_links[1])
-            + r" links), in units of the orbit rate: without and with Coriolis coupling, the "
-            r"fastest-growing exponent $s$ and the structural damping ratio that would cancel it.",
-            "tab:booms-stability",
-            r"\footnotesize",
-        ),
-    }
 
 
 # --- figures ---------------------------------------------------------------------------------
@@ -463,6 +419,8 @@ def macros(results: BoomsResults) -> dict:
         ),
         "RootMomentA": float(row.loc[("a", LEAD_BOOM), "root_moment_lbf_ft"]),
         "NominalHalfAngle": nominal,
+        "ExampleCase": inputs.example_case,
+        "StabilityLinks": inputs.solver.chain_links[1],
         "SearchStarts": int(search_frame.starts.sum()),
         "SearchConverged": int(search_frame.converged.sum()),
         "SearchDistinctMax": int(search_frame.distinct.max()),

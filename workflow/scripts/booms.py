@@ -27,19 +27,8 @@ def main(smk) -> None:
         frames = presentation.frames(results)
         for name, output in presentation.CSV_FILES.items():
             write_csv(frames[name], out[output])
-        captions = presentation.captions(results)
         for output, (name, table) in presentation.TABLES.items():
-            caption, label, size = captions[output]
-            latex.write_table(
-                frames[name],
-                out[output],
-                columns=table.columns,
-                headers=table.headers,
-                formats=table.formats,
-                caption=caption,
-                label=label,
-                size=size,
-            )
+            table.write(frames[name], out[output])
         for name, draw in presentation.FIGURES.items():
             figures.save(draw(results), out[name])
 
