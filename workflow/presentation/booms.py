@@ -344,14 +344,6 @@ def two_digits(value) -> float:
     return float(f"{float(value):.2g}")
 
 
-def growth_text(growth: float) -> str:
-    """A growth rate Re s/omega for the prose: zero to the exponents' precision, or its value."""
-    if growth == 0.0:
-        bound = latex.number_tex(f"{GROWTH_PRECISION:.0e}")
-        return rf"zero to the exponents' precision ($|\mathrm{{Re}}\,s| < {bound}\,\omega$)"
-    return rf"${latex.number_tex(f'{growth:.2g}')}\,\omega$"
-
-
 def macros(results: BoomsResults) -> dict:
     """The numbers the section quotes, by macro name (prefix ``Booms``)."""
     inputs = results.inputs
@@ -380,7 +372,6 @@ def macros(results: BoomsResults) -> dict:
         "LinearTenFactor": "--" if factor is None else factor,
         "LinearTenLambda": "--" if factor is None else factor * lam,
         "CaseATip": case_a_tip_ft,
-        "CaseAVersusStatement": "lower" if case_a_tip_ft < inputs.statement_ft else "higher",
         "CaseAAxial": abs(ft(results.case_a_axial_m)),
         "CaseATotal": ft(math.hypot(results.case_a_normal_m, results.case_a_axial_m)),
         "AltitudeForStatement": "--"
@@ -391,14 +382,17 @@ def macros(results: BoomsResults) -> dict:
         "LinearThresholdPct": f"{100 * inputs.linear_error_threshold:.0f}",
         "LowestFrequency": float(checks.lowest_frequency_ratio.min()),
         "CoriolisGrowthMax": two_digits(growth_max),
-        "CoriolisGrowthConservative": growth_text(checks.loc["a", "coriolis_growth_ratio"]),
+        # the largest growth rate without the sun, as the exponents' precision prints it
+        "CoriolisGrowthConservative": latex.number_tex(
+            f"{checks.loc['a', 'coriolis_growth_ratio']:.2g}"
+        ),
+        "GrowthPrecision": latex.number_tex(f"{GROWTH_PRECISION:.0e}"),
         "CoriolisDampingNeeded": two_digits(checks.coriolis_damping_needed.max()),
         "CoriolisEfoldOrbits": two_digits(1.0 / (2.0 * math.pi * growth_max))
         if growth_max > 0
         else "--",
         "BranchLowestFrequency": float(np.nanmin(branch_frame.lowest_frequency_ratio)),
         "BranchMaxFactor": float(inputs.sweeps.load_factors[-1]),
-        "BranchStable": "all" if bool(branch_frame.stable.all()) else "not all",
         "MaxShootingGap": two_digits(checks.shooting_tip_gap_ft.max()),
         "MaxTableGap": two_digits(checks.table1_gap_ft.max()),
         "MaxChainGap": two_digits(checks.chain_extrapolated_gap_ft.max()),
@@ -440,6 +434,16 @@ def macros(results: BoomsResults) -> dict:
             min(checks.loc[name, "asymmetry_x_ft"], checks.loc[name, "asymmetry_y_ft"])
         )
     return values
+
+
+def switches(results: BoomsResults) -> dict[str, bool]:
+    """The computed conclusions the section words (``\\ifBooms...``)."""
+    checks = frames(results)["checks"].set_index("case")
+    return {
+        "CaseABelowStatement": abs(ft(results.case_a_normal_m)) < results.inputs.statement_ft,
+        "BranchAllStable": all(point.stable for point in results.branch),
+        "ConservativeGrowthZero": bool(checks.loc["a", "coriolis_growth_ratio"] == 0.0),
+    }
 
 
 def headline(results: BoomsResults) -> dict:

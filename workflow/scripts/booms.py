@@ -42,7 +42,9 @@ def main(smk) -> None:
         )
         recorder.write(out.reproduced, out.ledger)
         write_json(presentation.headline(results), out.headline)
-        latex.write_macros(out.macros, "Booms", presentation.macros(results))
+        latex.write_macros(
+            out.macros, "Booms", presentation.macros(results), presentation.switches(results)
+        )
 
 
 main(snakemake)  # noqa: F821  (injected by Snakemake)
