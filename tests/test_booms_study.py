@@ -1,5 +1,5 @@
-"""The booms study (studies.booms) at the shipped inputs, and its presentation's scored rows,
-ledger and notes.
+"""The booms study (studies.booms, studies.booms_cases) at the shipped inputs, and its
+presentation's scored rows, ledger and notes.
 
 The fast tests solve only the booms a check needs (each Figure 23 case solves in a fraction of
 a second; the cross-checks of one case in about a second); the whole stage, every solve of
@@ -21,6 +21,7 @@ from pipeline.record import Recorder
 from pipeline.scoring import check_prediction, format_prediction, rounds_to_printed
 from presentation import booms as presentation
 from studies import booms as study
+from studies import booms_cases
 from tests.published import published
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -53,7 +54,7 @@ def case_a(inputs):
 @pytest.fixture(scope="module")
 def case_b(inputs):
     """Case b with its cross-checks (shooting, Table 1, chain model, the other field)."""
-    return study.analyse_case(inputs.design, "b", inputs.case_map["b"], inputs.solver)
+    return booms_cases.analyse_case(inputs.design, "b", inputs.case_map["b"], inputs.solver)
 
 
 @pytest.fixture(scope="module")
@@ -192,7 +193,7 @@ def test_linear_over_elastica_is_the_notes_clearly_twice(appendix):
 
 
 def test_case_a_without_sun_is_symmetric_about_both_axes(inputs, case_a):
-    row = study.case_row(inputs.design, "a", inputs.case_map["a"], case_a)
+    row = booms_cases.case_row(inputs.design, "a", inputs.case_map["a"], case_a)
     # gravity gradient alone: both Vs close by the same angle, their axes stay on x
     assert row["upper_change_deg"] < 0.0
     assert row["upper_half_angle_deg"] == pytest.approx(row["lower_half_angle_deg"], abs=1e-6)
@@ -255,7 +256,7 @@ def test_cross_checks_of_case_b_agree_at_their_precision(case_b):
 
 @pytest.mark.parametrize(("case", "axis"), [("a", "both"), ("b", "y"), ("d", "x")])
 def test_symmetry_axis_of_each_sun(inputs, case, axis):
-    assert study.symmetry_axis(inputs.case_map[case]) == axis
+    assert booms_cases.symmetry_axis(inputs.case_map[case]) == axis
 
 
 # --- the words: facts of a few solves fill every template --------------------------------------

@@ -6,6 +6,7 @@ rule booms:
         published="workflow/resources/published/booms.csv",
         lib=stage_sources(
             "booms",
+            "studies/booms_cases.py",
             "lss/booms.py",
             "lss/booms_stability.py",
             "lss/booms_study.py",
