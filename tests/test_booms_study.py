@@ -416,3 +416,27 @@ def test_sweeps_and_searches_cover_the_configured_grids(results):
     # the linear analysis overstates more as the loads grow
     ratios = [p.linear_normal_m / p.nonlinear_normal_m for p in results.branch]
     assert all(b > a for a, b in itertools.pairwise(ratios))
+
+
+@pytest.mark.slow
+def test_macros_and_switches_quote_the_tables(results):
+    values = presentation.macros(results)
+    switches = presentation.switches(results)
+    cases = {row["case"]: row for row in results.case_rows}
+    for name, row in cases.items():
+        assert values[f"Upper{name.upper()}"] == row["upper_half_angle_deg"]
+        assert values[f"TipOne{name.upper()}"] == row["boom1_tip_normal_ft"]
+    assert values["NominalHalfAngle"] == pytest.approx(BLOCK["v_half_angle_deg"], rel=1e-12)
+    assert values["ExampleCase"] == BLOCK["linear_example_case"]
+    assert values["StabilityLinks"] == BLOCK["solver"]["chain_links"][1]
+    # the case a tip against the note's round figure, as the section words it
+    below = values["CaseATip"] < PUB["booms_a_tip"]["value"]
+    assert switches["CaseABelowStatement"] is below
+    assert switches["BranchAllStable"] is all(row["stable"] for row in results.branch_rows)
+    growth = {row["case"]: row["coriolis_growth_ratio"] for row in results.check_rows}
+    assert switches["ConservativeGrowthZero"] is (growth["a"] == 0.0)
+    # the ledger's evidence quotes the computed numbers
+    facts = {**results.facts, "printed": PRINTED}
+    sign = ledger_text.ledger_entries(LEDGER, facts)["booms-appA-sign"]["evidence"]
+    assert f"total {study.ft(results.linear_note.total_m):.2f} ft" in sign
+    assert f"eta = {study.ft(results.elastica_tip_m):.2f} ft" in sign
