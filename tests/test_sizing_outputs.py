@@ -1,4 +1,5 @@
-"""The sizing script's outputs: the stick-design interface, reproduced rows and ledger."""
+"""The sizing adapter run end to end (workflow/scripts/sizing.py with the rule's inputs): its
+files, the stick-design interface, reproduced rows and ledger as written."""
 
 import json
 import math
@@ -38,13 +39,19 @@ def outputs(tmp_path_factory):
         input=Namespace(
             published=str(ROOT / "workflow" / "resources" / "published" / "sizing.csv"),
             selection=str(selection),
+            ledger_text=str(ROOT / "paper" / "ledger" / "sizing.yaml"),
+            notes_text=str(ROOT / "paper" / "notes" / "sizing.yaml"),
         ),
         output=Namespace({k: str(out / v) for k, v in OUTPUTS.items()}),
     )
-    runpy.run_path(str(ROOT / "workflow" / "scripts" / "sizing.py"), run_name="sizing")["main"](
-        fake
-    )
+    script = ROOT / "workflow" / "scripts" / "sizing.py"
+    runpy.run_path(str(script), init_globals={"snakemake": fake}, run_name="__main__")
     return out
+
+
+def test_the_adapter_writes_every_output_of_the_rule(outputs):
+    for name in OUTPUTS.values():
+        assert (outputs / name).stat().st_size > 0, name
 
 
 def test_stick_design_has_the_contract_keys_and_consistent_values(outputs):
@@ -126,24 +133,3 @@ def test_explained_rows_carry_their_ledger_only_with_the_search_behind_it(output
     boundary = reproduced[reproduced["ledger"] == "sizing-rounding-boundary"].index
     assert set(boundary) == {"t22_ms_200_08", "t22_ms_250_01"}
     assert "the best reproduces 43 of the 45" in ledger["sizing-rounding-boundary"]["finding"]
-
-
-def test_intermediate_roundings_move_the_boundary_cells_but_lose_others():
-    module = runpy.run_path(str(ROOT / "workflow" / "scripts" / "sizing.py"), run_name="sizing")
-    from lss import sizing
-
-    cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["sizing"]
-    published = pd.read_csv(ROOT / "workflow" / "resources" / "published" / "sizing.csv")
-    printed = dict(zip(published["id"], published["published"].astype(str), strict=True))
-    masses, matched = module["intermediate_rounding_study"](
-        cfg, sizing.basis_from_config(cfg), printed
-    )
-    assert set(masses) == set(module["INTERMEDIATE_ROUNDINGS"])
-    assert all(n == 45 for _, n in matched.values())
-    # each boundary cell is carried to its printed kilogram by some rounding ...
-    from pipeline.scoring import rounds_to_printed
-
-    for cid in ("t22_ms_200_08", "t22_ms_250_01"):
-        assert any(rounds_to_printed(m[cid], printed[cid]) for m in masses.values())
-    # ... but none reproduces every mass cell of Table 2-2
-    assert max(m for m, _ in matched.values()) < 45

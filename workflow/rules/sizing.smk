@@ -5,9 +5,16 @@ rule sizing:
     input:
         published="workflow/resources/published/sizing.csv",
         selection="results/spin/selection.json",
-        lib=lib_sources(
-            "lss/sizing.py", "studies/__init__.py", "studies/stick_interface.py"
+        lib=stage_sources(
+            "sizing",
+            "lss/sizing.py",
+            "lss/errors.py",
+            "lss/units.py",
+            "studies/sizing_variants.py",
+            "studies/stick_interface.py",
         ),
+        ledger_text="paper/ledger/sizing.yaml",
+        notes_text="paper/notes/sizing.yaml",
     output:
         reproduced="results/sizing/reproduced.csv",
         ledger="results/sizing/ledger.json",
