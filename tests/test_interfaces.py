@@ -175,7 +175,12 @@ def built(config, tmp_path_factory):
         sizing = _run_stage(
             "sizing",
             tmp,
-            {"published": PUBLISHED / "sizing.csv", "selection": spin / "selection.json"},
+            {
+                "published": PUBLISHED / "sizing.csv",
+                "selection": spin / "selection.json",
+                "ledger_text": ROOT / "paper/ledger/sizing.yaml",
+                "notes_text": ROOT / "paper/notes/sizing.yaml",
+            },
             {"cfg": config["sizing"]},
         )
         loads = _run_stage(

@@ -122,17 +122,27 @@ def section_table(results: SizingResults) -> pd.DataFrame:
     tubes = [getattr(section, name) for name in tube_names]
     trusses = [getattr(section, name) for name in truss_names]
     rows = [
-        ("tube", "H (m)", printed["s42_tube_H"], [d.H_m for d in tubes]),
-        ("tube", "m_s (kg)", printed["s42_tube_ms"], [d.mass_kg for d in tubes]),
-        ("tube", "m_r", "--", [d.mass_ratio for d in tubes]),
+        ("tube", "H (m)", printed["s42_tube_H"], [design.H_m for design in tubes]),
+        ("tube", "m_s (kg)", printed["s42_tube_ms"], [design.mass_kg for design in tubes]),
+        ("tube", "m_r", "--", [design.mass_ratio for design in tubes]),
         ("tube", "margin", "--", [margins[name] for name in tube_names]),
-        ("truss", "H_s (m)", printed["s42_truss_Hs"], [d.H_m for d in trusses]),
-        ("truss", "b", "--", [d.bays for d in trusses]),
-        ("truss", "D_l (cm)", printed["s42_truss_Dl"], [100 * d.D_longeron_m for d in trusses]),
-        ("truss", "D_d (cm)", printed["s42_truss_Dd"], [100 * d.D_diagonal_m for d in trusses]),
-        ("truss", "phi (deg)", printed["s42_truss_phi"], [d.phi_deg for d in trusses]),
-        ("truss", "m_s (kg)", printed["s42_truss_ms"], [d.mass_kg for d in trusses]),
-        ("truss", "m_r", "--", [d.mass_ratio for d in trusses]),
+        ("truss", "H_s (m)", printed["s42_truss_Hs"], [design.H_m for design in trusses]),
+        ("truss", "b", "--", [design.bays for design in trusses]),
+        (
+            "truss",
+            "D_l (cm)",
+            printed["s42_truss_Dl"],
+            [100 * design.D_longeron_m for design in trusses],
+        ),
+        (
+            "truss",
+            "D_d (cm)",
+            printed["s42_truss_Dd"],
+            [100 * design.D_diagonal_m for design in trusses],
+        ),
+        ("truss", "phi (deg)", printed["s42_truss_phi"], [design.phi_deg for design in trusses]),
+        ("truss", "m_s (kg)", printed["s42_truss_ms"], [design.mass_kg for design in trusses]),
+        ("truss", "m_r", "--", [design.mass_ratio for design in trusses]),
         ("truss", "margin", "--", [margins[name] for name in truss_names]),
         ("truss", "longeron factor", "--", [factors[name][0] for name in truss_names]),
         ("truss", "diagonal factor", "--", [factors[name][1] for name in truss_names]),
@@ -269,7 +279,7 @@ def write_tables(results: SizingResults, frames_by_name: Mapping, out, captions:
         cells, headers = grid_table_cells(results, shape)
         write_table(
             cells,
-            out[name],
+            getattr(out, name),
             caption=captions[name],
             label=f"tab:sizing-{'t21' if shape == 'tube' else 't22'}",
             headers=headers,
@@ -278,21 +288,21 @@ def write_tables(results: SizingResults, frames_by_name: Mapping, out, captions:
         )
     write_table(
         frames_by_name["section_4_2"],
-        out["section_4_2_tex"],
+        out.section_4_2_tex,
         caption=captions["section_4_2"],
         label="tab:sizing-s42",
         **SECTION_TABLE,
     )
     write_table(
         frames_by_name["variants"][VARIANTS_TABLE["columns"]],
-        out["variants_tex"],
+        out.variants_tex,
         caption=captions["variants"],
         label="tab:sizing-variants",
         **{k: v for k, v in VARIANTS_TABLE.items() if k != "columns"},
     )
     write_table(
         frames_by_name["segments"],
-        out["segments_tex"],
+        out.segments_tex,
         caption=captions["segments"],
         label="tab:sizing-segments",
         **SEGMENTS_TABLE,
@@ -321,19 +331,19 @@ def mass_figure(results: SizingResults, shape: str):
     rates = settings.spin_rates_rev_per_hr
     for length in settings.segment_lengths_m:
         masses = [
-            results.designs[shape, length, r].mass_kg
-            if results.designs[shape, length, r]
+            results.designs[shape, length, rate].mass_kg
+            if results.designs[shape, length, rate]
             else math.nan
-            for r in rates
+            for rate in rates
         ]
         (line,) = ax.plot(rates, masses, label=f"2L = {length:g} m, computed")
-        pub = [printed.get(cell_id(shape, "ms", length, r)) for r in rates]
-        pub_rates = [r for r, p in zip(rates, pub, strict=True) if p is not None]
-        pub_vals = [float(printed_decimal(p)) for p in pub if p is not None]
-        if pub_vals:
+        prints = [printed.get(cell_id(shape, "ms", length, rate)) for rate in rates]
+        printed_rates = [rate for rate, text in zip(rates, prints, strict=True) if text is not None]
+        printed_masses = [float(printed_decimal(text)) for text in prints if text is not None]
+        if printed_masses:
             ax.plot(
-                pub_rates,
-                pub_vals,
+                printed_rates,
+                printed_masses,
                 "o",
                 mfc="none",
                 color=line.get_color(),
@@ -426,63 +436,92 @@ def scientific(value: float, digits: int) -> str:
     return number_tex(f"{mantissa}e{int(exponent)}")
 
 
-def macros(results: SizingResults) -> dict:
-    """The numbers the section quotes (prefix ``Sizing``)."""
-    facts, section = results.facts, results.section
-    basis, variants, found = facts["basis"], facts["variants"], facts["found"]
-    tube, truss = section.tube, section.truss
-    tube_fp, truss_fp, exact = (
-        section.tube_fixed_point,
-        section.truss_fixed_point,
-        section.truss_consistent,
-    )
-    margins, factors = results.achieved_margins, results.buckling_factors
-    best_tube, best_truss, finest = facts["best_tube"], facts["best_truss"], facts["finest"]
-    nominal = facts["nominal"]
-    matched = int(found["matched"])
+def cell_macros(results: SizingResults) -> dict:
+    """The tables' cells reproduced, under the configured inputs and the variants."""
+    facts = results.facts
+    variants, found = facts["variants"], facts["found"]
     return {
         "Cells": int(found["cells"]),
-        "CellsMatched": matched,
+        "CellsMatched": int(found["matched"]),
         "CellsTableOneMatched": int(found["tube_cells"]),
         "CellsTableTwoMatched": int(found["truss_cells"]),
         "CellsUnrounded": int(variants["specific-stiffness-unrounded"]["matched"]),
         "CellsPrintedRatio": int(variants["specific-stiffness-as-printed"]["matched"]),
-        "SpecificStiffnessUsed": scientific(basis.specific_stiffness_m2_per_s2, 4),
-        "SpecificStiffnessExact": scientific(facts["unrounded_ratio"], 5),
-        "AllowedErrorCm": basis.allowed_error_m * 100,
-        "SpinRate": facts["spin_rate_rev_per_hr"],
-        "SegmentLength": facts["design_length_m"],
-        "Segments": facts["segments_n"],
-        "TubeH": round(tube.H_m, 3),
-        "TubeMass": fixed(tube.mass_kg, "{:.0f}"),
-        "TubeMassFixed": fixed(tube_fp.mass_kg, "{:.0f}"),
-        "TubeMassRatio": tube.mass_ratio,
-        "TubeMargin": fixed(margins["tube"], "{:.4f}"),
-        "TrussH": round(truss.H_m, 3),
-        "TrussHRequired": round(truss.H_required_m, 3),
-        "TrussBays": truss.bays,
-        "TrussBaysFixed": truss_fp.bays,
-        "TrussDl": round(100 * truss.D_longeron_m, 4),
-        "TrussDd": round(100 * truss.D_diagonal_m, 4),
-        "TrussMass": fixed(truss.mass_kg, "{:.0f}"),
-        "TrussMassFixed": fixed(truss_fp.mass_kg, "{:.0f}"),
-        "TrussMassRatio": truss.mass_ratio,
-        "TrussMassRatioFixed": truss_fp.mass_ratio,
-        "TrussMargin": margins["truss"],
-        "TrussMarginFixed": margins["truss_fixed_point"],
-        "TrussMassChange": fixed(facts["truss_mass_change_percent"], "{:.1f}"),
-        "TubeMassChange": fixed(facts["tube_mass_change_percent"], "{:.2f}"),
+        "CellsFixedPoint": int(facts["cells_by_mode"]["fixed_point"]["matched"]),
+        "CellsNone": int(facts["cells_by_mode"]["none"]["matched"]),
+        "CellsBaysNearest": int(variants["bays-nearest"]["truss_cells"]),
+        "CellsBaysCeil": int(variants["bays-ceil"]["truss_cells"]),
+        "CellsPerTable": facts["cells_per_table"],
+        "BoundaryCells": len(results.boundary_cells),
+        "RoundingBestCells": str(facts["rounding_best_cells"]),
+        "RoundingCells": str(facts["rounding_cells"]),
+        "AngleFound": results.angle_found_deg,
         "TubeChangeMin": fixed(min(facts["tube_change"]), "{:.1f}"),
         "TubeChangeMax": fixed(max(facts["tube_change"]), "{:.3f}"),
         "TrussChangeMin": fixed(min(facts["truss_change"]), "{:.1f}"),
         "TrussChangeMax": fixed(max(facts["truss_change"]), "{:.1f}"),
-        "AngleFound": results.angle_found_deg,
+        "DiagonalFactorMin": min(facts["diagonal_factors"]),
+        "DiagonalFactorMax": max(facts["diagonal_factors"]),
+        "ConsistentChangeMin": fixed(min(facts["consistent_change"]), "{:.1f}"),
+        "ConsistentChangeMax": fixed(max(facts["consistent_change"]), "{:.1f}"),
+    }
+
+
+def design_macros(results: SizingResults) -> dict:
+    """The Section 4.2 designs under each m_r option and their checks."""
+    facts, section = results.facts, results.section
+    tube, truss = section.tube, section.truss
+    tube_fixed, truss_fixed = section.tube_fixed_point, section.truss_fixed_point
+    exact = section.truss_consistent
+    margins, factors = results.achieved_margins, results.buckling_factors
+    return {
+        "TubeH": round(tube.H_m, 3),
+        "TubeMass": fixed(tube.mass_kg, "{:.0f}"),
+        "TubeMassFixed": fixed(tube_fixed.mass_kg, "{:.0f}"),
+        "TubeMassRatio": tube.mass_ratio,
+        "TubeMargin": fixed(margins["tube"], "{:.4f}"),
+        "TubeMarginFixed": fixed(margins["tube_fixed_point"], "{:.4f}"),
+        "TubeMassChange": fixed(facts["tube_mass_change_percent"], "{:.2f}"),
+        "TubeHMin": results.tube_minimum_spin.H_m,
+        "TrussH": round(truss.H_m, 3),
+        "TrussHRequired": round(truss.H_required_m, 3),
+        "TrussHFixed": truss_fixed.H_m,
+        "TrussBays": truss.bays,
+        "TrussBaysFixed": truss_fixed.bays,
+        "TrussDl": round(100 * truss.D_longeron_m, 4),
+        "TrussDd": round(100 * truss.D_diagonal_m, 4),
+        "TrussDdOverDl": truss.D_diagonal_m / truss.D_longeron_m,
+        "TrussMass": fixed(truss.mass_kg, "{:.0f}"),
+        "TrussMassFixed": fixed(truss_fixed.mass_kg, "{:.0f}"),
+        "TrussMassRatio": truss.mass_ratio,
+        "TrussMassRatioFixed": truss_fixed.mass_ratio,
+        "TrussMargin": margins["truss"],
+        "TrussMarginFixed": margins["truss_fixed_point"],
+        "TrussMassChange": fixed(facts["truss_mass_change_percent"], "{:.1f}"),
+        "LongeronFactor": factors["truss"][0],
+        "DiagonalFactor": factors["truss"][1],
+        "DiagonalFactorFixed": factors["truss_fixed_point"][1],
+        "ExactMass": fixed(exact.mass_kg, "{:.0f}"),
+        "ExactBays": exact.bays,
+        "ExactH": exact.H_m,
+        "ExactDl": exact.D_longeron_m * 100,
+        "ExactDd": exact.D_diagonal_m * 100,
+        "ExactMargin": margins["truss_consistent"],
+        "ExactChange": fixed(facts["consistent_mass_change_percent"], "{:.1f}"),
+        "StickMass": fixed(results.stick_design["stick_mass_kg"], "{:.0f}"),
+    }
+
+
+def study_macros(results: SizingResults) -> dict:
+    """The nominal-deflection example and the segment-count study."""
+    facts, nominal = results.facts, results.nominal
+    best_tube, best_truss, finest = facts["best_tube"], facts["best_truss"], facts["finest"]
+    return {
         "NominalH": nominal.at_selected.H_m,
         "NominalHMin": nominal.at_minimum.H_m,
         "NominalHDouble": nominal.at_double_length.H_m,
         "NominalRate": nominal.rate_for_printed_rev_per_hr,
-        "StickMass": fixed(results.stick_design["stick_mass_kg"], "{:.0f}"),
-        "ElementMass": fixed(basis.element_mass_kg, "{:.0f}"),
+        "NominalNearest": number_tex(f"{nominal.nearest['H_m']:.1f}"),
         "JointTube": results.joint_tube_kg,
         "JointTruss": results.joint_truss_kg,
         "BestSegmentsTube": int(best_tube["segments"]),
@@ -491,13 +530,27 @@ def macros(results: SizingResults) -> dict:
         "BestLengthTruss": best_truss["segment_length_m"],
         "FinestSegments": int(finest["segments"]),
         "FinestTubeMass": fixed(finest["tube_kg"], "{:.0f}"),
-        "BoundaryCells": len(results.boundary_cells),
-        "ThicknessIError": fixed(facts["thickness_error_percent"], "{:.2f}"),
+    }
+
+
+def input_macros(results: SizingResults) -> dict:
+    """The inputs as the section quotes them."""
+    facts = results.facts
+    basis = facts["basis"]
+    return {
+        "SpecificStiffnessUsed": scientific(basis.specific_stiffness_m2_per_s2, 4),
+        "SpecificStiffnessExact": scientific(results.unrounded_ratio, 5),
+        "PrintedRatio": number_tex(f"{results.printed['s22_specific_stiffness']}"),
+        "AllowedErrorCm": basis.allowed_error_m * 100,
+        "SpinRate": facts["spin_rate_rev_per_hr"],
+        "SegmentLength": facts["design_length_m"],
+        "Segments": facts["segments_n"],
+        "ThicknessIError": fixed(results.thickness_error_percent, "{:.2f}"),
         "MinimumRate": facts["minimum_rate_rev_per_hr"],
-        "TubeHMin": facts["tube_minimum_spin"].H_m,
         "ImperfectionPct": 100 * basis.imperfection,
         "ThicknessMm": 1000 * basis.wall_thickness_m,
         "ElementMassPerLength": basis.element_mass_per_length_kg_per_m,
+        "ElementMass": fixed(basis.element_mass_kg, "{:.0f}"),
         "Radius": fixed(basis.radius_m, "{:.2f}"),
         "FrequencyGHz": facts["wave_frequency_ghz"],
         "LoadMargin": basis.load_margin,
@@ -506,34 +559,21 @@ def macros(results: SizingResults) -> dict:
         "StickLength": basis.stick_length_m,
         "JointFractionPct": facts["joint_fraction_percent"],
         "VariantStepPct": facts["variant_step_percent"],
-        "PrintedRatio": number_tex(f"{results.printed['s22_specific_stiffness']}"),
-        "CellsFixedPoint": int(facts["cells_by_mode"]["fixed_point"]["matched"]),
-        "CellsNone": int(facts["cells_by_mode"]["none"]["matched"]),
-        "CellsBaysNearest": int(variants["bays-nearest"]["truss_cells"]),
-        "CellsBaysCeil": int(variants["bays-ceil"]["truss_cells"]),
-        "CellsPerTable": facts["cells_per_table"],
-        "TrussDdOverDl": truss.D_diagonal_m / truss.D_longeron_m,
-        "TubeMarginFixed": fixed(margins["tube_fixed_point"], "{:.4f}"),
-        "TrussHFixed": truss_fp.H_m,
         "ModeName": facts["mode_name"],
-        "DiagonalFactor": factors["truss"][1],
-        "LongeronFactor": factors["truss"][0],
-        "DiagonalFactorFixed": factors["truss_fixed_point"][1],
-        "DiagonalFactorMin": min(facts["diagonal_factors"]),
-        "DiagonalFactorMax": max(facts["diagonal_factors"]),
-        "ExactMass": fixed(exact.mass_kg, "{:.0f}"),
-        "ExactBays": exact.bays,
-        "ExactH": exact.H_m,
-        "ExactDl": exact.D_longeron_m * 100,
-        "ExactDd": exact.D_diagonal_m * 100,
-        "ExactMargin": margins["truss_consistent"],
-        "ExactChange": fixed(facts["consistent_mass_change_percent"], "{:.1f}"),
-        "ConsistentChangeMin": fixed(min(facts["consistent_change"]), "{:.1f}"),
-        "ConsistentChangeMax": fixed(max(facts["consistent_change"]), "{:.1f}"),
-        "NominalNearest": number_tex(f"{nominal.nearest['H_m']:.1f}"),
-        "RoundingBestCells": str(facts["rounding_best_cells"]),
-        "RoundingCells": str(facts["rounding_cells"]),
     }
+
+
+def macros(results: SizingResults) -> dict:
+    """The numbers the section quotes (prefix ``Sizing``)."""
+    groups = (cell_macros, design_macros, study_macros, input_macros)
+    merged: dict = {}
+    for group in groups:
+        values = group(results)
+        repeated = sorted(set(values) & set(merged))
+        if repeated:
+            raise ValueError(f"macros defined twice: {repeated}")
+        merged.update(values)
+    return merged
 
 
 # -------------------------------------------------------------------------- scored rows

@@ -33,12 +33,13 @@ def main(smk) -> None:
         write_json(results.stick_design, out.stick_design, digits=INTERFACE_DIGITS)
         frames = presentation.frames(results)
         for name, frame in frames.items():
-            write_csv(frame, out[name])
+            write_csv(frame, getattr(out, name))
         presentation.write_tables(results, frames, out, presentation.captions(results))
         for name, draw in presentation.FIGURES.items():
-            figures.save(draw(results), out[name])
+            figures.save(draw(results), getattr(out, name))
         write_json(presentation.headline(results), out.headline)
         latex.write_macros(out.macros, "Sizing", presentation.macros(results))
 
 
-main(snakemake)  # noqa: F821  (injected by Snakemake)
+if __name__ == "__main__":
+    main(snakemake)  # noqa: F821  (injected by Snakemake)

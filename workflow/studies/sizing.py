@@ -25,6 +25,7 @@ from studies import stick_interface
 from studies.sizing_variants import (
     INTERMEDIATE_ROUNDINGS,
     PERTURBED_INPUTS,
+    Grid,
     GridSettings,
     cell_values,
     count_matches,
@@ -101,12 +102,32 @@ class ScoredValue:
 
 
 @dataclass(frozen=True)
+class NominalDeflection:
+    """The chapter-2 introduction's tube sized on the whole deflection, and the search over
+    the readings of its example."""
+
+    at_selected: sizing.TubeDesign
+    at_minimum: sizing.TubeDesign
+    at_double_length: sizing.TubeDesign
+    rate_for_printed_rev_per_hr: float
+    readings: list[dict]
+    hits: list[dict]  # readings that give the printed width
+    nearest: dict
+    same_stick_widths_m: tuple[float, ...]  # the design 2L, margin and m_r at every rate
+
+
+@dataclass(frozen=True)
 class SizingResults:
+    """Everything the stage shows: the grids and their cells, the Section 4.2 designs and their
+    checks, the searches, the sub-studies, the interface record, the scored values and
+    ``facts`` (the computed numbers the ledger's and notes' words and the macros are filled
+    from). Masses in kg, lengths in m, spin rates in rev/hr where the name says so."""
+
     # the grid of Tables 2-1 and 2-2: (shape, 2L m, rev/hr) -> design, m_r as configured,
     # converged, and converged with the consistent truss loads
-    designs: dict
-    converged: dict
-    consistent: dict
+    designs: Grid
+    converged: Grid
+    consistent: Grid
     settings: GridSettings
     printed: Mapping[str, str]
     design_rows: dict[str, list[dict]]  # the three grids as records: designs, converged, ...
@@ -128,6 +149,12 @@ class SizingResults:
     # (shape, 2L) -> mass change (%) of the converged m_r against the configured, by spin rate
     mass_ratio_change: dict[tuple[str, float], list[float]]
     stick_design: dict  # the interface record of results/sizing/stick_design.json
+    tube_minimum_spin: sizing.TubeDesign  # the design 2L at the minimum spin rate (ch. 1)
+    nominal: NominalDeflection
+    unrounded_ratio: float  # E0/rho_s of the stated inputs, unrounded (m2/s2)
+    # truss cells whose bay count the unrounded ratio changes
+    bay_flips: list[dict]
+    thickness_error_percent: float  # error in I from the wall-thickness tolerance (%)
     scored: list[ScoredValue]
     facts: dict = field(default_factory=dict)
 
@@ -229,7 +256,9 @@ def gyration_curves(inputs: SizingInputs) -> tuple[np.ndarray, list[GyrationCurv
     curves = []
     for delta in block["figure_imperfections_1"]:
         varied = replace(inputs.basis, imperfection=delta)
-        ratio = [sizing.required_gyration_ratio(varied, spin, float(x), 0.0) for x in lengths]
+        ratio = [
+            sizing.required_gyration_ratio(varied, spin, float(length), 0.0) for length in lengths
+        ]
         curves.append((delta, ratio))
     return lengths, curves
 
@@ -267,7 +296,9 @@ def table_cells(
         if not rounds_to_printed(value, printed[cid]):
             unit = printed_unit(printed[cid])
             gap = boundary_gap(value, printed[cid])
-            shifts = [abs(m[cid] - value) for m in rounding_masses.values() if cid in m]
+            shifts = [
+                abs(masses[cid] - value) for masses in rounding_masses.values() if cid in masses
+            ]
             if abs(value - float(printed_decimal(printed[cid]))) <= unit and shifts:
                 if max(shifts) >= gap:
                     ledger = "sizing-rounding-boundary"
@@ -286,21 +317,6 @@ def table_cells(
     return scored, boundary
 
 
-@dataclass(frozen=True)
-class NominalDeflection:
-    """The chapter-2 introduction's tube sized on the whole deflection, and the search over
-    the readings of its example."""
-
-    at_selected: sizing.TubeDesign
-    at_minimum: sizing.TubeDesign
-    at_double_length: sizing.TubeDesign
-    rate_for_printed_rev_per_hr: float
-    readings: list[dict]
-    hits: list[dict]  # readings that give the printed width
-    nearest: dict
-    same_stick_widths_m: tuple[float, ...]  # the design 2L, margin and m_r at every rate
-
-
 def nominal_deflection_study(inputs: SizingInputs) -> NominalDeflection:
     basis, spin, printed = inputs.basis, inputs.spin_rate_rad_s, inputs.printed
     length, mode = inputs.design_segment_length_m, inputs.settings.mass_ratio_mode
@@ -311,20 +327,24 @@ def nominal_deflection_study(inputs: SizingInputs) -> NominalDeflection:
     rate_for_target = sizing.tube_spin_rate_for_diameter(nominal, target_width, length, mode)
     readings = sizing.nominal_deflection_widths(
         basis,
-        [rev_per_hr_to_rad_s(r) for r in inputs.settings.spin_rates_rev_per_hr],
+        [rev_per_hr_to_rad_s(rate) for rate in inputs.settings.spin_rates_rev_per_hr],
         [length, 2 * length],
         [basis.load_margin, 1.0],
         [mode, "none"],
     )
-    hits = [r for r in readings if rounds_to_printed(r["H_m"], printed["ch2_nominal_H"])]
+    hits = [
+        reading
+        for reading in readings
+        if rounds_to_printed(reading["H_m"], printed["ch2_nominal_H"])
+    ]
     # the qualitative example's reading: the printed size is beyond what the same stick needs
     # at any spin rate of the tables
     same_stick = [
-        r["H_m"]
-        for r in readings
-        if r["segment_length_m"] == length
-        and r["load_margin"] == basis.load_margin
-        and r["mode"] == mode
+        reading["H_m"]
+        for reading in readings
+        if reading["segment_length_m"] == length
+        and reading["load_margin"] == basis.load_margin
+        and reading["mode"] == mode
     ]
     return NominalDeflection(
         at_selected=sizing.design_tube(nominal, spin, length, mode),
@@ -333,7 +353,7 @@ def nominal_deflection_study(inputs: SizingInputs) -> NominalDeflection:
         rate_for_printed_rev_per_hr=rate_for_target / rev_per_hr_to_rad_s(1.0),
         readings=readings,
         hits=hits,
-        nearest=min(readings, key=lambda r: abs(r["H_m"] - target_width)),
+        nearest=min(readings, key=lambda reading: abs(reading["H_m"] - target_width)),
         same_stick_widths_m=tuple(same_stick),
     )
 
@@ -349,48 +369,78 @@ def specific_stiffness_readings(inputs: SizingInputs) -> tuple[float, float]:
 
 
 # ------------------------------------------------------------------------------- run
-def run(inputs: SizingInputs) -> SizingResults:
-    """The whole stage at ``inputs``."""
-    block, basis, settings, printed = inputs.block, inputs.basis, inputs.settings, inputs.printed
-    mode = settings.mass_ratio_mode
-    designs = grid(settings, basis)
-    converged = grid(settings, basis, mode="fixed_point")
-    consistent = grid(settings, basis, mode="fixed_point", load_model="consistent")
-    values = cell_values(designs)
-    section = section_designs(inputs)
+def section_checks(
+    basis: sizing.StickBasis, section: SectionDesigns
+) -> tuple[dict[str, float], dict[str, tuple[float, float]]]:
+    """Each Section 4.2 design checked with its actual mass: the displacement margin of every
+    design, the (longeron, diagonal) Euler factors of every truss, by field name."""
+    named = {name: getattr(section, name) for name in SectionDesigns.__dataclass_fields__}
+    margins = {name: sizing.achieved_margin(basis, design) for name, design in named.items()}
+    factors = {
+        name: sizing.achieved_buckling_factors(basis, design)
+        for name, design in named.items()
+        if name.startswith("truss")
+    }
+    return margins, factors
 
-    angle, angle_cells, _ = identify_angle(
-        settings, basis, printed, tuple(block["diagonal_angle_search_deg"])
-    )
-    tube_min = sizing.design_tube(
-        basis,
-        rev_per_hr_to_rad_s(inputs.minimum_spin_rate_rev_per_hr),
-        inputs.design_segment_length_m,
-        mode,
-    )
-    nominal = nominal_deflection_study(inputs)
-    unrounded_ratio = sizing.specific_stiffness(
-        block["youngs_modulus_pa"], block["density_kg_per_m3"]
-    )
-    unrounded = grid(settings, replace(basis, specific_stiffness_m2_per_s2=unrounded_ratio))
-    thickness_error = 100 * block["wall_thickness_tolerance_m"] / block["wall_thickness_m"]
 
-    variants = variant_study(block, basis, printed)
-    by_name = {row["variant"]: row for row in variants}
-    rounding_masses, rounding_matched = intermediate_rounding_study(settings, basis, printed)
-    ratio_explained = by_name["specific-stiffness-as-printed"]["matched"] < variants[0]["matched"]
+def stick_design_record(inputs: SizingInputs, section: SectionDesigns) -> dict:
+    """The stick design handed to spin, loads, members and vibration (stick_design.json)."""
+    block, settings = inputs.block, inputs.settings
+    return stick_interface.stick_design_record(
+        basis=inputs.basis,
+        spin_rate_rad_s=inputs.spin_rate_rad_s,
+        spin_rate_rev_per_hr=inputs.spin_rate_rev_per_hr,
+        segment_length_m=inputs.design_segment_length_m,
+        youngs_modulus_pa=block["youngs_modulus_pa"],
+        mass_ratio_mode=settings.mass_ratio_mode,
+        truss_load_model=settings.truss_load_model,
+        joint_mass_fraction=block["joint_mass_fraction_1"],
+        tube=section.tube,
+        truss=section.truss,
+        construction=block["downstream_design"],
+        mass_includes_elements=block["downstream_mass_includes_elements"],
+    )
 
-    cells, boundary = table_cells(values, printed, rounding_masses)
-    scored = [
-        *cells,
-        ScoredValue("s42_tube_H", section.tube.H_m),
-        ScoredValue("s42_tube_ms", section.tube.mass_kg),
-        ScoredValue("s42_truss_Hs", section.truss.H_m),
-        ScoredValue("s42_truss_Dl", section.truss.D_longeron_m * 100.0),
-        ScoredValue("s42_truss_Dd", section.truss.D_diagonal_m * 100.0),
-        ScoredValue("s42_truss_phi", angle),
-        ScoredValue("s42_truss_ms", section.truss.mass_kg),
-        ScoredValue("ch1_tube_H_1rev", tube_min.H_m),
+
+def bay_count_changes(designs: Mapping, unrounded: Mapping) -> list[dict]:
+    """The truss cells whose bay count changes when the grid is sized with another E0/rho_s."""
+    return [
+        {
+            "segment_length_m": key[1],
+            "spin_rate_rev_per_hr": key[2],
+            "bays": design.bays,
+            "bays_unrounded": unrounded[key].bays,
+            "H_m": design.H_m,
+            "H_unrounded_m": unrounded[key].H_m,
+        }
+        for key, design in designs.items()
+        if key[0] == "truss" and design and unrounded[key] and design.bays != unrounded[key].bays
+    ]
+
+
+def statement_values(
+    inputs: SizingInputs,
+    section: SectionDesigns,
+    angle_deg: float,
+    tube_minimum_spin: sizing.TubeDesign,
+    nominal: NominalDeflection,
+    unrounded_ratio: float,
+    thickness_error_percent: float,
+    ratio_explained: bool,
+) -> list[ScoredValue]:
+    """The scored values outside the tables: Section 4.2's designs and the statements of
+    chapters 1 and 2."""
+    tube, truss = section.tube, section.truss
+    return [
+        ScoredValue("s42_tube_H", tube.H_m),
+        ScoredValue("s42_tube_ms", tube.mass_kg),
+        ScoredValue("s42_truss_Hs", truss.H_m),
+        ScoredValue("s42_truss_Dl", truss.D_longeron_m * 100.0),
+        ScoredValue("s42_truss_Dd", truss.D_diagonal_m * 100.0),
+        ScoredValue("s42_truss_phi", angle_deg),
+        ScoredValue("s42_truss_ms", truss.mass_kg),
+        ScoredValue("ch1_tube_H_1rev", tube_minimum_spin.H_m),
         ScoredValue(
             "ch2_nominal_H",
             nominal.at_selected.H_m,
@@ -403,41 +453,44 @@ def run(inputs: SizingInputs) -> SizingResults:
             "sizing-specific-stiffness" if ratio_explained else "",
             specific_stiffness_readings(inputs),
         ),
-        ScoredValue("s24_thickness_I_error", thickness_error),
-        ScoredValue("s11_accuracy", basis.allowed_error_m * 100.0),
+        ScoredValue("s24_thickness_I_error", thickness_error_percent),
+        ScoredValue("s11_accuracy", inputs.basis.allowed_error_m * 100.0),
     ]
+
+
+def run(inputs: SizingInputs) -> SizingResults:
+    """The whole stage at ``inputs``."""
+    block, basis, settings, printed = inputs.block, inputs.basis, inputs.settings, inputs.printed
+    designs = grid(settings, basis)
+    converged = grid(settings, basis, mode="fixed_point")
+    consistent = grid(settings, basis, mode="fixed_point", load_model="consistent")
+    values = cell_values(designs)
+    section = section_designs(inputs)
+    margins, factors = section_checks(basis, section)
+
+    angle, angle_cells, _ = identify_angle(
+        settings, basis, printed, tuple(block["diagonal_angle_search_deg"])
+    )
+    minimum_spin = rev_per_hr_to_rad_s(inputs.minimum_spin_rate_rev_per_hr)
+    tube_min = sizing.design_tube(
+        basis, minimum_spin, inputs.design_segment_length_m, settings.mass_ratio_mode
+    )
+    nominal = nominal_deflection_study(inputs)
+    ratio = sizing.specific_stiffness(block["youngs_modulus_pa"], block["density_kg_per_m3"])
+    unrounded = grid(settings, replace(basis, specific_stiffness_m2_per_s2=ratio))
+    thickness_error = 100 * block["wall_thickness_tolerance_m"] / block["wall_thickness_m"]
+
+    variants = variant_study(block, basis, printed)
+    by_name = {row["variant"]: row for row in variants}
+    rounding_masses, rounding_matched = intermediate_rounding_study(settings, basis, printed)
+    ratio_explained = by_name["specific-stiffness-as-printed"]["matched"] < variants[0]["matched"]
+    cells, boundary = table_cells(values, printed, rounding_masses)
+    statements = statement_values(
+        inputs, section, angle, tube_min, nominal, ratio, thickness_error, ratio_explained
+    )
 
     segments, joint_tube, joint_truss = segment_study(inputs)
     lengths, curves = gyration_curves(inputs)
-    named = {
-        "tube": section.tube,
-        "truss": section.truss,
-        "tube_fixed_point": section.tube_fixed_point,
-        "truss_fixed_point": section.truss_fixed_point,
-        "tube_no_elements": section.tube_no_elements,
-        "truss_no_elements": section.truss_no_elements,
-        "truss_consistent": section.truss_consistent,
-    }
-    margins = {name: sizing.achieved_margin(basis, d) for name, d in named.items()}
-    factors = {
-        name: sizing.achieved_buckling_factors(basis, d)
-        for name, d in named.items()
-        if name.startswith("truss")
-    }
-    stick_design = stick_interface.stick_design_record(
-        basis=basis,
-        spin_rate_rad_s=inputs.spin_rate_rad_s,
-        spin_rate_rev_per_hr=inputs.spin_rate_rev_per_hr,
-        segment_length_m=inputs.design_segment_length_m,
-        youngs_modulus_pa=block["youngs_modulus_pa"],
-        mass_ratio_mode=mode,
-        truss_load_model=settings.truss_load_model,
-        joint_mass_fraction=block["joint_mass_fraction_1"],
-        tube=section.tube,
-        truss=section.truss,
-        construction=block["downstream_design"],
-        mass_includes_elements=block["downstream_mass_includes_elements"],
-    )
     results = SizingResults(
         designs=designs,
         converged=converged,
@@ -466,82 +519,153 @@ def run(inputs: SizingInputs) -> SizingResults:
         gyration_curves=curves,
         mass_ratio_change={
             (shape, length): [
-                mass_change_percent(designs[shape, length, r], converged[shape, length, r])
-                for r in settings.spin_rates_rev_per_hr
+                mass_change_percent(designs[shape, length, rate], converged[shape, length, rate])
+                for rate in settings.spin_rates_rev_per_hr
             ]
             for shape in ("tube", "truss")
             for length in settings.segment_lengths_m
         },
-        stick_design=stick_design,
-        scored=scored,
+        stick_design=stick_design_record(inputs, section),
+        tube_minimum_spin=tube_min,
+        nominal=nominal,
+        unrounded_ratio=ratio,
+        bay_flips=bay_count_changes(designs, unrounded),
+        thickness_error_percent=thickness_error,
+        scored=[*cells, *statements],
     )
-    results.facts.update(
-        ledger_facts(
-            inputs, results, nominal, tube_min, unrounded, unrounded_ratio, thickness_error
-        )
-    )
+    results.facts.update(ledger_facts(inputs, results))
     return results
 
 
 # ----------------------------------------------------------------------------- facts
-def grid_changes(results: SizingResults) -> dict[str, list[float]]:
-    """Over the grid, by shape: the mass change (%) of each design with the converged m_r
-    against the configured one (where both exist)."""
+def grid_changes(basis: sizing.StickBasis, results: SizingResults) -> dict[str, list[float]]:
+    """Over the grid: the mass change (%) of each design with the converged m_r against the
+    configured one, by shape (where both exist); the configured trusses' diagonal Euler
+    factors; the consistent trusses' mass change (%) against the configured ones."""
+    designs = results.designs
     changes: dict[str, list[float]] = {"tube": [], "truss": []}
-    for key, single in results.designs.items():
+    for key, single in designs.items():
         fixed = results.converged[key]
         if single and fixed:
             changes[key[0]].append(100 * (fixed.mass_kg / single.mass_kg - 1))
-    return changes
+    trusses = [key for key, design in designs.items() if key[0] == "truss" and design]
+    return {
+        "tube_change": changes["tube"],
+        "truss_change": changes["truss"],
+        "diagonal_factors": [
+            sizing.achieved_buckling_factors(basis, designs[key])[1] for key in trusses
+        ],
+        "consistent_change": [
+            100 * (results.consistent[key].mass_kg / designs[key].mass_kg - 1)
+            for key in trusses
+            if results.consistent[key]
+        ],
+    }
 
 
 def least_mass_row(rows: list[dict], column: str) -> dict:
     """The row of the least finite ``column`` (the first of equals)."""
-    return min((row for row in rows if not math.isnan(row[column])), key=lambda r: r[column])
+    return min((row for row in rows if not math.isnan(row[column])), key=lambda row: row[column])
 
 
-def ledger_facts(
-    inputs: SizingInputs,
-    results: SizingResults,
-    nominal: NominalDeflection,
-    tube_min: sizing.TubeDesign,
-    unrounded: dict,
-    unrounded_ratio: float,
-    thickness_error_percent: float,
-) -> dict:
-    """The computed facts the ledger's and the notes' words, and the macros, are filled from."""
-    block, basis, printed = inputs.block, inputs.basis, inputs.printed
-    section, designs = results.section, results.designs
-    mode = inputs.settings.mass_ratio_mode
+def variant_facts(inputs: SizingInputs, results: SizingResults) -> dict:
+    """The variant study's rows by name, and the row of each m_r option (the configured inputs
+    for the configured option)."""
     by_name = {row["variant"]: row for row in results.variants}
     found = results.variants[0]
-    changes = grid_changes(results)
-    truss_keys = [key for key, d in designs.items() if key[0] == "truss" and d]
-    diagonal_factors = [
-        sizing.achieved_buckling_factors(basis, designs[key])[1] for key in truss_keys
-    ]
-    consistent_change = [
-        100 * (results.consistent[key].mass_kg / designs[key].mass_kg - 1)
-        for key in truss_keys
-        if results.consistent[key]
-    ]
-    bay_flips = [
-        {
-            "segment_length_m": key[1],
-            "spin_rate_rev_per_hr": key[2],
-            "bays": designs[key].bays,
-            "bays_unrounded": unrounded[key].bays,
-            "H_m": designs[key].H_m,
-            "H_unrounded_m": unrounded[key].H_m,
-        }
-        for key in truss_keys
-        if unrounded[key] and designs[key].bays != unrounded[key].bays
-    ]
+    mode = inputs.settings.mass_ratio_mode
+    return {
+        "variants": by_name,
+        "found": found,
+        "cells_per_table": int(found["cells"]) // 2,
+        "cells_by_mode": {
+            option: found if option == mode else by_name[f"mass-ratio-{option}"]
+            for option in sizing.MASS_RATIO_MODES
+        },
+    }
+
+
+def rounding_facts(results: SizingResults) -> dict:
+    """The cells on a rounding boundary and what each intermediate rounding makes of them."""
+    boundary, masses, matched = (
+        results.boundary_cells,
+        results.rounding_masses,
+        results.rounding_matched,
+    )
+    return {
+        "boundary_cells": boundary,
+        "largest_boundary_gap": max((cell["gap"] for cell in boundary), default=None),
+        "roundings": [
+            {
+                "name": name,
+                "matched": matched[name][0],
+                "cells": matched[name][1],
+                "boundary_masses": [masses[name][cell["id"]] for cell in boundary],
+                "quantity": rounding.quantity,
+                "digits": rounding.digits,
+                "decimals": rounding.decimals,
+            }
+            for name, rounding in INTERMEDIATE_ROUNDINGS.items()
+        ],
+        "rounding_best_cells": max(reproduced for reproduced, _ in matched.values()),
+        "rounding_cells": max(cells for _, cells in matched.values()),
+        "truss_mass_cells_unrounded": count_matches(results.cell_values, results.printed, "t22_ms")[
+            0
+        ],
+    }
+
+
+def nominal_facts(inputs: SizingInputs, results: SizingResults) -> dict:
+    nominal, rev_per_hr = results.nominal, rev_per_hr_to_rad_s(1.0)
+    return {
+        "nominal": nominal,
+        "nominal_hits": [
+            {**reading, "spin_rev_per_hr": reading["spin_rad_s"] / rev_per_hr}
+            for reading in nominal.hits
+        ],
+        "nominal_nearest_rev_per_hr": nominal.nearest["spin_rad_s"] / rev_per_hr,
+        "nominal_printed_width_m": float(printed_decimal(inputs.printed["ch2_nominal_H"])),
+    }
+
+
+def design_facts(inputs: SizingInputs, results: SizingResults) -> dict:
+    """The Section 4.2 designs, their checks and the segment study."""
+    section, basis = results.section, inputs.basis
+    tube, truss = section.tube, section.truss
+    return {
+        "section": section,
+        "margins": results.achieved_margins,
+        "factors": results.buckling_factors,
+        "printed_eq_2_15": sizing.truss_width_eq_2_15_as_printed(
+            inputs.design_segment_length_m,
+            truss.H_required_m,
+            math.radians(inputs.settings.diagonal_angle_deg),
+        ),
+        "tube_minimum_spin": results.tube_minimum_spin,
+        "element_mass_kg": basis.element_mass_kg,
+        "stick_mass_kg": results.stick_design["stick_mass_kg"],
+        "tube_inertia_closed_form_m4": math.pi * tube.H_m**3 * tube.t_m / 8,
+        "rod_area_cm2": truss.A_m2 * 1e4,
+        "nine_longeron_area_cm2": 9 * truss.A_longeron_m2 * 1e4,
+        "tube_mass_change_percent": mass_change_percent(tube, section.tube_fixed_point),
+        "truss_mass_change_percent": mass_change_percent(truss, section.truss_fixed_point),
+        "consistent_mass_change_percent": mass_change_percent(truss, section.truss_consistent),
+        "best_tube": least_mass_row(results.segments, "tube_with_joints_kg"),
+        "best_truss": least_mass_row(results.segments, "truss_with_joints_kg"),
+        "finest": max(results.segments, key=lambda row: row["segments"]),
+        "joint_tube_kg": results.joint_tube_kg,
+        "joint_truss_kg": results.joint_truss_kg,
+    }
+
+
+def ledger_facts(inputs: SizingInputs, results: SizingResults) -> dict:
+    """The computed facts the ledger's and the notes' words, and the macros, are filled from."""
+    block, basis, printed = inputs.block, inputs.basis, inputs.printed
+    mode = inputs.settings.mass_ratio_mode
     printed_ratio = float(printed_decimal(printed["s22_specific_stiffness"]))
-    truss = section.truss
-    rev_per_hr = rev_per_hr_to_rad_s(1.0)
     return {
         "printed": printed,
+        "basis": basis,
         "mode": mode,
         "mode_name": mode.replace("_", " "),
         "spin_rate_rev_per_hr": inputs.spin_rate_rev_per_hr,
@@ -557,72 +681,18 @@ def ledger_facts(
         "variant_step_percent": 100 * block["variant_relative_step_1"],
         "joint_fraction_percent": 100 * block["joint_mass_fraction_1"],
         "wave_frequency_ghz": block["wave_frequency_hz"] / 1e9,
-        "basis": basis,
         "specific_stiffness": basis.specific_stiffness_m2_per_s2,
-        "unrounded_ratio": unrounded_ratio,
+        "unrounded_ratio": results.unrounded_ratio,
+        # the inputs the printed E0/rho_s would need, each with the other as stated
         "density_for_printed": block["youngs_modulus_pa"] / printed_ratio,
         "modulus_for_printed_gpa": printed_ratio * block["density_kg_per_m3"] / 1e9,
-        "bay_flips": bay_flips,
-        "variants": by_name,
-        "found": found,
-        "cells_per_table": int(found["cells"]) // 2,
-        # the variant row of each m_r option: the configured inputs for the configured option
-        "cells_by_mode": {
-            option: found if option == mode else by_name[f"mass-ratio-{option}"]
-            for option in sizing.MASS_RATIO_MODES
-        },
-        "tube_change": changes["tube"],
-        "truss_change": changes["truss"],
-        "diagonal_factors": diagonal_factors,
-        "consistent_change": consistent_change,
-        "section": section,
-        "margins": results.achieved_margins,
-        "factors": results.buckling_factors,
-        "printed_eq_2_15": sizing.truss_width_eq_2_15_as_printed(
-            inputs.design_segment_length_m,
-            truss.H_required_m,
-            math.radians(inputs.settings.diagonal_angle_deg),
-        ),
-        "boundary_cells": results.boundary_cells,
-        "largest_boundary_gap": max((c["gap"] for c in results.boundary_cells), default=None),
-        "roundings": [
-            {
-                "name": name,
-                "matched": results.rounding_matched[name][0],
-                "cells": results.rounding_matched[name][1],
-                "boundary_masses": [
-                    results.rounding_masses[name][c["id"]] for c in results.boundary_cells
-                ],
-                "quantity": rounding.quantity,
-                "digits": rounding.digits,
-                "decimals": rounding.decimals,
-            }
-            for name, rounding in INTERMEDIATE_ROUNDINGS.items()
-        ],
-        "rounding_best_cells": max(m for m, _ in results.rounding_matched.values()),
-        "rounding_cells": max(n for _, n in results.rounding_matched.values()),
-        "truss_mass_cells_unrounded": count_matches(results.cell_values, printed, "t22_ms")[0],
-        "nominal": nominal,
-        "nominal_hits": [
-            {**r, "spin_rev_per_hr": r["spin_rad_s"] / rev_per_hr} for r in nominal.hits
-        ],
-        "nominal_nearest_rev_per_hr": nominal.nearest["spin_rad_s"] / rev_per_hr,
-        "nominal_printed_width_m": float(printed_decimal(printed["ch2_nominal_H"])),
-        "tube_minimum_spin": tube_min,
-        "thickness_error_percent": thickness_error_percent,
+        "bay_flips": results.bay_flips,
+        "thickness_error_percent": results.thickness_error_percent,
         "angle_found_deg": results.angle_found_deg,
         "angle_cells": results.angle_cells,
-        "element_mass_kg": basis.element_mass_kg,
-        "stick_mass_kg": results.stick_design["stick_mass_kg"],
-        "tube_inertia_closed_form_m4": math.pi * section.tube.H_m**3 * section.tube.t_m / 8,
-        "rod_area_cm2": truss.A_m2 * 1e4,
-        "tube_mass_change_percent": mass_change_percent(section.tube, section.tube_fixed_point),
-        "truss_mass_change_percent": mass_change_percent(truss, section.truss_fixed_point),
-        "consistent_mass_change_percent": mass_change_percent(truss, section.truss_consistent),
-        "best_tube": least_mass_row(results.segments, "tube_with_joints_kg"),
-        "best_truss": least_mass_row(results.segments, "truss_with_joints_kg"),
-        "finest": max(results.segments, key=lambda r: r["segments"]),
-        "joint_tube_kg": results.joint_tube_kg,
-        "joint_truss_kg": results.joint_truss_kg,
-        "nine_longeron_area_cm2": 9 * truss.A_longeron_m2 * 1e4,
+        **grid_changes(basis, results),
+        **variant_facts(inputs, results),
+        **rounding_facts(results),
+        **nominal_facts(inputs, results),
+        **design_facts(inputs, results),
     }
