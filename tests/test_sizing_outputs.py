@@ -133,3 +133,26 @@ def test_explained_rows_carry_their_ledger_only_with_the_search_behind_it(output
     boundary = reproduced[reproduced["ledger"] == "sizing-rounding-boundary"].index
     assert set(boundary) == {"t22_ms_200_08", "t22_ms_250_01"}
     assert "the best reproduces 43 of the 45" in ledger["sizing-rounding-boundary"]["finding"]
+
+
+def test_tables_are_bodies_the_section_captions(outputs):
+    """The script writes each LaTeX table's tabular only; the section wraps it in its float
+    with the caption and label, beside its text."""
+    section = (ROOT / "paper" / "sections" / "sizing.tex").read_text()
+    labels = {
+        "table_2_1": "t21",
+        "table_2_2": "t22",
+        "section_4_2_tex": "s42",
+        "variants_tex": "variants",
+        "segments_tex": "segments",
+    }
+    for output, label in labels.items():
+        text = (outputs / OUTPUTS[output]).read_text()
+        assert text.startswith(r"\begin{tabular}") and text.endswith("\\end{tabular}\n"), output
+        assert r"\caption" not in text, output
+        wrapped = (
+            rf"\label{{tab:sizing-{label}}}"
+            + "\n"
+            + rf"\input{{results/sizing/{OUTPUTS[output]}}}%"
+        )
+        assert wrapped in section, output

@@ -1,8 +1,8 @@
 """How the sizing stage's results are shown: its tables declared as data, its figures as
 functions of the results, its macros, its headline and its scored rows.
 
-The words are the paper's: the ledger's in ``paper/ledger/sizing.yaml``, the scored rows' notes
-in ``paper/notes/sizing.yaml``.
+The words are the paper's: the table captions in ``paper/sections/sizing.tex``, the ledger's in
+``paper/ledger/sizing.yaml``, the scored rows' notes in ``paper/notes/sizing.yaml``.
 """
 
 from __future__ import annotations
@@ -248,40 +248,15 @@ def grid_table_cells(results: SizingResults, shape: str) -> tuple[pd.DataFrame, 
     return pd.DataFrame(cells)[list(frame.columns)], headers
 
 
-def captions(results: SizingResults) -> dict[str, str]:
-    """The tables' captions, by table."""
-    facts = results.facts
-    mode_name = facts["mode_name"]
-    marked = r"$^\dagger$: does not round to the printed digit (see the ledger)."
-    return {
-        "table_2_1": "Table 2-1 recomputed: thin-walled round tube stick, mass $m_s$ (kg) and "
-        f"diameter $H$ (m); $m_r$ by {mode_name}. " + marked,
-        "table_2_2": "Table 2-2 recomputed: three-longeron truss stick, mass $m_s$ (kg) and width "
-        f"$H_s$ (m); $m_r$ by {mode_name}. " + marked,
-        "section_4_2": f"Section 4.2 stick designs at {facts['spin_rate_rev_per_hr']:g} rev/hr, "
-        f"$2L$ = {facts['design_length_m']:g} m: printed; computed with $m_r$ by {mode_name}; "
-        "with the converged $m_r$; with $m_r = 0$; and consistent (converged $m_r$, actual rod "
-        "area, diagonals loaded by the whole stick). The last rows check each design with its "
-        "actual mass: displacement margin and Euler factors of a longeron bay and a diagonal.",
-        "variants": "Which inputs reproduce Tables 2-1 and 2-2: cells that round to the printed "
-        f"digits (of {facts['cells_per_table']} per table).",
-        "segments": "Stick mass against the number of segments at "
-        f"{facts['spin_rate_rev_per_hr']:g} rev/hr; joints "
-        f"{results.joint_tube_kg:.0f} kg (tube) and {results.joint_truss_kg:.1f} kg (truss) "
-        f"each, calibrated as {facts['joint_fraction_percent']:g} \\% "
-        f"of the stick mass at $2L$ = {facts['design_length_m']:g} m.",
-    }
-
-
-def write_tables(results: SizingResults, frames_by_name: Mapping, out, captions: Mapping) -> None:
-    """The LaTeX tables, each under its rule output name, with the captions given."""
+def write_tables(results: SizingResults, frames_by_name: Mapping, out) -> None:
+    """The LaTeX tables' bodies, each under its rule output name (the captions and labels are
+    the section's)."""
     for shape, (name, _) in GRID_TABLES.items():
         cells, headers = grid_table_cells(results, shape)
         write_table(
             cells,
             getattr(out, name),
-            caption=captions[name],
-            label=f"tab:sizing-{'t21' if shape == 'tube' else 't22'}",
+            body_only=True,
             headers=headers,
             formats=dict.fromkeys(cells.columns, str),
             align="r" * len(cells.columns),
@@ -289,22 +264,19 @@ def write_tables(results: SizingResults, frames_by_name: Mapping, out, captions:
     write_table(
         frames_by_name["section_4_2"],
         out.section_4_2_tex,
-        caption=captions["section_4_2"],
-        label="tab:sizing-s42",
+        body_only=True,
         **SECTION_TABLE,
     )
     write_table(
         frames_by_name["variants"][VARIANTS_TABLE["columns"]],
         out.variants_tex,
-        caption=captions["variants"],
-        label="tab:sizing-variants",
+        body_only=True,
         **{k: v for k, v in VARIANTS_TABLE.items() if k != "columns"},
     )
     write_table(
         frames_by_name["segments"],
         out.segments_tex,
-        caption=captions["segments"],
-        label="tab:sizing-segments",
+        body_only=True,
         **SEGMENTS_TABLE,
     )
 
@@ -524,6 +496,8 @@ def study_macros(results: SizingResults) -> dict:
         "NominalNearest": number_tex(f"{nominal.nearest['H_m']:.1f}"),
         "JointTube": results.joint_tube_kg,
         "JointTruss": results.joint_truss_kg,
+        "JointTubeRounded": fixed(results.joint_tube_kg, "{:.0f}"),
+        "JointTrussRounded": fixed(results.joint_truss_kg, "{:.1f}"),
         "BestSegmentsTube": int(best_tube["segments"]),
         "BestSegmentsTruss": int(best_truss["segments"]),
         "BestLengthTube": best_tube["segment_length_m"],

@@ -34,7 +34,7 @@ def main(smk) -> None:
         frames = presentation.frames(results)
         for name, frame in frames.items():
             write_csv(frame, getattr(out, name))
-        presentation.write_tables(results, frames, out, presentation.captions(results))
+        presentation.write_tables(results, frames, out)
         for name, draw in presentation.FIGURES.items():
             figures.save(draw(results), getattr(out, name))
         write_json(presentation.headline(results), out.headline)
