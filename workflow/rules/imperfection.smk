@@ -6,7 +6,14 @@ IMPERFECTION = "results/imperfection"
 rule imperfection:
     input:
         published="workflow/resources/published/imperfection.csv",
-        lib=lib_sources("lss/imperfection.py", "lss/imperfection_symbolic.py"),
+        lib=stage_sources(
+            "imperfection",
+            "lss/imperfection.py",
+            "lss/imperfection_symbolic.py",
+            "studies/imperfection_printed.py",
+        ),
+        ledger_text="paper/ledger/imperfection.yaml",
+        notes_text="paper/notes/imperfection.yaml",
     output:
         reproduced=f"{IMPERFECTION}/reproduced.csv",
         ledger=f"{IMPERFECTION}/ledger.json",
