@@ -124,47 +124,6 @@ def distribution_records(results: ImperfectionResults) -> list[dict]:
     ]
 
 
-def write_table(name, frame, results, path):
-    table = TABLES[name]
-    delta = results.inputs.delta
-    captions = {
-        "step_table": (
-            r"Largest displacement error of the step-imperfect beam in units of "
-            r"$w_0(L)\,\delta/(1+\delta)$, at $\delta=" + latex.fmt(delta, 3) + r"$: "
-            r"beam-theory continuity (moment and shear continuous), the thesis's Eqs 2.3a--d "
-            r"($w''$, $w'''$ continuous), and the thesis's printed Eq A.14b at $x=L$."
-        ),
-        "sine_table": (
-            r"Clamped beam with $EI=E_0I_0(1+\delta\sin(n\pi x/2L))$: largest displacement error "
-            r"in units of $\delta\,Q_0L^4/(E_0I_0)$, from the first-order perturbation "
-            r"(Eqs A.17--A.21) and from the exact solution at $\delta="
-            + latex.fmt(delta, 3)
-            + r"$; "
-            r"the signed first-order error at the centre for comparison."
-        ),
-        "distribution": (
-            r"Worst stiffness distribution of amplitude $\delta=" + latex.fmt(delta, 3) + r"$ "
-            r"for the centre error, symmetric about the centre (half-beam bands where "
-            r"$EI=E_0I_0(1+\delta)$; elsewhere $E_0I_0$ or $E_0I_0(1-\delta)$), found by a "
-            r"bang-bang iteration on the sign of $M_Q m$; compared with the full-width step."
-        ),
-    }
-    labels = {
-        "step_table": "tab:imperfection-step",
-        "sine_table": "tab:imperfection-sine",
-        "distribution": "tab:imperfection-distribution",
-    }
-    latex.write_table(
-        frame,
-        path,
-        columns=list(table.columns),
-        headers=table.headers,
-        formats=table.formats,
-        caption=captions[name],
-        label=labels[name],
-    )
-
-
 def frames(results: ImperfectionResults) -> dict[str, pd.DataFrame]:
     """The stage's tables, by name (the CSV of each, and the LaTeX body of those in TABLES)."""
     return {
@@ -465,9 +424,6 @@ def macros(results: ImperfectionResults) -> dict:
             100 * (results.distribution_gain(SIMPLY_SUPPORTED, EITHER_SIGN) - 1), 3
         ),
         "SineWaves": _listed(inputs.sine_half_waves),
-        "OrderingText": "the order the thesis states"
-        if results.thesis_ordering
-        else "not the order the thesis states",
         "PrintedDiameterFactor": _number(printed.printed_peak**0.5, 4),
         "SineCentreN": _listed(results.centre_peak_waves) or "none",
         "SineOppositeN": _listed(results.opposite_sign_waves) or "none",
@@ -486,6 +442,11 @@ def macros(results: ImperfectionResults) -> dict:
             values[f"SineMax{word}"] = _number(row["first_order_max"], 4)
             values[f"SineCentre{word}"] = _number(row["first_order_centre"], 4)
     return values
+
+
+def switches(results: ImperfectionResults) -> dict[str, bool]:
+    """The section's conditionals: whether the three cases come in the thesis's order."""
+    return {"ThesisOrdering": results.thesis_ordering}
 
 
 # --- scored rows and ledger

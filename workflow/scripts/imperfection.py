@@ -36,7 +36,7 @@ def main(smk) -> None:
             csv_name, tex_name = TABLE_OUTPUTS[name]
             write_csv(frame, out[csv_name])
             if tex_name:
-                presentation.write_table(name, frame, results, out[tex_name])
+                presentation.TABLES[name].write(frame, out[tex_name])
         for name, draw in presentation.figure_drawers(results).items():
             figures.save(draw(results), out[name])
 
@@ -52,7 +52,12 @@ def main(smk) -> None:
         recorder.write(out.reproduced, out.ledger)
         write_json(presentation.coefficients(results), out.coefficients)
         write_json(presentation.headline(results), out.headline)
-        latex.write_macros(out.macros, "Imperfection", presentation.macros(results))
+        latex.write_macros(
+            out.macros,
+            "Imperfection",
+            presentation.macros(results),
+            presentation.switches(results),
+        )
 
 
 main(snakemake)  # noqa: F821  (injected by Snakemake)
