@@ -192,15 +192,32 @@ def test_sine_centre_errors_agree_with_the_quadrature(results, inputs):
 
 
 def test_delta_sweep_exact_errors_agree_with_the_quadrature(results):
+    step = 1e-4  # central difference, as above
     for row in results.delta_sweep_rows:
-        exact = abs(sine_centre_error(CL, row["delta"], row["n"])) / row["delta"]
-        assert row["exact_max_per_delta"] >= exact * (1 - 1e-6), row["delta"]
-        step = W0_CENTRE[CL] / (1 + row["delta"])  # the full-width step: w0 delta/(1 + delta)
-        assert row["step_clamped_per_delta"] == pytest.approx(step, rel=1e-12), row["delta"]
-        # the linearisation overstates the exact error, more so as delta grows
-        assert row["first_order_rel_error"] > 0
+        n, delta = row["n"], row["delta"]
+        first = (sine_centre_error(CL, step, n) - sine_centre_error(CL, -step, n)) / (2 * step)
+        exact = abs(sine_centre_error(CL, delta, n)) / delta
+        # the first configured sinusoid (n = 1) peaks at the centre at every amplitude
+        assert row["first_order_max_per_delta"] == pytest.approx(abs(first), rel=1e-6), delta
+        assert row["exact_max_per_delta"] == pytest.approx(exact, rel=1e-6), delta
+        assert row["first_order_rel_error"] == pytest.approx(abs(first) / exact - 1, rel=1e-4)
+        full_width = W0_CENTRE[CL] / (1 + delta)  # the full-width step: w0 delta/(1 + delta)
+        assert row["step_clamped_per_delta"] == pytest.approx(full_width, rel=1e-12), delta
+    # the linearisation overstates the exact error, more so as delta grows
     growth = [row["first_order_rel_error"] for row in results.delta_sweep_rows]
-    assert growth == sorted(growth)
+    assert growth == sorted(growth) and growth[0] > 0
+
+
+def test_alpha_sweep_of_the_simply_supported_beam_agrees_with_the_quadrature(results, inputs):
+    """The simply supported beam's error peaks at the centre for every width."""
+    sweep = results.alpha_sweep
+    scale = W0_CENTRE[SS] * inputs.ratio
+    for alpha, largest in zip(sweep["alpha"], sweep[f"{SS}_beam"], strict=True):
+        centre = abs(step_centre_error(SS, inputs.delta, alpha)) / scale
+        assert largest == pytest.approx(centre, rel=TWO_METHODS, abs=1e-12), alpha
+    for support in (SS, CL):
+        assert sweep[f"{support}_beam"][-1] == pytest.approx(1.0, rel=1e-12)  # full width
+        assert sweep[f"{support}_beam"][0] == pytest.approx(0.0, abs=1e-12)  # no step
 
 
 def test_error_coefficients_interface_against_closed_forms_and_the_quadrature(results, inputs):
