@@ -166,7 +166,7 @@ def test_worst_distributions_agree_with_the_quadrature(results, inputs):
         edges = [edge for band in found.bands for edge in band]
 
         def stiffness(x, bands=found.bands, low=low):
-            inside = any(a <= x <= b for a, b in bands)
+            inside = any(start <= x <= end for start, end in bands)
             return 1.0 + delta * (1 if inside else low)
 
         error = W0_CENTRE[support] - centre_deflection(support, stiffness, edges)
@@ -239,7 +239,7 @@ def test_error_coefficients_interface_against_closed_forms_and_the_quadrature(re
     edges = [edge for band in clamped.bands for edge in band]
 
     def stiffness(x):
-        return 1.0 + delta * (1 if any(a <= x <= b for a, b in clamped.bands) else -1)
+        return 1.0 + delta * (1 if any(start <= x <= end for start, end in clamped.bands) else -1)
 
     quadrature = abs(W0_CENTRE[CL] - centre_deflection(CL, stiffness, edges))
     assert tolerance["clamped_k"] == pytest.approx(quadrature / (delta / (1 - delta)), rel=1e-8)

@@ -108,7 +108,7 @@ def distribution_records(results: ImperfectionResults) -> list[dict]:
         {
             "support": SUPPORT_LABELS[row["support"]],
             "imperfection": VALUE_LABELS[row["values"]],
-            "bands": ", ".join(f"{a:.3f}-{b:.3f}" for a, b in row["bands"]) or "none",
+            "bands": ", ".join(f"{start:.3f}-{end:.3f}" for start, end in row["bands"]) or "none",
             **{
                 key: row[key]
                 for key in (
@@ -271,12 +271,12 @@ def figure_drawers(results: ImperfectionResults) -> dict:
     drawers = {"fig_a01": simply_supported_step_figure}
     clamped_steps = ("fig_a02", "fig_a03", "fig_a04", "fig_a05")
     for name, alpha in zip(clamped_steps, inputs.figure_alphas, strict=True):
-        drawers[name] = lambda r, alpha=alpha: clamped_step_figure(r, alpha)
+        drawers[name] = lambda results, alpha=alpha: clamped_step_figure(results, alpha)
     drawers["fig_2_1"] = step_stiffness_figure
     drawers["fig_a06"] = sine_stiffness_figure
     clamped_sines = ("fig_a07", "fig_a08", "fig_a09", "fig_a10")
     for name, n in zip(clamped_sines, inputs.sine_half_waves, strict=True):
-        drawers[name] = lambda r, n=n: clamped_sine_figure(r, n)
+        drawers[name] = lambda results, n=n: clamped_sine_figure(results, n)
     drawers["fig_alpha_sweep"] = alpha_sweep_figure
     drawers["fig_sine_delta"] = sine_delta_figure
     return drawers

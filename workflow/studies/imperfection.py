@@ -19,10 +19,10 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from lss import imperfection as imp
+from lss import imperfection
 from studies.imperfection_printed import PrintedForms, printed_forms
 
-SIMPLY_SUPPORTED, CLAMPED = imp.SUPPORTS
+SIMPLY_SUPPORTED, CLAMPED = imperfection.SUPPORTS
 # The two mechanically posed sets of step conditions compared for both supports; the thesis's
 # printed clamped condition (Eq A.12f, continuity "a12f") is solved for the clamped beam alone.
 COMPARED = ("beam", "thesis")
@@ -89,7 +89,7 @@ class ImperfectionResults:
     inputs: ImperfectionInputs
     uniform_centre: Mapping[str, float]  # w0(L), units Q0 L^4/(E0 I0), by support
     uniform_coefficients: Mapping[str, tuple[float, ...]]  # w0(x) polynomial coefficients
-    worst: Mapping[tuple[str, str], imp.WorstStep]  # by (support, continuity)
+    worst: Mapping[tuple[str, str], imperfection.WorstStep]  # by (support, continuity)
     printed: PrintedForms  # the printed closed forms, checked symbolically
     alpha_sweep: Mapping[str, np.ndarray]  # column -> values across alpha (normalised error)
     continuity_difference: Mapping[str, float]  # largest |thesis - beam| over alpha, by support
@@ -102,7 +102,7 @@ class ImperfectionResults:
     clamped_local_peak: float  # beam-theory clamped normalised error at LOCAL_PEAK_ALPHA
     sine_rows: tuple[dict, ...]  # the sinusoid by half-wave count
     delta_sweep_rows: tuple[dict, ...]  # exact against first order across delta
-    distributions: Mapping[tuple[str, tuple[int, int]], imp.WorstDistribution]
+    distributions: Mapping[tuple[str, tuple[int, int]], imperfection.WorstDistribution]
     distribution_rows: tuple[dict, ...]
     step_profiles: Mapping[tuple[str, str, float], Curve]  # normalised error, Figs A-1 to A-5
     printed_profiles: Mapping[float, Curve]  # printed Eqs A.14a-b by alpha
@@ -179,20 +179,32 @@ def normalised_step_error(
     support: str, delta: float, alpha: float, continuity: str, x: np.ndarray
 ) -> np.ndarray:
     """eps * 24 (1 + delta) / delta: the normalisation of the thesis's figures."""
-    return imp.solve_step(support, delta, alpha, continuity).error(x) * 24 * (1 + delta) / delta
+    return (
+        imperfection.solve_step(support, delta, alpha, continuity).error(x)
+        * 24
+        * (1 + delta)
+        / delta
+    )
 
 
-def _normalised_max(inputs: ImperfectionInputs, w0: Mapping, support, continuity, alpha):
-    error = imp.max_error_coefficient(support, inputs.delta, alpha, continuity=continuity)
+def _normalised_max(
+    inputs: ImperfectionInputs, w0: Mapping[str, float], support: str, continuity: str, alpha: float
+) -> float:
+    """The largest error at width ``alpha`` in units of w0(L) delta/(1+delta)."""
+    error = imperfection.max_error_coefficient(support, inputs.delta, alpha, continuity=continuity)
     return error / (w0[support] * inputs.ratio)
 
 
-def worst_steps(inputs: ImperfectionInputs) -> dict[tuple[str, str], imp.WorstStep]:
+def worst_steps(inputs: ImperfectionInputs) -> dict[tuple[str, str], imperfection.WorstStep]:
     """Worst step over alpha, both supports and both compared conditions, and Eq A.15 the
     thesis's way: the clamped step solved with Eq A.12f's B1 = B2."""
     delta, grid = inputs.delta, inputs.alpha_grid_points
-    worst = {(s, c): imp.worst_step(s, delta, c, grid) for s in imp.SUPPORTS for c in COMPARED}
-    worst[(CLAMPED, "a12f")] = imp.worst_step(CLAMPED, delta, "a12f", grid)
+    worst = {
+        (s, c): imperfection.worst_step(s, delta, c, grid)
+        for s in imperfection.SUPPORTS
+        for c in COMPARED
+    }
+    worst[(CLAMPED, "a12f")] = imperfection.worst_step(CLAMPED, delta, "a12f", grid)
     return worst
 
 
@@ -200,7 +212,7 @@ def alpha_sweep(inputs: ImperfectionInputs, w0: Mapping, printed: PrintedForms) 
     """The normalised largest error across alpha, per support and set of conditions."""
     alphas = np.linspace(0.0, 1.0, ALPHA_SWEEP_POINTS)
     sweep = {"alpha": alphas}
-    for support in imp.SUPPORTS:
+    for support in imperfection.SUPPORTS:
         for continuity in COMPARED:
             sweep[f"{support}_{continuity}"] = [
                 _normalised_max(inputs, w0, support, continuity, a) for a in alphas
@@ -215,10 +227,10 @@ def step_rows(inputs: ImperfectionInputs, w0: Mapping, printed: PrintedForms) ->
     rows = []
     for alpha in inputs.figure_alphas:
         row = {"alpha": alpha}
-        for support in imp.SUPPORTS:
+        for support in imperfection.SUPPORTS:
             for continuity in COMPARED:
-                solution = imp.solve_step(support, inputs.delta, alpha, continuity)
-                peak = imp.step_error_maximum(solution)
+                solution = imperfection.solve_step(support, inputs.delta, alpha, continuity)
+                peak = imperfection.step_error_maximum(solution)
                 row[f"{support}_{continuity}"] = peak.magnitude / (w0[support] * inputs.ratio)
                 row[f"{support}_{continuity}_x"] = peak.x_over_l
         row["clamped_printed"] = float(printed.centre_by_alpha(alpha))
@@ -232,10 +244,10 @@ def sine_rows(inputs: ImperfectionInputs, printed: PrintedForms) -> list[dict]:
     delta, points = inputs.delta, inputs.profile_points
     rows = []
     for n in inputs.sine_half_waves:
-        first = imp.sine_error_maximum(CLAMPED, None, n, points)
-        first_centre = float(imp.sine_first_order_error(CLAMPED, n, np.array([1.0]))[0])
-        exact = imp.sine_error_maximum(CLAMPED, delta, n, points)
-        peaks = imp.sine_peak_search(CLAMPED, delta, n, points)
+        first = imperfection.sine_error_maximum(CLAMPED, None, n, points)
+        first_centre = float(imperfection.sine_first_order_error(CLAMPED, n, np.array([1.0]))[0])
+        exact = imperfection.sine_error_maximum(CLAMPED, delta, n, points)
+        peaks = imperfection.sine_peak_search(CLAMPED, delta, n, points)
         rows.append(
             {
                 "n": n,
@@ -257,10 +269,10 @@ def delta_sweep_rows(inputs: ImperfectionInputs) -> list[dict]:
     """Exact against first-order sinusoid error across delta (first configured n), with the
     full-width clamped step beside it."""
     n = inputs.sine_half_waves[0]
-    first = imp.sine_error_maximum(CLAMPED, None, n, inputs.profile_points).magnitude
+    first = imperfection.sine_error_maximum(CLAMPED, None, n, inputs.profile_points).magnitude
     rows = []
     for delta in inputs.delta_sweep:
-        exact = imp.sine_error_maximum(CLAMPED, delta, n, inputs.profile_points).magnitude
+        exact = imperfection.sine_error_maximum(CLAMPED, delta, n, inputs.profile_points).magnitude
         rows.append(
             {
                 "delta": delta,
@@ -268,7 +280,8 @@ def delta_sweep_rows(inputs: ImperfectionInputs) -> list[dict]:
                 "exact_max_per_delta": exact / delta,
                 "first_order_max_per_delta": first,
                 "first_order_rel_error": first / (exact / delta) - 1,
-                "step_clamped_per_delta": imp.max_error_coefficient(CLAMPED, delta) / delta,
+                "step_clamped_per_delta": imperfection.max_error_coefficient(CLAMPED, delta)
+                / delta,
             }
         )
     return rows
@@ -303,7 +316,7 @@ def profiles(inputs: ImperfectionInputs, printed: PrintedForms) -> dict:
     x = np.linspace(0.0, 1.0, inputs.profile_points)
     steps = {}
     for alpha in inputs.figure_alphas:
-        for support in imp.SUPPORTS:
+        for support in imperfection.SUPPORTS:
             for continuity in COMPARED:
                 y = normalised_step_error(support, delta, alpha, continuity, x)
                 steps[(support, continuity, alpha)] = Curve(x, y)
@@ -316,14 +329,16 @@ def profiles(inputs: ImperfectionInputs, printed: PrintedForms) -> dict:
     stiffness = {"step": {}, "sine": {}}
     for alpha in inputs.figure_alphas:
         # full beam 0..2L: the half-beam stiffness mirrored about the centre
-        half = imp.step_stiffness(1.0, delta, alpha, 1.0)
+        half = imperfection.step_stiffness(1.0, delta, alpha, 1.0)
         stiffness["step"][alpha] = Curve(whole / 2, half(np.minimum(whole, 2.0 - whole)))
     for n in inputs.sine_half_waves:
-        stiffness["sine"][n] = Curve(whole / 2, imp.sine_stiffness(1.0, delta, n, 1.0)(whole))
+        stiffness["sine"][n] = Curve(
+            whole / 2, imperfection.sine_stiffness(1.0, delta, n, 1.0)(whole)
+        )
     sines = {
         n: (
-            Curve(x, imp.sine_first_order_error(CLAMPED, n, x)),
-            Curve(x, imp.sine_error(CLAMPED, delta, n, x) / delta),
+            Curve(x, imperfection.sine_first_order_error(CLAMPED, n, x)),
+            Curve(x, imperfection.sine_error(CLAMPED, delta, n, x) / delta),
         )
         for n in inputs.sine_half_waves
     }
@@ -338,49 +353,52 @@ def profiles(inputs: ImperfectionInputs, printed: PrintedForms) -> dict:
 def run(inputs: ImperfectionInputs) -> ImperfectionResults:
     """The whole study at ``inputs``."""
     delta = inputs.delta
-    w0 = {s: float(imp.uniform_deflection(s, 1.0)) for s in imp.SUPPORTS}
+    w0 = {s: float(imperfection.uniform_deflection(s, 1.0)) for s in imperfection.SUPPORTS}
     worst = worst_steps(inputs)
     printed = printed_forms(inputs.sine_half_waves)
     sweep = alpha_sweep(inputs, w0, printed)
     gaps = {
         s: np.abs(np.asarray(sweep[f"{s}_thesis"]) - np.asarray(sweep[f"{s}_beam"]))
-        for s in imp.SUPPORTS
+        for s in imperfection.SUPPORTS
     }
     shown = inputs.shown_alpha
     beam_jumps = max(
         abs(value)
-        for s in imp.SUPPORTS
+        for s in imperfection.SUPPORTS
         for a in inputs.figure_alphas
-        for value in imp.solve_step(s, delta, a, "beam").interface_jumps().values()
+        for value in imperfection.solve_step(s, delta, a, "beam").interface_jumps().values()
     )
     a12f_alpha = worst[(CLAMPED, "a12f")].alpha
     distributions = {
-        (s, values): imp.worst_distribution(s, delta, values)
-        for s in imp.SUPPORTS
+        (s, values): imperfection.worst_distribution(s, delta, values)
+        for s in imperfection.SUPPORTS
         for values in (STIFFER_ONLY, EITHER_SIGN)
     }
     return ImperfectionResults(
         inputs=inputs,
         uniform_centre=w0,
-        uniform_coefficients={s: imp.uniform_coefficients(s) for s in imp.SUPPORTS},
+        uniform_coefficients={
+            s: imperfection.uniform_coefficients(s) for s in imperfection.SUPPORTS
+        },
         worst=worst,
         printed=printed,
         alpha_sweep=sweep,
-        continuity_difference={s: float(np.max(gaps[s])) for s in imp.SUPPORTS},
+        continuity_difference={s: float(np.max(gaps[s])) for s in imperfection.SUPPORTS},
         continuity_difference_alpha={
-            s: float(sweep["alpha"][np.argmax(gaps[s])]) for s in imp.SUPPORTS
+            s: float(sweep["alpha"][np.argmax(gaps[s])]) for s in imperfection.SUPPORTS
         },
         step_rows=tuple(step_rows(inputs, w0, printed)),
         shown_jumps={
-            s: imp.solve_step(s, delta, shown, "thesis").interface_jumps() for s in imp.SUPPORTS
+            s: imperfection.solve_step(s, delta, shown, "thesis").interface_jumps()
+            for s in imperfection.SUPPORTS
         },
         beam_jumps=beam_jumps,
-        a12f_moment_jump=imp.solve_step(CLAMPED, delta, a12f_alpha, "a12f").interface_jumps()[
-            "moment"
-        ],
+        a12f_moment_jump=imperfection.solve_step(
+            CLAMPED, delta, a12f_alpha, "a12f"
+        ).interface_jumps()["moment"],
         shown_errors={
             f"{s}_{c}": _normalised_max(inputs, w0, s, c, shown)
-            for s in imp.SUPPORTS
+            for s in imperfection.SUPPORTS
             for c in COMPARED
         },
         clamped_local_peak=_normalised_max(inputs, w0, CLAMPED, "beam", LOCAL_PEAK_ALPHA),
@@ -416,7 +434,7 @@ def ledger_facts(results: ImperfectionResults) -> dict:
     inputs, printed = results.inputs, results.printed
     worst = {
         support: {c: _worst_facts(results, support, c) for c in COMPARED}
-        for support in imp.SUPPORTS
+        for support in imperfection.SUPPORTS
     }
     worst[CLAMPED]["a12f"] = _worst_facts(results, CLAMPED, "a12f")
     clamped_beam = results.worst[(CLAMPED, "beam")]

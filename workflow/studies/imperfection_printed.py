@@ -14,10 +14,10 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from lss import imperfection as imp
+from lss import imperfection
 from lss import imperfection_symbolic as symbolic
 
-SIMPLY_SUPPORTED, CLAMPED = imp.SUPPORTS
+SIMPLY_SUPPORTED, CLAMPED = imperfection.SUPPORTS
 
 
 @dataclass(frozen=True)
