@@ -252,6 +252,24 @@ def test_error_coefficients_interface_against_closed_forms_and_the_quadrature(re
     assert sine["first_order_per_delta"] == pytest.approx(abs(first), rel=1e-6)
 
 
+def test_headline_against_closed_forms_and_the_quadrature(results, inputs):
+    headline = presentation.headline(results)
+    assert headline["delta_1"] == inputs.delta
+    assert headline["ss_step_worst_factor"] == pytest.approx(W0_CENTRE[SS], rel=1e-12)
+    # the clamped full-width step: w0(L) delta/(1 + delta), i.e. one in units of it
+    assert headline["clamped_step_worst_factor_of_w0"] == pytest.approx(1.0, rel=1e-12)
+    assert headline["clamped_step_worst_alpha"] == 1.0
+    assert headline["clamped_printed_peak_factor"] == pytest.approx(152 / 125, rel=1e-12)
+    assert rounds_to_printed(
+        headline["clamped_printed_peak_alpha"], PRINTED["imperfection_a15_alpha"]
+    )
+    step = 1e-4
+    first = (sine_centre_error(CL, step, 1) - sine_centre_error(CL, -step, 1)) / (2 * step)
+    assert headline["sine_first_order_coefficient"] == pytest.approx(abs(first), rel=1e-6)
+    exact = abs(sine_centre_error(CL, inputs.delta, 1)) / inputs.delta
+    assert headline["sine_exact_coefficient"] == pytest.approx(exact, rel=1e-6)
+
+
 def test_printed_eq_a14b_peak_is_152_over_125(results):
     """The printed clamped error at x = L, largest over alpha: the thesis's 152/125 at 0.4."""
     printed = results.printed
