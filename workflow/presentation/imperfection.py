@@ -98,10 +98,6 @@ TABLES = {
 }
 
 
-def _step_frame(results: ImperfectionResults) -> pd.DataFrame:
-    return pd.DataFrame(list(results.step_rows))
-
-
 def distribution_records(results: ImperfectionResults) -> list[dict]:
     """The worst distributions as the table and the ledger list them."""
     return [
@@ -128,7 +124,7 @@ def frames(results: ImperfectionResults) -> dict[str, pd.DataFrame]:
     """The stage's tables, by name (the CSV of each, and the LaTeX body of those in TABLES)."""
     return {
         "alpha_sweep": pd.DataFrame(dict(results.alpha_sweep)),
-        "step_table": _step_frame(results),
+        "step_table": pd.DataFrame(list(results.step_rows)),
         "sine_table": pd.DataFrame(list(results.sine_rows)),
         "delta_sweep": pd.DataFrame(list(results.delta_sweep_rows)),
         "distribution": pd.DataFrame(distribution_records(results)),
@@ -148,7 +144,7 @@ def simply_supported_step_figure(results: ImperfectionResults):
     for alpha, colour in zip(inputs.figure_alphas, STEP_COLOURS, strict=True):
         beam = results.step_profiles[(SIMPLY_SUPPORTED, "beam", alpha)]
         thesis = results.step_profiles[(SIMPLY_SUPPORTED, "thesis", alpha)]
-        marker = results.step_profiles[(SIMPLY_SUPPORTED, "step", alpha)]
+        marker = results.step_markers[alpha]
         ax.plot(beam.x, beam.y, color=colour, label=rf"$\alpha={alpha:g}$, beam theory")
         ax.plot(thesis.x, thesis.y, color=colour, ls="--", label=rf"$\alpha={alpha:g}$, Eqs 2.3")
         ax.plot(marker.x, marker.y, "o", color=colour, ms=4)
@@ -348,11 +344,10 @@ def _listed(numbers) -> str:
     return ", ".join(str(n) for n in numbers)
 
 
-def macros(results: ImperfectionResults) -> dict:
-    """The numbers (and formulas) the section quotes, by macro name (prefix ``Imperfection``)."""
+def step_macros(results: ImperfectionResults) -> dict:
+    """The step's numbers and the printed forms' the section quotes."""
     inputs, printed, w0 = results.inputs, results.printed, results.uniform_centre
     delta = inputs.delta
-    largest = results.largest_sine
     simply_worst = results.worst[(SIMPLY_SUPPORTED, "beam")]
     clamped_worst = results.worst[(CLAMPED, "beam")]
     clamped_thesis = results.worst[(CLAMPED, "thesis")]
@@ -363,10 +358,7 @@ def macros(results: ImperfectionResults) -> dict:
         results.continuity_difference,
         results.continuity_difference_alpha,
     )
-    sweep = pd.DataFrame(list(results.delta_sweep_rows))
-    inner = results.inner_peak_waves
-    x_at = {row["n"]: row["first_order_x"] for row in results.sine_rows}
-    values = {
+    return {
         "Delta": _number(delta, 3),
         "WzeroSS": _number(w0[SIMPLY_SUPPORTED], 6),
         "WzeroCl": _number(w0[CLAMPED], 6),
@@ -400,6 +392,25 @@ def macros(results: ImperfectionResults) -> dict:
         "ClMomentJump": _number(jumps[CLAMPED]["moment"], 4),
         "ClShearJump": _number(jumps[CLAMPED]["shear"], 4),
         "ClLocalPeak": _number(results.clamped_local_peak, 4),
+        "SSFormula": sp.latex(printed.centre_errors[(SIMPLY_SUPPORTED, "beam")]),
+        "SSThesisFormula": sp.latex(printed.centre_errors[(SIMPLY_SUPPORTED, "thesis")]),
+        "ClThesisFormula": sp.latex(printed.centre_errors[(CLAMPED, "thesis")]),
+        "ClPrintedFormula": sp.latex(sp.factor(sp.expand(printed.printed_centre))),
+        "PrintedDiameterFactor": _number(printed.printed_peak**0.5, 4),
+        "SSCoefDelta": _number(simply_worst.error, 5),
+        "ClCoefDelta": _number(clamped_worst.error, 5),
+    }
+
+
+def sine_and_distribution_macros(results: ImperfectionResults) -> dict:
+    """The sinusoid's and the worst distributions' numbers the section quotes."""
+    inputs, w0 = results.inputs, results.uniform_centre
+    largest = results.largest_sine
+    clamped_worst = results.worst[(CLAMPED, "beam")]
+    sweep = pd.DataFrame(list(results.delta_sweep_rows))
+    inner = results.inner_peak_waves
+    x_at = {row["n"]: row["first_order_x"] for row in results.sine_rows}
+    values = {
         "SineFirst": _number(largest["first_order_max"], 4),
         "SineFirstWzero": _number(float(largest["first_order_max"]) / w0[CLAMPED], 4),
         "SineExact": _number(largest["exact_max_per_delta"], 4),
@@ -424,16 +435,9 @@ def macros(results: ImperfectionResults) -> dict:
             100 * (results.distribution_gain(SIMPLY_SUPPORTED, EITHER_SIGN) - 1), 3
         ),
         "SineWaves": _listed(inputs.sine_half_waves),
-        "PrintedDiameterFactor": _number(printed.printed_peak**0.5, 4),
         "SineCentreN": _listed(results.centre_peak_waves) or "none",
         "SineOppositeN": _listed(results.opposite_sign_waves) or "none",
-        "SSFormula": sp.latex(printed.centre_errors[(SIMPLY_SUPPORTED, "beam")]),
-        "SSThesisFormula": sp.latex(printed.centre_errors[(SIMPLY_SUPPORTED, "thesis")]),
-        "ClThesisFormula": sp.latex(printed.centre_errors[(CLAMPED, "thesis")]),
-        "ClPrintedFormula": sp.latex(sp.factor(sp.expand(printed.printed_centre))),
-        "SSCoefDelta": _number(simply_worst.error, 5),
-        "ClCoefDelta": _number(clamped_worst.error, 5),
-        "SineCoefDelta": _number(float(largest["exact_max_per_delta"]) * delta, 5),
+        "SineCoefDelta": _number(float(largest["exact_max_per_delta"]) * inputs.delta, 5),
     }
     for row in results.sine_rows:
         word = WAVE_NAMES.get(row["n"])
@@ -442,6 +446,11 @@ def macros(results: ImperfectionResults) -> dict:
             values[f"SineMax{word}"] = _number(row["first_order_max"], 4)
             values[f"SineCentre{word}"] = _number(row["first_order_centre"], 4)
     return values
+
+
+def macros(results: ImperfectionResults) -> dict:
+    """The numbers (and formulas) the section quotes, by macro name (prefix ``Imperfection``)."""
+    return {**step_macros(results), **sine_and_distribution_macros(results)}
 
 
 def switches(results: ImperfectionResults) -> dict[str, bool]:

@@ -105,6 +105,7 @@ class ImperfectionResults:
     distributions: Mapping[tuple[str, tuple[int, int]], imperfection.WorstDistribution]
     distribution_rows: tuple[dict, ...]
     step_profiles: Mapping[tuple[str, str, float], Curve]  # normalised error, Figs A-1 to A-5
+    step_markers: Mapping[float, Curve]  # the simply supported error at the step, by alpha
     printed_profiles: Mapping[float, Curve]  # printed Eqs A.14a-b by alpha
     stiffness_profiles: Mapping[str, Mapping[float, Curve]]  # "step" by alpha, "sine" by n
     sine_profiles: Mapping[int, tuple[Curve, Curve]]  # (first order, exact / delta) by n
@@ -314,7 +315,7 @@ def profiles(inputs: ImperfectionInputs, printed: PrintedForms) -> dict:
     stiffness distributions and the sinusoid's first-order and exact errors."""
     delta = inputs.delta
     x = np.linspace(0.0, 1.0, inputs.profile_points)
-    steps = {}
+    steps, markers = {}, {}
     for alpha in inputs.figure_alphas:
         for support in imperfection.SUPPORTS:
             for continuity in COMPARED:
@@ -323,7 +324,7 @@ def profiles(inputs: ImperfectionInputs, printed: PrintedForms) -> dict:
         # the marker at the step of Figure A-1
         at_step = np.array([1 - alpha])
         y = normalised_step_error(SIMPLY_SUPPORTED, delta, alpha, "beam", at_step)
-        steps[(SIMPLY_SUPPORTED, "step", alpha)] = Curve(at_step, y)
+        markers[alpha] = Curve(at_step, y)
     printed_profiles = {a: Curve(x, printed.clamped_profile(a, x)) for a in inputs.figure_alphas}
     whole = np.linspace(0.0, 2.0, STIFFNESS_PROFILE_POINTS)
     stiffness = {"step": {}, "sine": {}}
@@ -344,6 +345,7 @@ def profiles(inputs: ImperfectionInputs, printed: PrintedForms) -> dict:
     }
     return {
         "step_profiles": steps,
+        "step_markers": markers,
         "printed_profiles": printed_profiles,
         "stiffness_profiles": stiffness,
         "sine_profiles": sines,
