@@ -186,6 +186,8 @@ def built(config, tmp_path_factory):
                 "spin": spin / "selection.json",
                 "published": PUBLISHED / "loads.csv",
                 "c11_printed": ROOT / "workflow/resources/loads/table_c11_printed.csv",
+                "ledger_text": ROOT / "paper/ledger/loads.yaml",
+                "notes_text": ROOT / "paper/notes/loads.yaml",
             },
             {"cfg": config["loads"]},
         )

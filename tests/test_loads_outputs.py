@@ -2,6 +2,7 @@
 scorecard coverage (slow: runs the whole stage once, about 4 s)."""
 
 import json
+import runpy
 import types
 from pathlib import Path
 
@@ -34,12 +35,14 @@ def outputs(tmp_path_factory):
             spin=str(work / "spin.json"),
             published=str(ROOT / "workflow/resources/published/loads.csv"),
             c11_printed=str(ROOT / "workflow/resources/loads/table_c11_printed.csv"),
+            ledger_text=str(ROOT / "paper/ledger/loads.yaml"),
+            notes_text=str(ROOT / "paper/notes/loads.yaml"),
         ),
         output=types.SimpleNamespace(**out),
         params=types.SimpleNamespace(cfg=cfg),
     )
     script = ROOT / "workflow" / "scripts" / "loads.py"
-    exec(compile(script.read_text(), str(script), "exec"), {"snakemake": sm})
+    runpy.run_path(str(script), run_name="loads_stage")["main"](sm)
     return {k: Path(v) for k, v in out.items()}
 
 

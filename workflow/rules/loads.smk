@@ -7,13 +7,17 @@ rule loads:
         spin="results/spin/selection.json",
         published="workflow/resources/published/loads.csv",
         c11_printed="workflow/resources/loads/table_c11_printed.csv",
-        lib=lib_sources(
+        lib=stage_sources(
+            "loads",
             "lss/loads.py",
             "lss/loads_symbolic.py",
             "lss/femodal.py",
-            "studies/__init__.py",
+            "studies/loads_findings.py",
             "studies/loads_interface.py",
+            "studies/loads_readings.py",
         ),
+        ledger_text="paper/ledger/loads.yaml",
+        notes_text="paper/notes/loads.yaml",
     output:
         reproduced="results/loads/reproduced.csv",
         ledger="results/loads/ledger.json",
