@@ -11,6 +11,7 @@ No file I/O, no LaTeX, no plotting.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -258,94 +259,87 @@ def governing_cases(
     return cases
 
 
-def run(inputs: LoadsInputs) -> LoadsResults:
-    """The whole stage at ``inputs``."""
-    thrust, half = inputs.thrust_n, inputs.half_stick_length_m
-    omega_table, omega_spin = inputs.table_spin_rate_rad_s, inputs.spin_rate_rad_s
-    signs6, signs3 = inputs.point6_signs, inputs.point3_signs
-    signs3_nodal, restraints = inputs.point3_nodal_signs, inputs.restraints
-    model = loads_lib.NineMassModel(half, inputs.circumradius_m, inputs.stick_mass_kg)
-    positions = model.positions()
-    kinds = loads_lib.member_types()
-    determinacy = loads_lib.determinacy(positions)
-    preload_table = loads_lib.spin_preload(model, omega_table)
-    preload_spin = loads_lib.spin_preload(model, omega_spin)
+@dataclass(frozen=True)
+class NumericTables:
+    """The exact symbolic derivation (Tables C-2, C-4, C-8) and the numeric tables at
+    T = thrust_n, Omega = the table spin rate (C-5, C-6, C-9, C-10): nodal loads (9 x 3, N)
+    and member forces (21, N) by the equilibrium solve and the stiffness method, with the gaps
+    between the two solves and the sizes those gaps are round-off of."""
 
-    # the exact symbolic derivation (Tables C-2, C-4, C-8)
-    ratio = loads_symbolic.exact_ratio(inputs.circumradius_m, half)
-    case6 = loads_symbolic.derive(ratio, 6, signs6)
-    case3 = loads_symbolic.derive(ratio, 3, signs3_nodal)
+    case6: loads_symbolic.SymbolicCase
+    case3: loads_symbolic.SymbolicCase
+    loads6: np.ndarray
+    loads3: np.ndarray
+    loads3_nodal: np.ndarray
+    forces6: np.ndarray
+    forces3: np.ndarray
+    forces3_nodal: np.ndarray
+    fe6: np.ndarray
+    fe3: np.ndarray
+    fe_gap: float
+    force_scale: float
+    reaction_gap: float
+    load_scale: float
 
-    # the numeric tables at T = thrust_n, Omega = the table spin rate (C-5, C-6, C-9, C-10)
+
+def solve_tables(model: loads_lib.NineMassModel, inputs: LoadsInputs) -> NumericTables:
+    """Appendix C's tables for thrusters at point 6 and point 3 (both readings of the point-3
+    directions)."""
+    thrust, omega, restraints = inputs.thrust_n, inputs.table_spin_rate_rad_s, inputs.restraints
+    ratio = loads_symbolic.exact_ratio(inputs.circumradius_m, inputs.half_stick_length_m)
+
     def applied(node, signs):
         thrusters = loads_lib.thrust_array(loads_lib.combination({node: signs}, thrust))
-        return loads_lib.external_loads(model, thrusters, omega_table)
+        return loads_lib.external_loads(model, thrusters, omega)
 
-    loads6, loads3, loads3_nodal = applied(6, signs6), applied(3, signs3), applied(3, signs3_nodal)
+    loads6, loads3 = applied(6, inputs.point6_signs), applied(3, inputs.point3_signs)
+    loads3_nodal = applied(3, inputs.point3_nodal_signs)
     forces6 = loads_lib.member_forces(model, loads6)
     fe6, reactions6 = loads_lib.stiffness_member_forces(model, loads6, restraints)
     forces3 = loads_lib.member_forces(model, loads3)
     fe3, reactions3 = loads_lib.stiffness_member_forces(model, loads3, restraints)
-    forces3_nodal = loads_lib.member_forces(model, loads3_nodal)
     fixed = [(n - 1, a) for n, axes in restraints.items() for a in axes]
-    fe_gap = float(max(np.max(np.abs(fe6 - forces6)), np.max(np.abs(fe3 - forces3))))
-    reaction_gap = float(
-        max(
-            max(abs(reactions6[i, a] - loads6[i, a]) for i, a in fixed),
-            max(abs(reactions3[i, a] - loads3[i, a]) for i, a in fixed),
-        )
-    )
-    # the sizes the two gaps are round-off of
-    force_scale = float(max(np.max(np.abs(forces6)), np.max(np.abs(forces3))))
-    load_scale = float(max(np.max(np.abs(loads6)), np.max(np.abs(loads3))))
-
-    printed = inputs.printed
-    fe = loads_readings.fe_readings(
-        model,
-        thrust_n=thrust,
-        point3_signs=signs3,
-        spin_rate_rad_s=omega_table,
-        restraints=restraints,
+    return NumericTables(
+        case6=loads_symbolic.derive(ratio, 6, inputs.point6_signs),
+        case3=loads_symbolic.derive(ratio, 3, inputs.point3_nodal_signs),
         loads6=loads6,
         loads3=loads3,
-        truss6=fe6,
-        truss3=fe3,
-        frame_sections=inputs.frame_sections,
-        printed=printed,
-    )
-    forms = loads_readings.hand_forms(case6, case3)
-    spin_load_table = inputs.stick_mass_kg * omega_table**2 * inputs.circumradius_m
-    hand = loads_readings.hand_readings(
-        inputs.hand_readings, forms, thrust, spin_load_table, printed
+        loads3_nodal=loads3_nodal,
+        forces6=forces6,
+        forces3=forces3,
+        forces3_nodal=loads_lib.member_forces(model, loads3_nodal),
+        fe6=fe6,
+        fe3=fe3,
+        fe_gap=float(max(np.max(np.abs(fe6 - forces6)), np.max(np.abs(fe3 - forces3)))),
+        force_scale=float(max(np.max(np.abs(forces6)), np.max(np.abs(forces3)))),
+        reaction_gap=float(
+            max(
+                max(abs(reactions6[i, a] - loads6[i, a]) for i, a in fixed),
+                max(abs(reactions3[i, a] - loads3[i, a]) for i, a in fixed),
+            )
+        ),
+        load_scale=float(max(np.max(np.abs(loads6)), np.max(np.abs(loads3)))),
     )
 
-    enumeration = enumerate_thrusters(
-        model,
-        thrust,
-        inputs.thesis_search_nodes,
-        inputs.max_simultaneous_thrusters,
-        preload_table,
-        preload_spin,
-    )
-    influence = enumeration.influence
-    superposition = loads_readings.superposition_readings(
-        influence, inputs.c11_cases, inputs.c11_readings, printed
-    )
-    c11_forces = {
-        case["row"]: loads_lib.thruster_member_forces(
-            model,
-            loads_lib.combination({3: case["point3_signs"], 6: case["point6_signs"]}, thrust),
-            omega_table,
+
+def table_c11(
+    model: loads_lib.NineMassModel,
+    inputs: LoadsInputs,
+    superposition: loads_readings.SuperpositionReadings,
+) -> tuple[dict, dict[str, float]]:
+    """Table C-11's rows as this stage reads its combinations ({row: {member, force}}, N), by
+    the superposition reading that gives every row if one does, and the thesis's worst
+    compression of each member type (Sec. 4.3.2)."""
+    c11 = {}
+    for case in inputs.c11_cases:
+        combination = loads_lib.combination(
+            {3: case["point3_signs"], 6: case["point6_signs"]}, inputs.thrust_n
         )
-        for case in inputs.c11_cases
-    }
-    c11 = {
-        case["row"]: {
+        forces = loads_lib.thruster_member_forces(model, combination, inputs.table_spin_rate_rad_s)
+        c11[case["row"]] = {
             "member": int(case["member"]),
-            "force": float(c11_forces[case["row"]][case["member"] - 1]),
+            "force": float(forces[case["member"] - 1]),
         }
-        for case in inputs.c11_cases
-    }
     if superposition.reproduces_all:
         for row, value in c11.items():
             value["force"] = superposition.values[superposition.best][f"C11_{row}"]
@@ -354,11 +348,17 @@ def run(inputs: LoadsInputs) -> LoadsResults:
         if row not in c11:
             raise KeyError(f"table_c11_cases has no row {row!r}, needed for the {kind} design load")
         thesis_worst[kind] = c11[row]["force"]
+    return c11, thesis_worst
 
-    worst_cases = []
+
+def worst_case_rows(enumeration: ThrusterEnumeration) -> list[dict]:
+    """Each member's worst compression (N) within the thesis's search, at the one hinge point
+    that loads it most, and at all nine points."""
+    kinds = loads_lib.member_types()
+    rows = []
     for j in range(loads_lib.N_MEMBERS):
         best_node = 1 + first_lowest([cases[j].force_n for cases in enumeration.single_node])
-        worst_cases.append(
+        rows.append(
             {
                 "member": j + 1,
                 "type": kinds[j],
@@ -370,91 +370,69 @@ def run(inputs: LoadsInputs) -> LoadsResults:
                 "all_with_spin_n": enumeration.all_nodes_spin[j].force_n,
             }
         )
-    envelope = {
-        "thrusters_firing": np.arange(1, enumeration.envelope.shape[1] + 1),
-        **{
-            kind: enumeration.envelope[members_of(kind)].min(axis=0)
-            for kind in loads_lib.MEMBER_TYPES
-        },
-    }
-    by_type = {}
+    return rows
+
+
+def worst_by_member_type(
+    enumeration: ThrusterEnumeration,
+    worst_cases: Sequence[Mapping],
+    thesis_worst: Mapping[str, float],
+    envelope: Mapping[str, np.ndarray],
+    factor: float,
+) -> tuple[dict[str, dict], list[dict]]:
+    """Per member type: the thesis's worst case against the exact ones (N), the governing
+    member, the factor Table C-11 would need and the number of simultaneous thrusters that
+    ``factor`` times it covers; and the same as the summary table's rows."""
+    by_type, rows = {}, []
     for kind in loads_lib.MEMBER_TYPES:
         members = members_of(kind)
-        by_type[kind] = {
+        all_nodes = [enumeration.all_nodes[j].force_n for j in members]
+        worst = {
             "thesis": thesis_worst[kind],
             "search": min(enumeration.search_space[j].force_n for j in members),
             "one_node": min(worst_cases[j]["one_node_n"] for j in members),
-            "all": min(enumeration.all_nodes[j].force_n for j in members),
+            "all": min(all_nodes),
             "all_spin": min(enumeration.all_nodes_spin[j].force_n for j in members),
-            "governing": members[first_lowest([enumeration.all_nodes[j].force_n for j in members])]
-            + 1,
+            "governing": members[first_lowest(all_nodes)] + 1,
         }
-    factor = inputs.thesis_factor
-    worst_by_type = []
-    for kind, v in by_type.items():
-        covers = int(np.sum(envelope[kind] >= factor * v["thesis"] - 1e-12))
-        v["covers"] = covers
-        v["needed"] = v["all"] / v["thesis"]
-        worst_by_type.append(
+        worst["covers"] = int(np.sum(envelope[kind] >= factor * worst["thesis"] - 1e-12))
+        worst["needed"] = worst["all"] / worst["thesis"]
+        by_type[kind] = worst
+        rows.append(
             {
                 "type": kind,
-                "thesis_n": v["thesis"],
-                "thesis_design_n": factor * v["thesis"],
-                "search_space_n": v["search"],
-                "one_node_n": v["one_node"],
-                "all_n": v["all"],
-                "all_with_spin_n": v["all_spin"],
-                "governing_member": v["governing"],
-                "needed_factor": v["all"] / v["thesis"],
-                "factor_covers_up_to": covers,
+                "thesis_n": worst["thesis"],
+                "thesis_design_n": factor * worst["thesis"],
+                "search_space_n": worst["search"],
+                "one_node_n": worst["one_node"],
+                "all_n": worst["all"],
+                "all_with_spin_n": worst["all_spin"],
+                "governing_member": worst["governing"],
+                "needed_factor": worst["needed"],
+                "factor_covers_up_to": worst["covers"],
             }
         )
-    design = loads_interface.design_loads_record(
-        convention=inputs.design_convention,
-        thesis_factor=factor,
-        exact_factor=inputs.exact_factor,
-        thesis_worst_n=thesis_worst,
-        exact_worst_n={kind: v["all"] for kind, v in by_type.items()},
-        spin_rate_rad_s=omega_table,
-        thrust_n=thrust,
-    )
+    return by_type, rows
 
-    solved = loads_findings.Solved(
-        model=model,
-        case6=case6,
-        case3=case3,
-        loads6=loads6,
-        loads3=loads3,
-        loads3_nodal=loads3_nodal,
-        forces6=forces6,
-        forces3=forces3,
-        forces3_nodal=forces3_nodal,
-        fe6=fe6,
-        fe3=fe3,
-        fe_gap=fe_gap,
-        force_scale=force_scale,
-        reaction_gap=reaction_gap,
-        load_scale=load_scale,
-        influence=influence,
-        enumeration=enumeration,
-        c11=c11,
-        by_type=by_type,
-    )
-    findings = loads_findings.score(inputs, solved, fe, hand, superposition)
 
-    lengths = loads_lib.member_lengths(positions)
+def table_columns(
+    model: loads_lib.NineMassModel, tables: NumericTables, preload_spin: np.ndarray
+) -> dict:
+    """The node, member and nodal-load tables (columns or records; exact zeros snapped)."""
+    positions = model.positions()
+    case6, case3 = tables.case6, tables.case3
     members = {
         "member": np.arange(1, 22),
-        "type": kinds,
+        "type": loads_lib.member_types(),
         "node_a": [a for a, _, _ in loads_lib.MEMBERS],
         "node_b": [b for _, b, _ in loads_lib.MEMBERS],
-        "length_m": lengths,
+        "length_m": loads_lib.member_lengths(positions),
         "exact_point6": [loads_symbolic.latex_linear_form(e) for e in case6.forces],
-        "point6_n": clean(forces6),
-        "point6_fe_n": clean(fe6),
-        "point3_n": clean(forces3),
-        "point3_fe_n": clean(fe3),
-        "point3_nodal_table_signs_n": clean(forces3_nodal),
+        "point6_n": clean(tables.forces6),
+        "point6_fe_n": clean(tables.fe6),
+        "point3_n": clean(tables.forces3),
+        "point3_fe_n": clean(tables.fe3),
+        "point3_nodal_table_signs_n": clean(tables.forces3_nodal),
         "spin_preload_n": clean(preload_spin),
     }
     nodal_loads = [
@@ -462,10 +440,10 @@ def run(inputs: LoadsInputs) -> LoadsResults:
             "node": i + 1,
             "axis": axis,
             "point6_exact": loads_symbolic.latex_linear_form(case6.loads[i, k]),
-            "point6_n": float(clean(loads6[i, k])),
+            "point6_n": float(clean(tables.loads6[i, k])),
             "point3_exact": loads_symbolic.latex_linear_form(case3.loads[i, k]),
-            "point3_nodal_table_n": float(clean(loads3_nodal[i, k])),
-            "point3_n": float(clean(loads3[i, k])),
+            "point3_nodal_table_n": float(clean(tables.loads3_nodal[i, k])),
+            "point3_n": float(clean(tables.loads3[i, k])),
         }
         for i in range(loads_lib.N_NODES)
         for k, axis in enumerate(loads_lib.AXES)
@@ -481,25 +459,97 @@ def run(inputs: LoadsInputs) -> LoadsResults:
             for k, axis in enumerate(loads_lib.AXES)
         },
     }
+    return {"nodes": nodes, "members": members, "nodal_loads": nodal_loads}
+
+
+def run(inputs: LoadsInputs) -> LoadsResults:
+    """The whole stage at ``inputs``."""
+    thrust, omega_table = inputs.thrust_n, inputs.table_spin_rate_rad_s
+    model = loads_lib.NineMassModel(
+        inputs.half_stick_length_m, inputs.circumradius_m, inputs.stick_mass_kg
+    )
+    determinacy = loads_lib.determinacy(model.positions())
+    preload_table = loads_lib.spin_preload(model, omega_table)
+    preload_spin = loads_lib.spin_preload(model, inputs.spin_rate_rad_s)
+    tables = solve_tables(model, inputs)
+    fe = loads_readings.fe_readings(
+        model,
+        thrust_n=thrust,
+        point3_signs=inputs.point3_signs,
+        spin_rate_rad_s=omega_table,
+        restraints=inputs.restraints,
+        loads6=tables.loads6,
+        loads3=tables.loads3,
+        truss6=tables.fe6,
+        truss3=tables.fe3,
+        frame_sections=inputs.frame_sections,
+        printed=inputs.printed,
+    )
+    hand = loads_readings.hand_readings(
+        inputs.hand_readings,
+        loads_readings.hand_forms(tables.case6, tables.case3),
+        thrust,
+        inputs.stick_mass_kg * omega_table**2 * inputs.circumradius_m,
+        inputs.printed,
+    )
+    enumeration = enumerate_thrusters(
+        model,
+        thrust,
+        inputs.thesis_search_nodes,
+        inputs.max_simultaneous_thrusters,
+        preload_table,
+        preload_spin,
+    )
+    superposition = loads_readings.superposition_readings(
+        enumeration.influence, inputs.c11_cases, inputs.c11_readings, inputs.printed
+    )
+    c11, thesis_worst = table_c11(model, inputs, superposition)
+    worst_cases = worst_case_rows(enumeration)
+    envelope = {
+        "thrusters_firing": np.arange(1, enumeration.envelope.shape[1] + 1),
+        **{
+            kind: enumeration.envelope[members_of(kind)].min(axis=0)
+            for kind in loads_lib.MEMBER_TYPES
+        },
+    }
+    by_type, summary = worst_by_member_type(
+        enumeration, worst_cases, thesis_worst, envelope, inputs.thesis_factor
+    )
+    design = loads_interface.design_loads_record(
+        convention=inputs.design_convention,
+        thesis_factor=inputs.thesis_factor,
+        exact_factor=inputs.exact_factor,
+        thesis_worst_n=thesis_worst,
+        exact_worst_n={kind: v["all"] for kind, v in by_type.items()},
+        spin_rate_rad_s=omega_table,
+        thrust_n=thrust,
+    )
+    solved = loads_findings.Solved(
+        model=model,
+        **{name.name: getattr(tables, name.name) for name in dataclasses.fields(tables)},
+        influence=enumeration.influence,
+        enumeration=enumeration,
+        c11=c11,
+        by_type=by_type,
+    )
+    findings = loads_findings.score(inputs, solved, fe, hand, superposition)
     return LoadsResults(
         inputs=inputs,
-        positions=positions,
+        positions=model.positions(),
         rank=determinacy["rank"],
         statically_determinate=determinacy["statically_determinate"],
         preload_spin=preload_spin,
-        nodes=nodes,
-        members=members,
-        nodal_loads=nodal_loads,
-        influence=clean(influence),
+        **table_columns(model, tables, preload_spin),
+        influence=clean(enumeration.influence),
         worst_cases=worst_cases,
         envelope=envelope,
-        worst_by_type=worst_by_type,
+        worst_by_type=summary,
         by_type=by_type,
         governing=governing_cases(model, enumeration, by_type, thrust, omega_table),
         thesis_worst_n=thesis_worst,
         design=design,
-        fe_gap_n=fe_gap,
-        force_scale_n=force_scale,
+        fe_gap_n=tables.fe_gap,
+        force_scale_n=tables.force_scale,
         misprinted_members=findings.misprinted_members,
         scored=findings.rows,
         recorded_ledger=findings.recorded_ledger,

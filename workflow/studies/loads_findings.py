@@ -279,35 +279,17 @@ def _table_c11_rows(scores, inputs, solved, superposition):
             scores.explain(rid, C11_LEDGER[row], bound_ok, prediction)
 
 
-def score(
-    inputs,
-    solved: Solved,
-    fe: FeReadings,
-    hand: HandReadings,
-    superposition: SuperpositionReadings,
-) -> Findings:
-    """Every scored row, the ledger entries the run records, and the facts of their words."""
-    printed = inputs.printed
-    scores = _Scores(printed)
-    model = solved.model
-    _geometry_rows(scores, inputs, model)
-    _symbolic_rows(scores, solved)
-    _numeric_rows(scores, solved, fe, hand)
-    _table_c11_rows(scores, inputs, solved, superposition)
-
-    thrust = inputs.thrust_n
-    slip_bound, listing_bound = inputs.slip_last_digit_units, inputs.fe_listing_gap_n
-    slip_prediction = ("digits", slip_bound)
-    listing_prediction = ("within_abs", listing_bound)
-    recorded = []
-
-    # Table C-4: a misprint only while the thesis's own numbers did not use the printed one
+def _explain_table_c4(scores, inputs, solved) -> dict:
+    """Table C-4's misprinted coefficients: a misprint only while the thesis's own Table C-6
+    follows the exact coefficients and not the printed one."""
+    printed, thrust = inputs.printed, inputs.thrust_n
     c6_follows_exact = all(
-        scores.slip_units(f"C6_conv_P{j}") <= slip_bound for j in range(1, loads_lib.N_MEMBERS + 1)
+        scores.slip_units(f"C6_conv_P{j}") <= inputs.slip_last_digit_units
+        for j in range(1, loads_lib.N_MEMBERS + 1)
     )
-    wrong_c4 = scores.disagreeing("C4_")
-    c4_lines = []
-    for rid in wrong_c4:
+    wrong = scores.disagreeing("C4_")
+    lines = []
+    for rid in wrong:
         member, name = int(rid.split("_")[1][1:]), rid.split("_")[2]
         exact, typo = scores.value(rid), float(printed[rid])
         coefficients = loads_symbolic.coefficients(solved.case6.forces[member - 1])
@@ -317,7 +299,7 @@ def score(
             + (typo - exact) * (load_of[name])
         )
         c6_printed = printed[f"C6_conv_P{member}"]
-        c4_lines.append(
+        lines.append(
             {
                 "member": member,
                 "name": name,
@@ -331,56 +313,61 @@ def score(
         bound_ok = c6_follows_exact and not rounds_to_printed(with_typo, c6_printed)
         prediction = coefficient_prediction(printed[rid], exact, inputs.coefficient_denominator_max)
         scores.explain(rid, "loads-c4-coefficients", bound_ok, prediction)
-    if wrong_c4:
-        recorded.append("loads-c4-coefficients")
+    return {"count": len(wrong), "lines": lines, "wrong": wrong}
 
-    symbolic = {}
-    for table, numeric, nodal, ledger in (
-        ("C2", "C5", solved.loads6, "loads-c2-coefficients"),
-        ("C8", "C9", solved.loads3_nodal, "loads-c8-coefficients"),
-    ):
-        wrong = scores.disagreeing(f"{table}_")
-        numeric_rows = [r for r in scores.rows if r.startswith(numeric + "_")]
-        # the numeric entry that the printed coefficients of each symbolic entry would give
-        with_printed = {}
-        for rid in wrong:
-            entry = "_".join(rid.split("_")[1:3])
-            node, axis = int(entry.split("_")[0][1:]), entry.split("_")[1][1]
-            shift = (float(printed[rid]) - scores.value(rid)) * thrust
-            with_printed[entry] = (
-                with_printed.get(entry, nodal[node - 1, loads_lib.AXES.index(axis)]) + shift
-            )
-        lines = []
-        for rid in wrong:
-            node, axis = int(rid.split("_")[1][1:]), rid.split("_")[2][1]
-            entry = "_".join(rid.split("_")[1:3])
-            numeric_printed = printed[f"{numeric}_{entry}"]
-            bound_ok = all(scores.slip_units(r) <= slip_bound for r in numeric_rows) and (
-                not rounds_to_printed(with_printed[entry], numeric_printed)
-            )
-            prediction = coefficient_prediction(
-                printed[rid], scores.value(rid), inputs.coefficient_denominator_max
-            )
-            scores.explain(rid, ledger, bound_ok, prediction)
-            lines.append(
-                {
-                    "node": node,
-                    "axis": axis,
-                    "name": rid.split("_")[3],
-                    "printed_form": inputs.printed_forms[rid],
-                    "exact_form": scores.rows[rid]["note_facts"]["exact"],
-                    "exact_n": float(nodal[node - 1, loads_lib.AXES.index(axis)]),
-                    "with_printed_n": float(with_printed[entry]),
-                    "numeric_printed": numeric_printed,
-                }
-            )
-        symbolic[table] = {
-            "count": len(wrong),
-            "lines": lines,
-            "numeric_gap_n": max(scores.gap(r) for r in numeric_rows),
-        }
-        if wrong:
-            recorded.append(ledger)
+
+def _explain_symbolic_table(scores, inputs, table, numeric, nodal, ledger) -> dict:
+    """Table C-2 or C-8's misprinted coefficients: misprints while the numeric table
+    (``numeric``, C-5 or C-9) follows the exact forms and not the printed ones."""
+    printed, thrust = inputs.printed, inputs.thrust_n
+    wrong = scores.disagreeing(f"{table}_")
+    numeric_rows = [r for r in scores.rows if r.startswith(numeric + "_")]
+    numeric_follows_exact = all(
+        scores.slip_units(r) <= inputs.slip_last_digit_units for r in numeric_rows
+    )
+    # the numeric entry that the printed coefficients of each symbolic entry would give
+    with_printed = {}
+    for rid in wrong:
+        entry = "_".join(rid.split("_")[1:3])
+        node, axis = int(entry.split("_")[0][1:]), entry.split("_")[1][1]
+        shift = (float(printed[rid]) - scores.value(rid)) * thrust
+        with_printed[entry] = (
+            with_printed.get(entry, nodal[node - 1, loads_lib.AXES.index(axis)]) + shift
+        )
+    lines = []
+    for rid in wrong:
+        node, axis = int(rid.split("_")[1][1:]), rid.split("_")[2][1]
+        entry = "_".join(rid.split("_")[1:3])
+        numeric_printed = printed[f"{numeric}_{entry}"]
+        bound_ok = numeric_follows_exact and (
+            not rounds_to_printed(with_printed[entry], numeric_printed)
+        )
+        prediction = coefficient_prediction(
+            printed[rid], scores.value(rid), inputs.coefficient_denominator_max
+        )
+        scores.explain(rid, ledger, bound_ok, prediction)
+        lines.append(
+            {
+                "node": node,
+                "axis": axis,
+                "name": rid.split("_")[3],
+                "printed_form": inputs.printed_forms[rid],
+                "exact_form": scores.rows[rid]["note_facts"]["exact"],
+                "exact_n": float(nodal[node - 1, loads_lib.AXES.index(axis)]),
+                "with_printed_n": float(with_printed[entry]),
+                "numeric_printed": numeric_printed,
+            }
+        )
+    return {
+        "count": len(wrong),
+        "lines": lines,
+        "numeric_gap_n": max(scores.gap(r) for r in numeric_rows),
+    }
+
+
+def _point3_directions(printed, solved) -> dict:
+    """How far Tables C-9 and C-10 lie from the loads of either reading of the point-3 thrust
+    directions (the text's and the nodal tables')."""
 
     def max_gap_members(prefix, values):
         return max(
@@ -394,8 +381,7 @@ def score(
             for k, axis in enumerate(loads_lib.AXES)
         )
 
-    recorded.append("loads-point3-directions")
-    directions = {
+    return {
         "c9_gap_table_signs_n": max_gap_nodal("C9_", solved.loads3_nodal),
         "c9_gap_text_signs_n": max_gap_nodal("C9_", solved.loads3),
         "c10_gap_text_signs_n": max_gap_members("C10_P", solved.fe3),
@@ -404,110 +390,96 @@ def score(
         "p4_table_signs_n": float(solved.forces3_nodal[3]),
     }
 
+
+def _explain_hand_tables(scores, inputs, hand) -> tuple[list[str], dict]:
+    """Table C-5's and C-6's (P5) last-digit slips, while no hand reading gives every entry."""
+    slip_bound = inputs.slip_last_digit_units
+    prediction = ("digits", slip_bound)
     c5_wrong = scores.disagreeing("C5_")
-    c5_parts = []
+    parts = []
     for rid in c5_wrong:
-        c5_parts.append(
+        parts.append(
             {
                 "id": rid,
-                "printed": printed[rid],
+                "printed": inputs.printed[rid],
                 "exact": scores.value(rid),
                 "units": scores.slip_units(rid),
             }
         )
         bound_ok = scores.slip_units(rid) <= slip_bound and not hand.reproduces_all
-        scores.explain(rid, "loads-c5-last-digit", bound_ok, slip_prediction)
-    if c5_wrong:
-        recorded.append("loads-c5-last-digit")
-
-    p5_printed_form = (
-        sum(
-            float(printed[f"C4_P5_{n}"]) * (thrust if n != "W" else 0.0)
-            for n in loads_symbolic.LOAD_NAMES
-        )
-        * 1.0
-    )
+        scores.explain(rid, "loads-c5-last-digit", bound_ok, prediction)
+    recorded = ["loads-c5-last-digit"] if c5_wrong else []
     if not scores.agrees("C6_conv_P5"):
         bound_ok = scores.slip_units("C6_conv_P5") <= slip_bound and not hand.reproduces_all
-        scores.explain("C6_conv_P5", "loads-c6-p5", bound_ok, slip_prediction)
+        scores.explain("C6_conv_P5", "loads-c6-p5", bound_ok, prediction)
         recorded.append("loads-c6-p5")
+    return recorded, {"count": len(c5_wrong), "parts": parts, "n4_fy_wrong": "C5_n4_Fy" in c5_wrong}
 
-    fe_rows = [f"C6_fe_P{j + 1}" for j in range(loads_lib.N_MEMBERS)]
-    fe_rows += [f"C10_P{j + 1}" for j in range(loads_lib.N_MEMBERS)]
-    fe_wrong = [rid for rid in fe_rows if not scores.agrees(rid)]
-    for rid in fe_wrong:
-        bound_ok = scores.gap(rid) <= listing_bound and not fe.reproduces_all
-        scores.explain(rid, "loads-fe-listing", bound_ok, listing_prediction)
-    if fe_wrong:
-        recorded.append("loads-fe-listing")
-    fe_listing_max = max([scores.gap(r) for r in fe_wrong] or [0.0])
 
-    # Table C-11 as printed: its thrusters evaluated on the member it names (or, where the
-    # member is illegible, the member of its type they load most)
-    c11_printed = {rec["row"]: rec for rec in inputs.c11_printed}
-    printed_eval = {}
+def _explain_fe_listing(scores, inputs, fe) -> list[str]:
+    """The FE columns' misses, while within the listing's error and no FE reading gives them."""
+    rows = [f"C6_fe_P{j + 1}" for j in range(loads_lib.N_MEMBERS)]
+    rows += [f"C10_P{j + 1}" for j in range(loads_lib.N_MEMBERS)]
+    wrong = [rid for rid in rows if not scores.agrees(rid)]
+    for rid in wrong:
+        bound_ok = scores.gap(rid) <= inputs.fe_listing_gap_n and not fe.reproduces_all
+        scores.explain(rid, "loads-fe-listing", bound_ok, ("within_abs", inputs.fe_listing_gap_n))
+    return wrong
+
+
+def _table_c11_as_printed(inputs, solved) -> dict:
+    """Table C-11's printed thrusters evaluated on the member it names (or, where the member is
+    illegible, the member of its type they load most); the stick rows' point-6 thrusters moved
+    to point 3; and the state of the thrusters at points 3 and 6 closest to the printed cross
+    load."""
+    model, thrust, omega = solved.model, inputs.thrust_n, inputs.table_spin_rate_rad_s
     kinds = loads_lib.member_types()
+    printed_eval = {}
     for rec in inputs.c11_printed:
         combo = {
             3: [int(v) for v in rec["point3_signs"].split()],
             6: [int(v) for v in rec["point6_signs"].split()],
         }
         forces = loads_lib.thruster_member_forces(
-            model, loads_lib.combination(combo, thrust), inputs.table_spin_rate_rad_s
+            model, loads_lib.combination(combo, thrust), omega
         )
         member = int(rec["member"])
         if member == 0:
             members = [j for j in range(loads_lib.N_MEMBERS) if kinds[j] == rec["member_type"]]
             member = 1 + min(members, key=lambda j: forces[j])
         printed_eval[rec["row"]] = {"member": member, "force_n": float(forces[member - 1])}
-    # the stick rows' point-6 thrusters moved to point 3
     swapped = {
         rec["row"]: float(
             loads_lib.thruster_member_forces(
                 model,
                 loads_lib.combination({3: [int(v) for v in rec["point6_signs"].split()]}, thrust),
-                inputs.table_spin_rate_rad_s,
+                omega,
             )[3]
         )
         for rec in inputs.c11_printed
         if rec["row"].startswith("stick")
     }
-    recorded += ["loads-c11-stick-columns", "loads-c11-cross", "loads-c11-diagonal"]
-    # How close can any state of the thrusters at points 3 and 6 come to the printed cross
-    # load? (P12 is member 12; the six thrusters are the three axes at nodes 3 and 6)
+    # P12 is member 12; the six thrusters are the three axes at nodes 3 and 6
     influence = solved.influence
     states = np.array(list(itertools.product((-1, 0, 1), repeat=6)), dtype=float)
     p12_states = thrust * influence[11, [6, 7, 8, 15, 16, 17]] @ states.T
-    cross_printed = float(printed["C11_cross_min"])
-    cross_closest = float(p12_states[np.argmin(np.abs(p12_states - cross_printed))])
-    p12_coefficients = [
-        {"node": n, "coefficient": str(sp.nsimplify(round(influence[11, 3 * (n - 1)], 12)))}
-        for n in C11_POINTS
-    ]
-    recorded += ["loads-thesis-search", "loads-factor-three"]
+    cross_printed = float(inputs.printed["C11_cross_min"])
+    return {
+        "printed_rows": {rec["row"]: rec for rec in inputs.c11_printed},
+        "printed_eval": printed_eval,
+        "swapped_n": swapped,
+        "cross_printed": cross_printed,
+        "cross_closest_n": float(p12_states[np.argmin(np.abs(p12_states - cross_printed))]),
+        "p12_coefficients": [
+            {"node": n, "coefficient": str(sp.nsimplify(round(influence[11, 3 * (n - 1)], 12)))}
+            for n in C11_POINTS
+        ],
+    }
 
-    rows = scores.scored()
-    referenced = {row.ledger for row in rows}
-    recorded = [key for key in recorded if key not in ROW_EXPLANATIONS or key in referenced]
-    cases = {case["row"]: case for case in inputs.c11_cases}
-    by_type = solved.by_type
-    facts = {
-        "thrust_n": thrust,
-        "table_spin_rate_rad_s": inputs.table_spin_rate_rad_s,
-        "signs": {
-            "point6": list(inputs.point6_signs),
-            "point3": list(inputs.point3_signs),
-            "point3_nodal": list(inputs.point3_nodal_signs),
-        },
-        "search_nodes": list(inputs.thesis_search_nodes),
-        "factor": inputs.thesis_factor,
-        "lbf_n": to_si(1.0, "lbf", "N"),
-        "c4": {"count": len(wrong_c4), "lines": c4_lines},
-        "symbolic": symbolic,
-        "directions": directions,
-        "c5": {"count": len(c5_wrong), "parts": c5_parts},
-        "c9_n5_fy_exact_n": float(solved.loads3_nodal[4, 1]),
-        "c5_n4_fy_wrong": "C5_n4_Fy" in c5_wrong,
+
+def _reading_facts(hand, fe, superposition) -> dict:
+    """The three readings' searches as the ledger's words quote them."""
+    return {
         "hand": {
             "entries": hand.entries,
             "misses": hand.misses,
@@ -515,22 +487,7 @@ def score(
             "reproduces_all": hand.reproduces_all,
             "p5_n": {name: values["C6_conv_P5"] for name, values in hand.values.items()},
         },
-        "p5": {
-            "exact_n": float(solved.forces6[4]),
-            "stiffness_n": float(solved.fe6[4]),
-            "printed_form_n": p5_printed_form,
-        },
         "fe": {
-            "wrong": [
-                {"id": rid, "printed": printed[rid], "exact": scores.value(rid)} for rid in fe_wrong
-            ],
-            "count": len(fe_wrong),
-            "worst_n": max([scores.gap(r) for r in fe_wrong] or [0.0]),
-            "listing_max_n": fe_listing_max,
-            "gap_n": solved.fe_gap,
-            "force_scale_n": solved.force_scale,
-            "reaction_gap_n": solved.reaction_gap,
-            "load_scale_n": solved.load_scale,
             "entries": 2 * loads_lib.N_MEMBERS,
             "readings": [
                 {
@@ -557,14 +514,112 @@ def score(
             "cross_readings": [
                 name for name, rows in superposition.matched.items() if "C11_cross_min" in rows
             ],
+        },
+    }
+
+
+def _counts(inputs, scores, c4, hand, fe, superposition) -> dict[str, int]:
+    """The counts the section quotes."""
+    return {
+        "c4_wrong": c4["count"],
+        "c8_wrong": len(scores.disagreeing("C8_")),
+        "hand_readings": len(inputs.hand_readings),
+        "hand_entries": hand.entries,
+        "hand_best_misses": len(hand.misses[hand.best]),
+        "c11_readings": len(superposition.values),
+        "c11_rows": superposition.rows,
+        "c11_best_rows": len(superposition.matched[superposition.best]),
+        "fe_readings": len(fe.forces),
+        "fe_best_misses": len(fe.misses[fe.best]),
+    }
+
+
+def score(
+    inputs,
+    solved: Solved,
+    fe: FeReadings,
+    hand: HandReadings,
+    superposition: SuperpositionReadings,
+) -> Findings:
+    """Every scored row, the ledger entries the run records, and the facts of their words."""
+    printed, thrust = inputs.printed, inputs.thrust_n
+    scores = _Scores(printed)
+    _geometry_rows(scores, inputs, solved.model)
+    _symbolic_rows(scores, solved)
+    _numeric_rows(scores, solved, fe, hand)
+    _table_c11_rows(scores, inputs, solved, superposition)
+
+    c4 = _explain_table_c4(scores, inputs, solved)
+    recorded = ["loads-c4-coefficients"] if c4["count"] else []
+    symbolic = {}
+    for table, numeric, nodal, ledger in (
+        ("C2", "C5", solved.loads6, "loads-c2-coefficients"),
+        ("C8", "C9", solved.loads3_nodal, "loads-c8-coefficients"),
+    ):
+        symbolic[table] = _explain_symbolic_table(scores, inputs, table, numeric, nodal, ledger)
+        if symbolic[table]["count"]:
+            recorded.append(ledger)
+    recorded.append("loads-point3-directions")
+    hand_recorded, c5 = _explain_hand_tables(scores, inputs, hand)
+    recorded += hand_recorded
+    fe_wrong = _explain_fe_listing(scores, inputs, fe)
+    if fe_wrong:
+        recorded.append("loads-fe-listing")
+    fe_listing_max = max([scores.gap(r) for r in fe_wrong] or [0.0])
+    recorded += ["loads-c11-stick-columns", "loads-c11-cross", "loads-c11-diagonal"]
+    recorded += ["loads-thesis-search", "loads-factor-three"]
+
+    rows = scores.scored()
+    referenced = {row.ledger for row in rows}
+    recorded = [key for key in recorded if key not in ROW_EXPLANATIONS or key in referenced]
+    cases = {case["row"]: case for case in inputs.c11_cases}
+    by_type = solved.by_type
+    readings = _reading_facts(hand, fe, superposition)
+    facts = {
+        "thrust_n": thrust,
+        "table_spin_rate_rad_s": inputs.table_spin_rate_rad_s,
+        "signs": {
+            "point6": list(inputs.point6_signs),
+            "point3": list(inputs.point3_signs),
+            "point3_nodal": list(inputs.point3_nodal_signs),
+        },
+        "search_nodes": list(inputs.thesis_search_nodes),
+        "factor": inputs.thesis_factor,
+        "lbf_n": to_si(1.0, "lbf", "N"),
+        "c4": {"count": c4["count"], "lines": c4["lines"]},
+        "symbolic": symbolic,
+        "directions": _point3_directions(printed, solved),
+        "c5": {"count": c5["count"], "parts": c5["parts"]},
+        "c9_n5_fy_exact_n": float(solved.loads3_nodal[4, 1]),
+        "c5_n4_fy_wrong": c5["n4_fy_wrong"],
+        "hand": readings["hand"],
+        "p5": {
+            "exact_n": float(solved.forces6[4]),
+            "stiffness_n": float(solved.fe6[4]),
+            # Table C-4's printed form of P5 evaluated at T (the spin term W is 0 there)
+            "printed_form_n": sum(
+                float(printed[f"C4_P5_{n}"]) * (thrust if n != "W" else 0.0)
+                for n in loads_symbolic.LOAD_NAMES
+            )
+            * 1.0,
+        },
+        "fe": {
+            **readings["fe"],
+            "wrong": [
+                {"id": rid, "printed": printed[rid], "exact": scores.value(rid)} for rid in fe_wrong
+            ],
+            "count": len(fe_wrong),
+            "worst_n": fe_listing_max,
+            "gap_n": solved.fe_gap,
+            "force_scale_n": solved.force_scale,
+            "reaction_gap_n": solved.reaction_gap,
+            "load_scale_n": solved.load_scale,
+        },
+        "c11": {
+            **readings["c11"],
+            **_table_c11_as_printed(inputs, solved),
             "computed": solved.c11,
-            "printed_rows": c11_printed,
-            "printed_eval": printed_eval,
-            "swapped_n": swapped,
             "point6_alone_stick_n": -solved.enumeration.single_node[5][3].force_n,
-            "cross_closest_n": cross_closest,
-            "cross_printed": cross_printed,
-            "p12_coefficients": p12_coefficients,
             "diag_parts": combination_terms(cases["diag_min"]),
             # the two rows' combinations at exactly 1 lbf instead of thrust_n (linear in it)
             "at_lbf_n": {
@@ -578,24 +633,12 @@ def score(
         "short_types": [
             kind for kind, v in by_type.items() if v["all"] < inputs.thesis_factor * v["thesis"]
         ],
+        "fe_listing_max_n": fe_listing_max,
     }
-    counts = {
-        "c4_wrong": len(wrong_c4),
-        "c8_wrong": len(scores.disagreeing("C8_")),
-        "hand_readings": len(inputs.hand_readings),
-        "hand_entries": hand.entries,
-        "hand_best_misses": len(hand.misses[hand.best]),
-        "c11_readings": len(superposition.values),
-        "c11_rows": superposition.rows,
-        "c11_best_rows": len(superposition.matched[superposition.best]),
-        "fe_readings": len(fe.forces),
-        "fe_best_misses": len(fe.misses[fe.best]),
-    }
-    facts["fe_listing_max_n"] = fe_listing_max
     return Findings(
         rows=rows,
         recorded_ledger=recorded,
-        misprinted_members=sorted({int(rid.split("_")[1][1:]) for rid in wrong_c4}),
-        counts=counts,
+        misprinted_members=sorted({int(rid.split("_")[1][1:]) for rid in c4["wrong"]}),
+        counts=_counts(inputs, scores, c4, hand, fe, superposition),
         facts=facts,
     )
