@@ -55,7 +55,8 @@ TABLES = {
         headers={
             "type": "Type",
             "thesis_n": "C-11",
-            "thesis_design_n": "FACTOR$\\times$C-11",
+            # the thesis's factor as the section's macro quotes it
+            "thesis_design_n": r"\LoadsFactor$\times$C-11",
             "search_space_n": "Pts 3, 6",
             "one_node_n": "One point",
             "all_n": "All",
@@ -75,22 +76,11 @@ TABLES = {
         },
     ),
 }
-# the factor of the thesis's design loads, in the summary table's header (as printed, %g)
-FACTOR_HEADER = "thesis_design_n"
-
-
-def summary_table(results: LoadsResults) -> latex.Table:
-    """The summary table, with the thesis's factor in its header."""
-    table = TABLES["summary"]
-    headers = dict(table.headers)
-    headers[FACTOR_HEADER] = headers[FACTOR_HEADER].replace(
-        "FACTOR", f"{results.inputs.thesis_factor:g}"
-    )
-    return latex.Table(columns=table.columns, headers=headers, formats=table.formats)
 
 
 def frames(results: LoadsResults) -> dict[str, pd.DataFrame]:
-    """The stage's tables, by output name (the CSV of each)."""
+    """The stage's tables, by output name (the CSV of each; ``members`` and ``summary`` are
+    printed through :data:`TABLES`, the members with :func:`member_labels`)."""
     influence = pd.DataFrame(
         results.influence,
         columns=[f"n{n}_{a}" for n in range(1, 10) for a in loads_lib.AXES],
@@ -299,42 +289,3 @@ def record(
         raise ValueError(f"ledger entries without words: {missing}")
     for key in results.recorded_ledger:
         recorder.finding(key, **entries[key])
-
-
-def write_tables(results: LoadsResults, frames, members_path, summary_path) -> None:
-    """The two tables the report prints, with their captions."""
-    factor, thrust = results.inputs.thesis_factor, results.inputs.thrust_n
-    members = TABLES["members"]
-    latex.write_table(
-        member_labels(results, frames["members"]),
-        members_path,
-        columns=list(members.columns),
-        headers=members.headers,
-        formats=members.formats,
-        caption=(
-            "Member loads of the nine-mass model (tension positive), derived exactly with sympy "
-            r"(Table C-4), and their values at $T=\,$" + f"{thrust:g}" + r"~N, $\Omega=0$ for "
-            r"thrusters at point 6 (Table C-6) and point 3 (Table C-10). $^\dagger$: Table C-4 "
-            "misprints a coefficient of this member."
-        ),
-        label="tab:loads-members",
-        size=r"\footnotesize",
-    )
-    summary = summary_table(results)
-    latex.write_table(
-        frames["summary"],
-        summary_path,
-        columns=list(summary.columns),
-        headers=summary.headers,
-        formats=summary.formats,
-        caption=(
-            "Most compressive member load of each type (N): the thesis's Table C-11 case and "
-            f"{factor:g} times it; the exact worst over every state of the thrusters at points 3 "
-            "and 6, at any one hinge point, and at all nine points ($\\Omega=0$, and with the "
-            "spin preload of the selected spin rate, where a positive entry means the member "
-            "stays in tension); the factor that Table C-11 would need; the largest "
-            f"number $k$ of simultaneous thrusters for which {factor:g}$\\times$C-11 still covers "
-            "the exact worst case."
-        ),
-        label="tab:loads-worst",
-    )

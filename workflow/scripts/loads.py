@@ -35,7 +35,9 @@ def main(smk) -> None:
         for name, frame in frames.items():
             write_csv(frame, getattr(out, name))
         write_json(results.design, out.design, digits=INTERFACE_DIGITS)
-        presentation.write_tables(results, frames, out.members_tex, out.summary_tex)
+        members = presentation.member_labels(results, frames["members"])
+        presentation.TABLES["members"].write(members, out.members_tex)
+        presentation.TABLES["summary"].write(frames["summary"], out.summary_tex)
         for name, draw in presentation.FIGURES.items():
             figures.save(draw(results), getattr(out, name))
 
