@@ -132,6 +132,18 @@ def test_the_study_runs_in_a_few_seconds(timed):
     assert timed[1] < 30.0, f"the study took {timed[1]:.1f} s"
 
 
+def test_a_stick_of_another_geometry_is_refused(config, upstream, rows, c11_printed):
+    """The stick mass comes from sizing, the geometry from this block: a sizing stick of
+    another radius would mix two designs, and the stage stops."""
+    stick, spin = upstream
+    tolerance = config["loads"]["geometry_rel_tolerance_1"]
+    moved = {**stick, "radius_m": stick["radius_m"] * (1 + 2 * tolerance)}
+    with pytest.raises(ValueError, match="disagrees with the sizing stick"):
+        study.build_inputs(config["loads"], moved, spin, rows, c11_printed)
+    within = {**stick, "radius_m": stick["radius_m"] * (1 + tolerance / 2)}
+    assert study.build_inputs(config["loads"], within, spin, rows, c11_printed)
+
+
 def test_every_published_row_is_scored_once(results, rows):
     ids = [row.id for row in results.scored]
     assert len(ids) == len(set(ids))

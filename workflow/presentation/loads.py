@@ -243,7 +243,7 @@ def headline(results: LoadsResults) -> dict:
         # The config's geometry against the sizing stage's stick (a check, not an input).
         "sizing_radius_m": inputs.sizing_radius_m,
         "sizing_stick_length_m": inputs.sizing_stick_length_m,
-        "geometry_matches_sizing": True,
+        "geometry_matches_sizing": results.geometry_matches_sizing,
     }
 
 

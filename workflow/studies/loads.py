@@ -38,6 +38,7 @@ class LoadsInputs:
     stick_mass_kg: float  # m_s (results/sizing/stick_design.json)
     sizing_radius_m: float
     sizing_stick_length_m: float
+    geometry_rel_tolerance: float  # the block's geometry against the sizing stick
     point6_signs: tuple[int, int, int]
     point3_signs: tuple[int, int, int]
     point3_nodal_signs: tuple[int, int, int]
@@ -64,11 +65,12 @@ def _printed_form(quantity: str) -> str:
     return quantity.split("(printed ", 1)[1][:-1] if "(printed " in quantity else ""
 
 
-def geometry_error(inputs: LoadsInputs, tolerance: float) -> str:
+def geometry_error(inputs: LoadsInputs) -> str:
     """Why the block's geometry and the sizing stick describe two sticks, or "" if they agree:
     the stick mass comes from sizing, the geometry from this block, and the member loads would
     silently mix two designs."""
     radius, half = inputs.circumradius_m, inputs.half_stick_length_m
+    tolerance = inputs.geometry_rel_tolerance
     if math.isclose(inputs.sizing_radius_m, radius, rel_tol=tolerance) and math.isclose(
         inputs.sizing_stick_length_m, 2 * half, rel_tol=tolerance
     ):
@@ -101,6 +103,7 @@ def build_inputs(
         stick_mass_kg=float(stick["stick_mass_kg"]),
         sizing_radius_m=stick["radius_m"],
         sizing_stick_length_m=stick["stick_length_m"],
+        geometry_rel_tolerance=float(cfg["geometry_rel_tolerance_1"]),
         point6_signs=tuple(cfg["point6_thrust_signs"]),
         point3_signs=tuple(cfg["point3_thrust_signs"]),
         point3_nodal_signs=tuple(cfg["point3_nodal_table_signs"]),
@@ -126,7 +129,7 @@ def build_inputs(
         },
         c11_printed=tuple(dict(row) for row in c11_printed_rows),
     )
-    problem = geometry_error(inputs, float(cfg["geometry_rel_tolerance_1"]))
+    problem = geometry_error(inputs)
     if problem:
         raise ValueError(problem)
     return inputs
@@ -215,6 +218,7 @@ class LoadsResults:
     positions: np.ndarray
     rank: int
     statically_determinate: bool
+    geometry_matches_sizing: bool
     preload_spin: np.ndarray
     nodes: dict[str, object]
     members: dict[str, object]
@@ -538,6 +542,7 @@ def run(inputs: LoadsInputs) -> LoadsResults:
         positions=model.positions(),
         rank=determinacy["rank"],
         statically_determinate=determinacy["statically_determinate"],
+        geometry_matches_sizing=not geometry_error(inputs),
         preload_spin=preload_spin,
         **table_columns(model, tables, preload_spin),
         influence=clean(enumeration.influence),

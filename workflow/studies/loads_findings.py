@@ -534,47 +534,13 @@ def _counts(inputs, scores, c4, hand, fe, superposition) -> dict[str, int]:
     }
 
 
-def score(
-    inputs,
-    solved: Solved,
-    fe: FeReadings,
-    hand: HandReadings,
-    superposition: SuperpositionReadings,
-) -> Findings:
-    """Every scored row, the ledger entries the run records, and the facts of their words."""
+def _facts(inputs, scores, solved, explained, readings) -> dict:
+    """The facts the ledger's and notes' words are filled from."""
     printed, thrust = inputs.printed, inputs.thrust_n
-    scores = _Scores(printed)
-    _geometry_rows(scores, inputs, solved.model)
-    _symbolic_rows(scores, solved)
-    _numeric_rows(scores, solved, fe, hand)
-    _table_c11_rows(scores, inputs, solved, superposition)
-
-    c4 = _explain_table_c4(scores, inputs, solved)
-    recorded = ["loads-c4-coefficients"] if c4["count"] else []
-    symbolic = {}
-    for table, numeric, nodal, ledger in (
-        ("C2", "C5", solved.loads6, "loads-c2-coefficients"),
-        ("C8", "C9", solved.loads3_nodal, "loads-c8-coefficients"),
-    ):
-        symbolic[table] = _explain_symbolic_table(scores, inputs, table, numeric, nodal, ledger)
-        if symbolic[table]["count"]:
-            recorded.append(ledger)
-    recorded.append("loads-point3-directions")
-    hand_recorded, c5 = _explain_hand_tables(scores, inputs, hand)
-    recorded += hand_recorded
-    fe_wrong = _explain_fe_listing(scores, inputs, fe)
-    if fe_wrong:
-        recorded.append("loads-fe-listing")
+    c4, symbolic, c5, fe_wrong = (explained[k] for k in ("c4", "symbolic", "c5", "fe_wrong"))
     fe_listing_max = max([scores.gap(r) for r in fe_wrong] or [0.0])
-    recorded += ["loads-c11-stick-columns", "loads-c11-cross", "loads-c11-diagonal"]
-    recorded += ["loads-thesis-search", "loads-factor-three"]
-
-    rows = scores.scored()
-    referenced = {row.ledger for row in rows}
-    recorded = [key for key in recorded if key not in ROW_EXPLANATIONS or key in referenced]
     cases = {case["row"]: case for case in inputs.c11_cases}
     by_type = solved.by_type
-    readings = _reading_facts(hand, fe, superposition)
     facts = {
         "thrust_n": thrust,
         "table_spin_rate_rad_s": inputs.table_spin_rate_rad_s,
@@ -635,6 +601,47 @@ def score(
         ],
         "fe_listing_max_n": fe_listing_max,
     }
+    return facts
+
+
+def score(
+    inputs,
+    solved: Solved,
+    fe: FeReadings,
+    hand: HandReadings,
+    superposition: SuperpositionReadings,
+) -> Findings:
+    """Every scored row, the ledger entries the run records, and the facts of their words."""
+    scores = _Scores(inputs.printed)
+    _geometry_rows(scores, inputs, solved.model)
+    _symbolic_rows(scores, solved)
+    _numeric_rows(scores, solved, fe, hand)
+    _table_c11_rows(scores, inputs, solved, superposition)
+
+    c4 = _explain_table_c4(scores, inputs, solved)
+    recorded = ["loads-c4-coefficients"] if c4["count"] else []
+    symbolic = {}
+    for table, numeric, nodal, ledger in (
+        ("C2", "C5", solved.loads6, "loads-c2-coefficients"),
+        ("C8", "C9", solved.loads3_nodal, "loads-c8-coefficients"),
+    ):
+        symbolic[table] = _explain_symbolic_table(scores, inputs, table, numeric, nodal, ledger)
+        if symbolic[table]["count"]:
+            recorded.append(ledger)
+    recorded.append("loads-point3-directions")
+    hand_recorded, c5 = _explain_hand_tables(scores, inputs, hand)
+    recorded += hand_recorded
+    fe_wrong = _explain_fe_listing(scores, inputs, fe)
+    if fe_wrong:
+        recorded.append("loads-fe-listing")
+    recorded += ["loads-c11-stick-columns", "loads-c11-cross", "loads-c11-diagonal"]
+    recorded += ["loads-thesis-search", "loads-factor-three"]
+
+    rows = scores.scored()
+    referenced = {row.ledger for row in rows}
+    recorded = [key for key in recorded if key not in ROW_EXPLANATIONS or key in referenced]
+    explained = {"c4": c4, "symbolic": symbolic, "c5": c5, "fe_wrong": fe_wrong}
+    facts = _facts(inputs, scores, solved, explained, _reading_facts(hand, fe, superposition))
     return Findings(
         rows=rows,
         recorded_ledger=recorded,
