@@ -34,8 +34,8 @@ TABLES = {
             "point3_n": r"Pt.~3 (N)",
         },
         formats={
-            "label": lambda v: v,
-            "exact_point6": lambda v: f"${v}$",
+            "label": lambda label: label,
+            "exact_point6": lambda form: f"${form}$",
             "point6_n": FORCE,
             "point3_n": FORCE,
         },
@@ -210,18 +210,18 @@ def macros(results: LoadsResults) -> dict:
         "PrintedFeSixteen": latex.number_tex(f"{printed['C6_fe_P16']}"),
     }
     for kind, short in (("stick", "Stick"), ("cross", "Cross"), ("diagonal", "Diag")):
-        v = results.by_type[kind]
+        worst = results.by_type[kind]
         values |= {
-            f"Thesis{short}": -v["thesis"],
-            f"ThesisDesign{short}": -factor * v["thesis"],
-            f"Search{short}": -v["search"],
-            f"OneNode{short}": -v["one_node"],
-            f"All{short}": -v["all"],
-            f"AllSpin{short}": -v["all_spin"],
-            f"Needed{short}": f"{v['all'] / v['thesis']:.2f}",
-            f"Covers{short}": v["covers"],
+            f"Thesis{short}": -worst["thesis"],
+            f"ThesisDesign{short}": -factor * worst["thesis"],
+            f"Search{short}": -worst["search"],
+            f"OneNode{short}": -worst["one_node"],
+            f"All{short}": -worst["all"],
+            f"AllSpin{short}": -worst["all_spin"],
+            f"Needed{short}": f"{worst['all'] / worst['thesis']:.2f}",
+            f"Covers{short}": worst["covers"],
             f"Design{short}": design[f"{kind}_n"],
-            f"Governing{short}": f"P{v['governing']}",
+            f"Governing{short}": f"P{worst['governing']}",
         }
     return values
 
@@ -235,9 +235,9 @@ def headline(results: LoadsResults) -> dict:
         "spin_rate_rad_s": inputs.spin_rate_rad_s,
         "cross_spin_preload_n": results.preload_spin[0],
         "thesis_worst_n": results.thesis_worst_n,
-        "exact_worst_n": {k: v["all"] for k, v in by_type.items()},
-        "exact_worst_with_spin_n": {k: v["all_spin"] for k, v in by_type.items()},
-        "search_space_worst_n": {k: v["search"] for k, v in by_type.items()},
+        "exact_worst_n": {kind: worst["all"] for kind, worst in by_type.items()},
+        "exact_worst_with_spin_n": {kind: worst["all_spin"] for kind, worst in by_type.items()},
+        "search_space_worst_n": {kind: worst["search"] for kind, worst in by_type.items()},
         "design_loads": results.design,
         "fe_vs_equilibrium_max_n": snap_round_off(results.fe_gap_n, results.force_scale_n),
         # The config's geometry against the sizing stage's stick (a check, not an input).

@@ -524,7 +524,7 @@ def run(inputs: LoadsInputs) -> LoadsResults:
         thesis_factor=inputs.thesis_factor,
         exact_factor=inputs.exact_factor,
         thesis_worst_n=thesis_worst,
-        exact_worst_n={kind: v["all"] for kind, v in by_type.items()},
+        exact_worst_n={kind: worst["all"] for kind, worst in by_type.items()},
         spin_rate_rad_s=omega_table,
         thrust_n=thrust,
     )

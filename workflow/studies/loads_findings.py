@@ -12,6 +12,7 @@ from __future__ import annotations
 import itertools
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
 import numpy as np
 import sympy as sp
@@ -22,6 +23,9 @@ from lss.units import to_si
 from pipeline.scoring import printed_decimal, rounds_to_printed
 from studies.loads_interface import THESIS_CASE_ROWS
 from studies.loads_readings import FeReadings, HandReadings, SuperpositionReadings
+
+if TYPE_CHECKING:  # studies.loads imports this module
+    from studies.loads import ThrusterEnumeration
 
 # round-off of an exact zero of a scored value (N or a ratio of order one)
 SCORED_ZERO = 1e-12
@@ -91,7 +95,7 @@ class Solved:
     reaction_gap: float
     load_scale: float
     influence: np.ndarray
-    enumeration: object  # studies.loads.ThrusterEnumeration
+    enumeration: ThrusterEnumeration
     c11: dict
     by_type: dict
 
@@ -160,9 +164,9 @@ def combination_terms(case) -> list[dict]:
     for node in C11_POINTS:
         signs = case[f"point{node}_signs"]
         terms = [
-            ("+" if v > 0 else "-") + f"T{axis}"
-            for v, axis in zip(signs, loads_lib.AXES, strict=True)
-            if v
+            ("+" if sign > 0 else "-") + f"T{axis}"
+            for sign, axis in zip(signs, loads_lib.AXES, strict=True)
+            if sign
         ]
         if terms:
             parts.append({"node": node, "terms": terms})
@@ -226,7 +230,7 @@ def _symbolic_rows(scores, solved):
     one_way = loads_symbolic.one_way_compression(solved.case6.forces)
     one_way_min = {
         kind: min(
-            sum(float(v) for v in one_way[j + 1].values())
+            sum(float(term) for term in one_way[j + 1].values())
             for j in range(loads_lib.N_MEMBERS)
             if kinds[j] == kind
         )
@@ -234,7 +238,7 @@ def _symbolic_rows(scores, solved):
     }
     for rid in [r for r in scores.printed if r.startswith("EqC10")]:
         member, name = int(rid.split("_")[1][1:]), rid.split("_")[2]
-        worst = sum(float(v) for v in one_way[member].values())
+        worst = sum(float(term) for term in one_way[member].values())
         is_worst = abs(worst - one_way_min[kinds[member - 1]]) < SCORED_ZERO
         scores.put(rid, float(one_way[member][name]), "one_way", member=member, worst=is_worst)
 
@@ -295,7 +299,7 @@ def _explain_table_c4(scores, inputs, solved) -> dict:
         coefficients = loads_symbolic.coefficients(solved.case6.forces[member - 1])
         load_of = {"Tx": thrust, "Ty": thrust, "Tz": thrust, "W": 0.0}
         with_typo = (
-            sum(float(c) * load_of[n] for n, c in coefficients.items())
+            sum(float(value) * load_of[name] for name, value in coefficients.items())
             + (typo - exact) * (load_of[name])
         )
         c6_printed = printed[f"C6_conv_P{member}"]
@@ -435,29 +439,33 @@ def _table_c11_as_printed(inputs, solved) -> dict:
     model, thrust, omega = solved.model, inputs.thrust_n, inputs.table_spin_rate_rad_s
     kinds = loads_lib.member_types()
     printed_eval = {}
-    for rec in inputs.c11_printed:
-        combo = {
-            3: [int(v) for v in rec["point3_signs"].split()],
-            6: [int(v) for v in rec["point6_signs"].split()],
+    for printed_row in inputs.c11_printed:
+        combination = {
+            3: [int(sign) for sign in printed_row["point3_signs"].split()],
+            6: [int(sign) for sign in printed_row["point6_signs"].split()],
         }
         forces = loads_lib.thruster_member_forces(
-            model, loads_lib.combination(combo, thrust), omega
+            model, loads_lib.combination(combination, thrust), omega
         )
-        member = int(rec["member"])
+        member = int(printed_row["member"])
         if member == 0:
-            members = [j for j in range(loads_lib.N_MEMBERS) if kinds[j] == rec["member_type"]]
+            members = [
+                j for j in range(loads_lib.N_MEMBERS) if kinds[j] == printed_row["member_type"]
+            ]
             member = 1 + min(members, key=lambda j: forces[j])
-        printed_eval[rec["row"]] = {"member": member, "force_n": float(forces[member - 1])}
+        printed_eval[printed_row["row"]] = {"member": member, "force_n": float(forces[member - 1])}
     swapped = {
-        rec["row"]: float(
+        printed_row["row"]: float(
             loads_lib.thruster_member_forces(
                 model,
-                loads_lib.combination({3: [int(v) for v in rec["point6_signs"].split()]}, thrust),
+                loads_lib.combination(
+                    {3: [int(sign) for sign in printed_row["point6_signs"].split()]}, thrust
+                ),
                 omega,
             )[3]
         )
-        for rec in inputs.c11_printed
-        if rec["row"].startswith("stick")
+        for printed_row in inputs.c11_printed
+        if printed_row["row"].startswith("stick")
     }
     # P12 is member 12; the six thrusters are the three axes at nodes 3 and 6
     influence = solved.influence
@@ -465,14 +473,17 @@ def _table_c11_as_printed(inputs, solved) -> dict:
     p12_states = thrust * influence[11, [6, 7, 8, 15, 16, 17]] @ states.T
     cross_printed = float(inputs.printed["C11_cross_min"])
     return {
-        "printed_rows": {rec["row"]: rec for rec in inputs.c11_printed},
+        "printed_rows": {printed_row["row"]: printed_row for printed_row in inputs.c11_printed},
         "printed_eval": printed_eval,
         "swapped_n": swapped,
         "cross_printed": cross_printed,
         "cross_closest_n": float(p12_states[np.argmin(np.abs(p12_states - cross_printed))]),
         "p12_coefficients": [
-            {"node": n, "coefficient": str(sp.nsimplify(round(influence[11, 3 * (n - 1)], 12)))}
-            for n in C11_POINTS
+            {
+                "node": node,
+                "coefficient": str(sp.nsimplify(round(influence[11, 3 * (node - 1)], 12))),
+            }
+            for node in C11_POINTS
         ],
     }
 
@@ -564,8 +575,8 @@ def _facts(inputs, scores, solved, explained, readings) -> dict:
             "stiffness_n": float(solved.fe6[4]),
             # Table C-4's printed form of P5 evaluated at T (the spin term W is 0 there)
             "printed_form_n": sum(
-                float(printed[f"C4_P5_{n}"]) * (thrust if n != "W" else 0.0)
-                for n in loads_symbolic.LOAD_NAMES
+                float(printed[f"C4_P5_{load}"]) * (thrust if load != "W" else 0.0)
+                for load in loads_symbolic.LOAD_NAMES
             )
             * 1.0,
         },
@@ -597,7 +608,9 @@ def _facts(inputs, scores, solved, explained, readings) -> dict:
         },
         "by_type": by_type,
         "short_types": [
-            kind for kind, v in by_type.items() if v["all"] < inputs.thesis_factor * v["thesis"]
+            kind
+            for kind, worst in by_type.items()
+            if worst["all"] < inputs.thesis_factor * worst["thesis"]
         ],
         "fe_listing_max_n": fe_listing_max,
     }

@@ -208,7 +208,7 @@ def hand_readings(
         for reading in readings
     }
     misses = {
-        name: [rid for rid, v in entries.items() if not rounds_to_printed(v, printed[rid])]
+        name: [rid for rid, value in entries.items() if not rounds_to_printed(value, printed[rid])]
         for name, entries in values.items()
     }
     best = min(readings, key=lambda reading: len(misses[reading.name])).name
@@ -240,13 +240,13 @@ def superposition_readings(
     for reading in readings:
         entries = {}
         for rid, case in rows.items():
-            combo = loads_lib.combination(
+            combination = loads_lib.combination(
                 {3: case["point3_signs"], 6: case["point6_signs"]}, float(reading["thrust_n"])
             )
             value = loads_lib.superposed_member_force(
                 influence,
                 int(case["member"]),
-                combo,
+                combination,
                 reading["part_rule"],
                 int(reading["part_digits"]),
             )
@@ -256,7 +256,7 @@ def superposition_readings(
             entries[rid] = value
         values[reading["name"]] = entries
     matched = {
-        name: [rid for rid, v in entries.items() if rounds_to_printed(v, printed[rid])]
+        name: [rid for rid, value in entries.items() if rounds_to_printed(value, printed[rid])]
         for name, entries in values.items()
     }
     best = max(matched, key=lambda name: len(matched[name]))
