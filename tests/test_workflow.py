@@ -361,19 +361,23 @@ def test_library_closure_follows_imports_through_both_packages():
     assert not any(f.startswith("workflow/scripts/") for f in closure)
 
 
-def test_every_rule_lists_each_library_file_its_script_loads_among_its_inputs():
-    """Per rule, as Snakemake parses the workflow: a library file missing from a rule's inputs
-    would let a change of it leave the rule's outputs stale."""
-    missing = {}
+def test_every_rule_lists_exactly_the_library_files_its_script_loads_among_its_inputs():
+    """Per rule, as Snakemake parses the workflow (common.smk follows the imports with a regular
+    expression; this test with Python's parser): a library file missing from a rule's inputs
+    would let a change of it leave the rule's outputs stale, one too many would re-run the rule
+    for a module it never loads."""
+    wrong = {}
     table = rule_table()
     scripted = {name: rule for name, rule in table.items() if rule["script"]}
     assert len(scripted) > len(stages())  # the stages' rules and their sub-studies
+    packages = tuple(f"workflow/{package}/" for package in PACKAGES)
     for name, rule in scripted.items():
         assert rule["input"] is not None, f"rule {name}: inputs only its jobs know"
-        gap = library_closure(rule["script"]) - set(rule["input"])
-        if gap:
-            missing[name] = sorted(gap)
-    assert not missing, f"rules missing library inputs: {missing}"
+        listed = {path for path in rule["input"] if path.startswith(packages)}
+        loaded = library_closure(rule["script"])
+        if listed != loaded:
+            wrong[name] = {"missing": sorted(loaded - listed), "extra": sorted(listed - loaded)}
+    assert not wrong, f"rules whose library inputs are not their scripts' imports: {wrong}"
 
 
 @pytest.fixture(scope="module")

@@ -4,16 +4,7 @@
 rule booms:
     input:
         published="workflow/resources/published/booms.csv",
-        lib=stage_sources(
-            "booms",
-            "studies/booms_cases.py",
-            "lss/booms.py",
-            "lss/booms_stability.py",
-            "lss/booms_study.py",
-            "studies/design_inputs.py",
-            "studies/design_booms.py",
-            "studies/design_settings.py",
-        ),
+        lib=script_sources("booms.py"),
         ledger_text="paper/ledger/booms.yaml",
         notes_text="paper/notes/booms.yaml",
     output:

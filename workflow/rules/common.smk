@@ -1,52 +1,65 @@
 # Helpers shared by every stage's rules.
+import functools
 import os
+import re
 import subprocess
 from importlib import metadata
 
-# Pipeline modules that no job imports: scheduling.py and configcheck.py serve the Snakefile
-# itself, lastgood.py the report rule's shell, buildlock.py the Makefile, scorecard_html.py only
-# the scorecard page's rule, scorecard_gate.py the check of a built scorecard and manifest.py
-# that of the built artefacts (make, CI).
-NOT_JOB_SOURCES = {
-    "scheduling.py",
-    "configcheck.py",
-    "lastgood.py",
-    "buildlock.py",
-    "scorecard_html.py",
-    "scorecard_gate.py",
-    "manifest.py",
-}
-# The I/O helpers every script imports: an edit to them re-runs every stage.
-PIPELINE_SOURCES = sorted(
-    str(p.relative_to(ROOT))
-    for p in (LIBRARY_DIR / "pipeline").glob("*.py")
-    if p.name not in NOT_JOB_SOURCES
+# The project's packages under workflow/: a job's code is its script and what the script
+# imports of these, followed through them (an edit to any re-runs the job).
+PACKAGES = ("lss", "pipeline", "studies", "presentation")
+_IMPORT = re.compile(
+    r"^[ \t]*(?:from[ \t]+([\w.]+)[ \t]+import[ \t]+(\([^)]*\)|[^\n#]+)|import[ \t]+([^\n#]+))",
+    re.MULTILINE,
 )
-LSS_BASE_SOURCES = [
-    "workflow/lss/__init__.py",
-    "workflow/lss/errors.py",
-    "workflow/lss/units.py",
-]
 
 
-def lib_sources(*modules):
-    """Library files a script imports (paths relative to workflow/), plus the shared helpers."""
-    own = [f"workflow/{m}" for m in modules]
-    return sorted(set(own + LSS_BASE_SOURCES + PIPELINE_SOURCES))
+def _module_path(dotted):
+    """workflow/<pkg>/<mod>.py or the package's __init__.py of a dotted name, or None."""
+    path = LIBRARY_DIR.joinpath(*dotted.split("."))
+    if path.with_suffix(".py").is_file():
+        return path.with_suffix(".py")
+    if (path / "__init__.py").is_file():
+        return path / "__init__.py"
+    return None
 
 
-def stage_sources(stage, *modules):
-    """:func:`lib_sources` of a stage in the shape of CONTRIBUTING.md ("The shape of a stage"):
-    its study and presentation modules (and their packages), the configuration loader that
-    reads its templates, and the library modules its study imports."""
-    shaped = [
-        "studies/__init__.py",
-        f"studies/{stage}.py",
-        "presentation/__init__.py",
-        f"presentation/{stage}.py",
-        "pipeline/configcheck.py",
-    ]
-    return lib_sources(*modules, *shaped)
+@functools.cache
+def _imported_modules(path):
+    """The project modules a file imports anywhere in it (functions too), with each
+    package's __init__.py on the way."""
+    found = set()
+    for module, names, plain in _IMPORT.findall(Path(path).read_text(encoding="utf-8")):
+        if module:
+            candidates = [module] + [
+                f"{module}.{name.split()[0]}"
+                for name in names.strip("()").replace("\n", " ").split(",")
+                if name.strip()
+            ]
+        else:
+            candidates = [name.split()[0] for name in plain.split(",") if name.strip()]
+        for dotted in candidates:
+            parts = dotted.split(".")
+            if parts[0] not in PACKAGES:
+                continue
+            for depth in range(1, len(parts) + 1):
+                module_file = _module_path(".".join(parts[:depth]))
+                if module_file is not None:
+                    found.add(module_file)
+    return frozenset(found)
+
+
+def script_sources(script):
+    """The library files ``workflow/scripts/<script>`` loads when it runs: its imports of
+    :data:`PACKAGES`, followed through them; a rule's ``lib`` input, so that a change of any
+    re-runs the rule and nothing else."""
+    seen, todo = set(), [LIBRARY_DIR / "scripts" / script]
+    while todo:
+        for module_file in _imported_modules(todo.pop()):
+            if module_file not in seen:
+                seen.add(module_file)
+                todo.append(module_file)
+    return sorted(str(path.relative_to(ROOT)) for path in seen)
 
 
 def stage_script(stage):

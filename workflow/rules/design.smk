@@ -5,34 +5,6 @@
 # the reproduction keys it reads (studies.design_settings), so a design change re-runs the
 # parts that read it, and never the source's case or the reproduction.
 
-DESIGN_LIBRARY = [
-    "studies/__init__.py",
-    "studies/design.py",
-    "studies/design_inputs.py",
-    "studies/design_settings.py",
-    "studies/design_checks.py",
-    "studies/design_structure.py",
-    "studies/stick_interface.py",
-    "studies/loads_interface.py",
-    "studies/members_interface.py",
-    "studies/vibration_design.py",
-    "studies/design_environment.py",
-    "studies/design_booms.py",
-    "studies/meteoroids.py",
-    "lss/sizing.py",
-    "lss/loads.py",
-    "lss/members.py",
-    "lss/members_truss.py",
-    "lss/femodal.py",
-    "lss/vibration.py",
-    "lss/meteoroids.py",
-    "lss/spin.py",
-    "lss/spin_precession.py",
-    "lss/booms.py",
-    "lss/booms_study.py",
-    "lss/booms_stability.py",
-]
-
 
 wildcard_constraints:
     case="source|yours",
@@ -40,7 +12,7 @@ wildcard_constraints:
 
 rule design_structure:
     input:
-        lib=lib_sources(*DESIGN_LIBRARY),
+        lib=script_sources("design_structure.py"),
     output:
         structure="results/design/{case}/structure.json",
         # the free vibration reads nothing but the structure's interfaces: one job, not a
@@ -63,7 +35,7 @@ rule design_structure:
 rule design_environment:
     input:
         structure=STRUCTURE_OF_CASE,
-        lib=lib_sources(*DESIGN_LIBRARY),
+        lib=script_sources("design_environment.py"),
     output:
         environment="results/design/{case}/environment.json",
     log:
@@ -81,7 +53,7 @@ rule design_environment:
 
 rule design_booms:
     input:
-        lib=lib_sources(*DESIGN_LIBRARY),
+        lib=script_sources("design_booms.py"),
     output:
         booms="results/design/{case}/booms.json",
     log:
@@ -104,7 +76,7 @@ rule design:
             f"yours_{part}": f"results/design/{part_case(part)}/{part}.json"
             for part in PARTS
         },
-        lib=stage_sources("design", *DESIGN_LIBRARY),
+        lib=script_sources("design.py"),
     output:
         macros="results/design/macros.tex",
         inputs_csv="results/design/inputs.csv",

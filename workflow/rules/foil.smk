@@ -18,7 +18,7 @@ rule foil:
         b4=f"{FOIL_DATA}/table_b4_wrinkle_test_lengths.csv",
         b5=f"{FOIL_DATA}/table_b5_wrinkle_heights.csv",
         published="workflow/resources/published/foil.csv",
-        lib=lib_sources("lss/foil_fold.py", "lss/foil_tables.py", "lss/foil_fit.py"),
+        lib=script_sources("foil.py"),
     output:
         reproduced="results/foil/reproduced.csv",
         ledger="results/foil/ledger.json",

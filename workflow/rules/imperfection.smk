@@ -6,12 +6,7 @@ IMPERFECTION = "results/imperfection"
 rule imperfection:
     input:
         published="workflow/resources/published/imperfection.csv",
-        lib=stage_sources(
-            "imperfection",
-            "lss/imperfection.py",
-            "lss/imperfection_symbolic.py",
-            "studies/imperfection_printed.py",
-        ),
+        lib=script_sources("imperfection.py"),
         ledger_text="paper/ledger/imperfection.yaml",
         notes_text="paper/notes/imperfection.yaml",
     output:

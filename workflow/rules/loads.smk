@@ -7,15 +7,7 @@ rule loads:
         spin="results/spin/selection.json",
         published="workflow/resources/published/loads.csv",
         c11_printed="workflow/resources/loads/table_c11_printed.csv",
-        lib=stage_sources(
-            "loads",
-            "lss/loads.py",
-            "lss/loads_symbolic.py",
-            "lss/femodal.py",
-            "studies/loads_findings.py",
-            "studies/loads_interface.py",
-            "studies/loads_readings.py",
-        ),
+        lib=script_sources("loads.py"),
         ledger_text="paper/ledger/loads.yaml",
         notes_text="paper/notes/loads.yaml",
     output:

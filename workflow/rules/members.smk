@@ -9,12 +9,7 @@ rule members:
         published="workflow/resources/published/members.csv",
         # the printed sec. 4.3.2 compressions that sec. 4.4 multiplies by its load factor
         published_loads="workflow/resources/published/loads.csv",
-        lib=lib_sources(
-            "lss/members.py",
-            "lss/members_truss.py",
-            "studies/__init__.py",
-            "studies/members_interface.py",
-        ),
+        lib=script_sources("members.py"),
     output:
         members="results/members/members.json",
         reproduced="results/members/reproduced.csv",

@@ -6,7 +6,7 @@ rule meteoroids:
     input:
         members="results/members/members.json",
         published="workflow/resources/published/meteoroids.csv",
-        lib=stage_sources("meteoroids", "lss/meteoroids.py"),
+        lib=script_sources("meteoroids.py"),
         ledger_text="paper/ledger/meteoroids.yaml",
         notes_text="paper/notes/meteoroids.yaml",
     output:

@@ -7,13 +7,7 @@ PHASE_REQUIREMENT_KEYS = ("requirement_gain_loss_db", "requirement_sidelobe_db")
 rule phase:
     input:
         published="workflow/resources/published/phase.csv",
-        lib=stage_sources(
-            "phase",
-            "lss/phase_aperture.py",
-            "lss/phase_array.py",
-            "lss/phase_random.py",
-            "lss/phase_study.py",
-        ),
+        lib=script_sources("phase.py"),
         ledger_text="paper/ledger/phase.yaml",
         notes_text="paper/notes/phase.yaml",
     output:
@@ -67,13 +61,7 @@ REPORT_EXTRA_RULES["phase"] = ["phase_requirements"]
 
 rule phase_requirements:
     input:
-        lib=stage_sources(
-            "phase",
-            "lss/phase_aperture.py",
-            "lss/phase_array.py",
-            "lss/phase_random.py",
-            "lss/phase_study.py",
-        ),
+        lib=script_sources("phase_requirements.py"),
     output:
         requirements_csv="results/phase/surface_requirements.csv",
         requirements_tex="results/phase/surface_requirements.tex",

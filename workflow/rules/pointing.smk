@@ -70,7 +70,7 @@ rule pointing:
     input:
         published="workflow/resources/published/pointing.csv",
         atmosphere="workflow/resources/pointing/ussa1976_density.csv",
-        lib=lib_sources("lss/pointing.py"),
+        lib=script_sources("pointing.py"),
     output:
         reproduced="results/pointing/reproduced.csv",
         ledger="results/pointing/ledger.json",
@@ -125,7 +125,7 @@ REPORT_EXTRA_RULES["pointing"] = [
 rule pointing_control:
     input:
         published="workflow/resources/published/pointing.csv",
-        lib=lib_sources("lss/pointing.py"),
+        lib=script_sources("pointing_control.py"),
     output:
         reproduced="results/pointing/control_reproduced.csv",
         ledger="results/pointing/control_ledger.json",
@@ -155,7 +155,7 @@ rule pointing_control:
 rule pointing_stability:
     input:
         published="workflow/resources/published/pointing.csv",
-        lib=lib_sources("lss/pointing.py", "lss/pointing_dynamics.py"),
+        lib=script_sources("pointing_stability.py"),
     output:
         reproduced="results/pointing/stability_reproduced.csv",
         ledger="results/pointing/stability_ledger.json",
@@ -192,7 +192,7 @@ rule pointing_stability:
 
 rule pointing_feedback:
     input:
-        lib=lib_sources("lss/pointing_dynamics.py"),
+        lib=script_sources("pointing_feedback.py"),
     output:
         feedback="results/pointing/feedback.csv",
         feedback_tex="results/pointing/feedback.tex",

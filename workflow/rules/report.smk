@@ -19,7 +19,7 @@ rule scorecard:
             p for paths in stage_score_parts("reproduced").values() for p in paths
         ],
         ledger=[p for paths in stage_score_parts("ledger").values() for p in paths],
-        lib=lib_sources(),
+        lib=script_sources("scorecard.py"),
     output:
         csv="results/scorecard.csv",
         ledger="results/ledger.csv",
@@ -53,7 +53,7 @@ rule scorecard_page:
         csv=rules.scorecard.output.csv,
         ledger=rules.scorecard.output.ledger,
         template="paper/web/scorecard.html.j2",
-        lib=lib_sources("pipeline/scorecard_html.py"),
+        lib=script_sources("scorecard_page.py"),
     output:
         html="results/report/scorecard.html",
     log:
@@ -72,7 +72,7 @@ rule scorecard_page:
 
 rule provenance:
     input:
-        lib=lib_sources(),
+        lib=script_sources("provenance.py"),
     output:
         tex="results/report/provenance.tex",
         stages="results/report/stages.tex",

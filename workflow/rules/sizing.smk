@@ -5,14 +5,7 @@ rule sizing:
     input:
         published="workflow/resources/published/sizing.csv",
         selection="results/spin/selection.json",
-        lib=stage_sources(
-            "sizing",
-            "lss/sizing.py",
-            "lss/errors.py",
-            "lss/units.py",
-            "studies/sizing_variants.py",
-            "studies/stick_interface.py",
-        ),
+        lib=script_sources("sizing.py"),
         ledger_text="paper/ledger/sizing.yaml",
         notes_text="paper/notes/sizing.yaml",
     output:

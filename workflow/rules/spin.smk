@@ -25,13 +25,7 @@ SPIN_SIZING_KEYS = [
 rule spin:
     input:
         published="workflow/resources/published/spin.csv",
-        lib=stage_sources(
-            "spin",
-            "lss/spin.py",
-            "lss/spin_precession.py",
-            "lss/sizing.py",
-            "lss/imperfection.py",
-        ),
+        lib=script_sources("spin.py"),
         ledger_text="paper/ledger/spin.yaml",
         notes_text="paper/notes/spin.yaml",
     output:
@@ -78,13 +72,7 @@ rule spin_stability:
         members="results/members/members.json",
         selection="results/spin/selection.json",
         # the stability study is a function of the stage's study module (and its imports)
-        lib=stage_sources(
-            "spin",
-            "lss/spin.py",
-            "lss/spin_precession.py",
-            "lss/sizing.py",
-            "lss/imperfection.py",
-        ),
+        lib=script_sources("spin_stability.py"),
     output:
         json="results/spin/stability.json",
         csv="results/spin/stability.csv",

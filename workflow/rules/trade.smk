@@ -8,14 +8,6 @@ from pipeline.configcheck import DECLARED_RESOURCES
 # of the reproduction's blocks does not.
 TRADE_DESIGN_SECTIONS = ("antenna", "geometry", "material", "stick", "spin")
 TRADE_DESIGN = {section: config["design"][section] for section in TRADE_DESIGN_SECTIONS}
-TRADE_LIB = (
-    "studies/__init__.py",
-    "studies/trade.py",
-    "studies/design_inputs.py",
-    "studies/stick_interface.py",
-    "lss/trade.py",
-    "lss/sizing.py",
-)
 
 TRADE_CHUNKS = range(config["trade"]["sweep_chunks"])
 TRADE_MC_CHUNKS = range(config["trade"]["monte_carlo_chunks"])
@@ -23,7 +15,7 @@ TRADE_MC_CHUNKS = range(config["trade"]["monte_carlo_chunks"])
 
 rule trade_sweep_chunk:
     input:
-        lib=lib_sources(*TRADE_LIB),
+        lib=script_sources("trade_sweep_chunk.py"),
     output:
         rows="results/trade/chunks/sweep_{chunk}.json",
     log:
@@ -50,7 +42,7 @@ rule trade_sweep_chunk:
 
 rule trade_montecarlo_chunk:
     input:
-        lib=lib_sources("lss/trade_montecarlo.py", "lss/phase_array.py"),
+        lib=script_sources("trade_montecarlo_chunk.py"),
     output:
         samples="results/trade/chunks/montecarlo_{chunk}.json",
     log:
@@ -81,13 +73,7 @@ rule trade_montecarlo:
         montecarlo=expand(
             "results/trade/chunks/montecarlo_{chunk}.json", chunk=TRADE_MC_CHUNKS
         ),
-        lib=stage_sources(
-            "trade",
-            *TRADE_LIB,
-            "studies/trade_phase.py",
-            "lss/trade_montecarlo.py",
-            "lss/phase_array.py",
-        ),
+        lib=script_sources("trade_montecarlo.py"),
     output:
         summary="results/trade/montecarlo.json",
         montecarlo="results/trade/montecarlo.csv",
@@ -113,13 +99,7 @@ rule trade:
         chunks=expand("results/trade/chunks/sweep_{chunk}.json", chunk=TRADE_CHUNKS),
         montecarlo="results/trade/montecarlo.json",
         published="workflow/resources/published/trade.csv",
-        lib=stage_sources(
-            "trade",
-            *TRADE_LIB,
-            "studies/trade_phase.py",
-            "lss/trade_montecarlo.py",
-            "lss/phase_array.py",
-        ),
+        lib=script_sources("trade.py"),
     output:
         reproduced="results/trade/reproduced.csv",
         ledger="results/trade/ledger.json",

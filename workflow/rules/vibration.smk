@@ -11,14 +11,7 @@ rule vibration:
         # structure spins
         members="results/members/members.json",
         stick="results/sizing/stick_design.json",
-        lib=lib_sources(
-            "lss/femodal.py",
-            "lss/vibration.py",
-            "lss/loads.py",
-            "studies/__init__.py",
-            "studies/vibration_design.py",
-            "studies/design_settings.py",
-        ),
+        lib=script_sources("vibration.py"),
     output:
         reproduced="results/vibration/reproduced.csv",
         ledger="results/vibration/ledger.json",
