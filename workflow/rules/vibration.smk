@@ -11,14 +11,19 @@ rule vibration:
         # structure spins
         members="results/members/members.json",
         stick="results/sizing/stick_design.json",
-        lib=lib_sources(
+        lib=stage_sources(
+            "vibration",
             "lss/femodal.py",
             "lss/vibration.py",
             "lss/loads.py",
-            "studies/__init__.py",
+            "lss/units.py",
+            "studies/vibration_members.py",
+            "studies/vibration_models.py",
             "studies/vibration_design.py",
             "studies/design_settings.py",
         ),
+        ledger_text="paper/ledger/vibration.yaml",
+        notes_text="paper/notes/vibration.yaml",
     output:
         reproduced="results/vibration/reproduced.csv",
         ledger="results/vibration/ledger.json",
