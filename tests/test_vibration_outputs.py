@@ -1,9 +1,9 @@
 """End-to-end run of the vibration script on fixture inputs: the thesis's own chapter 4 members
 in the members.json form of CONTRIBUTING.md (slow: it runs the whole stage)."""
 
-import importlib.util
 import json
 import math
+import runpy
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -35,6 +35,13 @@ def truss(length, r_l, h, mass, count, tension=None):
     if tension is not None:
         rec["spin_tension_n"] = tension
     return rec
+
+
+class Namespace(SimpleNamespace):
+    """Snakemake's namespaces: attributes, and items by name."""
+
+    def __getitem__(self, name):
+        return getattr(self, name)
 
 
 def fixtures(tmp_path):
@@ -89,27 +96,27 @@ def test_script_writes_every_published_row_and_valid_ledger(tmp_path):
     cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["vibration"]
     cfg["convergence_divisions_1"] = [1, 4]  # keep the test short
     full = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-    sm = SimpleNamespace(
-        params=SimpleNamespace(
+    sm = Namespace(
+        params=Namespace(
             cfg=cfg,
             wall_m=full["sizing"]["wall_thickness_m"],
             joint_mass_fraction=full["members"]["joint_mass_fraction_1"],
         ),
-        output=SimpleNamespace(**outputs),
-        input=SimpleNamespace(
+        output=Namespace(**outputs),
+        input=Namespace(
             published=str(ROOT / "workflow" / "resources" / "published" / "vibration.csv"),
             published_members=str(ROOT / "workflow" / "resources" / "published" / "members.csv"),
             published_sizing=str(ROOT / "workflow" / "resources" / "published" / "sizing.csv"),
             members=str(paths["members"]),
             stick=str(paths["stick"]),
+            ledger_text=str(ROOT / "paper" / "ledger" / "vibration.yaml"),
+            notes_text=str(ROOT / "paper" / "notes" / "vibration.yaml"),
         ),
     )
-    spec = importlib.util.spec_from_file_location(
-        "vibration_script", ROOT / "workflow" / "scripts" / "vibration.py"
+    # the adapter as Snakemake runs it: the module with ``snakemake`` among its globals
+    runpy.run_path(
+        str(ROOT / "workflow" / "scripts" / "vibration.py"), init_globals={"snakemake": sm}
     )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    module.main(sm)
 
     published = pd.read_csv(ROOT / "workflow" / "resources" / "published" / "vibration.csv")
     reproduced = pd.read_csv(outputs["reproduced"]).fillna("")
