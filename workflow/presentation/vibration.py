@@ -567,6 +567,14 @@ def macros(results: study.VibrationResults, facts: Mapping) -> dict:
         "SearchVariants": m162["search_variants"],
         "TubeCut": tube["conventional_hz"],
         "PropsExplained": len(facts["properties"]["unexplained"]),
+        # the numbers of the table captions, at the digits the captions print
+        "ThesisModeSeven": printed["t53_mode07"],
+        "ThesisModeEight": printed["t53_mode08"],
+        "ThesisModeTwentyTwo": printed["t53_mode22"],
+        "ExactOmegaD": f"{m162['omega_d_hz']:.6f}",
+        "ExactNineOmegaD": f"{m162['nine_omega_d_hz']:.6f}",
+        "ExactOmegaC": f"{m162['omega_c_hz']:.6f}",
+        "SpinRateDigits": f"{designed['spin_rate_rad_s']:.5g}",
     }
     return {
         key: ("--" if isinstance(value, float) and not math.isfinite(value) else value)
@@ -688,97 +696,3 @@ def record(
         )
     for key, fields in entries.items():
         recorder.finding(key, **fields)
-
-
-NARROW = r"\footnotesize\setlength{\tabcolsep}{3pt}"  # wide tables: smaller type, tighter columns
-
-
-def _captions(results: study.VibrationResults) -> dict[str, tuple[str, str, str]]:
-    block, printed = results.inputs.block, results.inputs.printed
-    model162 = results.model162
-    omega_d, omega_c = model162.diagonal_fundamental_hz, model162.cross_fundamental_hz
-    thesis_mass = block["thesis_single_element_mass"]
-    return {
-        "table_5_1": (
-            "Lateral frequencies (Hz) of the members by conventional analysis (Table 5-1): "
-            "the thesis against this run's members (Eqs 5.1 and 5.3).",
-            "tab:vibration-t51",
-            NARROW,
-        ),
-        "assumptions": (
-            "Which mass and tension assumptions reproduce each column of Table 5-1 "
-            "(first harmonic).",
-            "tab:vibration-assumptions",
-            NARROW,
-        ),
-        "properties": (
-            "Element properties of the thesis's finite-element runs (Tables 5-2 and 5-4) "
-            "against this run's designed members; $f_1$ by Eq 5.1 from the table's properties "
-            "with $m = \\rho A$ (the tables' 'calculated $\\omega_1$').",
-            "tab:vibration-properties",
-            NARROW,
-        ),
-        "variants": (
-            "The 27-DOF model (Table 5-2 properties) in every variant of joint, mass matrix "
-            "and beam theory, against Table 5-3 (thesis: mode 7 "
-            f"{printed['t53_mode07']} Hz, mode 8 {printed['t53_mode08']} Hz, mode 22 "
-            f"{printed['t53_mode22']} Hz); rms and largest errors (logarithmic, per cent) over "
-            "the structural modes 7--21 and the stick modes 22--27.",
-            "tab:vibration-variants",
-            NARROW,
-        ),
-        "table_5_5": (
-            f"Selected modes of the refined model (Table 5-5): {int(block['refined_divisions_1'])} "
-            f"elements per cross and diagonal member, {model162.model.dof} DOF, Table 5-4 "
-            "properties; the harmonic rule $r^2 \\omega_1$ from the Table 5-4 fundamentals.",
-            "tab:vibration-t55",
-            r"\footnotesize",
-        ),
-        "convergence": (
-            "Convergence as the cross and diagonal members are cut into more elements "
-            "(Table 5-4 properties): member harmonics and the first three structural modes (Hz), "
-            "and the number of the first structural mode. Exact beam values: "
-            f"diagonal {omega_d:.6f} Hz and {9 * omega_d:.6f} Hz, cross {omega_c:.6f} Hz.",
-            "tab:vibration-convergence",
-            NARROW,
-        ),
-        "designed": (
-            "Structural modes of the structure as designed in this run, at rest and at the "
-            f"selected spin rate ({results.designed.spin_rate_rad_s:.5g} rad/s); member "
-            "harmonics (our FE clusters) within "
-            f"{100 * block['crowding_band_1']:.0f} \\% of each structural frequency.",
-            "tab:vibration-designed",
-            NARROW,
-        ),
-        "spin_members": (
-            "The two lowest lateral frequencies of single members (ends held) at rest and "
-            "as seen in the frame spinning at the selected rate, with the Coriolis and "
-            "centrifugal terms of the member's own mass and its spin tension.",
-            "tab:vibration-spin-members",
-            NARROW,
-        ),
-        "table_5_3": (
-            "Modes of the 27-DOF model (Table 5-3): the thesis against our model "
-            f"({block['model_joints']} joints, {thesis_mass.replace('_', ' ')} mass as the "
-            f"thesis's single-element members, {block['model_theory'].replace('_', '-')}, "
-            "Table 5-2 properties), and the shift that the thesis's mass makes against the "
-            f"condensed {block['model_mass'].replace('_', ' ')} mass.",
-            "tab:vibration-t53",
-            r"\footnotesize",
-        ),
-    }
-
-
-def write_table(name: str, frame: pd.DataFrame, path, results: study.VibrationResults) -> None:
-    table = TABLES[name]
-    caption, label, size = _captions(results)[name]
-    latex.write_table(
-        frame,
-        path,
-        columns=list(table.columns) if table.columns is not None else list(frame.columns),
-        headers=table.headers,
-        formats=table.formats,
-        caption=caption,
-        label=label,
-        size=size,
-    )

@@ -37,7 +37,7 @@ def main(smk) -> None:
         for name, frame in presentation.frames(results).items():
             write_csv(frame, out[f"{name}_csv"])
             if name in presentation.TABLES:
-                presentation.write_table(name, frame, out[f"{name}_tex"], results)
+                presentation.TABLES[name].write(frame, out[f"{name}_tex"])
         for name, draw in presentation.FIGURES.items():
             figures.save(draw(results), out[name])
 
