@@ -229,18 +229,57 @@ def _finite_or_nan(values, pick) -> float:
     return float(pick(values)) if values else float("nan")
 
 
-def facts(results: VibrationResults) -> dict:
-    """The computed numbers the macros and the ledger's and notes' words are filled from."""
-    block = results.inputs.block
-    printed = results.inputs.printed
-    tube, model27, model162 = results.tube, results.model27, results.model162
-    rocking, designed = results.rocking, results.designed
-    thesis_mass = block["thesis_single_element_mass"]
+def members_facts(results: VibrationResults) -> dict:
+    """Table 5-1 and its mass assumptions."""
+    block, members = results.inputs.block, results.inputs.members
+    conventional, assumptions = results.conventional, results.assumptions
+    return {
+        "harmonics": int(block["harmonics_1"]),
+        "spin_tension_n": conventional.tension_n,
+        "stick_span_m": conventional.span_m,
+        "stick_mass_per_length": members[STICK]["mass_per_length_kg_per_m"],
+        "stick_structural_mass_per_length": members[STICK]["structural_mass_per_length_kg_per_m"],
+        "f1_hz": {kind: float(conventional.frequencies_hz[kind][0]) for kind in MEMBER_TYPES},
+        "cross_string_f1_hz": float(conventional.cross_string_hz[0]),
+        "cross_tensioned_f1_hz": float(conventional.cross_tensioned_hz[0]),
+        "cord_mass_designed_kg": members[TENSION]["mass_kg"],
+        "stick_no_elements_percent": float(assumptions[1]["f1_hz"] / assumptions[0]["f1_hz"] - 1)
+        * 100,
+        "cross_longeron_f1_hz": float(assumptions[3]["f1_hz"]),
+    }
 
-    def number(key):
-        return members_study.printed_number(printed, key)
 
-    # Table 5-3: the thesis's mass against the printed digits and the condensed consistent mass
+def tube_facts(tube: members_study.TubeTest, printed: Mapping[str, str]) -> dict:
+    """The tube test of sec. 5.2 against the quoted value."""
+    return {
+        "length_m": tube.length_m,
+        "elements": tube.elements,
+        "euler_bernoulli_hz": tube.euler_bernoulli_hz,
+        "euler_bernoulli_percent": 100
+        * relative(
+            tube.euler_bernoulli_hz,
+            members_study.printed_number(printed, "s52_tube_conventional"),
+        ),
+        "timoshenko_hz": tube.timoshenko_hz,
+        "timoshenko_rounds": rounds_to_printed(
+            tube.timoshenko_hz, printed["s52_tube_conventional"]
+        ),
+        "fe_timoshenko_consistent_hz": tube.fe_hz[("timoshenko", "consistent")],
+        "fe": [
+            {"theory": theory, "mass": mass, "hz": hz} for (theory, mass), hz in tube.fe_hz.items()
+        ],
+        "fe_used_hz": tube.fe_used_hz,
+        "table_stick_hz": tube.table_5_2_stick_hz,
+        "decimals": tube.quoted_decimals,
+        "conventional_hz": tube.conventional_hz,
+        "rounded_hz": tube.rounded_hz,
+        "cut_percent": 100 * relative(tube.conventional_hz, tube.table_5_2_stick_hz),
+    }
+
+
+def model27_facts(model27: models_study.Model27, printed: Mapping[str, str]) -> dict:
+    """Table 5-3: the thesis's mass against the printed digits and the condensed consistent
+    mass."""
     rows53 = model27.rows
     errors53 = np.array([row["error_percent"] for row in rows53])
     shift53 = np.array([row["thesis_mass_shift_percent"] for row in rows53])
@@ -252,8 +291,50 @@ def facts(results: VibrationResults) -> dict:
     table53_rounded = sum(
         rounds_to_printed(row["ours_hz"], printed[f"t53_mode{row['mode']:02d}"]) for row in rows53
     )
+    return {
+        "dof": model27.model.dof,
+        "rigid_body_modes": model27.rigid_body_modes,
+        "first_elastic_hz": float(model27.frequencies_hz[6]),
+        "best": model27.best,
+        "used": model27.used,
+        "consistent_high_rms_percent": model27.consistent_high_rms_percent,
+        "lumped_high_rms_percent": model27.lumped_high_rms_percent,
+        "high_rms_by_joints": dict(model27.high_rms_by_joints),
+        "high_max_percent": float(np.max(np.abs(errors53[is_high]))),
+        "low_max_percent": float(np.max(np.abs(errors53[~is_high]))),
+        "max_percent": float(np.max(np.abs(errors53))),
+        "rounded": table53_rounded,
+        "modes": len(rows53),
+        "rows": rows53,
+        "lowering_min_percent": float(lowering.min()),
+        "lowering_max_percent": float(lowering.max()),
+        "raising_min_percent": float(100 * raising.min()),
+        "raising_max_percent": float(100 * raising.max()),
+        "lowering_high_max_percent": float(np.max(np.abs(lowering_high))),
+    }
 
-    # Table 5-5: the member rows and the structural rows
+
+def rocking_facts(rocking: models_study.RockingInertia, block: Mapping) -> dict:
+    """The rocking inertia of the thesis's single-element mass."""
+    thesis_mass = block["thesis_single_element_mass"]
+    return {
+        "element_length_m": rocking.element_length_m,
+        "element_mass_kg": rocking.element_mass_kg,
+        "thesis": rocking.stick[thesis_mass],
+        "model": rocking.stick[block["model_mass"]],
+        "bare_thesis_ratio": rocking.bare[thesis_mass][1] / rocking.element_mass_kg,
+        "bare_consistent_ratio": rocking.bare["consistent"][1] / rocking.element_mass_kg,
+        "excess_percent": rocking.excess_percent,
+        "bare_excess_percent": rocking.bare_excess_percent,
+    }
+
+
+def model162_facts(model162: models_study.Model162, printed: Mapping[str, str]) -> dict:
+    """Table 5-5: the member and structural rows, the prediction column, the subdivision."""
+
+    def number(key):
+        return members_study.printed_number(printed, key)
+
     rows55 = model162.rows
     member_rows = [row for row in rows55 if row["ours_is"] in (CROSS, DIAGONAL)]
     struct_rows = [row for row in rows55 if row["ours_is"] == "structure"]
@@ -291,14 +372,65 @@ def facts(results: VibrationResults) -> dict:
         c for c in model162.stated_clusters if c["group"] == DIAGONAL and c["harmonic"] == 3
     ]
     omega_d = model162.diagonal_fundamental_hz
+    return {
+        "dof": model162.model.dof,
+        "stated_dof": model162.stated_model.dof,
+        "reduced_dof": model162.reduced_model.dof if model162.reduced_model else None,
+        "reduced_every": model162.reduced_every,
+        "reduced_max_relative": reduced_gap,
+        "reduced_within_precision": bool(abs(reduced_gap) <= vib.FREQUENCY_PRECISION),
+        "first_structural": model162.first_structural,
+        "stated_first_structural": model162.stated_first_structural,
+        "clusters": model162.clusters,
+        "stated_third_diagonal_hz": stated_third[0]["frequency_hz"] if stated_third else None,
+        "third_diagonal_hz": third_diagonal[0]["frequency_hz"] if third_diagonal else None,
+        "omega_d_hz": omega_d,
+        "omega_c_hz": model162.cross_fundamental_hz,
+        "nine_omega_d_hz": 9 * omega_d,
+        "third_harmonic_excess_percent": 100 * relative(number("t55_fea_mode67"), 9 * omega_d),
+        "cluster_diagonal": next(
+            (c["size"] for c in model162.clusters if c["group"] == DIAGONAL), 0
+        ),
+        "cluster_cross": next((c["size"] for c in model162.clusters if c["group"] == CROSS), 0),
+        "listed_modes": listed,
+        "search_variants": len(model162.search),
+        "search_rows": model162.search_rows,
+        "member_rows": member_rows,
+        "struct_rows": struct_rows,
+        "rows": rows55,
+        "member_max_percent": _finite_or_nan(
+            (abs(row["error_percent"]) for row in member_rows), max
+        ),
+        "struct_min_percent": _finite_or_nan((row["error_percent"] for row in struct_rows), min),
+        "struct_max_percent": _finite_or_nan((row["error_percent"] for row in struct_rows), max),
+        "struct_abs_max_percent": _finite_or_nan(
+            (abs(row["error_percent"]) for row in struct_rows), max
+        ),
+        "struct_rounded": struct_rounded,
+        "struct_lowering_min_percent": min(struct_lowering, default=np.nan),
+        "struct_lowering_max_percent": max(struct_lowering, default=np.nan),
+        "predicted_good": [n for n in listed if n not in model162.predicted_off],
+        "predicted_shifted": shifted,
+        "predicted_copied": copied,
+    }
 
-    # the convergence study: its full (6 DOF/node) rows, else all
+
+def convergence_facts(convergence: list[dict]) -> dict:
+    """The convergence study: its full (6 DOF/node) rows, else all."""
     full_rows = sorted(
-        (row for row in results.convergence if row["dof_per_node"] == "6"),
+        (row for row in convergence if row["dof_per_node"] == "6"),
         key=lambda row: row["divisions"],
-    ) or sorted(results.convergence, key=lambda row: row["divisions"])
+    ) or sorted(convergence, key=lambda row: row["divisions"])
+    return {
+        "struct_coarse_hz": float(full_rows[0]["structural_1_hz"]),
+        "struct_fine_hz": float(full_rows[-1]["structural_1_hz"]),
+        "divisions_coarse": int(full_rows[0]["divisions"]),
+        "divisions_fine": int(full_rows[-1]["divisions"]),
+    }
 
-    # the structure as designed
+
+def designed_facts(designed: vibration_design.DesignedVibration) -> dict:
+    """The structure as designed, at rest and spinning."""
     first_rest = designed.first_structural_hz_at_rest
     first_spin = designed.first_structural_hz_spinning
     spin_rate = designed.spin_rate_rad_s
@@ -308,166 +440,52 @@ def facts(results: VibrationResults) -> dict:
     diagonal_spin = designed.spinning.member_harmonics_hz[DIAGONAL]
     mode_rows = designed_mode_rows(designed)
     spin_rows = spin_member_rows(designed)
-    assumptions = results.assumptions
-    members = results.inputs.members
-    conventional = results.conventional
+    return {
+        "first_rest_hz": first_rest if first_rest is not None else np.nan,
+        "first_spin_hz": first_spin if first_spin is not None else np.nan,
+        "shift_percent": 100 * relative(first_spin, first_rest)
+        if first_rest is not None and first_spin is not None
+        else np.nan,
+        "cross_rest_hz": cross_rest[0] if cross_rest else np.nan,
+        "cross_spin_hz": cross_spin[0] if cross_spin else np.nan,
+        "cord_spin_hz": cord_spin[0] if cord_spin else np.nan,
+        "crowded_rest": int(sum(1 for row in mode_rows if row["rest_crowded_by"] != "--")),
+        "crowded_spin": int(sum(1 for row in mode_rows if row["spin_crowded_by"] != "--")),
+        "spin_rate_rad_s": spin_rate,
+        "spin_frame_hz": spin_rate / (2 * np.pi),
+        "free_growth_ratio": designed.free_growth_per_s / spin_rate,
+        # size of the rotating-frame terms left out, (Omega / omega)^2
+        "spin_ratio_structural": (spin_rate / (2 * np.pi * first_spin)) ** 2
+        if first_spin is not None
+        else np.nan,
+        "spin_ratio_cross": (spin_rate / (2 * np.pi * cross_spin[0])) ** 2
+        if cross_spin
+        else np.nan,
+        "spin_ratio_diagonal": (spin_rate / (2 * np.pi * diagonal_spin[0])) ** 2,
+        "spin_diagonal_low_hz": float(spin_rows[0]["spin_1_hz"]),
+        "spin_diagonal_high_hz": float(spin_rows[0]["spin_2_hz"]),
+        "spin_diagonal_rest_hz": float(spin_rows[0]["rest_1_hz"]),
+        "spin_cross_low_hz": float(spin_rows[1]["spin_1_hz"]),
+        "spin_cross_rest_hz": float(spin_rows[1]["rest_1_hz"]),
+    }
 
+
+def facts(results: VibrationResults) -> dict:
+    """The computed numbers the macros and the ledger's and notes' words are filled from."""
+    block, printed = results.inputs.block, results.inputs.printed
     return {
         "block": dict(block),
         "precision": vib.FREQUENCY_PRECISION,
-        # Table 5-1
-        "harmonics": int(block["harmonics_1"]),
-        "spin_tension_n": conventional.tension_n,
-        "stick_span_m": conventional.span_m,
-        "stick_mass_per_length": members[STICK]["mass_per_length_kg_per_m"],
-        "stick_structural_mass_per_length": members[STICK]["structural_mass_per_length_kg_per_m"],
-        "f1_hz": {kind: float(conventional.frequencies_hz[kind][0]) for kind in MEMBER_TYPES},
-        "cross_string_f1_hz": float(conventional.cross_string_hz[0]),
-        "cross_tensioned_f1_hz": float(conventional.cross_tensioned_hz[0]),
-        "cord_mass_designed_kg": members[TENSION]["mass_kg"],
-        "stick_no_elements_percent": float(assumptions[1]["f1_hz"] / assumptions[0]["f1_hz"] - 1)
-        * 100,
-        "cross_longeron_f1_hz": float(assumptions[3]["f1_hz"]),
-        # the tube test
-        "tube": {
-            "length_m": tube.length_m,
-            "elements": tube.elements,
-            "euler_bernoulli_hz": tube.euler_bernoulli_hz,
-            "euler_bernoulli_percent": 100
-            * relative(tube.euler_bernoulli_hz, number("s52_tube_conventional")),
-            "timoshenko_hz": tube.timoshenko_hz,
-            "timoshenko_rounds": rounds_to_printed(
-                tube.timoshenko_hz, printed["s52_tube_conventional"]
-            ),
-            "fe_timoshenko_consistent_hz": tube.fe_hz[("timoshenko", "consistent")],
-            "fe": [
-                {"theory": theory, "mass": mass, "hz": hz}
-                for (theory, mass), hz in tube.fe_hz.items()
-            ],
-            "fe_used_hz": tube.fe_used_hz,
-            "table_stick_hz": tube.table_5_2_stick_hz,
-            "decimals": tube.quoted_decimals,
-            "conventional_hz": tube.conventional_hz,
-            "rounded_hz": tube.rounded_hz,
-            "cut_percent": 100 * relative(tube.conventional_hz, tube.table_5_2_stick_hz),
-        },
-        # element properties
+        **members_facts(results),
+        "tube": tube_facts(results.tube, printed),
         "properties": {
             "unexplained": results.properties.unexplained,
             "matches": results.properties.matches,
             "differences": results.properties.differences,
         },
-        # the 27-DOF model
-        "model27": {
-            "dof": model27.model.dof,
-            "rigid_body_modes": model27.rigid_body_modes,
-            "first_elastic_hz": float(model27.frequencies_hz[6]),
-            "best": model27.best,
-            "used": model27.used,
-            "consistent_high_rms_percent": model27.consistent_high_rms_percent,
-            "lumped_high_rms_percent": model27.lumped_high_rms_percent,
-            "high_rms_by_joints": dict(model27.high_rms_by_joints),
-            "high_max_percent": float(np.max(np.abs(errors53[is_high]))),
-            "low_max_percent": float(np.max(np.abs(errors53[~is_high]))),
-            "max_percent": float(np.max(np.abs(errors53))),
-            "rounded": table53_rounded,
-            "modes": len(rows53),
-            "rows": rows53,
-            "lowering_min_percent": float(lowering.min()),
-            "lowering_max_percent": float(lowering.max()),
-            "raising_min_percent": float(100 * raising.min()),
-            "raising_max_percent": float(100 * raising.max()),
-            "lowering_high_max_percent": float(np.max(np.abs(lowering_high))),
-        },
-        "rocking": {
-            "element_length_m": rocking.element_length_m,
-            "element_mass_kg": rocking.element_mass_kg,
-            "thesis": rocking.stick[thesis_mass],
-            "model": rocking.stick[block["model_mass"]],
-            "bare_thesis_ratio": rocking.bare[thesis_mass][1] / rocking.element_mass_kg,
-            "bare_consistent_ratio": rocking.bare["consistent"][1] / rocking.element_mass_kg,
-            "excess_percent": rocking.excess_percent,
-            "bare_excess_percent": rocking.bare_excess_percent,
-        },
-        # the 162-DOF model
-        "model162": {
-            "dof": model162.model.dof,
-            "stated_dof": model162.stated_model.dof,
-            "reduced_dof": model162.reduced_model.dof if model162.reduced_model else None,
-            "reduced_every": model162.reduced_every,
-            "reduced_max_relative": reduced_gap,
-            "reduced_within_precision": bool(abs(reduced_gap) <= vib.FREQUENCY_PRECISION),
-            "first_structural": model162.first_structural,
-            "stated_first_structural": model162.stated_first_structural,
-            "clusters": model162.clusters,
-            "stated_third_diagonal_hz": stated_third[0]["frequency_hz"] if stated_third else None,
-            "third_diagonal_hz": third_diagonal[0]["frequency_hz"] if third_diagonal else None,
-            "omega_d_hz": omega_d,
-            "omega_c_hz": model162.cross_fundamental_hz,
-            "nine_omega_d_hz": 9 * omega_d,
-            "third_harmonic_excess_percent": 100 * relative(number("t55_fea_mode67"), 9 * omega_d),
-            "cluster_diagonal": next(
-                (c["size"] for c in model162.clusters if c["group"] == DIAGONAL), 0
-            ),
-            "cluster_cross": next((c["size"] for c in model162.clusters if c["group"] == CROSS), 0),
-            "listed_modes": listed,
-            "search_variants": len(model162.search),
-            "search_rows": model162.search_rows,
-            "member_rows": member_rows,
-            "struct_rows": struct_rows,
-            "rows": rows55,
-            "member_max_percent": _finite_or_nan(
-                (abs(row["error_percent"]) for row in member_rows), max
-            ),
-            "struct_min_percent": _finite_or_nan(
-                (row["error_percent"] for row in struct_rows), min
-            ),
-            "struct_max_percent": _finite_or_nan(
-                (row["error_percent"] for row in struct_rows), max
-            ),
-            "struct_abs_max_percent": _finite_or_nan(
-                (abs(row["error_percent"]) for row in struct_rows), max
-            ),
-            "struct_rounded": struct_rounded,
-            "struct_lowering_min_percent": min(struct_lowering, default=np.nan),
-            "struct_lowering_max_percent": max(struct_lowering, default=np.nan),
-            "predicted_good": [n for n in listed if n not in model162.predicted_off],
-            "predicted_shifted": shifted,
-            "predicted_copied": copied,
-        },
-        "convergence": {
-            "struct_coarse_hz": float(full_rows[0]["structural_1_hz"]),
-            "struct_fine_hz": float(full_rows[-1]["structural_1_hz"]),
-            "divisions_coarse": int(full_rows[0]["divisions"]),
-            "divisions_fine": int(full_rows[-1]["divisions"]),
-        },
-        # the structure as designed
-        "designed": {
-            "first_rest_hz": first_rest if first_rest is not None else np.nan,
-            "first_spin_hz": first_spin if first_spin is not None else np.nan,
-            "shift_percent": 100 * relative(first_spin, first_rest)
-            if first_rest is not None and first_spin is not None
-            else np.nan,
-            "cross_rest_hz": cross_rest[0] if cross_rest else np.nan,
-            "cross_spin_hz": cross_spin[0] if cross_spin else np.nan,
-            "cord_spin_hz": cord_spin[0] if cord_spin else np.nan,
-            "crowded_rest": int(sum(1 for row in mode_rows if row["rest_crowded_by"] != "--")),
-            "crowded_spin": int(sum(1 for row in mode_rows if row["spin_crowded_by"] != "--")),
-            "spin_rate_rad_s": spin_rate,
-            "spin_frame_hz": spin_rate / (2 * np.pi),
-            "free_growth_ratio": designed.free_growth_per_s / spin_rate,
-            # size of the rotating-frame terms left out, (Omega / omega)^2
-            "spin_ratio_structural": (spin_rate / (2 * np.pi * first_spin)) ** 2
-            if first_spin is not None
-            else np.nan,
-            "spin_ratio_cross": (spin_rate / (2 * np.pi * cross_spin[0])) ** 2
-            if cross_spin
-            else np.nan,
-            "spin_ratio_diagonal": (spin_rate / (2 * np.pi * diagonal_spin[0])) ** 2,
-            "spin_diagonal_low_hz": float(spin_rows[0]["spin_1_hz"]),
-            "spin_diagonal_high_hz": float(spin_rows[0]["spin_2_hz"]),
-            "spin_diagonal_rest_hz": float(spin_rows[0]["rest_1_hz"]),
-            "spin_cross_low_hz": float(spin_rows[1]["spin_1_hz"]),
-            "spin_cross_rest_hz": float(spin_rows[1]["rest_1_hz"]),
-        },
+        "model27": model27_facts(results.model27, printed),
+        "rocking": rocking_facts(results.rocking, block),
+        "model162": model162_facts(results.model162, printed),
+        "convergence": convergence_facts(results.convergence),
+        "designed": designed_facts(results.designed),
     }

@@ -281,42 +281,12 @@ class Model162:
     stated_first_structural: int | None
 
 
-def model_162(block: Mapping, printed: Mapping[str, str], model27_hz: np.ndarray) -> Model162:
-    """Table 5-5 with everything the ledger says of it."""
-    sections = table_sections(block, "5_4")
-    gap = block["harmonic_gap_1"]
+def formulation_search(
+    block: Mapping, sections, divisions: int, rules: list[HarmonicRule]
+) -> dict[tuple[str, str], dict[int, float]]:
+    """Which formulation of the subdivided members (mass matrix, beam theory; the sticks keep
+    the thesis's mass) could give Table 5-5? Each variant's frequency of every listed mode."""
     thesis_mass = block["thesis_single_element_mass"]
-    divisions = int(block["refined_divisions_1"])
-    model, modes, classified = refined_model(
-        block, divisions, label=f"{divisions}-element refined model"
-    )
-    stated = int(block["stated_divisions_1"])
-    stated_model, _stated_modes, stated_classified = refined_model(
-        block, stated, label=f"{stated}-element refined model", count=block["solved_modes_1"]
-    )
-    frequencies = modes.frequencies_hz
-    # The stated elements reduced to the refined model's master nodes (Guyan): the same DOF?
-    reduced_every = stated // divisions if stated % divisions == 0 else 0
-    reduced_model = (
-        nine_joint(
-            block,
-            sections,
-            divisions={CROSS: stated, DIAGONAL: stated},
-            single_element_mass=thesis_mass,
-            master_every=reduced_every,
-        )
-        if reduced_every > 1
-        else None
-    )
-    reduced_hz = (
-        vib.solve(reduced_model, "reduced stated model").frequencies_hz if reduced_model else None
-    )
-    lengths = thesis_lengths(block)
-    omega_d = beam_fundamental_hz(sections[DIAGONAL], lengths[DIAGONAL])
-    omega_c = beam_fundamental_hz(sections[CROSS], lengths[CROSS])
-    rules = harmonic_rules(block)
-    # Which formulation of the subdivided members (mass matrix, beam theory; the sticks keep the
-    # thesis's mass) could give Table 5-5? Each variant's frequency of every listed mode.
     search = {}
     for mass_kind in femodal.MASS_KINDS:
         for theory in femodal.THEORIES:
@@ -337,17 +307,23 @@ def model_162(block: Mapping, printed: Mapping[str, str], model27_hz: np.ndarray
                 else float("nan")
                 for rule in rules
             }
-    consistent = refined_model(
-        block, divisions, label="refined model, configured mass", thesis=False
-    )[1].frequencies_hz
-    search_rows = [
-        {"members_mass": mass_kind.replace("_", " "), "theory": theory.replace("_", "-")}
-        | {
-            f"mode{n}_percent": 100 * relative(f, printed_number(printed, f"t55_fea_mode{n:02d}"))
-            for n, f in found.items()
-        }
-        for (mass_kind, theory), found in search.items()
-    ]
+    return search
+
+
+def table_5_5_rows(
+    rules: list[HarmonicRule],
+    classified,
+    frequencies: np.ndarray,
+    consistent: np.ndarray,
+    search: Mapping[tuple[str, str], Mapping[int, float]],
+    fundamentals_hz: Mapping[str, float],
+    model27_hz: np.ndarray,
+    printed: Mapping[str, str],
+) -> tuple[list[dict], list[dict], list[int]]:
+    """Table 5-5's rows: our mode, what it is, the searched range, the prediction column by the
+    rule and as the thesis filled it; per row the ledger entry that explains it; the modes
+    whose printed prediction the rule does not give."""
+    omega_d, omega_c = fundamentals_hz[DIAGONAL], fundamentals_hz[CROSS]
     rows, explanations, predicted_off = [], [], []
     for rule in rules:
         n = rule.mode
@@ -407,6 +383,65 @@ def model_162(block: Mapping, printed: Mapping[str, str], model27_hz: np.ndarray
                 "as_printed_ok": as_printed_ok,
             }
         )
+    return rows, explanations, predicted_off
+
+
+def model_162(block: Mapping, printed: Mapping[str, str], model27_hz: np.ndarray) -> Model162:
+    """Table 5-5 with everything the ledger says of it."""
+    sections = table_sections(block, "5_4")
+    gap = block["harmonic_gap_1"]
+    thesis_mass = block["thesis_single_element_mass"]
+    divisions = int(block["refined_divisions_1"])
+    model, modes, classified = refined_model(
+        block, divisions, label=f"{divisions}-element refined model"
+    )
+    stated = int(block["stated_divisions_1"])
+    stated_model, _stated_modes, stated_classified = refined_model(
+        block, stated, label=f"{stated}-element refined model", count=block["solved_modes_1"]
+    )
+    frequencies = modes.frequencies_hz
+    # The stated elements reduced to the refined model's master nodes (Guyan): the same DOF?
+    reduced_every = stated // divisions if stated % divisions == 0 else 0
+    reduced_model = (
+        nine_joint(
+            block,
+            sections,
+            divisions={CROSS: stated, DIAGONAL: stated},
+            single_element_mass=thesis_mass,
+            master_every=reduced_every,
+        )
+        if reduced_every > 1
+        else None
+    )
+    reduced_hz = (
+        vib.solve(reduced_model, "reduced stated model").frequencies_hz if reduced_model else None
+    )
+    lengths = thesis_lengths(block)
+    omega_d = beam_fundamental_hz(sections[DIAGONAL], lengths[DIAGONAL])
+    omega_c = beam_fundamental_hz(sections[CROSS], lengths[CROSS])
+    rules = harmonic_rules(block)
+    search = formulation_search(block, sections, divisions, rules)
+    consistent = refined_model(
+        block, divisions, label="refined model, configured mass", thesis=False
+    )[1].frequencies_hz
+    search_rows = [
+        {"members_mass": mass_kind.replace("_", " "), "theory": theory.replace("_", "-")}
+        | {
+            f"mode{n}_percent": 100 * relative(f, printed_number(printed, f"t55_fea_mode{n:02d}"))
+            for n, f in found.items()
+        }
+        for (mass_kind, theory), found in search.items()
+    ]
+    rows, explanations, predicted_off = table_5_5_rows(
+        rules,
+        classified,
+        frequencies,
+        consistent,
+        search,
+        {DIAGONAL: omega_d, CROSS: omega_c},
+        model27_hz,
+        printed,
+    )
     firsts, structural = first_modes(classified, gap)
     stated_firsts, stated_structural = first_modes(stated_classified, gap)
     return Model162(
