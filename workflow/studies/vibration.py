@@ -280,16 +280,17 @@ def tube_facts(tube: members_study.TubeTest, printed: Mapping[str, str]) -> dict
 def model27_facts(model27: models_study.Model27, printed: Mapping[str, str]) -> dict:
     """Table 5-3: the thesis's mass against the printed digits and the condensed consistent
     mass."""
-    rows53 = model27.rows
-    errors53 = np.array([row["error_percent"] for row in rows53])
-    shift53 = np.array([row["thesis_mass_shift_percent"] for row in rows53])
-    is_high = np.array([row["mode"] >= models_study.LOW_MODES_END for row in rows53])
-    lowering = -shift53[~is_high]
-    lowering_high = -shift53[is_high]
+    table_rows = model27.rows
+    errors = np.array([row["error_percent"] for row in table_rows])
+    shifts = np.array([row["thesis_mass_shift_percent"] for row in table_rows])
+    is_high = np.array([row["mode"] >= models_study.LOW_MODES_END for row in table_rows])
+    lowering = -shifts[~is_high]
+    lowering_high = -shifts[is_high]
     # the same shift as the consistent mass raising the thesis's frequencies
     raising = 1 / (1 - lowering / 100) - 1
-    table53_rounded = sum(
-        rounds_to_printed(row["ours_hz"], printed[f"t53_mode{row['mode']:02d}"]) for row in rows53
+    rounded = sum(
+        rounds_to_printed(row["ours_hz"], printed[f"t53_mode{row['mode']:02d}"])
+        for row in table_rows
     )
     return {
         "dof": model27.model.dof,
@@ -300,12 +301,12 @@ def model27_facts(model27: models_study.Model27, printed: Mapping[str, str]) -> 
         "consistent_high_rms_percent": model27.consistent_high_rms_percent,
         "lumped_high_rms_percent": model27.lumped_high_rms_percent,
         "high_rms_by_joints": dict(model27.high_rms_by_joints),
-        "high_max_percent": float(np.max(np.abs(errors53[is_high]))),
-        "low_max_percent": float(np.max(np.abs(errors53[~is_high]))),
-        "max_percent": float(np.max(np.abs(errors53))),
-        "rounded": table53_rounded,
-        "modes": len(rows53),
-        "rows": rows53,
+        "high_max_percent": float(np.max(np.abs(errors[is_high]))),
+        "low_max_percent": float(np.max(np.abs(errors[~is_high]))),
+        "max_percent": float(np.max(np.abs(errors))),
+        "rounded": rounded,
+        "modes": len(table_rows),
+        "rows": table_rows,
         "lowering_min_percent": float(lowering.min()),
         "lowering_max_percent": float(lowering.max()),
         "raising_min_percent": float(100 * raising.min()),
@@ -335,9 +336,9 @@ def model162_facts(model162: models_study.Model162, printed: Mapping[str, str]) 
     def number(key):
         return members_study.printed_number(printed, key)
 
-    rows55 = model162.rows
-    member_rows = [row for row in rows55 if row["ours_is"] in (CROSS, DIAGONAL)]
-    struct_rows = [row for row in rows55 if row["ours_is"] == "structure"]
+    table_rows = model162.rows
+    member_rows = [row for row in table_rows if row["ours_is"] in (CROSS, DIAGONAL)]
+    struct_rows = [row for row in table_rows if row["ours_is"] == "structure"]
     struct_lowering = [-100 * relative(row["ours_hz"], row["consistent_hz"]) for row in struct_rows]
     struct_rounded = sum(
         rounds_to_printed(row["ours_hz"], printed[f"t55_fea_mode{row['mode']:02d}"])
@@ -346,7 +347,7 @@ def model162_facts(model162: models_study.Model162, printed: Mapping[str, str]) 
     listed = [rule.mode for rule in model162.rules]
     shift = {rule.mode: rule.decimal_shift for rule in model162.rules}
     from_27 = {rule.mode: rule.from_27dof_mode for rule in model162.rules}
-    by_mode = {row["mode"]: row for row in rows55}
+    by_mode = {row["mode"]: row for row in table_rows}
     shifted = [
         {"mode": n, "places": shift[n], "factor": 10 ** shift[n]}
         for n in model162.predicted_off
@@ -397,7 +398,7 @@ def model162_facts(model162: models_study.Model162, printed: Mapping[str, str]) 
         "search_rows": model162.search_rows,
         "member_rows": member_rows,
         "struct_rows": struct_rows,
-        "rows": rows55,
+        "rows": table_rows,
         "member_max_percent": _finite_or_nan(
             (abs(row["error_percent"]) for row in member_rows), max
         ),
