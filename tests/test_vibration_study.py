@@ -309,6 +309,21 @@ def test_table_5_3_every_elastic_mode_at_the_printed_digits(inputs, model27):
         assert within_printed(scored, printed[key]), key
 
 
+def test_the_condensed_mass_does_not_give_table_5_3(inputs):
+    """Negative control of the previous test: with the configured (condensed consistent) mass
+    on the single-element members instead of the thesis's, the structural modes miss their
+    printed digits."""
+    block = {**inputs.block, "thesis_single_element_mass": inputs.block["model_mass"]}
+    condensed = models_study.model_27(block, inputs.printed)
+    structural = [row for row in condensed.rows if row["mode"] < models_study.LOW_MODES_END]
+    missed = [
+        row["mode"]
+        for row in structural
+        if not within_printed(row["ours_hz"], inputs.printed[f"t53_mode{row['mode']:02d}"])
+    ]
+    assert missed == [row["mode"] for row in structural]
+
+
 def test_the_variants_of_the_27_dof_model(block, model27):
     """Every joint, mass matrix and beam theory, once; the variant the thesis's procedure takes
     has the rms error of Table 5-3's rows (recomputed here), and no variant does better."""
