@@ -17,6 +17,7 @@ The refined models (Table 5-5, some 10 s) and the whole run are the slow part.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from decimal import Decimal
 from pathlib import Path
 
@@ -78,7 +79,7 @@ def block(inputs):
 @pytest.fixture(scope="module")
 def conventional(inputs):
     return members_study.conventional_members(
-        inputs.block,
+        inputs.settings,
         inputs.members,
         float(inputs.stick_design["segment_length_m"]),
         inputs.printed,
@@ -87,7 +88,7 @@ def conventional(inputs):
 
 @pytest.fixture(scope="module")
 def model27(inputs):
-    return models_study.model_27(inputs.block, inputs.printed)
+    return models_study.model_27(inputs.settings, inputs.printed)
 
 
 def within_printed(value: float, printed: str, tolerance: str = "") -> bool:
@@ -170,7 +171,7 @@ def test_mass_assumptions_scale_as_eq_5_1(inputs, conventional):
     longerons alone against the whole truss; the designed cord against the thesis's."""
     members, block = inputs.members, inputs.block
     rows = members_study.mass_assumptions(
-        block, members, conventional, inputs.printed, inputs.tolerance
+        inputs.settings, members, conventional, inputs.printed, inputs.tolerance
     )
     by = {(row["member"], row["assumption"]): row for row in rows}
     stick = members[STICK]
@@ -202,7 +203,7 @@ def test_the_tube_test(inputs):
     model of 25 elements is within 1e-4 of the exact Timoshenko beam and gives the printed FE
     value."""
     block, printed = inputs.block, inputs.printed
-    tube = members_study.tube_test(block)
+    tube = members_study.tube_test(inputs.settings)
     rho, modulus = block["density_kg_per_m3"], block["youngs_modulus_pa"]
     by_hand = beam_hz(
         1,
@@ -235,7 +236,9 @@ def test_element_properties_from_the_printed_chapter_4_design(inputs, config):
     candidates (the rows the scorecard explains); the calculated omega_1 rows by Eq 5.1 from
     the tables' own properties with m = rho A."""
     block, printed = inputs.block, inputs.printed
-    found = members_study.element_properties(block, inputs.members, inputs.chapter4, printed)
+    found = members_study.element_properties(
+        inputs.settings, inputs.members, inputs.chapter4, printed
+    )
     diameter = float(
         next(r for r in read_published_rows(PUBLISHED / "sizing.csv") if r["id"] == "s42_tube_H")[
             "published"
@@ -313,8 +316,8 @@ def test_the_condensed_mass_does_not_give_table_5_3(inputs):
     """Negative control of the previous test: with the configured (condensed consistent) mass
     on the single-element members instead of the thesis's, the structural modes miss their
     printed digits."""
-    block = {**inputs.block, "thesis_single_element_mass": inputs.block["model_mass"]}
-    condensed = models_study.model_27(block, inputs.printed)
+    settings = replace(inputs.settings, thesis_single_element_mass=inputs.settings.model_mass)
+    condensed = models_study.model_27(settings, inputs.printed)
     structural = [row for row in condensed.rows if row["mode"] < models_study.LOW_MODES_END]
     missed = [
         row["mode"]
@@ -341,16 +344,16 @@ def test_the_variants_of_the_27_dof_model(block, model27):
     assert model27.best["rms_low_percent"] == min(r["rms_low_percent"] for r in model27.variants)
 
 
-def test_rocking_inertia_of_a_hinged_element(block):
+def test_rocking_inertia_of_a_hinged_element(block, inputs):
     """A bare hinged element turning about its centre: the condensed consistent mass gives the
     rigid bar's m a^2 / 3, the deleted rotations 204/420 m a^2, overstated by 612/420 - 1; the
     translation inertia is the same for both."""
-    rocking = models_study.rocking_inertia(block)
+    rocking = models_study.rocking_inertia(inputs.settings)
     assert rocking.bare_excess_percent == pytest.approx(100 * (612 / 420 - 1), rel=1e-9)
     thesis, model = rocking.stick.values()
     assert thesis[0] == pytest.approx(model[0], rel=1e-12)
     assert rocking.excess_percent > 0
-    section = members_study.table_sections(block, "5_2")[STICK]
+    section = members_study.table_sections(inputs.settings, "5_2")[STICK]
     assert rocking.element_mass_kg == pytest.approx(
         block["density_kg_per_m3"] * block["table_5_2_stick_area_m2"] * 500.0, rel=1e-12
     )
@@ -362,7 +365,7 @@ def test_rocking_inertia_of_a_hinged_element(block):
 
 @pytest.fixture(scope="module")
 def model162(inputs, model27):
-    return models_study.model_162(inputs.block, inputs.printed, model27.frequencies_hz)
+    return models_study.model_162(inputs.settings, inputs.printed, model27.frequencies_hz)
 
 
 def refined_dof(divisions: int) -> int:

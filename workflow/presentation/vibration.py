@@ -377,7 +377,7 @@ def modes_27_figure(results: study.VibrationResults):
         model27.model,
         model27.modes,
         model27.classified,
-        int(results.inputs.block["mode_shapes_1"]),
+        int(results.inputs.settings.mode_shapes),
         "27-DOF model: first structural modes (cf. thesis Figs 5-2 to 5-4)",
     )
 
@@ -388,7 +388,7 @@ def modes_162_figure(results: study.VibrationResults):
         model162.model,
         model162.modes,
         model162.classified,
-        int(results.inputs.block["mode_shapes_1"]),
+        int(results.inputs.settings.mode_shapes),
         f"{model162.model.dof}-DOF model: first structural modes (cf. thesis Figs 5-5 to 5-7)",
     )
 
@@ -455,7 +455,7 @@ def _words(name: str) -> str:
 def macros(results: study.VibrationResults, facts: Mapping) -> dict:
     """The ``\\Vibration...`` macros; a quantity this configuration does not produce (e.g. no
     cords) is printed as a dash."""
-    block = results.inputs.block
+    settings = results.inputs.settings
     printed = results.inputs.printed
     f1, tube, designed = facts["f1_hz"], facts["tube"], facts["designed"]
     model27, model162 = facts["model27"], facts["model162"]
@@ -471,7 +471,7 @@ def macros(results: study.VibrationResults, facts: Mapping) -> dict:
         "DiagonalFOne": f1[DIAGONAL],
         "CordFOne": f1[TENSION],
         "CordDesignedFOne": results.designed.cord_f1_hz,
-        "CordMassThesis": block["thesis_cord_mass_kg"],
+        "CordMassThesis": settings.thesis_cord_mass_kg,
         "CordMassDesigned": facts["cord_mass_designed_kg"],
         "CrossStringFOne": facts["cross_string_f1_hz"],
         "CrossTensionedFOne": facts["cross_tensioned_f1_hz"],
@@ -489,8 +489,8 @@ def macros(results: study.VibrationResults, facts: Mapping) -> dict:
         "BestMass": latex.escape(str(model27["best"]["mass"])),
         "HighMax": model27["high_max_percent"],
         "LowMax": model27["low_max_percent"],
-        "RefinedDivisions": int(block["refined_divisions_1"]),
-        "StatedDivisions": int(block["stated_divisions_1"]),
+        "RefinedDivisions": int(settings.refined_divisions),
+        "StatedDivisions": int(settings.stated_divisions),
         "RefinedDof": model162["dof"],
         "StatedDof": model162["stated_dof"],
         "FirstStructRefined": model162["first_structural"],
@@ -508,11 +508,11 @@ def macros(results: study.VibrationResults, facts: Mapping) -> dict:
         "DesignedCordSpin": designed["cord_spin_hz"],
         "CrowdedRest": designed["crowded_rest"],
         "CrowdedSpin": designed["crowded_spin"],
-        "DesignedModes": int(block["designed_modes_1"]),
-        "CrowdingBand": 100 * block["crowding_band_1"],
+        "DesignedModes": int(settings.designed_modes),
+        "CrowdingBand": 100 * settings.crowding_band,
         "SpinRate": designed["spin_rate_rad_s"],
-        "DesignedDivisions": int(block["designed_divisions_1"]),
-        "StructuralShare": block["structural_share_1"],
+        "DesignedDivisions": int(settings.designed_divisions),
+        "StructuralShare": settings.structural_share,
         "SpinDiagonalLow": designed["spin_diagonal_low_hz"],
         "SpinDiagonalHigh": designed["spin_diagonal_high_hz"],
         "SpinDiagonalRest": designed["spin_diagonal_rest_hz"],
@@ -532,25 +532,25 @@ def macros(results: study.VibrationResults, facts: Mapping) -> dict:
         "ThesisRefinedDof": printed["s522_dof"],
         "ClusterDiagonal": model162["cluster_diagonal"],
         "ClusterCross": model162["cluster_cross"],
-        "InteriorNodes": int(block["refined_divisions_1"]) - 1,
+        "InteriorNodes": int(settings.refined_divisions) - 1,
         "ConvStructCoarse": convergence["struct_coarse_hz"],
         "ConvStructFine": convergence["struct_fine_hz"],
         "ConvDivCoarse": convergence["divisions_coarse"],
         "ConvDivFine": convergence["divisions_fine"],
         "CrossLongeronFOne": facts["cross_longeron_f1_hz"],
-        "TubeArea": block["tube_test_area_m2"],
-        "ModelJoints": latex.escape(block["model_joints"]),
-        "ModelMass": _words(block["model_mass"]),
-        "ModelTheory": latex.escape(block["model_theory"].replace("_", "-")),
+        "TubeArea": settings.tube_test_area_m2,
+        "ModelJoints": latex.escape(settings.model_joints),
+        "ModelMass": _words(settings.model_mass),
+        "ModelTheory": latex.escape(settings.model_theory.replace("_", "-")),
         "ConsHigh": model27["consistent_high_rms_percent"],
         "PinnedHigh": model27["high_rms_by_joints"]["pinned"],
         "RigidHigh": model27["high_rms_by_joints"]["rigid"],
         "LumpHigh": model27["lumped_high_rms_percent"],
-        "ConvergenceGrid": ", ".join(str(int(d)) for d in block["convergence_divisions_1"]),
+        "ConvergenceGrid": ", ".join(str(int(d)) for d in settings.convergence_divisions),
         "MemberModeMaxErr": model162["member_max_percent"],
         "StructModeMinErr": model162["struct_min_percent"],
         "StructModeMaxErr": model162["struct_max_percent"],
-        "ThesisMass": _words(block["thesis_single_element_mass"]),
+        "ThesisMass": _words(settings.thesis_single_element_mass),
         "ThesisMassMax": model27["max_percent"],
         "ThesisMassRounded": model27["rounded"],
         "ThesisMassModes": model27["modes"],

@@ -19,6 +19,7 @@ rule vibration:
             "lss/units.py",
             "studies/vibration_members.py",
             "studies/vibration_models.py",
+            "studies/vibration_settings.py",
             "studies/vibration_design.py",
             "studies/design_settings.py",
         ),

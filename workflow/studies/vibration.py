@@ -26,11 +26,13 @@ from studies import vibration_design
 from studies import vibration_members as members_study
 from studies import vibration_models as models_study
 from studies.vibration_members import MEMBER_TYPES, SHORT, TENSION, relative
+from studies.vibration_settings import VibrationSettings, settings_from_block
 
 
 @dataclass(frozen=True)
 class VibrationInputs:
-    block: Mapping  # the configuration block ``vibration``
+    block: Mapping  # the configuration block ``vibration`` as read (the words quote it)
+    settings: VibrationSettings  # the same, typed
     members_file: Mapping  # members.json: the members and the spin rate of their tensions
     stick_design: Mapping  # stick_design.json of the sizing stage
     printed: Mapping[str, str]  # published id -> value as printed (Table 5-1 to 5-5, text)
@@ -86,6 +88,7 @@ def build_inputs(
     rows = list(published_rows)
     return VibrationInputs(
         block=block,
+        settings=settings_from_block(block),
         members_file=members_file,
         stick_design=stick_design,
         printed={row["id"]: row["published"] for row in rows},
@@ -117,29 +120,29 @@ def run(
     inputs: VibrationInputs,
     run_tasks: Callable[[list], list[dict]] = run_in_order,
 ) -> VibrationResults:
-    block = inputs.block
+    settings = inputs.settings
     conventional = members_study.conventional_members(
-        block, inputs.members, float(inputs.stick_design["segment_length_m"]), inputs.printed
+        settings, inputs.members, float(inputs.stick_design["segment_length_m"]), inputs.printed
     )
-    model27 = models_study.model_27(block, inputs.printed)
+    model27 = models_study.model_27(settings, inputs.printed)
     return VibrationResults(
         inputs=inputs,
         conventional=conventional,
         assumptions=members_study.mass_assumptions(
-            block, inputs.members, conventional, inputs.printed, inputs.tolerance
+            settings, inputs.members, conventional, inputs.printed, inputs.tolerance
         ),
-        tube=members_study.tube_test(block),
+        tube=members_study.tube_test(settings),
         properties=members_study.element_properties(
-            block, inputs.members, inputs.chapter4, inputs.printed
+            settings, inputs.members, inputs.chapter4, inputs.printed
         ),
         model27=model27,
-        model162=models_study.model_162(block, inputs.printed, model27.frequencies_hz),
-        rocking=models_study.rocking_inertia(block),
-        convergence=run_tasks(models_study.convergence_tasks(block)),
+        model162=models_study.model_162(settings, inputs.printed, model27.frequencies_hz),
+        rocking=models_study.rocking_inertia(settings),
+        convergence=run_tasks(models_study.convergence_tasks(settings)),
         designed=vibration_design.analyse_designed_structure(
             inputs.stick_design,
             inputs.members_file,
-            vibration_design.designed_settings({"vibration": block}),
+            vibration_design.designed_settings({"vibration": inputs.block}),
         ),
     )
 
@@ -231,10 +234,10 @@ def _finite_or_nan(values, pick) -> float:
 
 def members_facts(results: VibrationResults) -> dict:
     """Table 5-1 and its mass assumptions."""
-    block, members = results.inputs.block, results.inputs.members
+    settings, members = results.inputs.settings, results.inputs.members
     conventional, assumptions = results.conventional, results.assumptions
     return {
-        "harmonics": int(block["harmonics_1"]),
+        "harmonics": int(settings.harmonics),
         "spin_tension_n": conventional.tension_n,
         "stick_span_m": conventional.span_m,
         "stick_mass_per_length": members[STICK]["mass_per_length_kg_per_m"],
@@ -315,14 +318,14 @@ def model27_facts(model27: models_study.Model27, printed: Mapping[str, str]) -> 
     }
 
 
-def rocking_facts(rocking: models_study.RockingInertia, block: Mapping) -> dict:
+def rocking_facts(rocking: models_study.RockingInertia, settings: VibrationSettings) -> dict:
     """The rocking inertia of the thesis's single-element mass."""
-    thesis_mass = block["thesis_single_element_mass"]
+    thesis_mass = settings.thesis_single_element_mass
     return {
         "element_length_m": rocking.element_length_m,
         "element_mass_kg": rocking.element_mass_kg,
         "thesis": rocking.stick[thesis_mass],
-        "model": rocking.stick[block["model_mass"]],
+        "model": rocking.stick[settings.model_mass],
         "bare_thesis_ratio": rocking.bare[thesis_mass][1] / rocking.element_mass_kg,
         "bare_consistent_ratio": rocking.bare["consistent"][1] / rocking.element_mass_kg,
         "excess_percent": rocking.excess_percent,
@@ -485,7 +488,7 @@ def facts(results: VibrationResults) -> dict:
             "differences": results.properties.differences,
         },
         "model27": model27_facts(results.model27, printed),
-        "rocking": rocking_facts(results.rocking, block),
+        "rocking": rocking_facts(results.rocking, results.inputs.settings),
         "model162": model162_facts(results.model162, printed),
         "convergence": convergence_facts(results.convergence),
         "designed": designed_facts(results.designed),

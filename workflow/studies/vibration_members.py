@@ -3,8 +3,8 @@
 reproduce each of its columns, the 25-element tube test of sec. 5.2, and the element properties
 of Tables 5-2 and 5-4 against the thesis's printed chapter 4 design and this run's members.
 
-Pure functions of the configuration block, the members of ``members.json`` and the printed
-values (published id -> value as printed); no file I/O.
+Pure functions of the typed configuration (studies.vibration_settings), the members of
+``members.json`` and the printed values (published id -> value as printed); no file I/O.
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ from lss import femodal
 from lss import vibration as vib
 from lss.loads import CROSS, DIAGONAL, STICK
 from pipeline.scoring import printed_decimal, rounds_to_printed
+from studies.vibration_settings import VibrationSettings
 
 TENSION = vib.TENSION
 MEMBER_TYPES = (STICK, CROSS, DIAGONAL, TENSION)
@@ -36,31 +37,28 @@ def printed_number(printed: Mapping[str, str], key: str) -> float:
     return float(printed_decimal(printed[key]))
 
 
-def table_properties(block: Mapping, table: str) -> dict[str, tuple[float, float]]:
+def table_properties(settings: VibrationSettings, table: str) -> dict[str, tuple[float, float]]:
     """Member type -> (area m^2, inertia m^4) of Table 5-2 or 5-4 (``table`` "5_2", "5_4")."""
-    return {
-        kind: (block[f"table_{table}_{kind}_area_m2"], block[f"table_{table}_{kind}_inertia_m4"])
-        for kind in BEAM_TYPES
-    }
+    return dict(settings.table_properties[table])
 
 
-def table_sections(block: Mapping, table: str) -> dict[str, femodal.Section]:
+def table_sections(settings: VibrationSettings, table: str) -> dict[str, femodal.Section]:
     """The beam sections of Table 5-2 or 5-4 in the tables' material."""
     return vib.thesis_sections(
-        table_properties(block, table),
-        block["youngs_modulus_pa"],
-        block["density_kg_per_m3"],
-        block["poissons_ratio_1"],
-        block["shear_area_ratio_1"],
+        table_properties(settings, table),
+        settings.youngs_modulus_pa,
+        settings.density_kg_per_m3,
+        settings.poissons_ratio,
+        settings.shear_area_ratio,
     )
 
 
-def thesis_lengths(block: Mapping) -> dict[str, float]:
+def thesis_lengths(settings: VibrationSettings) -> dict[str, float]:
     """Member type -> length (m) of the thesis's models; the stick over its calculated span."""
     lengths = vib.thesis_member_lengths(
-        block["thesis_half_stick_length_m"], block["thesis_circumradius_m"]
+        settings.thesis_half_stick_length_m, settings.thesis_circumradius_m
     )
-    lengths[STICK] = block["thesis_stick_span_m"]
+    lengths[STICK] = settings.thesis_stick_span_m
     return lengths
 
 
@@ -87,10 +85,10 @@ class ConventionalMembers:
 
 
 def conventional_members(
-    block: Mapping, members: Mapping, span_m: float, printed: Mapping[str, str]
+    settings: VibrationSettings, members: Mapping, span_m: float, printed: Mapping[str, str]
 ) -> ConventionalMembers:
     """Table 5-1: the harmonics of every member type (Eqs 5.1, 5.3) beside the thesis's."""
-    harmonics = int(block["harmonics_1"])
+    harmonics = int(settings.harmonics)
     stick, cross, diagonal, cord = (members[kind] for kind in MEMBER_TYPES)
     tension_n = float(cross["spin_tension_n"])
     frequencies = {
@@ -110,7 +108,7 @@ def conventional_members(
             harmonics,
         ),
         TENSION: vib.string_frequencies_hz(
-            tension_n, block["thesis_cord_mass_kg"] / cord["length_m"], cord["length_m"], harmonics
+            tension_n, settings.thesis_cord_mass_kg / cord["length_m"], cord["length_m"], harmonics
         ),
     }
     designed_cord = vib.string_frequencies_hz(
@@ -164,7 +162,7 @@ def reproduces(
 
 
 def mass_assumptions(
-    block: Mapping,
+    settings: VibrationSettings,
     members: Mapping,
     conventional: ConventionalMembers,
     printed: Mapping[str, str],
@@ -182,7 +180,7 @@ def mass_assumptions(
         )
 
     longeron_mass = {
-        kind: block["density_kg_per_m3"] * members[kind]["A_m2"] for kind in (CROSS, DIAGONAL)
+        kind: settings.density_kg_per_m3 * members[kind]["A_m2"] for kind in (CROSS, DIAGONAL)
     }
     beam_cases = [
         (STICK, "tube + antenna elements", stick["mass_per_length_kg_per_m"]),
@@ -209,7 +207,7 @@ def mass_assumptions(
             }
         )
     for taken, mass_per_length, tension in (
-        ("thesis's cord mass", block["thesis_cord_mass_kg"] / cord["length_m"], tension_n),
+        ("thesis's cord mass", settings.thesis_cord_mass_kg / cord["length_m"], tension_n),
         ("cord as designed", cord["mass_per_length_kg_per_m"], tension_n),
     ):
         f1 = float(vib.string_frequencies_hz(tension, mass_per_length, cord["length_m"], 1)[0])
@@ -265,18 +263,18 @@ class TubeTest:
     rows: list[dict]
 
 
-def tube_test(block: Mapping) -> TubeTest:
+def tube_test(settings: VibrationSettings) -> TubeTest:
     """Sec. 5.2's test case: a 250 m simply supported tube in 25 beam elements."""
     tube = femodal.Section.from_material(
-        block["youngs_modulus_pa"],
-        block["density_kg_per_m3"],
-        block["poissons_ratio_1"],
-        block["tube_test_area_m2"],
-        block["tube_test_inertia_m4"],
-        block["shear_area_ratio_1"],
+        settings.youngs_modulus_pa,
+        settings.density_kg_per_m3,
+        settings.poissons_ratio,
+        settings.tube_test_area_m2,
+        settings.tube_test_inertia_m4,
+        settings.shear_area_ratio,
     )
-    length = block["tube_test_length_m"]
-    elements = int(block["tube_test_elements_1"])
+    length = settings.tube_test_length_m
+    elements = int(settings.tube_test_elements)
     euler_bernoulli = float(
         vib.beam_frequencies_hz(
             tube.bending_stiffness_n_m2, tube.mass_per_length_kg_per_m, length, 1
@@ -299,9 +297,9 @@ def tube_test(block: Mapping) -> TubeTest:
         }
         for (theory, mass), f1 in fe_hz.items()
     ]
-    digits = int(block["tube_test_quoted_decimals_1"])
+    digits = int(settings.tube_test_quoted_decimals)
     table_stick = beam_fundamental_hz(
-        table_sections(block, "5_2")[STICK], block["thesis_stick_span_m"]
+        table_sections(settings, "5_2")[STICK], settings.thesis_stick_span_m
     )
     return TubeTest(
         length_m=length,
@@ -309,7 +307,7 @@ def tube_test(block: Mapping) -> TubeTest:
         euler_bernoulli_hz=euler_bernoulli,
         timoshenko_hz=timoshenko,
         fe_hz=fe_hz,
-        fe_used_hz=fe_hz[(block["model_theory"], block["model_mass"])],
+        fe_used_hz=fe_hz[(settings.model_theory, settings.model_mass)],
         table_5_2_stick_hz=table_stick,
         quoted_decimals=digits,
         # The thesis's conventional value of this tube is its Table 5-2 stick by Eq 5.1 (printed
@@ -364,18 +362,18 @@ class ElementProperties:
 
 
 def element_properties(
-    block: Mapping,
+    settings: VibrationSettings,
     members: Mapping,
     design: PrintedChapter4,
     printed: Mapping[str, str],
 ) -> ElementProperties:
     """Tables 5-2 and 5-4 against the candidates of :func:`property_candidates` and this run's
     designed members."""
-    lengths = thesis_lengths(block)
-    candidates = property_candidates(design, block["density_kg_per_m3"])
+    lengths = thesis_lengths(settings)
+    candidates = property_candidates(design, settings.density_kg_per_m3)
     rows, fundamentals, matches, unexplained = [], [], [], []
     for table in PROPERTY_TABLES:
-        sections = table_sections(block, table)
+        sections = table_sections(settings, table)
         for kind in BEAM_TYPES:
             section = sections[kind]
             w1 = beam_fundamental_hz(section, lengths[kind])

@@ -3,8 +3,8 @@ of Table 5-3 and its variants, the refined (162-DOF) model of Table 5-5 with the
 the subdivided members' formulation and the reading of its prediction column, and the
 convergence of the member and structural modes as the members are cut into more elements.
 
-Pure functions of the configuration block and the printed values (published id -> value as
-printed); no file I/O.
+Pure functions of the typed configuration (studies.vibration_settings) and the printed values
+(published id -> value as printed); no file I/O.
 """
 
 from __future__ import annotations
@@ -28,6 +28,7 @@ from studies.vibration_members import (
     table_sections,
     thesis_lengths,
 )
+from studies.vibration_settings import VibrationSettings
 
 # A relative difference of two frequencies is resolved on a grid 100 times their precision.
 FREQUENCY_DIFFERENCE_GRID = 100 * vib.FREQUENCY_PRECISION
@@ -48,16 +49,16 @@ def error_percent(frequencies_hz, exact_hz: float) -> list[float]:
     return [resolve(error, 100 * FREQUENCY_DIFFERENCE_GRID) for error in errors]
 
 
-def nine_joint(block: Mapping, sections, **options) -> vib.NineJointModel:
+def nine_joint(settings: VibrationSettings, sections, **options) -> vib.NineJointModel:
     """The thesis's nine-joint model at its geometry, with the configured joints, beam theory
     and mass unless ``options`` says otherwise."""
-    settings = {
-        "pinned": block["model_joints"] == "pinned",
-        "theory": block["model_theory"],
-        "mass": block["model_mass"],
+    chosen = {
+        "pinned": settings.model_joints == "pinned",
+        "theory": settings.model_theory,
+        "mass": settings.model_mass,
     } | options
     return vib.nine_joint_model(
-        block["thesis_half_stick_length_m"], block["thesis_circumradius_m"], sections, **settings
+        settings.thesis_half_stick_length_m, settings.thesis_circumradius_m, sections, **chosen
     )
 
 
@@ -92,16 +93,16 @@ def variant_errors(frequencies_hz: np.ndarray, thesis_hz: np.ndarray) -> dict:
     }
 
 
-def model_27(block: Mapping, printed: Mapping[str, str]) -> Model27:
+def model_27(settings: VibrationSettings, printed: Mapping[str, str]) -> Model27:
     """Table 5-3: the thesis's procedure (its single-element members with their mass), the
     mechanically consistent model it is measured against, and the variants."""
-    sections = table_sections(block, "5_2")
-    thesis_mass = block["thesis_single_element_mass"]
-    model = nine_joint(block, sections, single_element_mass=thesis_mass)
+    sections = table_sections(settings, "5_2")
+    thesis_mass = settings.thesis_single_element_mass
+    model = nine_joint(settings, sections, single_element_mass=thesis_mass)
     modes = vib.solve(model, "27-DOF model")
     frequencies = modes.frequencies_hz
     consistent = vib.solve(
-        nine_joint(block, sections, single_element_mass=""), "27-DOF model, configured mass"
+        nine_joint(settings, sections, single_element_mass=""), "27-DOF model, configured mass"
     ).frequencies_hz
     thesis = np.array([printed_number(printed, f"t53_mode{n:02d}") for n in TABLE_5_3_MODES])
     variants = []
@@ -109,7 +110,7 @@ def model_27(block: Mapping, printed: Mapping[str, str]) -> Model27:
         for mass in femodal.MASS_KINDS:
             for theory in femodal.THEORIES:
                 variant = nine_joint(
-                    block, sections, pinned=joints == "pinned", theory=theory, mass=mass
+                    settings, sections, pinned=joints == "pinned", theory=theory, mass=mass
                 )
                 variant_hz = vib.solve(
                     variant, f"27-DOF variant {joints}/{mass}/{theory}"
@@ -124,13 +125,13 @@ def model_27(block: Mapping, printed: Mapping[str, str]) -> Model27:
                         "mode8_hz": variant_hz[7],
                         "mode22_hz": variant_hz[21],
                         **variant_errors(variant_hz, thesis),
-                        "used": joints == block["model_joints"]
+                        "used": joints == settings.model_joints
                         and mass == thesis_mass
-                        and theory == block["model_theory"],
+                        and theory == settings.model_theory,
                     }
                 )
     best = min(variants, key=lambda row: row["rms_low_percent"])
-    same_joints = [row for row in variants if row["joints"] == block["model_joints"]]
+    same_joints = [row for row in variants if row["joints"] == settings.model_joints]
 
     def high_rms(rows, mass):
         return float(min(row["rms_high_percent"] for row in rows if row["mass"] == mass))
@@ -156,7 +157,7 @@ def model_27(block: Mapping, printed: Mapping[str, str]) -> Model27:
         modes=modes,
         frequencies_hz=frequencies,
         consistent_hz=consistent,
-        classified=vib.classify(model, modes, block["structural_share_1"]),
+        classified=vib.classify(model, modes, settings.structural_share),
         rigid_body_modes=vib.rigid_body_count(modes),
         variants=variants,
         best=best,
@@ -172,7 +173,7 @@ def model_27(block: Mapping, printed: Mapping[str, str]) -> Model27:
 
 
 def refined_model(
-    block: Mapping,
+    settings: VibrationSettings,
     divisions: int,
     translations_only: bool = True,
     label: str = "refined model",
@@ -185,15 +186,15 @@ def refined_model(
     as Table 5-5 needs; the subdivided members take ``mass`` (configured). Returns the model,
     its modes and their classification."""
     model = nine_joint(
-        block,
-        table_sections(block, "5_4"),
+        settings,
+        table_sections(settings, "5_4"),
         divisions={CROSS: divisions, DIAGONAL: divisions},
-        mass=mass or block["model_mass"],
+        mass=mass or settings.model_mass,
         translations_only=translations_only,
-        single_element_mass=block["thesis_single_element_mass"] if thesis else "",
+        single_element_mass=settings.thesis_single_element_mass if thesis else "",
     )
     modes = vib.solve(model, label, count)
-    return model, modes, vib.classify(model, modes, block["structural_share_1"])
+    return model, modes, vib.classify(model, modes, settings.structural_share)
 
 
 def first_modes(classified, gap: float):
@@ -239,15 +240,15 @@ class HarmonicRule:
     decimal_shift: int
 
 
-def harmonic_rules(block: Mapping) -> list[HarmonicRule]:
+def harmonic_rules(settings: VibrationSettings) -> list[HarmonicRule]:
     return [
         HarmonicRule(int(n), float(factor), group, int(from_27), int(shift))
         for n, factor, group, from_27, shift in zip(
-            block["table_5_5_modes_1"],
-            block["table_5_5_harmonic_factors_1"],
-            block["table_5_5_harmonic_members"],
-            block["table_5_5_predicted_27dof_mode_1"],
-            block["table_5_5_predicted_decimal_shift_1"],
+            settings.table_5_5_modes,
+            settings.table_5_5_harmonic_factors,
+            settings.table_5_5_harmonic_members,
+            settings.table_5_5_predicted_27dof_mode,
+            settings.table_5_5_predicted_decimal_shift,
             strict=True,
         )
     ]
@@ -282,16 +283,16 @@ class Model162:
 
 
 def formulation_search(
-    block: Mapping, sections, divisions: int, rules: list[HarmonicRule]
+    settings: VibrationSettings, sections, divisions: int, rules: list[HarmonicRule]
 ) -> dict[tuple[str, str], dict[int, float]]:
     """Which formulation of the subdivided members (mass matrix, beam theory; the sticks keep
     the thesis's mass) could give Table 5-5? Each variant's frequency of every listed mode."""
-    thesis_mass = block["thesis_single_element_mass"]
+    thesis_mass = settings.thesis_single_element_mass
     search = {}
     for mass_kind in femodal.MASS_KINDS:
         for theory in femodal.THEORIES:
             variant = nine_joint(
-                block,
+                settings,
                 sections,
                 divisions={CROSS: divisions, DIAGONAL: divisions},
                 theory=theory,
@@ -386,25 +387,27 @@ def table_5_5_rows(
     return rows, explanations, predicted_off
 
 
-def model_162(block: Mapping, printed: Mapping[str, str], model27_hz: np.ndarray) -> Model162:
+def model_162(
+    settings: VibrationSettings, printed: Mapping[str, str], model27_hz: np.ndarray
+) -> Model162:
     """Table 5-5 with everything the ledger says of it."""
-    sections = table_sections(block, "5_4")
-    gap = block["harmonic_gap_1"]
-    thesis_mass = block["thesis_single_element_mass"]
-    divisions = int(block["refined_divisions_1"])
+    sections = table_sections(settings, "5_4")
+    gap = settings.harmonic_gap
+    thesis_mass = settings.thesis_single_element_mass
+    divisions = int(settings.refined_divisions)
     model, modes, classified = refined_model(
-        block, divisions, label=f"{divisions}-element refined model"
+        settings, divisions, label=f"{divisions}-element refined model"
     )
-    stated = int(block["stated_divisions_1"])
+    stated = int(settings.stated_divisions)
     stated_model, _stated_modes, stated_classified = refined_model(
-        block, stated, label=f"{stated}-element refined model", count=block["solved_modes_1"]
+        settings, stated, label=f"{stated}-element refined model", count=settings.solved_modes
     )
     frequencies = modes.frequencies_hz
     # The stated elements reduced to the refined model's master nodes (Guyan): the same DOF?
     reduced_every = stated // divisions if stated % divisions == 0 else 0
     reduced_model = (
         nine_joint(
-            block,
+            settings,
             sections,
             divisions={CROSS: stated, DIAGONAL: stated},
             single_element_mass=thesis_mass,
@@ -416,13 +419,13 @@ def model_162(block: Mapping, printed: Mapping[str, str], model27_hz: np.ndarray
     reduced_hz = (
         vib.solve(reduced_model, "reduced stated model").frequencies_hz if reduced_model else None
     )
-    lengths = thesis_lengths(block)
+    lengths = thesis_lengths(settings)
     omega_d = beam_fundamental_hz(sections[DIAGONAL], lengths[DIAGONAL])
     omega_c = beam_fundamental_hz(sections[CROSS], lengths[CROSS])
-    rules = harmonic_rules(block)
-    search = formulation_search(block, sections, divisions, rules)
+    rules = harmonic_rules(settings)
+    search = formulation_search(settings, sections, divisions, rules)
     consistent = refined_model(
-        block, divisions, label="refined model, configured mass", thesis=False
+        settings, divisions, label="refined model, configured mass", thesis=False
     )[1].frequencies_hz
     search_rows = [
         {"members_mass": mass_kind.replace("_", " "), "theory": theory.replace("_", "-")}
@@ -481,12 +484,12 @@ class RockingInertia:
     bare_excess_percent: float  # the same of the bare element against the consistent mass
 
 
-def rocking_inertia(block: Mapping) -> RockingInertia:
-    stick = table_sections(block, "5_2")[STICK]
-    length = block["thesis_half_stick_length_m"]  # one element per stick half, joint to joint
-    thesis_mass, model_mass = block["thesis_single_element_mass"], block["model_mass"]
+def rocking_inertia(settings: VibrationSettings) -> RockingInertia:
+    stick = table_sections(settings, "5_2")[STICK]
+    length = settings.thesis_half_stick_length_m  # one element per stick half, joint to joint
+    thesis_mass, model_mass = settings.thesis_single_element_mass, settings.model_mass
     inertias = {
-        kind: femodal.hinged_member_inertias(stick, length, block["model_theory"], kind)
+        kind: femodal.hinged_member_inertias(stick, length, settings.model_theory, kind)
         for kind in (thesis_mass, model_mass)
     }
     bare_section = replace(stick, rotary_inertia_kg_m=0.0)
@@ -504,17 +507,17 @@ def rocking_inertia(block: Mapping) -> RockingInertia:
     )
 
 
-def convergence_row(block: Mapping, divisions: int, translations_only: bool) -> dict:
+def convergence_row(settings: VibrationSettings, divisions: int, translations_only: bool) -> dict:
     """Member harmonics and the first structural modes at one subdivision."""
     model, _modes, classified = refined_model(
-        block,
+        settings,
         divisions,
         translations_only,
         f"convergence model ({divisions} elements per member)",
-        block["solved_modes_1"],
+        settings.solved_modes,
         thesis=False,
     )
-    firsts, structural = first_modes(classified, block["harmonic_gap_1"])
+    firsts, structural = first_modes(classified, settings.harmonic_gap)
     row = {
         "divisions": divisions,
         "dof_per_node": "3 (Guyan)" if translations_only else "6",
@@ -534,16 +537,16 @@ def convergence_row(block: Mapping, divisions: int, translations_only: bool) -> 
     return row
 
 
-def convergence_tasks(block: Mapping) -> list[tuple[str, Callable[[], dict]]]:
+def convergence_tasks(settings: VibrationSettings) -> list[tuple[str, Callable[[], dict]]]:
     """The convergence models as (label, task): independent, so that a caller may solve them
     side by side. A mass without rotary inertia (lumped, rotations deleted) has only the
     condensed (3 DOF/node) model."""
-    both = (True,) if block["model_mass"] in femodal.ROTATIONLESS_MASS_KINDS else (True, False)
+    both = (True,) if settings.model_mass in femodal.ROTATIONLESS_MASS_KINDS else (True, False)
     return [
         (
             f"convergence model, {divisions} elements, {'3' if only else '6'} DOF/node",
-            partial(convergence_row, block, int(divisions), only),
+            partial(convergence_row, settings, int(divisions), only),
         )
-        for divisions in block["convergence_divisions_1"]
+        for divisions in settings.convergence_divisions
         for only in both
     ]
