@@ -458,11 +458,18 @@ def test_the_headline_against_independent_computations(inputs, results):
         ),
         rel=CLOSED_FORM,
     )
+    cross = members[CROSS]
+    assert headline["cross_string_f1_hz"] == pytest.approx(
+        string_hz(1, cross["spin_tension_n"], cross["mass_per_length_kg_per_m"], cross["length_m"]),
+        rel=CLOSED_FORM,
+    )
     assert within_printed(headline["tube_test_fe_hz"], inputs.printed["s52_tube_fe"])
     assert within_printed(headline["model27_first_elastic_hz"], inputs.printed["t53_mode07"])
     assert headline["model27_rigid_body_modes"] == 6
     assert headline["model162_dof"] == refined_dof(inputs.block["refined_divisions_1"])
     assert headline["model162_first_structural_mode"] == 6 + 3 * (12 + 18) + 1
+    # the designed structure's fields: studies.vibration_design, checked against closed forms
+    # in tests/test_vibration_design.py; here as the fixture's build reported them
     reported = vibration_design_fixture.load()["reported"]["headline"]
     for field in (
         "designed_first_structural_hz_at_rest",
