@@ -12,6 +12,8 @@ rule vibration:
         members="results/members/members.json",
         stick="results/sizing/stick_design.json",
         lib=script_sources("vibration.py"),
+        ledger_text="paper/ledger/vibration.yaml",
+        notes_text="paper/notes/vibration.yaml",
     output:
         reproduced="results/vibration/reproduced.csv",
         ledger="results/vibration/ledger.json",
