@@ -251,6 +251,13 @@ imperfection:
   # a bounded refinement; points per plotted curve.
   alpha_grid_points: 401
   profile_points: 201
+  # Numerical settings (not physical): step widths of the alpha sweep (Figure A-6's curves), and
+  # points of the stiffness profiles over the whole beam 0 <= x <= 2L.
+  alpha_sweep_points: 41
+  stiffness_profile_points: 801
+  # Step half-width (units of L) at which the ledger quotes the beam-theory clamped error's local
+  # maximum, read off the computed alpha sweep (Figure A-6); not a source value.
+  ledger_local_peak_alpha_1: 0.5
 
 foil:
   # Seed 003 ch. 3 (Knapp & MacGillivray): deployment of folded foil surfaces.

@@ -216,3 +216,32 @@ def test_stability_by_hand():
     assert list(frame["part"]) == ["stick", "joints", "total"]
     assert frame["mass_kg"].iloc[-1] == 54.0
     assert presentation.stability_macros(results, frame)["MassTotal"] == 54.0
+
+
+class ReadRecorder(dict):
+    """A configuration block that notes every key read from it."""
+
+    def __init__(self, block):
+        super().__init__(block)
+        self.read = set()
+
+    def __getitem__(self, key):
+        self.read.add(key)
+        return super().__getitem__(key)
+
+    def get(self, key, default=None):
+        self.read.add(key)
+        return super().get(key, default)
+
+
+def test_the_rules_pass_exactly_the_sizing_keys_the_study_reads():
+    """studies.spin_keys declares the sizing keys the spin rules pass: a key read but not passed
+    would fail the job, one passed but not read would re-run the stage for nothing."""
+    from studies.spin_keys import SPIN_SIZING_KEYS, STABILITY_SIZING_KEYS
+
+    sizing = ReadRecorder(SIZING)
+    study.build_inputs(BLOCK, sizing, PRINTED)
+    assert sizing.read == set(SPIN_SIZING_KEYS)
+    layout = ReadRecorder(SIZING)
+    study.build_stability_inputs(layout, {"members": {}}, {"spin_rate_rev_per_hr": 12.0})
+    assert layout.read == set(STABILITY_SIZING_KEYS)

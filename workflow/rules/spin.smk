@@ -1,25 +1,6 @@
 # Stage `spin`: spin-rate selection from disturbance torques (seed 000 ch. 3, App. B).
 
-# The `sizing` inputs that Appendix B's stick sizing uses (lss.sizing.basis_from_config and the
-# joint allowance): passed alone so that other sizing parameters do not re-run this stage.
-SPIN_SIZING_KEYS = [
-    "wave_frequency_hz",
-    "speed_of_light_m_per_s",
-    "accuracy_wavelength_fraction_1",
-    "youngs_modulus_pa",
-    "density_kg_per_m3",
-    "specific_stiffness_significant_digits",
-    "radius_m",
-    "stick_length_m",
-    "element_mass_per_length_kg_per_m",
-    "wall_thickness_m",
-    "imperfection_1",
-    "error_coefficient_1",
-    "imperfection_law",
-    "load_margin_1",
-    "buckling_safety_factor_1",
-    "joint_mass_fraction_1",
-]
+from studies.spin_keys import SPIN_SIZING_KEYS, STABILITY_SIZING_KEYS
 
 
 rule spin:
@@ -85,9 +66,6 @@ rule spin_stability:
     conda:
         "../envs/pipeline.yaml"
     params:
-        sizing={
-            key: config["sizing"][key]
-            for key in ("radius_m", "stick_length_m", "joint_mass_fraction_1")
-        },
+        sizing={key: config["sizing"][key] for key in STABILITY_SIZING_KEYS},
     script:
         "../scripts/spin_stability.py"

@@ -34,12 +34,6 @@ PEAK_READINGS = ("first_order_abs", "first_order_min", "first_order_max", "exact
 AT_CENTRE = 5e-3
 # Stiffness sets of the worst distribution: stiffening only (the thesis's sign), either sign.
 STIFFER_ONLY, EITHER_SIGN = (0, 1), (-1, 1)
-# Numerical settings of the curves (not physical): step widths of the alpha sweep, points of
-# the stiffness profiles over the whole beam 0 <= x <= 2L.
-ALPHA_SWEEP_POINTS = 41
-STIFFNESS_PROFILE_POINTS = 801
-# Step half-width of the beam-theory clamped error's local maximum quoted in the ledger
-LOCAL_PEAK_ALPHA = 0.5
 
 
 @dataclass(frozen=True)
@@ -52,6 +46,9 @@ class ImperfectionInputs:
     delta_sweep: tuple[float, ...]  # amplitudes of the exact against first-order sweep
     alpha_grid_points: int  # grid of the worst-step search
     profile_points: int  # points per plotted curve and per sine-peak search
+    alpha_sweep_points: int  # step widths of the alpha sweep
+    stiffness_profile_points: int  # points of the stiffness profiles over 0 <= x <= 2L
+    local_peak_alpha: float  # step half-width of the clamped error's local maximum (units of L)
 
     @property
     def ratio(self) -> float:
@@ -73,6 +70,9 @@ def build_inputs(cfg: Mapping) -> ImperfectionInputs:
         delta_sweep=tuple(float(d) for d in cfg["delta_sweep_1"]),
         alpha_grid_points=int(cfg["alpha_grid_points"]),
         profile_points=int(cfg["profile_points"]),
+        alpha_sweep_points=int(cfg["alpha_sweep_points"]),
+        stiffness_profile_points=int(cfg["stiffness_profile_points"]),
+        local_peak_alpha=float(cfg["ledger_local_peak_alpha_1"]),
     )
 
 
@@ -99,7 +99,7 @@ class ImperfectionResults:
     beam_jumps: float  # largest jump that beam-theory conditions leave (round-off)
     a12f_moment_jump: float  # moment jump of Eq A.12f's solve at its worst alpha, Q0 L^2
     shown_errors: Mapping[str, float]  # normalised largest error at the shown alpha
-    clamped_local_peak: float  # beam-theory clamped normalised error at LOCAL_PEAK_ALPHA
+    clamped_local_peak: float  # beam-theory clamped normalised error at local_peak_alpha
     sine_rows: tuple[dict, ...]  # the sinusoid by half-wave count
     delta_sweep_rows: tuple[dict, ...]  # exact against first order across delta
     distributions: Mapping[tuple[str, tuple[int, int]], imperfection.WorstDistribution]
@@ -211,7 +211,7 @@ def worst_steps(inputs: ImperfectionInputs) -> dict[tuple[str, str], imperfectio
 
 def alpha_sweep(inputs: ImperfectionInputs, w0: Mapping, printed: PrintedForms) -> dict:
     """The normalised largest error across alpha, per support and set of conditions."""
-    alphas = np.linspace(0.0, 1.0, ALPHA_SWEEP_POINTS)
+    alphas = np.linspace(0.0, 1.0, inputs.alpha_sweep_points)
     sweep = {"alpha": alphas}
     for support in imperfection.SUPPORTS:
         for continuity in COMPARED:
@@ -326,7 +326,7 @@ def profiles(inputs: ImperfectionInputs, printed: PrintedForms) -> dict:
         y = normalised_step_error(SIMPLY_SUPPORTED, delta, alpha, "beam", at_step)
         markers[alpha] = Curve(at_step, y)
     printed_profiles = {a: Curve(x, printed.clamped_profile(a, x)) for a in inputs.figure_alphas}
-    whole = np.linspace(0.0, 2.0, STIFFNESS_PROFILE_POINTS)
+    whole = np.linspace(0.0, 2.0, inputs.stiffness_profile_points)
     stiffness = {"step": {}, "sine": {}}
     for alpha in inputs.figure_alphas:
         # full beam 0..2L: the half-beam stiffness mirrored about the centre
@@ -403,7 +403,7 @@ def run(inputs: ImperfectionInputs) -> ImperfectionResults:
             for s in imperfection.SUPPORTS
             for c in COMPARED
         },
-        clamped_local_peak=_normalised_max(inputs, w0, CLAMPED, "beam", LOCAL_PEAK_ALPHA),
+        clamped_local_peak=_normalised_max(inputs, w0, CLAMPED, "beam", inputs.local_peak_alpha),
         sine_rows=tuple(sine_rows(inputs, printed)),
         delta_sweep_rows=tuple(delta_sweep_rows(inputs)),
         distributions=distributions,
@@ -445,7 +445,7 @@ def ledger_facts(results: ImperfectionResults) -> dict:
         "delta": inputs.delta,
         "waves": list(inputs.sine_half_waves),
         "shown_alpha": inputs.shown_alpha,
-        "local_peak_alpha": LOCAL_PEAK_ALPHA,
+        "local_peak_alpha": inputs.local_peak_alpha,
         "worst": worst,
         "shown_jumps": results.shown_jumps,
         "shown": results.shown_errors,
