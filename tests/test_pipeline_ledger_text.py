@@ -55,3 +55,21 @@ def test_the_file_is_read_by_the_configuration_loader(tmp_path):
         notes(path, {})
     path.write_text('a-one: in {{ "%g"|format(years) }} years\n')
     assert notes(path, {"years": 10.0}) == {"a-one": "in 10 years"}
+
+
+def test_stage_words_are_the_rule_inputs_notes_and_ledger(tmp_path):
+    from types import SimpleNamespace
+
+    from pipeline.ledger_text import stage_words
+
+    inputs = SimpleNamespace(
+        ledger_text=tmp_path / "ledger.yaml", notes_text=tmp_path / "notes.yaml"
+    )
+    inputs.ledger_text.write_text(FIELDS)
+    inputs.notes_text.write_text("a-one: \"U as printed, {{ printed['u'] }} km/s\"\n")
+    facts = {"printed": {"u": "21.7"}, "digits": 3, "lower": False, "k": 1.0, "excess": 0.0}
+    notes_of, entries = stage_words(inputs, facts)
+    assert notes_of == {"a-one": "U as printed, 21.7 km/s"}
+    assert entries["led-x"]["finding"].endswith("the exact K is higher.")
+    templates, _ = stage_words(inputs, facts, rendered_notes=False)
+    assert templates == {"a-one": "U as printed, {{ printed['u'] }} km/s"}

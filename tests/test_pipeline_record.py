@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from pipeline.record import FINDING_FIELDS, Recorder, RecordError
+from pipeline.record import FINDING_FIELDS, Recorder, RecordError, printed_values, recording
 from pipeline.scoring import read_reproduced_rows, write_ledger, write_reproduced
 
 PUBLISHED = [{"id": "a-one"}, {"id": "a-two"}, {"id": "a-three"}]
@@ -89,3 +89,33 @@ def test_from_published_reads_the_ids_of_a_published_file():
     recorder.value("ch4-rms-speed", 21.7)
     with pytest.raises(RecordError):
         recorder.value("t21-m-250-12", 1.0)  # another stage's id
+
+
+class Outputs:
+    def __init__(self, folder):
+        self.reproduced = folder / "reproduced.csv"
+        self.ledger = folder / "ledger.json"
+
+
+def test_recording_writes_both_files_when_the_block_ends(tmp_path):
+    outputs = Outputs(tmp_path)
+    with recording(PUBLISHED, outputs) as recorder:
+        recorder.value("a-one", 1.5, ledger="led-x", prediction="negated")
+        recorder.finding("led-x", **ENTRY)
+        assert not outputs.reproduced.exists(), "written before the block ended"
+    assert [row["id"] for row in read_reproduced_rows(outputs.reproduced)] == ["a-one"]
+    assert [entry["id"] for entry in json.loads(outputs.ledger.read_text())] == ["led-x"]
+
+
+def test_recording_writes_nothing_when_the_block_raises(tmp_path):
+    outputs = Outputs(tmp_path)
+    with pytest.raises(RuntimeError, match="presentation failed"):
+        with recording(PUBLISHED, outputs) as recorder:
+            recorder.value("a-one", 1.5)
+            raise RuntimeError("presentation failed")
+    assert not outputs.reproduced.exists() and not outputs.ledger.exists()
+
+
+def test_printed_values_are_the_published_texts_by_id():
+    rows = [{"id": "a-one", "published": "1,204"}, {"id": "a-two", "published": "-0.5"}]
+    assert printed_values(rows) == {"a-one": "1,204", "a-two": "-0.5"}

@@ -58,3 +58,15 @@ def notes(path: str | os.PathLike, facts: Mapping) -> dict[str, str]:
         key: render(str(text), facts, f"{path}: {key}")
         for key, text in read_templates(path).items()
     }
+
+
+def stage_words(
+    inputs, facts: Mapping, *, rendered_notes: bool = True
+) -> tuple[dict, dict[str, dict[str, str]]]:
+    """(notes, ledger entries) of a stage from its rule's ``notes_text`` and ``ledger_text``
+    inputs, filled from ``facts``; with ``rendered_notes=False`` the notes stay templates, for a
+    presentation that fills one per row from the row's own values."""
+    notes_of = (
+        notes(inputs.notes_text, facts) if rendered_notes else read_templates(inputs.notes_text)
+    )
+    return notes_of, ledger_entries(inputs.ledger_text, facts)

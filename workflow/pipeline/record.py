@@ -17,8 +17,9 @@ as a mismatch ("not computed").
 
 from __future__ import annotations
 
+import contextlib
 import os
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 
 from pipeline.scoring import (
     LEDGER_KEYS,
@@ -91,3 +92,18 @@ class Recorder:
             raise RecordError(f"rows name ledger entries that were not recorded: {dangling}")
         write_reproduced(self._values.values(), reproduced_path)
         write_ledger(self._findings.values(), ledger_path)
+
+
+def printed_values(published_rows: Iterable[Mapping]) -> dict[str, str]:
+    """Published id -> the value as the source prints it (the ledger's and notes' ``printed``)."""
+    return {row["id"]: row["published"] for row in published_rows}
+
+
+@contextlib.contextmanager
+def recording(published_rows: Iterable[Mapping], outputs) -> Iterator[Recorder]:
+    """A :class:`Recorder` of a stage's published rows for the block, whose values and ledger
+    entries are written to ``outputs.reproduced`` and ``outputs.ledger`` when the block ends;
+    a block that raises writes neither."""
+    recorder = Recorder(published_rows)
+    yield recorder
+    recorder.write(outputs.reproduced, outputs.ledger)

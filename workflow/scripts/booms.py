@@ -6,7 +6,7 @@ The analysis is `studies.booms`, the tables, figures, macros and scored rows are
 
 from pipeline import figures, latex, ledger_text, parallel, unit_factors
 from pipeline.io import write_csv, write_json
-from pipeline.record import Recorder
+from pipeline.record import printed_values, recording
 from pipeline.scoring import read_published_rows
 from presentation import booms as presentation
 from studies import booms as study
@@ -18,7 +18,7 @@ def main(smk) -> None:
     out = smk.output
     rows = read_published_rows(smk.input.published)
     # the source's printed values: quoted in the ledger; case a's round figure is searched for
-    printed = {row["id"]: row["published"] for row in rows}
+    printed = printed_values(rows)
     inputs = study.build_inputs(smk.params.cfg, printed["booms_a_tip"])
     # the solves are independent of one another: side by side where CPUs are free
     results = study.run(inputs, runner=parallel.run_side_by_side)
@@ -33,14 +33,8 @@ def main(smk) -> None:
             figures.save(draw(results), out[name])
 
         facts = {**results.facts, "printed": printed}
-        recorder = Recorder(rows)
-        presentation.record(
-            recorder,
-            results,
-            ledger_text.notes(smk.input.notes_text, facts),
-            ledger_text.ledger_entries(smk.input.ledger_text, facts),
-        )
-        recorder.write(out.reproduced, out.ledger)
+        with recording(rows, out) as recorder:
+            presentation.record(recorder, results, *ledger_text.stage_words(smk.input, facts))
         write_json(presentation.headline(results), out.headline)
         latex.write_macros(
             out.macros, "Booms", presentation.macros(results), presentation.switches(results)

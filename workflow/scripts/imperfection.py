@@ -8,7 +8,7 @@ The analysis is `studies.imperfection` (with the printed forms' symbolic checks 
 
 from pipeline import figures, latex, ledger_text
 from pipeline.io import write_csv, write_json
-from pipeline.record import Recorder
+from pipeline.record import printed_values, recording
 from pipeline.scoring import read_published_rows
 from presentation import imperfection as presentation
 from studies import imperfection as study
@@ -27,7 +27,7 @@ def main(smk) -> None:
     out = smk.output
     rows = read_published_rows(smk.input.published)
     # the source's printed values: quoted in the ledger (never used to compute)
-    printed = {row["id"]: row["published"] for row in rows}
+    printed = printed_values(rows)
     results = study.run(study.build_inputs(smk.params.cfg))
 
     # the figures are written side by side at the end
@@ -41,15 +41,10 @@ def main(smk) -> None:
             figures.save(draw(results), out[name])
 
         facts = presentation.facts(results, printed)
-        recorder = Recorder(rows)
-        presentation.record(
-            recorder,
-            results,
-            printed,
-            ledger_text.notes(smk.input.notes_text, facts),
-            ledger_text.ledger_entries(smk.input.ledger_text, facts),
-        )
-        recorder.write(out.reproduced, out.ledger)
+        with recording(rows, out) as recorder:
+            presentation.record(
+                recorder, results, printed, *ledger_text.stage_words(smk.input, facts)
+            )
         write_json(presentation.coefficients(results), out.coefficients)
         write_json(presentation.headline(results), out.headline)
         latex.write_macros(

@@ -9,7 +9,7 @@ import pandas as pd
 
 from pipeline import figures, latex, ledger_text, unit_factors
 from pipeline.io import INTERFACE_DIGITS, read_json, write_csv, write_json
-from pipeline.record import Recorder
+from pipeline.record import printed_values, recording
 from pipeline.scoring import read_published_rows
 from presentation import loads as presentation
 from studies import loads as study
@@ -41,17 +41,15 @@ def main(smk) -> None:
         for name, draw in presentation.FIGURES.items():
             figures.save(draw(results), getattr(out, name))
 
-        printed = {row["id"]: row["published"] for row in rows}
+        printed = printed_values(rows)
         facts = presentation.ledger_facts(results, printed)
-        recorder = Recorder(rows)
-        presentation.record(
-            recorder,
-            results,
-            ledger_text.read_templates(smk.input.notes_text),
-            ledger_text.ledger_entries(smk.input.ledger_text, facts),
-            facts,
-        )
-        recorder.write(out.reproduced, out.ledger)
+        with recording(rows, out) as recorder:
+            presentation.record(
+                recorder,
+                results,
+                *ledger_text.stage_words(smk.input, facts, rendered_notes=False),
+                facts,
+            )
         latex.write_macros(out.macros, "Loads", presentation.macros(results))
         write_json(presentation.headline(results), out.headline)
 

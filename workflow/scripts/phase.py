@@ -6,7 +6,7 @@ The analysis is `studies.phase`, the tables, figures, macros and scored rows are
 
 from pipeline import figures, latex, ledger_text
 from pipeline.io import write_csv, write_json
-from pipeline.record import Recorder
+from pipeline.record import printed_values, recording
 from pipeline.scoring import read_published_rows
 from presentation import phase as presentation
 from studies import phase as study
@@ -17,7 +17,7 @@ def main(smk) -> None:
     rows = read_published_rows(smk.input.published)
     # the source's printed values: quoted in the ledger, and the printed Table I widths are
     # what the search over its formulations is held against
-    printed = {row["id"]: row["published"] for row in rows}
+    printed = printed_values(rows)
     results = study.run(study.build_inputs(smk.params.cfg, printed))
 
     with figures.batch():
@@ -32,14 +32,8 @@ def main(smk) -> None:
             figures.save(draw(results), out[name])
 
         facts = {**results.facts, "printed": printed}
-        recorder = Recorder(rows)
-        presentation.record(
-            recorder,
-            results,
-            ledger_text.notes(smk.input.notes_text, facts),
-            ledger_text.ledger_entries(smk.input.ledger_text, facts),
-        )
-        recorder.write(out.reproduced, out.ledger)
+        with recording(rows, out) as recorder:
+            presentation.record(recorder, results, *ledger_text.stage_words(smk.input, facts))
         latex.write_macros(out.macros, "Phase", presentation.macros(results))
         write_json(presentation.headline(results), out.headline)
 

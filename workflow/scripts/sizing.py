@@ -6,7 +6,7 @@ figures, macros and scored rows are `presentation.sizing`, the words are under `
 
 from pipeline import figures, latex, ledger_text, unit_factors
 from pipeline.io import INTERFACE_DIGITS, read_json, write_csv, write_json
-from pipeline.record import Recorder
+from pipeline.record import printed_values, recording
 from pipeline.scoring import read_published_rows
 from presentation import sizing as presentation
 from studies import sizing as study
@@ -17,19 +17,15 @@ def main(smk) -> None:
     unit_factors.install()
     out = smk.output
     rows = read_published_rows(smk.input.published)
-    printed = {row["id"]: row["published"] for row in rows}
+    printed = printed_values(rows)
     inputs = study.build_inputs(smk.params.cfg, read_json(smk.input.selection), printed)
     results = study.run(inputs)
 
     with figures.batch():  # the figures are written side by side at the end
-        recorder = Recorder(rows)
-        presentation.record(
-            recorder,
-            results,
-            ledger_text.notes(smk.input.notes_text, results.facts),
-            ledger_text.ledger_entries(smk.input.ledger_text, results.facts),
-        )
-        recorder.write(out.reproduced, out.ledger)
+        with recording(rows, out) as recorder:
+            presentation.record(
+                recorder, results, *ledger_text.stage_words(smk.input, results.facts)
+            )
         write_json(results.stick_design, out.stick_design, digits=INTERFACE_DIGITS)
         frames = presentation.frames(results)
         for name, frame in frames.items():

@@ -7,7 +7,7 @@ precession, the selection), the tables, figures, macros and scored rows are
 
 from pipeline import figures, latex, ledger_text, unit_factors
 from pipeline.io import INTERFACE_DIGITS, write_csv, write_json
-from pipeline.record import Recorder
+from pipeline.record import printed_values, recording
 from pipeline.scoring import read_published_rows
 from presentation import spin as presentation
 from studies import spin as study
@@ -19,7 +19,7 @@ def main(smk) -> None:
     out = smk.output
     rows = read_published_rows(smk.input.published)
     # the source's printed values: Appendix B's columns are searched, the ledger quotes them
-    printed = {row["id"]: row["published"] for row in rows}
+    printed = printed_values(rows)
     results = study.run(study.build_inputs(smk.params.cfg, smk.params.sizing, printed))
 
     with figures.batch():
@@ -36,14 +36,8 @@ def main(smk) -> None:
             presentation.selection_interface(results), out.selection, digits=INTERFACE_DIGITS
         )
         facts = {**results.facts, "printed": printed}
-        recorder = Recorder(rows)
-        presentation.record(
-            recorder,
-            results,
-            ledger_text.notes(smk.input.notes_text, facts),
-            ledger_text.ledger_entries(smk.input.ledger_text, facts),
-        )
-        recorder.write(out.reproduced, out.ledger)
+        with recording(rows, out) as recorder:
+            presentation.record(recorder, results, *ledger_text.stage_words(smk.input, facts))
         write_json(presentation.headline(results), out.headline)
         latex.write_macros(out.macros, "Spin", presentation.macros(results))
 

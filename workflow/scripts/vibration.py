@@ -7,7 +7,7 @@ and `studies.vibration_design`), the tables, figures, macros and scored rows are
 
 from pipeline import figures, latex, ledger_text, parallel, unit_factors
 from pipeline.io import read_json, write_csv, write_json
-from pipeline.record import Recorder
+from pipeline.record import recording
 from pipeline.scoring import read_published_rows
 from presentation import vibration as presentation
 from studies import vibration as study
@@ -42,15 +42,13 @@ def main(smk) -> None:
             figures.save(draw(results), out[name])
 
         facts = {**study.facts(results), "printed": inputs.printed}
-        recorder = Recorder(rows)
-        presentation.record(
-            recorder,
-            results,
-            facts,
-            ledger_text.read_templates(smk.input.notes_text),
-            ledger_text.ledger_entries(smk.input.ledger_text, facts),
-        )
-        recorder.write(out.reproduced, out.ledger)
+        with recording(rows, out) as recorder:
+            presentation.record(
+                recorder,
+                results,
+                facts,
+                *ledger_text.stage_words(smk.input, facts, rendered_notes=False),
+            )
         write_json(presentation.headline(results), out.headline)
         latex.write_macros(out.macros, "Vibration", presentation.macros(results, facts))
 
