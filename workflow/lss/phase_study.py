@@ -11,9 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import optimize, special
 
-from lss import phase_aperture as pa
-from lss import phase_array as ar
-from lss import phase_random as pr
+from lss import phase_aperture, phase_array, phase_random
 from lss.errors import SolverError
 
 
@@ -79,25 +77,25 @@ class RequirementLimits:
     sidelobe_db: float
 
 
-def cases(settings: PhaseSettings) -> dict[str, pa.ErrorCase]:
+def cases(settings: PhaseSettings) -> dict[str, phase_aperture.ErrorCase]:
     """The configured study cases (sec. 3) plus the scallop error of sec. 4."""
     found = {
-        name: pa.ErrorCase(name, c.illumination_p, c.radial_power, c.azimuthal_order)
+        name: phase_aperture.ErrorCase(name, c.illumination_p, c.radial_power, c.azimuthal_order)
         for name, c in settings.cases.items()
     }
-    found["scallop"] = pa.scallop_case(settings.scallop_order)
+    found["scallop"] = phase_aperture.scallop_case(settings.scallop_order)
     return found
 
 
-def grid_for(settings: PhaseSettings, case: pa.ErrorCase) -> pa.Grid:
+def grid_for(settings: PhaseSettings, case: phase_aperture.ErrorCase) -> phase_aperture.Grid:
     n_phi = settings.scallop_azimuth_nodes if case.azimuthal_order > 4 else settings.azimuth_nodes
-    return pa.Grid(settings.radial_nodes, n_phi, settings.harmonic_tol)
+    return phase_aperture.Grid(settings.radial_nodes, n_phi, settings.harmonic_tol)
 
 
 def surface_phases(settings: PhaseSettings) -> list[float]:
     """rms phase (rad) of the lambda/50 and lambda/16 surfaces of sec. 6."""
     return [
-        pa.surface_to_phase_rms(r, settings.surface_path_factor)
+        phase_aperture.surface_to_phase_rms(r, settings.surface_path_factor)
         for r in settings.surface_rms_over_wavelength
     ]
 
@@ -110,7 +108,7 @@ def surface_phases(settings: PhaseSettings) -> list[float]:
 def table_one(settings: PhaseSettings) -> list[dict]:
     rows = []
     for p in settings.table_illumination_p:
-        r = pa.table_one_row(
+        r = phase_aperture.table_one_row(
             p, settings.radial_nodes, settings.zero_search_u_max, settings.zero_search_step
         )
         rows.append(
@@ -144,10 +142,12 @@ def half_power_width_search(settings: PhaseSettings) -> list[dict]:
     rows = []
     for p in settings.table_illumination_p:
         u = {
-            "exact": pa.table_one_row(p, *args).half_power_u,
-            "level": pa.table_one_row(p, *args, half_power_level=level).half_power_u,
-            "table_nearest": pa.tabulated_half_power_u(p, step, n_rho),
-            "table_interpolated": pa.tabulated_half_power_u(p, step, n_rho, interpolate=True),
+            "exact": phase_aperture.table_one_row(p, *args).half_power_u,
+            "level": phase_aperture.table_one_row(p, *args, half_power_level=level).half_power_u,
+            "table_nearest": phase_aperture.tabulated_half_power_u(p, step, n_rho),
+            "table_interpolated": phase_aperture.tabulated_half_power_u(
+                p, step, n_rho, interpolate=True
+            ),
         }
         rows.extend(
             {"formulation": name, "p": p, "width_lambda_over_d": 2.0 * value / np.pi}
@@ -158,14 +158,14 @@ def half_power_width_search(settings: PhaseSettings) -> list[dict]:
 
 def sidelobe_position(settings: PhaseSettings, p: int) -> float:
     """u of the error-free first side-lobe peak of the (1-rho^2)^p taper."""
-    r = pa.table_one_row(
+    r = phase_aperture.table_one_row(
         p, settings.radial_nodes, settings.zero_search_u_max, settings.zero_search_step
     )
     return r.first_sidelobe_u
 
 
 def sidelobe_window(settings: PhaseSettings, p: int) -> tuple[float, float]:
-    r = pa.table_one_row(
+    r = phase_aperture.table_one_row(
         p, settings.radial_nodes, settings.zero_search_u_max, settings.zero_search_step
     )
     return r.first_zero_u, r.second_zero_u
@@ -195,10 +195,10 @@ def pattern_curves(settings: PhaseSettings) -> list[dict]:
         for rms in [0.0, *levels]:
             curves = {
                 "direct": case.gain(rms, u, 0.0, grid),
-                "expansion": pa.expansion_gain(case, rms, u, 0.0, n_rho),
+                "expansion": phase_aperture.expansion_gain(case, rms, u, 0.0, n_rho),
             }
             if name == "scallop":
-                curves["large_n_limit"] = np.abs(pa.scallop_field(rms, u)) ** 2
+                curves["large_n_limit"] = np.abs(phase_aperture.scallop_field(rms, u)) ** 2
             for method, gain in curves.items():
                 rows += [
                     {
@@ -225,7 +225,7 @@ def expansion_accuracy(settings: PhaseSettings) -> list[dict]:
         u = np.array([0.0, sidelobe_position(settings, case.illumination_p)])
         for rms in levels:
             direct = case.gain(rms, u, 0.0, grid)
-            expansion = pa.expansion_gain(case, rms, u, 0.0, settings.radial_nodes)
+            expansion = phase_aperture.expansion_gain(case, rms, u, 0.0, settings.radial_nodes)
             rows.append(
                 {
                     "case": name,
@@ -255,13 +255,13 @@ def mainlobe_curves(settings: PhaseSettings) -> list[dict]:
     curves = {
         "ruze_random": np.exp(-(rms**2)),
         "spencer_one_minus": 1.0 - rms**2,
-        "square_array_random": ar.random_mainlobe_gain(n, rms),
-        "scallop_eq52": pa.eq52_gain(rms),
-        "checkerboard_eq75": ar.checkerboard_mainlobe_gain(rms),
+        "square_array_random": phase_array.random_mainlobe_gain(n, rms),
+        "scallop_eq52": phase_aperture.eq52_gain(rms),
+        "checkerboard_eq75": phase_array.checkerboard_mainlobe_gain(rms),
     }
     for name, case in cases(settings).items():
         grid = grid_for(settings, case)
-        ideal = pa.gain_factor(case.illumination_p, settings.radial_nodes)
+        ideal = phase_aperture.gain_factor(case.illumination_p, settings.radial_nodes)
         curves[f"exact_{name}"] = np.array(
             [case.gain(r, np.array([0.0]), 0.0, grid)[0] / ideal for r in rms]
         )
@@ -272,7 +272,9 @@ def mainlobe_curves(settings: PhaseSettings) -> list[dict]:
     ]
 
 
-def relative_half_power_u(case: pa.ErrorCase, rms: float, grid: pa.Grid, u_hi: float) -> float:
+def relative_half_power_u(
+    case: phase_aperture.ErrorCase, rms: float, grid: phase_aperture.Grid, u_hi: float
+) -> float:
     axis = case.gain(rms, np.array([0.0]), 0.0, grid)[0]
     fn = lambda x: case.gain(rms, np.array([x]), 0.0, grid)[0] / axis - 0.5  # noqa: E731
     try:
@@ -293,7 +295,7 @@ def surface_losses(settings: PhaseSettings) -> list[dict]:
         ruze = float(np.exp(-(rms**2)))
         for name, case in study.items():
             grid = grid_for(settings, case)
-            ideal = pa.gain_factor(case.illumination_p, settings.radial_nodes)
+            ideal = phase_aperture.gain_factor(case.illumination_p, settings.radial_nodes)
             exact = case.gain(rms, np.array([0.0]), 0.0, grid)[0] / ideal
             zero = sidelobe_window(settings, case.illumination_p)[0]
             hp0 = relative_half_power_u(case, 0.0, grid, zero)
@@ -328,7 +330,7 @@ def sidelobe_curves(settings: PhaseSettings) -> list[dict]:
                     "curve": f"exact_{name}",
                     "kind": "overall" if name != "scallop" else "scallop",
                     "rms_rad": r,
-                    "increment": pa.sidelobe_increment(case, r, 0.0, u_sl, grid),
+                    "increment": phase_aperture.sidelobe_increment(case, r, 0.0, u_sl, grid),
                 }
             )
     n = settings.array_elements_per_side
@@ -336,12 +338,18 @@ def sidelobe_curves(settings: PhaseSettings) -> list[dict]:
     x_lobe = first_sidelobe_x()
     dense = np.linspace(0.0, settings.gain_curve_rms_max_rad, settings.gain_curve_points)[1:]
     analytic = {
-        ("grating_eq85", "overall"): ar.checkerboard_grating_increment_limit(dense),
-        ("checkerboard_first_eq79", "local"): ar.checkerboard_first_sidelobe_approx(n, dense),
-        ("random_local_eq68", "local"): ar.random_sidelobe_increment_approx(n_local, dense),
+        ("grating_eq85", "overall"): phase_array.checkerboard_grating_increment_limit(dense),
+        ("checkerboard_first_eq79", "local"): phase_array.checkerboard_first_sidelobe_approx(
+            n, dense
+        ),
+        ("random_local_eq68", "local"): phase_array.random_sidelobe_increment_approx(
+            n_local, dense
+        ),
         ("random_local_eq67", "local"): np.array(
             [
-                ar.random_sidelobe_increment(np.array([x_lobe]), np.array([0.0]), n_local, r)[0]
+                phase_array.random_sidelobe_increment(
+                    np.array([x_lobe]), np.array([0.0]), n_local, r
+                )[0]
                 for r in dense
             ]
         ),
@@ -372,7 +380,7 @@ def surface_requirements(settings: PhaseSettings, limits: RequirementLimits) -> 
 
     for name, case in cases(settings).items():
         grid = grid_for(settings, case)
-        ideal = pa.gain_factor(case.illumination_p, settings.radial_nodes)
+        ideal = phase_aperture.gain_factor(case.illumination_p, settings.radial_nodes)
         row = {"case": name}
         for loss_db in limits.gain_loss_db:
             rms = invert(
@@ -385,7 +393,7 @@ def surface_requirements(settings: PhaseSettings, limits: RequirementLimits) -> 
         u_sl = sidelobe_position(settings, case.illumination_p)
         target = 10 ** (-limits.sidelobe_db / 10)
         rms = invert(
-            lambda r, case=case, grid=grid, u_sl=u_sl: pa.sidelobe_increment(
+            lambda r, case=case, grid=grid, u_sl=u_sl: phase_aperture.sidelobe_increment(
                 case, r, 0.0, u_sl, grid
             ),
             target,
@@ -399,7 +407,7 @@ def surface_requirements(settings: PhaseSettings, limits: RequirementLimits) -> 
     for loss_db in limits.gain_loss_db:
         row[f"loss_{loss_db:g}_db"] = np.sqrt(loss_db * np.log(10) / 10) * per_phase
     rms = invert(
-        lambda r: ar.random_sidelobe_increment(x, 0 * x, n_local, r)[0],
+        lambda r: phase_array.random_sidelobe_increment(x, 0 * x, n_local, r)[0],
         10 ** (-limits.sidelobe_db / 10),
     )
     row["sidelobe"] = rms * per_phase
@@ -418,8 +426,10 @@ def overall_sidelobe_at(settings: PhaseSettings, rms: float) -> dict[str, float]
     out = {}
     for name, case in cases(settings).items():
         u_sl = sidelobe_position(settings, case.illumination_p)
-        out[name] = pa.sidelobe_increment(case, rms, 0.0, u_sl, grid_for(settings, case))
-    out["grating_eq85"] = float(ar.checkerboard_grating_increment_limit(rms))
+        out[name] = phase_aperture.sidelobe_increment(
+            case, rms, 0.0, u_sl, grid_for(settings, case)
+        )
+    out["grating_eq85"] = float(phase_array.checkerboard_grating_increment_limit(rms))
     return out
 
 
@@ -428,9 +438,9 @@ def local_sidelobe_at(settings: PhaseSettings, rms: float) -> dict[str, float]:
     x = first_sidelobe_x()
     return {
         "eq67": float(
-            ar.random_sidelobe_increment(np.array([x]), np.array([0.0]), n_local, rms)[0]
+            phase_array.random_sidelobe_increment(np.array([x]), np.array([0.0]), n_local, rms)[0]
         ),
-        "eq68": float(ar.random_sidelobe_increment_approx(n_local, rms)),
+        "eq68": float(phase_array.random_sidelobe_increment_approx(n_local, rms)),
         "n_equivalent": float(n_local),
         "x_sidelobe": x,
     }
@@ -438,19 +448,19 @@ def local_sidelobe_at(settings: PhaseSettings, rms: float) -> dict[str, float]:
 
 def spherical_eq37_check(settings: PhaseSettings) -> list[dict]:
     """Eq. (37)'s rms phase and the Eq. (36) rho^4 model against the exact path error."""
-    grid = pa.Grid(settings.radial_nodes, 16, settings.harmonic_tol)
+    grid = phase_aperture.Grid(settings.radial_nodes, 16, settings.harmonic_tol)
     case = cases(settings)["spherical"]
     taper = case.taper()
-    ideal = pa.gain_factor(case.illumination_p, settings.radial_nodes)
+    ideal = phase_aperture.gain_factor(case.illumination_p, settings.radial_nodes)
     d_over_lambda = settings.spherical_diameter_over_wavelength
     rows = []
     for f_over_d in settings.spherical_focal_ratio:
-        approx = pa.eq37_rms(f_over_d, d_over_lambda)
+        approx = phase_aperture.eq37_rms(f_over_d, d_over_lambda)
 
         def exact_phase(rho, phi, f_over_d=f_over_d):
-            return pa.spherical_path_phase(rho, f_over_d, d_over_lambda) + 0.0 * phi
+            return phase_aperture.spherical_path_phase(rho, f_over_d, d_over_lambda) + 0.0 * phi
 
-        exact = pa.weighted_rms(taper, exact_phase, grid)
+        exact = phase_aperture.weighted_rms(taper, exact_phase, grid)
         axis = np.array([0.0])
         rows.append(
             {
@@ -460,7 +470,10 @@ def spherical_eq37_check(settings: PhaseSettings) -> list[dict]:
                 "rms_exact_rad": exact,
                 "rms_ratio": exact / approx,
                 "gain_eq36_eq37": case.gain(approx, axis, 0.0, grid)[0] / ideal,
-                "gain_exact_path": pa.direct_gain(taper, exact_phase, axis, 0.0, grid)[0] / ideal,
+                "gain_exact_path": phase_aperture.direct_gain(taper, exact_phase, axis, 0.0, grid)[
+                    0
+                ]
+                / ideal,
             }
         )
     return rows
@@ -476,9 +489,9 @@ def array_curves(settings: PhaseSettings) -> list[dict]:
     u = np.linspace(0.0, settings.array_pattern_u_max, settings.pattern_points * 2 + 1)
     rows = []
     for label, phi in (("phi0", 0.0), ("phi45", np.pi / 4)):
-        x, y = ar.direction(u, phi)
-        p0 = ar.uniform_pattern(x, y)
-        direct = ar.array_pattern(np.ones((n, n)), np.zeros((n, n)), x, y)
+        x, y = phase_array.direction(u, phi)
+        p0 = phase_array.uniform_pattern(x, y)
+        direct = phase_array.array_pattern(np.ones((n, n)), np.zeros((n, n)), x, y)
         rows += [
             {"figure": "fig7", "cut": label, "delta_rad": 0.0, "method": "eq61", "u": a, "power": b}
             for a, b in zip(u, p0, strict=False)
@@ -494,10 +507,12 @@ def array_curves(settings: PhaseSettings) -> list[dict]:
             }
             for a, b in zip(u, direct, strict=False)
         ]
-    x, y = ar.direction(u, np.pi / 4)
+    x, y = phase_array.direction(u, np.pi / 4)
     for delta in settings.checkerboard_phase_rad:
-        closed = ar.checkerboard_pattern(x, y, n, delta)
-        direct = ar.array_pattern(np.ones((n, n)), ar.checkerboard_phases(n, delta), x, y)
+        closed = phase_array.checkerboard_pattern(x, y, n, delta)
+        direct = phase_array.array_pattern(
+            np.ones((n, n)), phase_array.checkerboard_phases(n, delta), x, y
+        )
         rows += [
             {
                 "figure": "fig8",
@@ -522,12 +537,12 @@ def array_curves(settings: PhaseSettings) -> list[dict]:
         ]
     # random element phases: Eq. 64 against the Monte Carlo mean of the array sum (phi = 0)
     sigma = settings.random_phase_rms_rad
-    x, y = ar.direction(u, 0.0)
-    mc = ar.monte_carlo_random_array(
+    x, y = phase_array.direction(u, 0.0)
+    mc = phase_array.monte_carlo_random_array(
         x, y, n, sigma, settings.random_trials, np.random.default_rng(settings.random_seed)
     )
     curves = {
-        "eq64": ar.random_expected_pattern(x, y, n, sigma),
+        "eq64": phase_array.random_expected_pattern(x, y, n, sigma),
         "monte_carlo": mc.mean,
         "monte_carlo_standard_error": mc.standard_error,
     }
@@ -552,30 +567,38 @@ def array_checks(settings: PhaseSettings) -> dict:
     u = np.linspace(0.0, settings.array_pattern_u_max, settings.pattern_points * 2 + 1)
     worst = 0.0
     for phi in (0.0, np.pi / 8, np.pi / 4):
-        x, y = ar.direction(u, phi)
+        x, y = phase_array.direction(u, phi)
         for delta in settings.checkerboard_phase_rad:
-            closed = ar.checkerboard_pattern(x, y, n, delta)
-            direct = ar.array_pattern(np.ones((n, n)), ar.checkerboard_phases(n, delta), x, y)
+            closed = phase_array.checkerboard_pattern(x, y, n, delta)
+            direct = phase_array.array_pattern(
+                np.ones((n, n)), phase_array.checkerboard_phases(n, delta), x, y
+            )
             worst = max(worst, float(np.max(np.abs(closed - direct))))
     xg = n * np.pi / 2
     grating = []
     for delta in settings.checkerboard_phase_rad:
-        direct = ar.array_pattern(
-            np.ones((n, n)), ar.checkerboard_phases(n, delta), np.array([xg]), np.array([xg])
+        direct = phase_array.array_pattern(
+            np.ones((n, n)),
+            phase_array.checkerboard_phases(n, delta),
+            np.array([xg]),
+            np.array([xg]),
         )[0]
         grating.append(
             {
                 "delta_rad": delta,
-                "direct": float(direct / np.cos(delta) ** 2 - ar.uniform_pattern(xg, xg)),
-                "limit": float(ar.checkerboard_grating_increment_limit(delta)),
+                "direct": float(direct / np.cos(delta) ** 2 - phase_array.uniform_pattern(xg, xg)),
+                "limit": float(phase_array.checkerboard_grating_increment_limit(delta)),
             }
         )
     # Eq. (84) along tan(phi) = 1/2, where printed and corrected forms part company
     t = 0.5
     eq84 = []
     for delta in settings.checkerboard_phase_rad:
-        direct = ar.array_pattern(
-            np.ones((n, n)), ar.checkerboard_phases(n, delta), np.array([xg]), np.array([xg * t])
+        direct = phase_array.array_pattern(
+            np.ones((n, n)),
+            phase_array.checkerboard_phases(n, delta),
+            np.array([xg]),
+            np.array([xg * t]),
         )[0]
         common = (
             16
@@ -587,7 +610,9 @@ def array_checks(settings: PhaseSettings) -> dict:
         eq84.append(
             {
                 "delta_rad": delta,
-                "direct": float(direct / np.cos(delta) ** 2 - ar.uniform_pattern(xg, xg * t)),
+                "direct": float(
+                    direct / np.cos(delta) ** 2 - phase_array.uniform_pattern(xg, xg * t)
+                ),
                 "corrected": float(common / t**2),
                 "printed": float(common / np.tan(delta) ** 2),
             }
@@ -596,9 +621,9 @@ def array_checks(settings: PhaseSettings) -> dict:
     sigma = settings.random_phase_rms_rad
     x_lobe = first_sidelobe_x()
     u_mc = np.array([0.0, np.pi / 2, np.pi, x_lobe, 2 * np.pi, first_sidelobe_x(2), 3 * np.pi])
-    x, y = ar.direction(u_mc, 0.0)
-    mc = ar.monte_carlo_random_array(x, y, n, sigma, settings.random_trials, rng)
-    expected = ar.random_expected_pattern(x, y, n, sigma)
+    x, y = phase_array.direction(u_mc, 0.0)
+    mc = phase_array.monte_carlo_random_array(x, y, n, sigma, settings.random_trials, rng)
+    expected = phase_array.random_expected_pattern(x, y, n, sigma)
     monte_carlo = [
         {
             "u": float(a),
@@ -619,9 +644,9 @@ def array_checks(settings: PhaseSettings) -> dict:
         "sigma_rad": sigma,
         "elements_per_side": n,
         "eq68_printed_sign": float((np.exp(-(sigma**2)) - 1.0) / n**2),
-        "eq68_corrected": float(ar.random_sidelobe_increment_approx(n, sigma)),
+        "eq68_corrected": float(phase_array.random_sidelobe_increment_approx(n, sigma)),
         "eq67_exact": float(
-            ar.random_sidelobe_increment(np.array([x_lobe]), np.array([0.0]), n, sigma)[0]
+            phase_array.random_sidelobe_increment(np.array([x_lobe]), np.array([0.0]), n, sigma)[0]
         ),
         "x_sidelobe": x_lobe,
     }
@@ -649,11 +674,11 @@ def ruze_study(settings: PhaseSettings) -> list[dict]:
     rows = []
     for c in settings.ruze_c_over_d:
         for sigma in settings.ruze_rms_rad:
-            mc = pr.monte_carlo_correlated(
+            mc = phase_random.monte_carlo_correlated(
                 u, sigma, c, settings.ruze_grid, settings.ruze_trials, rng
             )
-            ruze = pr.ruze_expected_gain(u, sigma, c)
-            exact = pr.exact_expected_gain(u, sigma, c, settings.ruze_grid)
+            ruze = phase_random.ruze_expected_gain(u, sigma, c)
+            exact = phase_random.exact_expected_gain(u, sigma, c, settings.ruze_grid)
             loss = np.exp(-(sigma**2))
             for i in range(u.size):
                 rows.append(
@@ -666,7 +691,8 @@ def ruze_study(settings: PhaseSettings) -> list[dict]:
                         "ruze": ruze[i],
                         "exact": exact[i],
                         # scattered parts: the total less e^{-sigma^2} x its own error-free pattern
-                        "ruze_scattered": ruze[i] - loss * (2.0 * pa.j1_over_u(u[i])) ** 2,
+                        "ruze_scattered": ruze[i]
+                        - loss * (2.0 * phase_aperture.j1_over_u(u[i])) ** 2,
                         "exact_scattered": exact[i] - loss * mc.error_free_gain[i],
                         "error_free_sampled": mc.error_free_gain[i],
                         "sampled_rms_rad": mc.sampled_rms,
@@ -709,36 +735,42 @@ def ruze_summary(rows: list[dict], wide_angle_u: float) -> list[dict]:
 def equation_checks(settings: PhaseSettings) -> dict:
     """Printed against corrected closed forms, each against direct integration."""
     n_rho = settings.radial_nodes
-    grid = pa.Grid(n_rho, settings.azimuth_nodes, settings.harmonic_tol)
+    grid = phase_aperture.Grid(n_rho, settings.azimuth_nodes, settings.harmonic_tol)
     rms = min(settings.expansion_rms_rad)
     out: dict = {"rms_rad": rms}
 
     # Eq. 35: side-lobe peak of the quadratic error (first side-lobe window of the p = 1 taper)
     window = sidelobe_window(settings, 1)
     peak = {
-        "direct": pa.sidelobe_peak(
-            lambda x: pa.EQ35_CASE.gain(rms, x, 0.0, grid), window, settings.sidelobe_window_points
+        "direct": phase_aperture.sidelobe_peak(
+            lambda x: phase_aperture.EQ35_CASE.gain(rms, x, 0.0, grid),
+            window,
+            settings.sidelobe_window_points,
         ),
-        "corrected": pa.sidelobe_peak(
-            lambda x: pa.eq35_gain(rms, x, 2.0, n_rho), window, settings.sidelobe_window_points
+        "corrected": phase_aperture.sidelobe_peak(
+            lambda x: phase_aperture.eq35_gain(rms, x, 2.0, n_rho),
+            window,
+            settings.sidelobe_window_points,
         ),
-        "printed": pa.sidelobe_peak(
-            lambda x: pa.eq35_gain(rms, x, 1.0, n_rho), window, settings.sidelobe_window_points
+        "printed": phase_aperture.sidelobe_peak(
+            lambda x: phase_aperture.eq35_gain(rms, x, 1.0, n_rho),
+            window,
+            settings.sidelobe_window_points,
         ),
     }
     out["eq35"] = {k: {"u": v[0], "gain": v[1]} for k, v in peak.items()}
     out["eq35"]["error_free"] = float(
-        pa.eq35_gain(0.0, np.array([peak["direct"][0]]), 2.0, n_rho)[0]
+        phase_aperture.eq35_gain(0.0, np.array([peak["direct"][0]]), 2.0, n_rho)[0]
     )
 
     # Eq. 35's error shape: text says cos(phi'), Eq. 32 needs cos(2 phi')
-    cos1 = pa.ErrorCase("eq35_cos1", 1, 2, 1)
+    cos1 = phase_aperture.ErrorCase("eq35_cos1", 1, 2, 1)
     u_probe = np.array([peak["direct"][0]])
     out["eq35_azimuth"] = {
         "u": float(u_probe[0]),
-        "cos2_direct": float(pa.EQ35_CASE.gain(rms, u_probe, 0.0, grid)[0]),
+        "cos2_direct": float(phase_aperture.EQ35_CASE.gain(rms, u_probe, 0.0, grid)[0]),
         "cos1_direct": float(cos1.gain(rms, u_probe, 0.0, grid)[0]),
-        "eq35_corrected": float(pa.eq35_gain(rms, u_probe, 2.0, n_rho)[0]),
+        "eq35_corrected": float(phase_aperture.eq35_gain(rms, u_probe, 2.0, n_rho)[0]),
     }
 
     # Eq. 29's last harmonic (cos n phi printed, cos 2n phi needed), seen at phi = pi/8
@@ -747,47 +779,53 @@ def equation_checks(settings: PhaseSettings) -> dict:
     out["eq29"] = {
         "phi_rad": phi,
         "u": 3.0,
-        "direct": float(pa.EQ31_CASE.gain(rms, u_probe, phi, grid)[0]),
-        "eq31": float(pa.eq31_gain(rms, u_probe, phi, n_rho)[0]),
+        "direct": float(phase_aperture.EQ31_CASE.gain(rms, u_probe, phi, grid)[0]),
+        "eq31": float(phase_aperture.eq31_gain(rms, u_probe, phi, n_rho)[0]),
         "printed_harmonic": float(
-            pa.expansion_gain(pa.EQ31_CASE, rms, u_probe, phi, n_rho, second_harmonic=2)[0]
+            phase_aperture.expansion_gain(
+                phase_aperture.EQ31_CASE, rms, u_probe, phi, n_rho, second_harmonic=2
+            )[0]
         ),
     }
 
     # Eqs. 51-53: the large-n scallop limit
     s = max(settings.scallop_rms_rad)
-    scallop = pa.scallop_case(settings.scallop_order)
-    sgrid = pa.Grid(n_rho, settings.scallop_azimuth_nodes, settings.harmonic_tol)
+    scallop = phase_aperture.scallop_case(settings.scallop_order)
+    sgrid = phase_aperture.Grid(n_rho, settings.scallop_azimuth_nodes, settings.harmonic_tol)
     u_probe = np.array([0.0, 3.0, 7.0])
     out["eq51"] = {
         "rms_rad": s,
         "u": u_probe.tolist(),
         "direct_n": float(settings.scallop_order),
         "direct": scallop.gain(s, u_probe, 0.0, sgrid).tolist(),
-        "corrected": pa.eq51_gain(s, u_probe, 4.0).tolist(),
-        "printed": pa.eq51_gain(s, u_probe, 2.0).tolist(),
-        "eq52": float(pa.eq52_gain(s)),
+        "corrected": phase_aperture.eq51_gain(s, u_probe, 4.0).tolist(),
+        "printed": phase_aperture.eq51_gain(s, u_probe, 2.0).tolist(),
+        "eq52": float(phase_aperture.eq52_gain(s)),
     }
     out["eq53"] = {
         "rms_rad": s,
         "u": u_probe.tolist(),
-        "printed": pa.eq53_ratio_as_printed(s, u_probe + 1e-9).tolist(),
-        "corrected": pa.eq53_ratio_corrected(s, u_probe + 1e-9).tolist(),
+        "printed": phase_aperture.eq53_ratio_as_printed(s, u_probe + 1e-9).tolist(),
+        "corrected": phase_aperture.eq53_ratio_corrected(s, u_probe + 1e-9).tolist(),
         "direct": (
             scallop.gain(s, u_probe, 0.0, sgrid) / scallop.gain(s, np.array([0.0]), 0.0, sgrid)[0]
         ).tolist(),
     }
     # On-axis gain of the linear cos(2 phi') error equals Eq. 52 for every rms (n-independent)
     levels = np.array(settings.scallop_rms_rad)
-    lin = pa.EQ26_CASE
+    lin = phase_aperture.EQ26_CASE
     out["axis_equivalence"] = {
         "rms_rad": levels.tolist(),
         "linear_cos2_direct": [float(lin.gain(r, np.array([0.0]), 0.0, grid)[0]) for r in levels],
-        "eq52": pa.eq52_gain(levels).tolist(),
+        "eq52": phase_aperture.eq52_gain(levels).tolist(),
     }
     # Table I formula of the gain factor, (2p+1)/(p+1)^2, against the quadrature
     out["gain_formula"] = [
-        {"p": p, "quadrature": pa.gain_factor(p, n_rho), "formula": (2 * p + 1) / (p + 1) ** 2}
+        {
+            "p": p,
+            "quadrature": phase_aperture.gain_factor(p, n_rho),
+            "formula": (2 * p + 1) / (p + 1) ** 2,
+        }
         for p in settings.table_illumination_p
     ]
     # Error-shape normalisations of Eqs. 26-36, from the weighted rms
@@ -796,8 +834,8 @@ def equation_checks(settings: PhaseSettings) -> dict:
         max(
             np.max(
                 np.abs(
-                    pa.bessel_moment(k, n, np.linspace(0, 20, 41), n_rho)
-                    - pa.bessel_moment_series(k, n, np.linspace(0, 20, 41))
+                    phase_aperture.bessel_moment(k, n, np.linspace(0, 20, 41), n_rho)
+                    - phase_aperture.bessel_moment_series(k, n, np.linspace(0, 20, 41))
                 )
             )
             for k in (2, 3, 4, 5, 7)
@@ -805,8 +843,8 @@ def equation_checks(settings: PhaseSettings) -> dict:
         )
     )
     out["limits_eq21"] = {
-        "F0": float(pa.bessel_moment(2, 0, np.array([0.0]), n_rho)[0]),
-        "G0": float(pa.bessel_moment(3, 0, np.array([0.0]), n_rho)[0]),
+        "F0": float(phase_aperture.bessel_moment(2, 0, np.array([0.0]), n_rho)[0]),
+        "G0": float(phase_aperture.bessel_moment(3, 0, np.array([0.0]), n_rho)[0]),
     }
     # Eqs. 82-83: the limit of sin X / cos(X/N) at X/N -> pi/2 (printed with cos^2 and
     # N(-1)^(N/2)); evaluated just below the grating lobe
@@ -818,6 +856,8 @@ def equation_checks(settings: PhaseSettings) -> dict:
         "ratio_cos_squared": float(np.sin(x) / np.cos(x / n) ** 2),
         "printed_limit": float(n * (-1.0) ** (n // 2)),
     }
-    out["eta_quadratic_eq30"] = pa.taper_efficiency(pa.illumination(1), n_rho)
+    out["eta_quadratic_eq30"] = phase_aperture.taper_efficiency(
+        phase_aperture.illumination(1), n_rho
+    )
     out["bessel_j1_zero"] = float(special.jn_zeros(1, 1)[0])
     return out

@@ -16,7 +16,7 @@ from decimal import ROUND_DOWN, Decimal
 
 import numpy as np
 
-from lss import femodal as fe
+from lss import femodal
 from lss.errors import SolverError
 from lss.loads import CROSS, MEMBERS, STICK, node_positions
 
@@ -74,7 +74,7 @@ def tensioned_beam_frequencies_hz(
     return np.sqrt(omega2) / (2 * np.pi)
 
 
-def timoshenko_frequencies_hz(section: fe.Section, length_m: float, count: int) -> np.ndarray:
+def timoshenko_frequencies_hz(section: femodal.Section, length_m: float, count: int) -> np.ndarray:
     """Exact simply supported Timoshenko beam (shear deformation and rotary inertia), lower
     branch of EI k^4 - m w^2 - (J + EI m / (G A_s)) k^2 w^2 + J m / (G A_s) w^4 = 0, with
     J the rotary inertia per length and m the mass per length."""
@@ -111,8 +111,8 @@ def harmonic_rule_hz(fundamental_hz: float, harmonic_factor: float) -> float:
 class StructureModel:
     """A finite-element model of the antenna structure, ready to solve."""
 
-    assembled: fe.Assembled
-    members: tuple[fe.Member, ...]
+    assembled: femodal.Assembled
+    members: tuple[femodal.Member, ...]
     groups: tuple[str, ...]  # member type of each member
     n_joints: int
 
@@ -122,20 +122,20 @@ class StructureModel:
 
 
 def nine_joint_members(
-    sections: dict[str, fe.Section],
+    sections: dict[str, femodal.Section],
     divisions: dict[str, int],
     pinned: bool = True,
     axial_forces_n: dict[str, float] | None = None,
     kind: str = "beam",
     single_element_mass: str = "",
-) -> list[fe.Member]:
+) -> list[femodal.Member]:
     """The 21 members of the thesis's numbering (lss.loads.MEMBERS), 0-based joints. Members
     that are one element take the mass matrix ``single_element_mass`` when it is given (the
     model's otherwise)."""
     forces = axial_forces_n or {}
     ends = (True, True) if pinned else (False, False)
     return [
-        fe.Member(
+        femodal.Member(
             a - 1,
             b - 1,
             sections[group],
@@ -153,7 +153,7 @@ def nine_joint_members(
 def nine_joint_model(
     half_stick_length_m: float,
     circumradius_m: float,
-    sections: dict[str, fe.Section],
+    sections: dict[str, femodal.Section],
     divisions: dict[str, int] | None = None,
     pinned: bool = True,
     theory: str = "euler_bernoulli",
@@ -171,7 +171,7 @@ def nine_joint_model(
     members = nine_joint_members(
         sections, divisions or {}, pinned, axial_forces_n, single_element_mass=single_element_mass
     )
-    asm = fe.assemble(
+    asm = femodal.assemble(
         joints,
         members,
         theory=theory,
@@ -185,7 +185,7 @@ def nine_joint_model(
 def designed_model(
     half_stick_length_m: float,
     circumradius_m: float,
-    sections: dict[str, fe.Section],
+    sections: dict[str, femodal.Section],
     divisions: dict[str, int],
     cord_level_fractions: tuple[float, ...],
     spin_tension_n: float,
@@ -216,12 +216,12 @@ def designed_model(
             level_joints[(fraction, stick)] = len(joints) - 1
     joints = np.array(joints)
     spinning = spin_rate_rad_s > 0.0
-    members: list[fe.Member] = []
+    members: list[femodal.Member] = []
     ends = (True, True)
 
     def add(a, b, group, force=0.0, kind="beam", pinned=ends):
         members.append(
-            fe.Member(
+            femodal.Member(
                 a,
                 b,
                 sections[group],
@@ -252,7 +252,7 @@ def designed_model(
             ring = [level_joints[(fraction, s)] for s in range(3)]
             for a, b in ((ring[0], ring[2]), (ring[0], ring[1]), (ring[1], ring[2])):
                 add(a, b, TENSION, spin_tension_n, kind="bar")
-    asm = fe.assemble(
+    asm = femodal.assemble(
         joints,
         members,
         theory=theory,
@@ -279,7 +279,7 @@ FREQUENCY_PRECISION = 1e-8
 SHAPE_PRECISION = 1e-9
 
 
-def largest_eigenvalue_bound(assembled: fe.Assembled) -> float:
+def largest_eigenvalue_bound(assembled: femodal.Assembled) -> float:
     """A lower bound of K phi = w^2 M phi's largest eigenvalue (rad/s)^2 that needs no solve:
     the largest Rayleigh quotient K_ii / M_ii of a single DOF."""
     k, m = np.diag(assembled.stiffness), np.diag(assembled.mass)
@@ -287,16 +287,18 @@ def largest_eigenvalue_bound(assembled: fe.Assembled) -> float:
     return float(np.max(k[held] / m[held])) if np.any(held) else 0.0
 
 
-def solve(model: StructureModel, label: str, count: int | None = None) -> fe.Modes:
+def solve(model: StructureModel, label: str, count: int | None = None) -> femodal.Modes:
     """The lowest ``count`` modes (all by default) of a structure model; the frequencies of
     rigid-body modes are exactly zero (see :data:`RIGID_BODY_EIGENVALUE_SHARE`), and the shapes
     of equal frequencies are those of :func:`canonical_shapes`."""
-    modes = fe.solve_modes(model.assembled, label, count=count)
+    modes = femodal.solve_modes(model.assembled, label, count=count)
     omega2 = (2.0 * np.pi * modes.frequencies_hz) ** 2
     scale = max(largest_eigenvalue_bound(model.assembled), float(np.max(omega2, initial=0.0)))
     rigid = omega2 <= RIGID_BODY_EIGENVALUE_SHARE * scale
     frequencies = np.where(rigid, 0.0, modes.frequencies_hz)
-    return fe.Modes(frequencies, canonical_shapes(frequencies, modes.shapes, model.assembled.mass))
+    return femodal.Modes(
+        frequencies, canonical_shapes(frequencies, modes.shapes, model.assembled.mass)
+    )
 
 
 def equal_frequency_groups(frequencies_hz: np.ndarray) -> list[range]:
@@ -332,16 +334,16 @@ def canonical_shapes(frequencies_hz: np.ndarray, shapes: np.ndarray, mass: np.nd
     return shapes
 
 
-def rigid_body_count(modes: fe.Modes) -> int:
+def rigid_body_count(modes: femodal.Modes) -> int:
     """How many of the modes :func:`solve` found are rigid-body modes (zero frequency)."""
     return int(np.count_nonzero(modes.frequencies_hz == 0.0))
 
 
 def solve_rotating(
     model: StructureModel, spin_rate_rad_s: float, label: str, count: int | None = None
-) -> fe.RotatingModes:
+) -> femodal.RotatingModes:
     """The lowest ``count`` modes of a structure model seen in its spinning frame."""
-    return fe.solve_rotating_modes(model.assembled, spin_rate_rad_s, label, count=count)
+    return femodal.solve_rotating_modes(model.assembled, spin_rate_rad_s, label, count=count)
 
 
 # --------------------------------------------------------------------------- mode classification
@@ -357,7 +359,7 @@ class ModeInfo:
 
 
 def classify(
-    model: StructureModel, modes: fe.Modes, structural_share: float, count: int | None = None
+    model: StructureModel, modes: femodal.Modes, structural_share: float, count: int | None = None
 ) -> list[ModeInfo]:
     """Split the kinetic energy of each mode (phi^T M phi = 1) between the joints and the
     interiors of each member type; a mode is structural when the joints carry at least
@@ -414,10 +416,10 @@ def member_section(
     mass_per_length_kg_per_m: float,
     structural_mass_per_length_kg_per_m: float,
     shear_area_ratio_1: float,
-) -> fe.Section:
+) -> femodal.Section:
     """A member as designed: the rotary inertia per length is the structural mass per length
     times the section's I / A (the carried mass, antenna elements, is taken on the axis)."""
-    return fe.Section(
+    return femodal.Section(
         youngs_modulus_pa=youngs_modulus_pa,
         shear_modulus_pa=youngs_modulus_pa / (2.0 * (1.0 + poissons_ratio)),
         area_m2=area_m2,
@@ -429,7 +431,7 @@ def member_section(
 
 
 def simply_supported_beam_fe(
-    section: fe.Section,
+    section: femodal.Section,
     length_m: float,
     elements: int,
     theory: str = "euler_bernoulli",
@@ -440,16 +442,16 @@ def simply_supported_beam_fe(
     whose end translations are held (simply supported: the ends turn freely), as the thesis's
     25-element test case."""
     joints = np.array([[0.0, 0.0, 0.0], [length_m, 0.0, 0.0]])
-    member = fe.Member(0, 1, section, divisions=int(elements), pinned=(True, True))
-    asm = fe.assemble(
+    member = femodal.Member(0, 1, section, divisions=int(elements), pinned=(True, True))
+    asm = femodal.assemble(
         joints,
         [member],
         theory=theory,
         mass=mass,
-        translations_only=mass in fe.ROTATIONLESS_MASS_KINDS,
+        translations_only=mass in femodal.ROTATIONLESS_MASS_KINDS,
     )
     fixed = list(asm.node_dofs[0]) + list(asm.node_dofs[1])
-    modes = fe.solve_modes(asm, "simply supported test beam", fixed_dofs=fixed, count=count)
+    modes = femodal.solve_modes(asm, "simply supported test beam", fixed_dofs=fixed, count=count)
     return modes.frequencies_hz
 
 
@@ -459,10 +461,10 @@ def thesis_sections(
     density_kg_per_m3: float,
     poissons_ratio: float,
     shear_area_ratio: float,
-) -> dict[str, fe.Section]:
+) -> dict[str, femodal.Section]:
     """Sections of a thesis table: ``props[type] = (A, I)``, one material."""
     return {
-        group: fe.Section.from_material(
+        group: femodal.Section.from_material(
             youngs_modulus_pa, density_kg_per_m3, poissons_ratio, a, i, shear_area_ratio
         )
         for group, (a, i) in props.items()
@@ -534,7 +536,7 @@ def thesis_member_lengths(half_stick_length_m: float, circumradius_m: float) -> 
 
 
 def member_in_spinning_frame(
-    section: fe.Section,
+    section: femodal.Section,
     end_a: np.ndarray,
     end_b: np.ndarray,
     divisions: int,
@@ -549,7 +551,7 @@ def member_in_spinning_frame(
     frame spinning at Omega about z (Coriolis and centrifugal terms of its own mass; the heavy
     sticks hold its ends). Returns (at rest, spinning), ``count`` each."""
     joints = np.array([end_a, end_b], dtype=float)
-    member = fe.Member(
+    member = femodal.Member(
         0,
         1,
         section,
@@ -558,12 +560,12 @@ def member_in_spinning_frame(
         pinned=(True, True),
         axial_force_n=axial_force_n,
     )
-    asm = fe.assemble(
+    asm = femodal.assemble(
         joints, [member], theory=theory, mass=mass, translations_only=True, spin_terms=True
     )
     fixed = list(asm.node_dofs[0]) + list(asm.node_dofs[1])
-    rest = fe.solve_modes(asm, "member at rest", fixed_dofs=fixed, count=count).frequencies_hz
-    spinning = fe.solve_rotating_modes(
+    rest = femodal.solve_modes(asm, "member at rest", fixed_dofs=fixed, count=count).frequencies_hz
+    spinning = femodal.solve_rotating_modes(
         asm, spin_rate_rad_s, "member in the spinning frame", count=count, fixed_dofs=fixed
     ).frequencies_hz
     return rest, spinning

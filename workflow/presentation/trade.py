@@ -14,8 +14,7 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
-from lss import trade
-from lss import trade_montecarlo as mc
+from lss import trade, trade_montecarlo
 from pipeline import figures, latex
 from pipeline.latex import number_tex
 from studies.trade import TradeResults, lightest_per_point
@@ -301,7 +300,12 @@ def plot_montecarlo(frame: pd.DataFrame, cfg: Mapping):
     fig, ax = figures.new()
     elements = cfg["monte_carlo_elements_per_side"]
     dense = np.linspace(0.0, max(frame["rms_phase_rad"]) * 1.05, 200)
-    ax.plot(dense, [mc.expected_mainlobe_gain(elements, s) for s in dense], "-", label="Eq. (65)")
+    ax.plot(
+        dense,
+        [trade_montecarlo.expected_mainlobe_gain(elements, s) for s in dense],
+        "-",
+        label="Eq. (65)",
+    )
     ax.errorbar(
         frame["rms_phase_rad"],
         frame["mean_gain"],

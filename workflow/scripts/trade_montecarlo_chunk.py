@@ -6,17 +6,17 @@ chunk's own random stream, one JSON of per-rms-phase statistics.
 
 from dataclasses import asdict
 
-from lss import trade_montecarlo as mc
+from lss import trade_montecarlo
 from pipeline.io import write_json
 
 smk = snakemake  # noqa: F821 (injected by Snakemake's script directive)
 cfg = smk.params.cfg
 index = int(smk.wildcards.chunk)
 
-samples = mc.mainlobe_chunk(
+samples = trade_montecarlo.mainlobe_chunk(
     cfg["monte_carlo_elements_per_side"],
     cfg["monte_carlo_rms_phase_rad"],
     cfg["monte_carlo_trials_per_chunk"],
-    mc.chunk_generator(cfg["monte_carlo_seed"], index),
+    trade_montecarlo.chunk_generator(cfg["monte_carlo_seed"], index),
 )
 write_json({"chunk": index, "samples": [asdict(s) for s in samples]}, smk.output.samples)

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lss import meteoroids as met
+from lss import meteoroids
 from lss.units import to_si
 
 # Resolution of the figures' curves (points along each axis) and the grids they span: the
@@ -51,17 +51,17 @@ class PrintedLaw:
 
 @dataclass(frozen=True)
 class MeteoroidInputs:
-    environment: met.Environment
+    environment: meteoroids.Environment
     seconds_per_year_s: float
     mission_life_years: float
     flux_model_min_mass_g: float
     rate_law_digits: Mapping[str, int]
     printed_law: PrintedLaw
     examples: tuple[Example, ...]
-    impact: met.ReflectorImpact
+    impact: meteoroids.ReflectorImpact
     allowed_error_rad: float
     carried_digits: Mapping[str, int]
-    rods: tuple[met.RodSet, ...]
+    rods: tuple[meteoroids.RodSet, ...]
     figure_diameter_range_m: tuple[float, float]
     figure_lengths_m: tuple[float, ...]
     figure_lives_years: tuple[float, ...]
@@ -119,9 +119,9 @@ class MeteoroidResults:
     facts: Mapping[str, object]
 
 
-def environment_from(block: Mapping) -> met.Environment:
+def environment_from(block: Mapping) -> meteoroids.Environment:
     """The meteoroid environment and penetration law of the config block."""
-    return met.Environment(
+    return meteoroids.Environment(
         flux_coefficient=block["flux_coefficient_per_m2_s"],
         gamma=block["flux_mass_exponent"],
         eta=block["shadowing_factor"],
@@ -134,13 +134,13 @@ def environment_from(block: Mapping) -> met.Environment:
     )
 
 
-def rod_sets(members: Mapping) -> tuple[met.RodSet, ...]:
+def rod_sets(members: Mapping) -> tuple[meteoroids.RodSet, ...]:
     """Every set of rods of the designed members (``members.json``'s ``members``), by type."""
     rods = []
     for member_type, member in sorted(members.items()):
         for rod in member.get("rods", []):
             total = member.get("count", 1) * rod["count"] * rod["length_m"]
-            rods.append(met.RodSet(member_type, rod["role"], rod["diameter_m"], total))
+            rods.append(meteoroids.RodSet(member_type, rod["role"], rod["diameter_m"], total))
     return tuple(rods)
 
 
@@ -165,7 +165,7 @@ def build_inputs(
             Example(case["diameter_m"], case["length_m"], case["years"])
             for case in block["examples"]
         ),
-        impact=met.ReflectorImpact(
+        impact=meteoroids.ReflectorImpact(
             particle_density=reflector["particle_density_kg_per_m3"],
             sheet_density=reflector["sheet_density_kg_per_m3"],
             areal_mass=reflector["areal_mass_kg_per_m2"],
@@ -192,30 +192,30 @@ def build_inputs(
     )
 
 
-def derivation_checks(env: met.Environment, rate_1cm_per_m_s: float) -> list[dict]:
+def derivation_checks(env: meteoroids.Environment, rate_1cm_per_m_s: float) -> list[dict]:
     """Each closed form of the chapter against direct quadrature (Eqs 4, 7, 9, 17)."""
     u = env.rms_speed_m_s
     rows = [
         (
             "Eq 4: flux per unit density",
-            met.one_sided_flux_factor_numeric(u),
+            meteoroids.one_sided_flux_factor_numeric(u),
             u / math.sqrt(6 * math.pi),
         ),
         (
             "Eq 7: cylinder hits per unit density",
-            met.cylinder_hit_factor_numeric(u),
+            meteoroids.cylinder_hit_factor_numeric(u),
             math.pi * u / math.sqrt(6 * math.pi),
         ),
-        ("Eq 9: average speed", met.average_speed_numeric(u), env.average_speed_m_s),
+        ("Eq 9: average speed", meteoroids.average_speed_numeric(u), env.average_speed_m_s),
         (
             "Eq 17: fractures per m per s, d = 1 cm",
-            met.fracture_rate_numeric(env, 0.01),
+            meteoroids.fracture_rate_numeric(env, 0.01),
             rate_1cm_per_m_s,
         ),
         (
             "Eq 17: fractures per m per s, d = 1 mm",
-            met.fracture_rate_numeric(env, 0.001),
-            float(met.fracture_rate(env, 0.001)),
+            meteoroids.fracture_rate_numeric(env, 0.001),
+            float(meteoroids.fracture_rate(env, 0.001)),
         ),
     ]
     return [
@@ -234,9 +234,11 @@ def worked_examples(inputs: MeteoroidInputs) -> list[dict]:
     env, year, law = inputs.environment, inputs.seconds_per_year_s, inputs.printed_law
     rows = []
     for case in inputs.examples:
-        expected = float(met.fracture_rate(env, case.diameter_m, case.length_m)) * case.years * year
+        expected = (
+            float(meteoroids.fracture_rate(env, case.diameter_m, case.length_m)) * case.years * year
+        )
         printed_law = float(
-            met.power_law_fractures(
+            meteoroids.power_law_fractures(
                 law.coefficient_per_m_s,
                 law.exponent,
                 case.diameter_m,
@@ -251,25 +253,27 @@ def worked_examples(inputs: MeteoroidInputs) -> list[dict]:
                 "length_m": case.length_m,
                 "years": case.years,
                 "expected_fractures": expected,
-                "poisson_probability": float(met.fracture_probability(expected)),
-                "poisson_probability_10x_period": float(met.fracture_probability(10 * expected)),
+                "poisson_probability": float(meteoroids.fracture_probability(expected)),
+                "poisson_probability_10x_period": float(
+                    meteoroids.fracture_probability(10 * expected)
+                ),
                 "printed_law_expected": printed_law,
             }
         )
     return rows
 
 
-def log_slope(impact: met.ReflectorImpact, field: str, parameter: str) -> float:
+def log_slope(impact: meteoroids.ReflectorImpact, field: str, parameter: str) -> float:
     """d ln(field) / d ln(parameter) of the reflector chain, by a relative step."""
-    base = met.reflector_pointing(impact)[field]
+    base = meteoroids.reflector_pointing(impact)[field]
     value = getattr(impact, parameter)
-    shifted = met.reflector_pointing(
+    shifted = meteoroids.reflector_pointing(
         dataclasses.replace(impact, **{parameter: value * LOG_SLOPE_STEP})
     )
     return math.log(shifted[field] / base) / math.log(LOG_SLOPE_STEP)
 
 
-def eq8_exponents(impact: met.ReflectorImpact) -> dict[str, float]:
+def eq8_exponents(impact: meteoroids.ReflectorImpact) -> dict[str, float]:
     """The exponents of Eq 8's scaling, from the recomputed Appendix C chain."""
     return {
         "areal_mass": log_slope(impact, "undamped_error_times_omega", "areal_mass"),
@@ -285,9 +289,9 @@ def probability_by_diameter(inputs: MeteoroidInputs) -> list[Curve]:
     curves = []
     for i, years in enumerate(inputs.figure_lives_years):
         for j, length in enumerate(inputs.figure_lengths_m):
-            n = met.fracture_rate(env, diam, length) * years * year
+            n = meteoroids.fracture_rate(env, diam, length) * years * year
             params = {"life_index": i, "years": years, "length_index": j, "length_m": length}
-            curves.append(Curve(diam, met.fracture_probability(n), params))
+            curves.append(Curve(diam, meteoroids.fracture_probability(n), params))
     return curves
 
 
@@ -298,9 +302,9 @@ def probability_by_length(inputs: MeteoroidInputs) -> list[Curve]:
     for i, years in enumerate(inputs.figure_lives_years):
         for j, d in enumerate(CURVE_DIAMETERS_M):
             lengths = np.geomspace(*LENGTH_GRID_M)
-            n = met.fracture_rate(env, d, lengths) * years * year
+            n = meteoroids.fracture_rate(env, d, lengths) * years * year
             params = {"life_index": i, "years": years, "diameter_index": j, "diameter_m": d}
-            curves.append(Curve(lengths, met.fracture_probability(n), params))
+            curves.append(Curve(lengths, meteoroids.fracture_probability(n), params))
     return curves
 
 
@@ -311,9 +315,10 @@ def sensitivity_study(inputs: MeteoroidInputs) -> tuple[list[dict], list[Curve]]
     for field, lo, hi in inputs.sensitivity_ranges:
         values = np.linspace(lo, hi, SENSITIVITY_POINTS)
         for j, d in enumerate(CURVE_DIAMETERS_M):
-            base_rate = float(met.fracture_rate(env, d))
+            base_rate = float(meteoroids.fracture_rate(env, d))
             rel = [
-                float(met.fracture_rate(dataclasses.replace(env, **{field: v}), d)) / base_rate
+                float(meteoroids.fracture_rate(dataclasses.replace(env, **{field: v}), d))
+                / base_rate
                 for v in values
             ]
             params = {"field": field, "baseline": getattr(env, field), "diameter_index": j}
@@ -337,15 +342,15 @@ def percent_excess(exact: float, source: float) -> float:
 
 
 def rod_sets_risk(
-    environment: met.Environment,
-    rods: tuple[met.RodSet, ...],
+    environment: meteoroids.Environment,
+    rods: tuple[meteoroids.RodSet, ...],
     mission_life_years: float,
     flux_model_min_mass_g: float,
     seconds_per_year_s: float,
 ) -> tuple[list[dict], float, float]:
     """Risk of every rod set over ``mission_life_years``; the sets' summed expectation and the
     probability of at least one fracture among them."""
-    risk = met.structure_risk(
+    risk = meteoroids.structure_risk(
         environment,
         list(rods),
         mission_life_years * seconds_per_year_s,
@@ -353,7 +358,7 @@ def rod_sets_risk(
         seconds_per_year_s,
     )
     expected = float(np.sum([row["expected_fractures"] for row in risk])) if risk else 0.0
-    return risk, expected, float(met.fracture_probability(expected))
+    return risk, expected, float(meteoroids.fracture_probability(expected))
 
 
 def structure_study(inputs: MeteoroidInputs) -> tuple[list[dict], float, float]:
@@ -381,15 +386,16 @@ def ledger_facts(inputs: MeteoroidInputs, results_so_far: Mapping) -> dict:
     pointing, source_chain = r["pointing"], r["source_chain"]
     exact_law, source_law = r["exact_law"], r["source_law"]
     momentum_only = {"particle_momentum_ns": carried["particle_momentum_ns"]}
-    momentum_chain = met.reflector_pointing(impact, momentum_only)
+    momentum_chain = meteoroids.reflector_pointing(impact, momentum_only)
     c7_printed = pointing["particle_momentum_ns"] / (
         impact.inertia_shape_factor * math.sqrt(2) * impact.areal_mass * impact.diameter**3
     )
     examples, risk = r["examples"], r["risk"]
     return {
         "law_digits": dict(inputs.rate_law_digits),
-        "carried_u_km_s": met.significant(r["u"], inputs.rate_law_digits["rms_speed_m_s"]) / 1000,
-        "carried_mstar_exponent": met.significant(
+        "carried_u_km_s": meteoroids.significant(r["u"], inputs.rate_law_digits["rms_speed_m_s"])
+        / 1000,
+        "carried_mstar_exponent": meteoroids.significant(
             r["mstar_exp"], inputs.rate_law_digits["critical_mass_exponent"]
         ),
         "u_km_s": r["u"] / 1000,
@@ -423,14 +429,18 @@ def ledger_facts(inputs: MeteoroidInputs, results_so_far: Mapping) -> dict:
         },
         "damping_excess_percent": percent_excess(r["damping"], r["source_damping"]),
         "momentum_chain": dict(momentum_chain),
-        "momentum_damping": met.reflector_damping(impact, inputs.allowed_error_rad, momentum_only),
-        "impacts_carried": met.significant(
+        "momentum_damping": meteoroids.reflector_damping(
+            impact, inputs.allowed_error_rad, momentum_only
+        ),
+        "impacts_carried": meteoroids.significant(
             source_chain["impacts_in_life"], carried["impacts_in_life"]
         ),
         "c7_printed": c7_printed,
         "c7_ratio": c7_printed / pointing["single_impact_error_times_omega"],
         "examples": examples,
-        "one_mm_ten_years": float(met.fracture_probability(10 * examples[1]["expected_fractures"])),
+        "one_mm_ten_years": float(
+            meteoroids.fracture_probability(10 * examples[1]["expected_fractures"])
+        ),
         "eq8": eq8_exponents(impact),
         "rods_below_model": sum(1 for row in risk if not row["in_flux_model_range"]),
         "rod_sets": len(risk),
@@ -443,9 +453,11 @@ def run(inputs: MeteoroidInputs) -> MeteoroidResults:
     env, impact, year = inputs.environment, inputs.impact, inputs.seconds_per_year_s
     u = env.rms_speed_m_s
     mstar_coef, mstar_exp = env.critical_mass_law()
-    rate_s, rate_yr, rate_exp = met.fracture_rate_law(env, year)
-    pointing = met.reflector_pointing(impact)
-    damping = met.damping_for_error(pointing["damped_error_coefficient"], inputs.allowed_error_rad)
+    rate_s, rate_yr, rate_exp = meteoroids.fracture_rate_law(env, year)
+    pointing = meteoroids.reflector_pointing(impact)
+    damping = meteoroids.damping_for_error(
+        pointing["damped_error_coefficient"], inputs.allowed_error_rad
+    )
     risk, structure_expected, structure_probability = structure_study(inputs)
     sensitivity, sensitivity_curves = sensitivity_study(inputs)
     g = np.geomspace(*DAMPING_GRID_1)
@@ -456,20 +468,22 @@ def run(inputs: MeteoroidInputs) -> MeteoroidResults:
         "mstar_exp": mstar_exp,
         "rate_s": rate_s,
         # the chapter's and the appendix's own arithmetic: each step carried at its printed digits
-        "source_law": met.rate_law_chain(env, inputs.rate_law_digits),
-        "exact_law": met.rate_law_chain(env),
+        "source_law": meteoroids.rate_law_chain(env, inputs.rate_law_digits),
+        "exact_law": meteoroids.rate_law_chain(env),
         "examples": worked_examples(inputs),
         "pointing": pointing,
         "damping": damping,
-        "source_chain": met.reflector_pointing(impact, inputs.carried_digits),
-        "source_damping": met.reflector_damping(
+        "source_chain": meteoroids.reflector_pointing(impact, inputs.carried_digits),
+        "source_damping": meteoroids.reflector_damping(
             impact, inputs.allowed_error_rad, inputs.carried_digits
         ),
         "risk": risk,
     }
     return MeteoroidResults(
         rms_speed_m_s=u,
-        swept_area_ratio=met.swept_area_ratio(env.gamma, env.mass_exponent, env.velocity_exponent),
+        swept_area_ratio=meteoroids.swept_area_ratio(
+            env.gamma, env.mass_exponent, env.velocity_exponent
+        ),
         ratio_exponent=ratio_exponent,
         critical_mass_coefficient_g=mstar_coef,
         critical_mass_exponent=mstar_exp,
@@ -505,12 +519,12 @@ def run(inputs: MeteoroidInputs) -> MeteoroidResults:
             "average_speed": checks[2]["quadrature"] / u,
         },
         largest_check_difference=max(abs(row["relative_difference"]) for row in checks),
-        momentum_as_used_ns=met.significant(
+        momentum_as_used_ns=meteoroids.significant(
             parts["source_chain"]["particle_momentum_ns"],
             inputs.carried_digits["particle_momentum_ns"],
         ),
         one_mm_ten_years=float(
-            met.fracture_probability(10 * parts["examples"][1]["expected_fractures"])
+            meteoroids.fracture_probability(10 * parts["examples"][1]["expected_fractures"])
         ),
         facts=ledger_facts(inputs, parts),
     )

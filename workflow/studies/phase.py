@@ -16,7 +16,7 @@ from decimal import ROUND_DOWN, Decimal
 
 import numpy as np
 
-from lss import phase_study as ps
+from lss import phase_study
 from pipeline.io import snap_round_off
 from pipeline.scoring import printed_decimal, rounds_to_printed
 
@@ -31,7 +31,7 @@ REQUIREMENT_KEYS = {
 
 @dataclass(frozen=True)
 class PhaseInputs:
-    settings: ps.PhaseSettings
+    settings: phase_study.PhaseSettings
     # Table I's half-power widths as printed, by taper p (the search is held against them)
     printed_widths: Mapping[int, str]
 
@@ -52,7 +52,7 @@ class WidthSearch:
 
 @dataclass(frozen=True)
 class PhaseResults:
-    settings: ps.PhaseSettings
+    settings: phase_study.PhaseSettings
     table_one: list[dict]
     uniform: dict  # the Table I row of the uniform aperture (p = 0)
     width_search: WidthSearch
@@ -77,23 +77,23 @@ class PhaseResults:
     facts: dict
 
 
-def settings_from_block(block: Mapping) -> ps.PhaseSettings:
+def settings_from_block(block: Mapping) -> phase_study.PhaseSettings:
     """The study's settings from the `phase` configuration block (lists as tuples)."""
     values = {}
-    for field in fields(ps.PhaseSettings):
+    for field in fields(phase_study.PhaseSettings):
         value = block[field.name]
         if field.name == "cases":
-            value = {name: ps.CaseShape(**shape) for name, shape in value.items()}
+            value = {name: phase_study.CaseShape(**shape) for name, shape in value.items()}
         elif isinstance(value, list):
             value = tuple(value)
         values[field.name] = value
-    return ps.PhaseSettings(**values)
+    return phase_study.PhaseSettings(**values)
 
 
-def limits_from_block(block: Mapping) -> ps.RequirementLimits:
+def limits_from_block(block: Mapping) -> phase_study.RequirementLimits:
     limits = {name: block[key] for key, name in REQUIREMENT_KEYS.items()}
     limits["gain_loss_db"] = tuple(limits["gain_loss_db"])
-    return ps.RequirementLimits(**limits)
+    return phase_study.RequirementLimits(**limits)
 
 
 def build_inputs(block: Mapping, printed: Mapping[str, str]) -> PhaseInputs:
@@ -168,50 +168,50 @@ def _losses_at(losses: list[dict], rms: float, column: str) -> tuple[float, floa
 def run(inputs: PhaseInputs) -> PhaseResults:
     """Every table, curve and check of the stage, and the facts its words are filled from."""
     settings = inputs.settings
-    table = ps.table_one(settings)
-    uniform = ps.table_one(replace(settings, table_illumination_p=(0,)))[0]
+    table = phase_study.table_one(settings)
+    uniform = phase_study.table_one(replace(settings, table_illumination_p=(0,)))[0]
     search = width_search(
-        ps.half_power_width_search(settings),
+        phase_study.half_power_width_search(settings),
         inputs.printed_widths,
         uniform["half_power_width_lambda_over_d"],
     )
-    patterns = ps.pattern_curves(settings)
+    patterns = phase_study.pattern_curves(settings)
     # gains relative to the ideal on-axis gain (1): an exact zero comes out as round-off
     gains = snap_round_off(np.array([r["gain"] for r in patterns], dtype=float), 1.0)
     patterns = [{**r, "gain": float(g)} for r, g in zip(patterns, gains, strict=True)]
-    checks = ps.array_checks(settings)
+    checks = phase_study.array_checks(settings)
     # relative powers (of size 1) of the element sum against the closed form: round-off is zero
     checks["checkerboard_max_abs_difference"] = snap_round_off(
         checks["checkerboard_max_abs_difference"], 1.0
     )
-    ruze = ps.ruze_study(settings)
-    summary = ps.ruze_summary(ruze, settings.ruze_wide_angle_u)
-    phase50, phase16 = ps.surface_phases(settings)
-    overall50 = ps.overall_sidelobe_at(settings, phase50)
-    local16 = ps.local_sidelobe_at(settings, phase16)
-    losses = ps.surface_losses(settings)
+    ruze = phase_study.ruze_study(settings)
+    summary = phase_study.ruze_summary(ruze, settings.ruze_wide_angle_u)
+    phase50, phase16 = phase_study.surface_phases(settings)
+    overall50 = phase_study.overall_sidelobe_at(settings, phase50)
+    local16 = phase_study.local_sidelobe_at(settings, phase16)
+    losses = phase_study.surface_losses(settings)
     results = dict(
         settings=settings,
         table_one=table,
         uniform=uniform,
         width_search=search,
         patterns=patterns,
-        accuracy=ps.expansion_accuracy(settings),
-        mainlobe=ps.mainlobe_curves(settings),
+        accuracy=phase_study.expansion_accuracy(settings),
+        mainlobe=phase_study.mainlobe_curves(settings),
         losses=losses,
-        sidelobes=ps.sidelobe_curves(settings),
-        array=ps.array_curves(settings),
+        sidelobes=phase_study.sidelobe_curves(settings),
+        array=phase_study.array_curves(settings),
         array_checks=checks,
         ruze=ruze,
         ruze_summary=summary,
-        equation_checks=ps.equation_checks(settings),
-        spherical=ps.spherical_eq37_check(settings),
+        equation_checks=phase_study.equation_checks(settings),
+        spherical=phase_study.spherical_eq37_check(settings),
         phase50=phase50,
         phase16=phase16,
         ruze50=float(np.exp(-(phase50**2))),
         overall50=overall50,
         local16=local16,
-        distribution16=ps.distribution_check(phase16),
+        distribution16=phase_study.distribution_check(phase16),
         worst_overall=max((k for k in overall50 if k != "scallop"), key=lambda k: overall50[k]),
     )
     return PhaseResults(**results, facts=facts(results))
@@ -250,6 +250,8 @@ def facts(results: Mapping) -> dict:
     }
 
 
-def requirements(settings: ps.PhaseSettings, limits: ps.RequirementLimits) -> list[dict]:
+def requirements(
+    settings: phase_study.PhaseSettings, limits: phase_study.RequirementLimits
+) -> list[dict]:
     """The largest surface rms (in wavelengths) that keeps each loss and side-lobe limit."""
-    return ps.surface_requirements(settings, limits)
+    return phase_study.surface_requirements(settings, limits)

@@ -17,9 +17,8 @@ from datetime import UTC, datetime
 
 import numpy as np
 
-from lss import imperfection
-from lss import spin as sp
-from lss import spin_precession as pm
+from lss import imperfection, spin_precession
+from lss import spin as spin_rules
 from lss.sizing import StickBasis, basis_from_config
 from lss.units import to_si
 from pipeline.scoring import printed_decimal, rounds_to_printed
@@ -76,8 +75,8 @@ class SpinInputs:
     imperfection_1: float
     steps_per_spin_period: int
     # the first-principles model
-    optics: pm.Optics
-    orbit: pm.Orbit
+    optics: spin_precession.Optics
+    orbit: spin_precession.Orbit
     epoch: datetime
     duration_s: float
     declination_table_margin_rad: float
@@ -124,13 +123,13 @@ def build_inputs(block: Mapping, sizing: Mapping, printed: Mapping[str, str]) ->
         simply_supported_coefficient_1=sizing["error_coefficient_1"],
         imperfection_1=sizing["imperfection_1"],
         steps_per_spin_period=block["steps_per_spin_period"],
-        optics=pm.Optics(
+        optics=spin_precession.Optics(
             block["solar_momentum_flux_pa"],
             block["opacity_1"],
             block["specular_reflection_1"],
             block["diffuse_reflection_1"],
         ),
-        orbit=pm.Orbit(
+        orbit=spin_precession.Orbit(
             block["gravitational_constant_m3_per_kg_s2"] * block["earth_mass_kg"],
             block["orbit_period_s"],
             np.radians(block["initial_right_ascension_deg"]),
@@ -226,15 +225,15 @@ def sizing_search(inputs: SpinInputs, spin_b: np.ndarray) -> tuple[list[dict], f
             error_coefficient=variant.error_coefficient,
             imperfection_law=variant.imperfection_law,
         )
-        got = sp.rigid_model_inputs(
+        got = spin_rules.rigid_model_inputs(
             spin_b,
             trial,
             inputs.segment_length_m,
             variant.mass_ratio_mode,
             inputs.joint_mass_fraction_1,
         )
-        radius_err = sp.relative_residuals(got.cylinder_radius_m, published_radius)
-        mass_err = sp.relative_residuals(got.total_mass_kg, published_mass)
+        radius_err = spin_rules.relative_residuals(got.cylinder_radius_m, published_radius)
+        mass_err = spin_rules.relative_residuals(got.total_mass_kg, published_mass)
         rows.append(
             {
                 "variant": variant.name,
@@ -246,7 +245,7 @@ def sizing_search(inputs: SpinInputs, spin_b: np.ndarray) -> tuple[list[dict], f
             }
         )
     joint = inputs.joint_mass_fraction_1
-    tube = sp.rigid_model_inputs(
+    tube = spin_rules.rigid_model_inputs(
         spin_b, inputs.basis, inputs.segment_length_m, inputs.mass_ratio_mode, joint
     )
     no_elements = float(np.max(np.abs(3 * (1 + joint) * tube.tube_mass_kg / published_mass - 1.0)))
@@ -254,9 +253,9 @@ def sizing_search(inputs: SpinInputs, spin_b: np.ndarray) -> tuple[list[dict], f
     return rows, no_elements, no_joints
 
 
-def geometry(inputs: SpinInputs, radius_m: float, closed: bool) -> pm.ThreeCylinders:
+def geometry(inputs: SpinInputs, radius_m: float, closed: bool) -> spin_precession.ThreeCylinders:
     """The three cylinders of radius ``radius_m`` (closed by end discs or not)."""
-    return pm.ThreeCylinders(
+    return spin_precession.ThreeCylinders(
         radius_m, inputs.half_length_m, inputs.ring_radius_m, inputs.first_azimuth_rad, closed
     )
 
@@ -270,10 +269,10 @@ class Sun:
 
 def sun_over_the_run(inputs: SpinInputs) -> Sun:
     """The sun's declination over the run and the load table's span (with its margin)."""
-    epoch_days = pm.days_since_j2000(inputs.epoch)
+    epoch_days = spin_precession.days_since_j2000(inputs.epoch)
     day_s = to_si(1.0, "day", "s")
     sun_days = epoch_days + np.linspace(0.0, inputs.duration_s / day_s, SUN_SAMPLES)
-    sun_dirs, _ = pm.sun_direction_eci(sun_days)
+    sun_dirs, _ = spin_precession.sun_direction_eci(sun_days)
     declination = np.arcsin(sun_dirs[:, 2])
     margin = inputs.declination_table_margin_rad
     table = np.array([declination.min() - margin, declination.max() + margin])
@@ -283,7 +282,7 @@ def sun_over_the_run(inputs: SpinInputs) -> Sun:
 def integrate(inputs: SpinInputs, model, spin, steps, sun: Sun, table, closed: bool):
     """The precession history of every rate under the loads of ``table``."""
     cases = [
-        pm.PrecessionCase(w, ixx, izz, m, geometry(inputs, r, closed))
+        spin_precession.PrecessionCase(w, ixx, izz, m, geometry(inputs, r, closed))
         for w, ixx, izz, m, r in zip(
             spin,
             model.inertia_xx_kg_m2,
@@ -293,7 +292,7 @@ def integrate(inputs: SpinInputs, model, spin, steps, sun: Sun, table, closed: b
             strict=True,
         )
     ]
-    return pm.precession_history(
+    return spin_precession.precession_history(
         cases,
         table,
         inputs.orbit,
@@ -307,9 +306,9 @@ def integrate(inputs: SpinInputs, model, spin, steps, sun: Sun, table, closed: b
     )
 
 
-def load_table(inputs: SpinInputs, model, sun: Sun, closed: bool) -> pm.LoadTable:
+def load_table(inputs: SpinInputs, model, sun: Sun, closed: bool) -> spin_precession.LoadTable:
     geoms = [geometry(inputs, r, closed) for r in model.cylinder_radius_m]
-    return pm.load_table(
+    return spin_precession.load_table(
         geoms,
         inputs.optics,
         sun.table_declination_rad,
@@ -355,10 +354,10 @@ def half_units(inputs: SpinInputs, column: str) -> np.ndarray:
 def least_rate_or_nan(inputs: SpinInputs, weekly, budget: float) -> float:
     """The least rate meeting ``budget``, NaN when none does."""
     try:
-        return sp.select_spin_rate(
+        return spin_rules.select_spin_rate(
             inputs.rates_rev_per_hr, weekly, budget, inputs.requirement_deg
         ).spin_rate_rev_per_hr
-    except sp.SolverError:
+    except spin_rules.SolverError:
         return float("nan")
 
 
@@ -374,7 +373,9 @@ def step_search(inputs: SpinInputs, spin, steps, in_b) -> StepSearch:
     keys = appendix_b_keys(inputs)
     printed_steps = np.array([printed_value(inputs, f"b-dt-{k}") for k in keys])
     exact = 2.0 * np.pi / spin / inputs.steps_per_spin_period
-    by_rule = sp.step_rounding_search(spin[in_b], inputs.steps_per_spin_period, printed_steps)
+    by_rule = spin_rules.step_rounding_search(
+        spin[in_b], inputs.steps_per_spin_period, printed_steps
+    )
     mismatch = [
         k
         for i, k in enumerate(rate_keys(inputs))
@@ -402,7 +403,7 @@ def inertia_search(inputs: SpinInputs, model) -> InertiaSearch:
     transposed = {}
     for k in broken:
         text = inputs.printed[f"b-ixx-{k}"]
-        for swapped in sp.adjacent_digit_swaps(text):
+        for swapped in spin_rules.adjacent_digit_swaps(text):
             exponent = _printed_exponent(text)
             if rounds_to_printed(rule[k], f"{swapped:.{-exponent}f}"):
                 transposed[k] = swapped
@@ -421,7 +422,7 @@ def aliasing_study(inputs: SpinInputs, chosen_geometry, declination: float) -> A
     a shadow window's centre and the share of a revolution the windows cover."""
     per = inputs.steps_per_spin_period
     phases = 2.0 * np.pi * np.arange(inputs.aliasing_phases) / inputs.aliasing_phases / per
-    sampled = pm.sampled_average_torque(
+    sampled = spin_precession.sampled_average_torque(
         chosen_geometry,
         inputs.optics,
         declination,
@@ -429,8 +430,8 @@ def aliasing_study(inputs: SpinInputs, chosen_geometry, declination: float) -> A
         phases,
         inputs.shadow_circumference_nodes,
     )
-    windows = pm.shadow_windows(chosen_geometry)
-    peak = pm.body_force_torque(
+    windows = spin_precession.shadow_windows(chosen_geometry)
+    peak = spin_precession.body_force_torque(
         chosen_geometry,
         inputs.optics,
         declination,
@@ -447,7 +448,7 @@ def declination_study(inputs: SpinInputs, chosen_geometry) -> np.ndarray:
     return np.array(
         [
             np.linalg.norm(
-                pm.spin_averaged_load(
+                spin_precession.spin_averaged_load(
                     chosen_geometry,
                     inputs.optics,
                     d,
@@ -468,9 +469,9 @@ class SpinResults:
     appendix_b_keys: list[str]
     in_appendix_b: np.ndarray  # bool, every rate
     steps_s: np.ndarray
-    model: sp.RigidModelInputs
+    model: spin_rules.RigidModelInputs
     variants: list[dict]
-    scaling: list[sp.ScalingFit]
+    scaling: list[spin_rules.ScalingFit]
     published_daily_deg: np.ndarray  # NaN where Appendix B prints no row
     model_daily_deg: np.ndarray
     other_daily_deg: np.ndarray  # the other surfaces' choice (closed ends or not)
@@ -485,7 +486,7 @@ class SpinResults:
     weekly_deg: np.ndarray  # the selection's precession source
     budget_deg_per_week: float
     budget_subtract_deg_per_week: float
-    selection: sp.Selection
+    selection: spin_rules.Selection
     model_rate_rev_per_hr: float  # NaN: none
     subtract_rate_rev_per_hr: float  # NaN: none
     study_rates: np.ndarray  # budgets x uncertainties
@@ -734,14 +735,14 @@ def run(inputs: SpinInputs) -> SpinResults:
     spin = spin_rad_s(inputs)
     all_keys, keys = rate_keys(inputs), appendix_b_keys(inputs)
     in_b = np.array([k in keys for k in all_keys])
-    model = sp.rigid_model_inputs(
+    model = spin_rules.rigid_model_inputs(
         spin,
         inputs.basis,
         inputs.segment_length_m,
         inputs.mass_ratio_mode,
         inputs.joint_mass_fraction_1,
     )
-    steps = sp.integration_step_s(spin, inputs.steps_per_spin_period)
+    steps = spin_rules.integration_step_s(spin, inputs.steps_per_spin_period)
     variants, mass_no_elements, mass_no_joints = sizing_search(inputs, spin[in_b])
 
     # first-principles precession: the configured surfaces, the other choice, gravity alone
@@ -752,44 +753,48 @@ def run(inputs: SpinInputs) -> SpinResults:
     other_history = integrate(inputs, model, spin, steps, sun, other_table, not inputs.closed_ends)
     # gravity gradient alone: the same run with the solar torque removed (force kept: it moves
     # the centre of mass out of the equatorial plane, which is what gives gravity gradient a lever)
-    gravity_table = pm.LoadTable(table.declination_rad, table.force_n, 0.0 * table.torque_n_m)
+    gravity_table = spin_precession.LoadTable(
+        table.declination_rad, table.force_n, 0.0 * table.torque_n_m
+    )
     gravity_history = integrate(inputs, model, spin, steps, sun, gravity_table, inputs.closed_ends)
     # per 24 h if the run is not a day
     model_daily = history.precession_deg[-1] * day_s / inputs.duration_s
     angular_momentum = model.inertia_zz_kg_m2 * spin
     solar_torque = np.linalg.norm(table.torque_n_m[:, 0, :], axis=-1)
-    analytic_daily = pm.precession_from_constant_torque_deg(solar_torque, angular_momentum, day_s)
+    analytic_daily = spin_precession.precession_from_constant_torque_deg(
+        solar_torque, angular_momentum, day_s
+    )
     published_daily = np.array(
         [printed_value(inputs, f"b-precess-{k}") if k in keys else np.nan for k in all_keys]
     )
-    implied = sp.implied_torque_n_m(published_daily, angular_momentum, day_s)
+    implied = spin_rules.implied_torque_n_m(published_daily, angular_momentum, day_s)
     solar_force = np.linalg.norm(table.force_n[:, 0, :], axis=-1)
 
     # which procedure could Appendix B's precession column follow?
     families = precession_families(inputs, model, model_daily, solar_force)
     precess_half_unit = half_units(inputs, "b-precess")
-    scaling = sp.scaling_search(
+    scaling = spin_rules.scaling_search(
         {name: basis[in_b] for name, basis in families.items()},
         published_daily[in_b],
         precess_half_unit,
     )
 
     # selection
-    budget = sp.precession_budget_deg(
+    budget = spin_rules.precession_budget_deg(
         inputs.requirement_deg, inputs.other_sources_allowance_1, inputs.budget_rule
     )
     daily = published_daily if inputs.precession_source == "published" else model_daily
     interval, rule = inputs.adjustment_interval_days, inputs.extrapolation_rule
-    weekly = sp.weekly_precession_deg(daily, interval, rule)
-    selection = sp.select_spin_rate(rates, weekly, budget, inputs.requirement_deg)
+    weekly = spin_rules.weekly_precession_deg(daily, interval, rule)
+    selection = spin_rules.select_spin_rate(rates, weekly, budget, inputs.requirement_deg)
     chosen = selection.index
-    weekly_model = sp.weekly_precession_deg(model_daily, interval, rule)
+    weekly_model = spin_rules.weekly_precession_deg(model_daily, interval, rule)
     model_rate = least_rate_or_nan(inputs, weekly_model, budget)
-    budget_subtract = sp.precession_budget_deg(
+    budget_subtract = spin_rules.precession_budget_deg(
         inputs.requirement_deg, inputs.other_sources_allowance_1, "subtract"
     )
     subtract_rate = least_rate_or_nan(inputs, weekly, budget_subtract)
-    study_rates = sp.selection_map(
+    study_rates = spin_rules.selection_map(
         rates, weekly, inputs.study_budgets_deg_per_week, inputs.study_uncertainties_1
     )
     # the relative uncertainty the chosen rate tolerates before the choice moves up
@@ -947,13 +952,13 @@ def part_mass_kg(inputs: StabilityInputs, kind: str) -> float:
 
 def stability(inputs: StabilityInputs) -> StabilityResults:
     """The inertia of the structure as designed, by part, and its spin-stability ratios."""
-    total, parts = sp.designed_structure_inertia(
+    total, parts = spin_rules.designed_structure_inertia(
         inputs.members, inputs.ring_radius_m, inputs.half_length_m, inputs.joint_mass_fraction_1
     )
-    ratio_x, ratio_y = sp.spin_stability_ratios(total)
+    ratio_x, ratio_y = spin_rules.spin_stability_ratios(total)
     # the joints are point masses at the hinges of the layout
-    hinges = sp.triangular_truss_layout(inputs.ring_radius_m, inputs.half_length_m, 0.0)[2]
-    sticks_x, _ = sp.spin_stability_ratios(parts["stick"] + parts["joints"])
+    hinges = spin_rules.triangular_truss_layout(inputs.ring_radius_m, inputs.half_length_m, 0.0)[2]
+    sticks_x, _ = spin_rules.spin_stability_ratios(parts["stick"] + parts["joints"])
     rows = []
     for kind, tensor in parts.items():
         data = inputs.members.get(kind, {})

@@ -8,7 +8,7 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from lss import trade_montecarlo as mc
+from lss import trade_montecarlo
 
 
 def montecarlo_summary(cfg: Mapping[str, Any], chunks: Sequence[Mapping]) -> list[dict]:
@@ -19,10 +19,13 @@ def montecarlo_summary(cfg: Mapping[str, Any], chunks: Sequence[Mapping]) -> lis
     rows = []
     for sigma in cfg["monte_carlo_rms_phase_rad"]:
         parts = [
-            mc.GainSample(**s) for c in chunks for s in c["samples"] if s["rms_phase_rad"] == sigma
+            trade_montecarlo.GainSample(**s)
+            for c in chunks
+            for s in c["samples"]
+            if s["rms_phase_rad"] == sigma
         ]
-        pooled = mc.pool(parts)
-        expected = mc.expected_mainlobe_gain(elements, sigma)
+        pooled = trade_montecarlo.pool(parts)
+        expected = trade_montecarlo.expected_mainlobe_gain(elements, sigma)
         error = math.sqrt(pooled.variance / pooled.trials)
         rows.append(
             {
@@ -47,7 +50,7 @@ def phase_tolerance(
     elements = cfg["monte_carlo_elements_per_side"]
     rows = []
     for budget in cfg["gain_loss_budgets_db"]:
-        sigma = mc.largest_rms_phase(elements, budget)
+        sigma = trade_montecarlo.largest_rms_phase(elements, budget)
         for frequency in sorted(frequencies_hz):
             rows.append(
                 {
@@ -55,7 +58,7 @@ def phase_tolerance(
                     "rms_phase_rad": sigma,
                     "frequency_hz": frequency,
                     "at_design": frequency == design_frequency_hz,
-                    "rms_displacement_m": mc.displacement_for_phase(
+                    "rms_displacement_m": trade_montecarlo.displacement_for_phase(
                         sigma, cfg["speed_of_light_m_per_s"], frequency
                     ),
                 }

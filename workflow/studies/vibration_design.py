@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from lss import femodal as fe
+from lss import femodal
 from lss import vibration as vib
 from lss.errors import SolverError
 from lss.loads import CROSS, DIAGONAL, MEMBERS, STICK, node_positions
@@ -172,7 +172,7 @@ class DesignedVibration:
 
 def member_sections(
     members: Mapping[str, Mapping[str, Any]], settings: DesignedVibrationSettings
-) -> dict[str, fe.Section]:
+) -> dict[str, femodal.Section]:
     """The finite-element section of each member type as designed: the stick's rotary inertia
     from its structure alone (its antenna elements ride on the axis), the others' from their
     whole mass."""
@@ -281,7 +281,7 @@ def analyse_designed_structure(
         states[label] = (model, _state(model, rate, label, settings))
     # The free spinning structure in its rotating frame, with the equal-share spin tension: is
     # that preload in equilibrium with the centrifugal field? A growing mode says it is not.
-    eigenvalues, _vectors, _free = fe.rotating_eigenvalues(
+    eigenvalues, _vectors, _free = femodal.rotating_eigenvalues(
         states["spinning"][0].assembled, spin_rate, "designed structure in the spinning frame"
     )
     free_growth = float(np.max(eigenvalues[np.isfinite(eigenvalues)].real))
@@ -316,7 +316,7 @@ def analyse_designed_structure(
 
 
 def spinning_members(
-    sections: Mapping[str, fe.Section],
+    sections: Mapping[str, femodal.Section],
     half_stick_length_m: float,
     radius_m: float,
     cross_tension_n: float,
@@ -333,7 +333,7 @@ def spinning_members(
     first_of = {kind: (a - 1, b - 1) for a, b, kind in reversed(MEMBERS)}  # first of each type
     # a mass formulation without rotations has no rotary inertia to spin: the consistent one
     mass = settings.model_mass
-    if mass in fe.ROTATIONLESS_MASS_KINDS:
+    if mass in femodal.ROTATIONLESS_MASS_KINDS:
         mass = "consistent"
     cases = (
         (DIAGONAL, first_of[DIAGONAL], 0.0, "beam"),

@@ -14,13 +14,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lss import femodal
-from lss import vibration as vib
+from lss import femodal, vibration
 from lss.loads import CROSS, DIAGONAL, STICK
 from pipeline.scoring import printed_decimal, rounds_to_printed
 from studies.vibration_settings import VibrationSettings
 
-TENSION = vib.TENSION
+TENSION = vibration.TENSION
 MEMBER_TYPES = (STICK, CROSS, DIAGONAL, TENSION)
 BEAM_TYPES = (STICK, CROSS, DIAGONAL)
 SHORT = {STICK: "stick", CROSS: "cross", DIAGONAL: "diagonal", TENSION: "cord"}
@@ -44,7 +43,7 @@ def table_properties(settings: VibrationSettings, table: str) -> dict[str, tuple
 
 def table_sections(settings: VibrationSettings, table: str) -> dict[str, femodal.Section]:
     """The beam sections of Table 5-2 or 5-4 in the tables' material."""
-    return vib.thesis_sections(
+    return vibration.thesis_sections(
         table_properties(settings, table),
         settings.youngs_modulus_pa,
         settings.density_kg_per_m3,
@@ -55,7 +54,7 @@ def table_sections(settings: VibrationSettings, table: str) -> dict[str, femodal
 
 def thesis_lengths(settings: VibrationSettings) -> dict[str, float]:
     """Member type -> length (m) of the thesis's models; the stick over its calculated span."""
-    lengths = vib.thesis_member_lengths(
+    lengths = vibration.thesis_member_lengths(
         settings.thesis_half_stick_length_m, settings.thesis_circumradius_m
     )
     lengths[STICK] = settings.thesis_stick_span_m
@@ -65,7 +64,7 @@ def thesis_lengths(settings: VibrationSettings) -> dict[str, float]:
 def beam_fundamental_hz(section: femodal.Section, length_m: float) -> float:
     """Eq 5.1's first frequency of a pinned-pinned beam of ``section``."""
     return float(
-        vib.beam_frequencies_hz(
+        vibration.beam_frequencies_hz(
             section.bending_stiffness_n_m2, section.mass_per_length_kg_per_m, length_m, 1
         )[0]
     )
@@ -92,35 +91,35 @@ def conventional_members(
     stick, cross, diagonal, cord = (members[kind] for kind in MEMBER_TYPES)
     tension_n = float(cross["spin_tension_n"])
     frequencies = {
-        STICK: vib.beam_frequencies_hz(
+        STICK: vibration.beam_frequencies_hz(
             stick["E_pa"] * stick["I_m4"], stick["mass_per_length_kg_per_m"], span_m, harmonics
         ),
-        CROSS: vib.beam_frequencies_hz(
+        CROSS: vibration.beam_frequencies_hz(
             cross["E_pa"] * cross["I_m4"],
             cross["mass_per_length_kg_per_m"],
             cross["length_m"],
             harmonics,
         ),
-        DIAGONAL: vib.beam_frequencies_hz(
+        DIAGONAL: vibration.beam_frequencies_hz(
             diagonal["E_pa"] * diagonal["I_m4"],
             diagonal["mass_per_length_kg_per_m"],
             diagonal["length_m"],
             harmonics,
         ),
-        TENSION: vib.string_frequencies_hz(
+        TENSION: vibration.string_frequencies_hz(
             tension_n, settings.thesis_cord_mass_kg / cord["length_m"], cord["length_m"], harmonics
         ),
     }
-    designed_cord = vib.string_frequencies_hz(
+    designed_cord = vibration.string_frequencies_hz(
         float(cord["spin_tension_n"]),
         cord["mass_per_length_kg_per_m"],
         cord["length_m"],
         harmonics,
     )
-    cross_string = vib.string_frequencies_hz(
+    cross_string = vibration.string_frequencies_hz(
         tension_n, cross["mass_per_length_kg_per_m"], cross["length_m"], harmonics
     )
-    cross_tensioned = vib.tensioned_beam_frequencies_hz(
+    cross_tensioned = vibration.tensioned_beam_frequencies_hz(
         cross["E_pa"] * cross["I_m4"],
         tension_n,
         cross["mass_per_length_kg_per_m"],
@@ -176,7 +175,9 @@ def mass_assumptions(
 
     def beam_f1(record, length, mass_per_length):
         return float(
-            vib.beam_frequencies_hz(record["E_pa"] * record["I_m4"], mass_per_length, length, 1)[0]
+            vibration.beam_frequencies_hz(
+                record["E_pa"] * record["I_m4"], mass_per_length, length, 1
+            )[0]
         )
 
     longeron_mass = {
@@ -210,7 +211,9 @@ def mass_assumptions(
         ("thesis's cord mass", settings.thesis_cord_mass_kg / cord["length_m"], tension_n),
         ("cord as designed", cord["mass_per_length_kg_per_m"], tension_n),
     ):
-        f1 = float(vib.string_frequencies_hz(tension, mass_per_length, cord["length_m"], 1)[0])
+        f1 = float(
+            vibration.string_frequencies_hz(tension, mass_per_length, cord["length_m"], 1)[0]
+        )
         rows.append(
             {
                 "member": SHORT[TENSION],
@@ -276,13 +279,15 @@ def tube_test(settings: VibrationSettings) -> TubeTest:
     length = settings.tube_test_length_m
     elements = int(settings.tube_test_elements)
     euler_bernoulli = float(
-        vib.beam_frequencies_hz(
+        vibration.beam_frequencies_hz(
             tube.bending_stiffness_n_m2, tube.mass_per_length_kg_per_m, length, 1
         )[0]
     )
-    timoshenko = float(vib.timoshenko_frequencies_hz(tube, length, 1)[0])
+    timoshenko = float(vibration.timoshenko_frequencies_hz(tube, length, 1)[0])
     fe_hz = {
-        (theory, mass): float(vib.simply_supported_beam_fe(tube, length, elements, theory, mass)[0])
+        (theory, mass): float(
+            vibration.simply_supported_beam_fe(tube, length, elements, theory, mass)[0]
+        )
         for theory in femodal.THEORIES
         for mass in femodal.MASS_KINDS
     }
@@ -312,7 +317,7 @@ def tube_test(settings: VibrationSettings) -> TubeTest:
         quoted_decimals=digits,
         # The thesis's conventional value of this tube is its Table 5-2 stick by Eq 5.1 (printed
         # there as the calculated omega_1), quoted in the text with the digits cut.
-        conventional_hz=vib.cut_to_decimals(table_stick, digits),
+        conventional_hz=vibration.cut_to_decimals(table_stick, digits),
         rounded_hz=round(table_stick, digits),
         rows=rows,
     )
@@ -325,7 +330,7 @@ class PrintedChapter4:
 
     tube_diameter_m: float
     wall_thickness_m: float
-    columns: Mapping[str, vib.TrussColumn]  # cross, diagonal
+    columns: Mapping[str, vibration.TrussColumn]  # cross, diagonal
     joint_mass_fraction: float
 
 
@@ -333,7 +338,7 @@ def property_candidates(
     design: PrintedChapter4, density_kg_per_m3: float
 ) -> dict[str, tuple[dict[str, float], dict[str, float]]]:
     """Member type -> (area candidates, inertia candidates): name -> value (SI)."""
-    tube_area, tube_inertia = vib.thin_tube_properties(
+    tube_area, tube_inertia = vibration.thin_tube_properties(
         design.tube_diameter_m, design.wall_thickness_m
     )
     candidates = {
@@ -343,7 +348,7 @@ def property_candidates(
         )
     }
     for kind in (CROSS, DIAGONAL):
-        candidates[kind] = vib.truss_section_candidates(
+        candidates[kind] = vibration.truss_section_candidates(
             design.columns[kind], density_kg_per_m3, design.joint_mass_fraction
         )
     return candidates
