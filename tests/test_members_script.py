@@ -83,6 +83,13 @@ def loads_fixture(with_alternative):
     return loads
 
 
+class Namespace(SimpleNamespace):
+    """Snakemake's input and output: attributes and items."""
+
+    def __getitem__(self, name):
+        return getattr(self, name)
+
+
 def load_script():
     spec = importlib.util.spec_from_file_location(
         "members_script", ROOT / "workflow/scripts/members.py"
@@ -97,21 +104,27 @@ def run(tmp_path, cfg=None, with_alternative=False, stick=None, loads=None, draw
     (tmp_path / "loads.json").write_text(json.dumps(loads or loads_fixture(with_alternative)))
     (tmp_path / "stick.json").write_text(json.dumps(stick or stick_fixture()))
     sm = SimpleNamespace(
-        input=SimpleNamespace(
+        input=Namespace(
             loads=tmp_path / "loads.json",
             stick=tmp_path / "stick.json",
             published=ROOT / "workflow/resources/published/members.csv",
             published_loads=ROOT / "workflow/resources/published/loads.csv",
+            ledger_text=ROOT / "paper/ledger/members.yaml",
+            notes_text=ROOT / "paper/notes/members.yaml",
+            macros_text=ROOT / "paper/macros/members.yaml",
         ),
-        output=SimpleNamespace(**{k: tmp_path / "out" / v for k, v in OUTPUTS.items()}),
+        output=Namespace(**{k: tmp_path / "out" / v for k, v in OUTPUTS.items()}),
         params=SimpleNamespace(cfg=cfg or config["members"]),
     )
     (tmp_path / "out").mkdir()
     script = load_script()
+    figures = script.presentation.FIGURES
     if not draw:  # the numbers do not need the PDFs: skip rendering, which dominates the time
-        plt = script.figures.plt
-        script.figures = SimpleNamespace(new=script.figures.new, save=lambda fig, _: plt.close(fig))
-    script.main(sm)
+        script.presentation.FIGURES = {}
+    try:
+        script.main(sm)
+    finally:
+        script.presentation.FIGURES = figures
     return tmp_path / "out"
 
 

@@ -9,12 +9,17 @@ rule members:
         published="workflow/resources/published/members.csv",
         # the printed sec. 4.3.2 compressions that sec. 4.4 multiplies by its load factor
         published_loads="workflow/resources/published/loads.csv",
-        lib=lib_sources(
+        lib=stage_sources(
+            "members",
             "lss/members.py",
             "lss/members_truss.py",
-            "studies/__init__.py",
+            "lss/errors.py",
+            "studies/members_thesis.py",
             "studies/members_interface.py",
         ),
+        ledger_text="paper/ledger/members.yaml",
+        notes_text="paper/notes/members.yaml",
+        macros_text="paper/macros/members.yaml",
     output:
         members="results/members/members.json",
         reproduced="results/members/reproduced.csv",
