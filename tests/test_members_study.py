@@ -390,3 +390,30 @@ def test_inconsistent_inputs_are_refused():
     exact_only = {k: v for k, v in loads_fixture("exact").items() if k != "variants"}
     with pytest.raises(DesignError, match="thesis"):
         study.build_inputs(BLOCK, stick_fixture(), exact_only, PRINTED, PRINTED_LOADS)
+
+
+def test_rule_lists_every_module_the_study_imports():
+    """Editing a module the stage imports re-runs it: the rule's stage_sources names every
+    lss and studies module that studies.members, studies.members_thesis and
+    presentation.members import (and those import in turn)."""
+    import re
+
+    rule = (ROOT / "workflow" / "rules" / "members.smk").read_text()
+    call = re.search(r'stage_sources\(\s*"members",(.*?)\)', rule, re.S).group(1)
+    listed = set(re.findall(r'"(\w+/\w+\.py)"', call)) | {
+        "studies/members.py",
+        "presentation/members.py",
+    }
+    pending = ["studies/members.py", "studies/members_thesis.py", "presentation/members.py"]
+    imported = set()
+    while pending:
+        module = pending.pop()
+        if module in imported:
+            continue
+        imported.add(module)
+        text = (ROOT / "workflow" / module).read_text()
+        for package, name in re.findall(r"^\s*from (lss|studies) import (\w+)", text, re.M):
+            pending.append(f"{package}/{name}.py")
+        for package, name in re.findall(r"^\s*from (lss|studies)\.(\w+) import", text, re.M):
+            pending.append(f"{package}/{name}.py")
+    assert imported <= listed, sorted(imported - listed)
