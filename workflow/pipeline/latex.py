@@ -422,5 +422,6 @@ class Table:
             columns=self.columns,
             headers=self.headers,
             formats=self.formats,
+            align=self.align,
             body_only=True,
         )

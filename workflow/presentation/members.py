@@ -111,54 +111,6 @@ TABLES = {
 }
 
 
-# The tables' floats, captions and labels, until the section holds them.
-FLOATS = {
-    "designs": (
-        r"\footnotesize",
-        "Minimum-mass truss columns. chosen: the integer optimum over b at the lightest "
-        "angle of the grid, b rounded as the thesis reports it; "
-        "continuous: b and phi both continuous; best b at an angle: the integer optimum there.",
-        "tab:members-designs",
-    ),
-    "compare": (
-        r"\small",
-        "Truss-column designs of the thesis (sec. 4.4.2, 4.4.3); this stage's design "
-        "at the thesis's stated inputs (printed load, length and number of bays); this run's "
-        "design at the loads in force (difference against the thesis).",
-        "tab:members-compare",
-    ),
-    "budget": (
-        r"\small",
-        "Mass budget of the preliminary structure as designed in this run "
-        "({design} antenna sticks).",
-        "tab:members-budget",
-    ),
-    "properties": (
-        r"\footnotesize",
-        "Member properties handed to the vibration and meteoroid stages "
-        "(members.json). The stick's mass per length includes its antenna elements; its mass "
-        "does not. Truss-column masses include the joint allowance.",
-        "tab:members-properties",
-    ),
-}
-
-
-def write_table(results: MembersResults, name: str, frame: pd.DataFrame, path) -> None:
-    table = TABLES[name]
-    size, caption, label = FLOATS[name]
-    latex.write_table(
-        frame,
-        path,
-        columns=table.columns,
-        headers=table.headers,
-        formats=table.formats,
-        align=table.align,
-        size=size,
-        caption=caption.format(design=results.inputs.stick["design"]),
-        label=label,
-    )
-
-
 def designs_frame(results: MembersResults) -> pd.DataFrame:
     return pd.DataFrame(results.designs)
 

@@ -37,7 +37,7 @@ def main(smk) -> None:
         for name, frame in frames.items():
             write_csv(frame, out[f"{name}_csv"])
         for name, frame in presentation.table_frames(results, frames).items():
-            presentation.write_table(results, name, frame, out[f"{name}_tex"])
+            presentation.TABLES[name].write(frame, out[f"{name}_tex"])
         for name, draw in presentation.FIGURES.items():
             figures.save(draw(results), out[name])
 

@@ -444,8 +444,17 @@ def run(inputs: MembersInputs) -> MembersResults:
     support = sum(line.mass_kg for line in budget[3:])
 
     alternatives, changes, in_force_support = cost_load_sets(inputs, lengths, counts)
-    thesis = thesis_checks.check(inputs, specs, chosen, studies)
+    # the thesis's own inputs (its printed loads and lengths), to check the method by itself
     printed_values = thesis_checks.printed_values(inputs.printed)
+    thesis_specs = {
+        k: column_spec(
+            settings,
+            printed_values[f"{SECTION[k]}_load_{k}"],
+            printed_values[f"{SECTION[k]}_length_{k}"],
+        )
+        for k in MEMBER_TYPES
+    }
+    thesis = thesis_checks.check(inputs, thesis_specs, specs, chosen)
     comparison = comparison_records(specs, chosen, thesis, printed_values)
 
     # members.json: the spin tension is in every cross member and cord with all levels in place

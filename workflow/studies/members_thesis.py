@@ -139,12 +139,12 @@ def infer_diagonal_inputs(
 
 def check(
     inputs: MembersInputs,
+    thesis_specs: Mapping[str, truss_lib.TrussColumnSpec],
     specs: Mapping[str, truss_lib.TrussColumnSpec],
     chosen: Mapping[str, truss_lib.TrussColumnDesign],
-    studies: Mapping[str, truss_lib.MemberStudy],
 ) -> ThesisChecks:
-    from studies.members import column_spec
-
+    """The thesis's designs at its printed inputs (``thesis_specs``: its printed loads and
+    lengths) against its printed values, and this run's (``specs``, ``chosen``) beside them."""
     settings, printed = inputs.settings, inputs.printed
     value = printed_values(printed)
 
@@ -154,10 +154,6 @@ def check(
     def matches_print(k, quantity, reproduced):
         return rounds_to_printed(reproduced, printed[printed_id(k, quantity)])
 
-    thesis_specs = {
-        k: column_spec(settings, value[printed_id(k, "load")], value[printed_id(k, "length")])
-        for k in MEMBER_TYPES
-    }
     at_printed_inputs = {
         k: truss_lib.design(
             thesis_specs[k], value[printed_id(k, "bays")], value[printed_id(k, "phi")]
@@ -221,7 +217,7 @@ def check(
         for sign in (-1, 0, 1)
     )
     return ThesisChecks(
-        specs=thesis_specs,
+        specs=dict(thesis_specs),
         at_printed_inputs=at_printed_inputs,
         printed_reading=printed_reading,
         derived_matches=sum(
