@@ -58,8 +58,9 @@ class MembersSettings:
     @classmethod
     def from_mapping(cls, block: Mapping[str, Any]) -> MembersSettings:
         values = dict(block)
-        for key in ("phi_grid_deg", "tension_compression_levels_z_m", "tension_only_levels_z_m"):
-            values[key] = tuple(values[key])
+        for key, value in values.items():
+            if isinstance(value, list):
+                values[key] = tuple(value)
         return cls(**values)
 
 
@@ -390,7 +391,51 @@ def comparison_records(
     return records
 
 
+def design_records(
+    specs: Mapping[str, truss_lib.TrussColumnSpec],
+    studies: Mapping[str, truss_lib.MemberStudy],
+) -> list[dict]:
+    """The designs table: each member's chosen, integer-optimum, continuous and per-angle
+    designs."""
+    records = []
+    for k in MEMBER_TYPES:
+        member_study = studies[k]
+        records += [
+            design_record(k, "chosen", member_study.chosen),
+            design_record(k, "integer optimum", member_study.optimum),
+            design_record(k, "continuous", member_study.continuous),
+        ]
+        for phi, bays in member_study.best_bays_by_phi.items():
+            records.append(
+                design_record(k, f"best b at {phi:g} deg", truss_lib.design(specs[k], bays, phi))
+            )
+    return records
+
+
+def least_mass_against_phi(
+    settings: MembersSettings,
+    specs: Mapping[str, truss_lib.TrussColumnSpec],
+    studies: Mapping[str, truss_lib.MemberStudy],
+) -> tuple[np.ndarray, dict[str, list[truss_lib.TrussColumnDesign]]]:
+    """The angles over the continuous range and, per member, the lightest column at each with
+    b continuous (searched from the integer optimum)."""
+    angles = np.linspace(
+        settings.continuous_phi_min_deg,
+        settings.continuous_phi_max_deg,
+        PHI_CURVE_POINTS,
+    )
+    curves = {
+        k: [
+            truss_lib.least_mass_over_bays(specs[k], float(phi), studies[k].optimum.bays)
+            for phi in angles
+        ]
+        for k in MEMBER_TYPES
+    }
+    return angles, curves
+
+
 def run(inputs: MembersInputs) -> MembersResults:
+    """The members at the loads in force, every load set costed, the thesis checked."""
     settings, geometry, stick = inputs.settings, inputs.geometry, inputs.stick
     lengths = {"cross": geometry.cross_member_length_m, "diagonal": geometry.diagonal_length_m}
     counts = {"cross": geometry.cross_member_count, "diagonal": geometry.diagonal_count}
@@ -400,28 +445,8 @@ def run(inputs: MembersInputs) -> MembersResults:
     specs = {k: column_spec(settings, loads_in_force[k], lengths[k]) for k in MEMBER_TYPES}
     studies = {k: study_column(settings, specs[k]) for k in MEMBER_TYPES}
     chosen = {k: studies[k].chosen for k in MEMBER_TYPES}
-    designs = []
-    for k in MEMBER_TYPES:
-        member_study = studies[k]
-        designs += [
-            design_record(k, "chosen", member_study.chosen),
-            design_record(k, "integer optimum", member_study.optimum),
-            design_record(k, "continuous", member_study.continuous),
-        ]
-        for phi, bays in member_study.best_bays_by_phi.items():
-            designs.append(
-                design_record(k, f"best b at {phi:g} deg", truss_lib.design(specs[k], bays, phi))
-            )
-    phi_curve = np.linspace(
-        settings.continuous_phi_min_deg, settings.continuous_phi_max_deg, PHI_CURVE_POINTS
-    )
-    phi_curves = {
-        k: [
-            truss_lib.least_mass_over_bays(specs[k], float(phi), studies[k].optimum.bays)
-            for phi in phi_curve
-        ]
-        for k in MEMBER_TYPES
-    }
+    designs = design_records(specs, studies)
+    phi_curve, phi_curves = least_mass_against_phi(settings, specs, studies)
 
     cords = cord_study(settings, geometry, stick)
 
