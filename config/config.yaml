@@ -424,6 +424,15 @@ members:
   # seed 000 Figures 4-3 and 4-4: the b axis runs from 100 to 1500 bays
   figure_bays_min_1: 100
   figure_bays_max_1: 1500
+  # assumption: points of the least-mass-against-phi curve over the continuous range (a plotting
+  # resolution)
+  phi_curve_points_1: 84
+  # assumption: the published diagonal member's inputs, solved for one at a time to give its
+  # printed mass, are searched over these ranges as factors of the stated input: a load from
+  # another iteration of the loads analysis, a bow five times off, a length 20 % off
+  diagonal_search_load_range_1: [0.5, 2.0]
+  diagonal_search_imperfection_range_1: [0.2, 5.0]
+  diagonal_search_length_range_1: [0.8, 1.2]
   # seed 000 ch. 1: the three sticks are parallel and 1 km apart (corners of a triangle)
   stick_spacing_m: 1000.0
   # seed 000 sec. 2.3.1: each antenna stick is 2s = 1000 m long

@@ -417,3 +417,20 @@ def test_rule_lists_every_module_the_study_imports():
         for package, name in re.findall(r"^\s*from (lss|studies)\.(\w+) import", text, re.M):
             pending.append(f"{package}/{name}.py")
     assert imported <= listed, sorted(imported - listed)
+
+
+def test_a_search_range_without_a_solution_is_said_so():
+    """Negative control of the inverse solve: loads of 1.5 to 2 times the stated one all give
+    a heavier diagonal, so no load is inferred; the ledger says so and the macros show a dash."""
+    results = run_study(block={**BLOCK, "diagonal_search_load_range_1": [1.5, 2.0]})
+    load = results.thesis.inferred["load_n"]
+    assert load.trial is None and math.isnan(load.value)
+    stated = results.thesis.specs["diagonal"].load_n
+    assert load.bracket == pytest.approx((1.5 * stated, 2.0 * stated), rel=1e-15, abs=0.0)
+    facts = {**results.facts, "printed": PRINTED}
+    finding = ledger_text.ledger_entries(TEMPLATES["ledger"], facts)["members-diagonal-inputs"]
+    assert f"no P in [{1.5 * stated:.4g}, {2.0 * stated:.4g}] gives it" in finding["finding"]
+    macros = presentation.macros(results, {"AlternativeText": ""})
+    assert macros["DiagonalInferredLoad"] == "--" and macros["LoadRd"] == "--"
+    # the bow is still inferred, and reproduces the printed digits
+    assert results.thesis.inferred["imperfection_ratio"].matches == 3

@@ -4,6 +4,8 @@ additionalProperties: false
 required: [imperfection_ratio_1, truss_youngs_modulus_pa, truss_density_kg_per_m3,
            joint_mass_fraction_1, phi_grid_deg, bays_search_max_1, bay_count_step_1,
            continuous_phi_min_deg, continuous_phi_max_deg, figure_bays_min_1, figure_bays_max_1,
+           phi_curve_points_1, diagonal_search_load_range_1,
+           diagonal_search_imperfection_range_1, diagonal_search_length_range_1,
            stick_spacing_m, stick_length_m, tension_compression_levels_z_m,
            tension_only_levels_z_m, geometry_rel_tolerance_1, cord_safety_factor_1,
            cord_tensile_strength_pa, cord_density_kg_per_m3, cord_youngs_modulus_pa,
@@ -24,6 +26,14 @@ properties:
   continuous_phi_max_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
   figure_bays_min_1: {type: integer, minimum: 1}
   figure_bays_max_1: {type: integer, minimum: 2}
+  phi_curve_points_1: {type: integer, minimum: 2, maximum: 10000}
+  diagonal_search_load_range_1: &search_range
+    type: array
+    minItems: 2
+    maxItems: 2
+    items: {type: number, exclusiveMinimum: 0}
+  diagonal_search_imperfection_range_1: *search_range
+  diagonal_search_length_range_1: *search_range
   stick_spacing_m: {type: number, exclusiveMinimum: 0}
   stick_length_m: {type: number, exclusiveMinimum: 0}
   tension_compression_levels_z_m:

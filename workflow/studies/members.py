@@ -24,9 +24,6 @@ from studies import members_interface as interfaces
 from studies import members_thesis as thesis_checks
 from studies.members_thesis import COMPRESSION_ID, MEMBER_TYPES, SECTION, design_values
 
-# points of the least-mass-against-phi curve over the continuous range (a plotting resolution)
-PHI_CURVE_POINTS = 84
-
 
 @dataclass(frozen=True)
 class MembersSettings:
@@ -43,6 +40,10 @@ class MembersSettings:
     continuous_phi_max_deg: float
     figure_bays_min_1: int
     figure_bays_max_1: int
+    phi_curve_points_1: int
+    diagonal_search_load_range_1: tuple[float, float]
+    diagonal_search_imperfection_range_1: tuple[float, float]
+    diagonal_search_length_range_1: tuple[float, float]
     stick_spacing_m: float
     stick_length_m: float
     tension_compression_levels_z_m: tuple[float, ...]
@@ -422,7 +423,7 @@ def least_mass_against_phi(
     angles = np.linspace(
         settings.continuous_phi_min_deg,
         settings.continuous_phi_max_deg,
-        PHI_CURVE_POINTS,
+        settings.phi_curve_points_1,
     )
     curves = {
         k: [

@@ -34,13 +34,6 @@ PRINTED_CHECKS = (
     ("s443_rd_diagonal", "diagonal_radius_m", 1e3),
     ("s443_H_diagonal", "longeron_spacing_m", 1.0),
 )
-# the brackets searched for one input of the diagonal member, as factors of its stated value:
-# wide enough for a load from another iteration, a bow five times off, a length 20 % off
-SEARCH_BRACKETS = {
-    "load_n": (0.5, 2.0),
-    "imperfection_ratio": (0.2, 5.0),
-    "length_m": (0.8, 1.2),
-}
 RADII_ID = ("s443_rl_diagonal", "s443_rd_diagonal")
 
 
@@ -115,10 +108,12 @@ def infer_diagonal_inputs(
     phi_deg: float,
     target_mass_kg: float,
     printed: Mapping[str, str],
+    search_ranges: Mapping[str, tuple[float, float]],
 ) -> dict[str, Inference]:
-    """Each input of ``SEARCH_BRACKETS`` solved for, the others held, to give the mass."""
+    """Each input of ``search_ranges`` (spec field -> factors of its stated value bracketing
+    the search) solved for, the others held, to give the mass."""
     inferred = {}
-    for field, (low_factor, high_factor) in SEARCH_BRACKETS.items():
+    for field, (low_factor, high_factor) in search_ranges.items():
         stated = getattr(spec, field)
         bracket = (low_factor * stated, high_factor * stated)
         try:
@@ -177,7 +172,14 @@ def check(
             thesis_specs["diagonal"], np.arange(1, settings.bays_search_max_1 + 1), phi_d
         )["mass_kg"].min()
     )
-    inferred = infer_diagonal_inputs(thesis_specs["diagonal"], bays_d, phi_d, mass_d, printed)
+    search_ranges = {
+        "load_n": settings.diagonal_search_load_range_1,
+        "imperfection_ratio": settings.diagonal_search_imperfection_range_1,
+        "length_m": settings.diagonal_search_length_range_1,
+    }
+    inferred = infer_diagonal_inputs(
+        thesis_specs["diagonal"], bays_d, phi_d, mass_d, printed, search_ranges
+    )
 
     # The thesis's procedure for its design loads: factor x the printed sec. 4.3.2 compression,
     # and what unrounded compression the printed load stands for (its half-unit band / factor).
