@@ -10,6 +10,9 @@ rule members:
         # the printed sec. 4.3.2 compressions that sec. 4.4 multiplies by its load factor
         published_loads="workflow/resources/published/loads.csv",
         lib=script_sources("members.py"),
+        ledger_text="paper/ledger/members.yaml",
+        notes_text="paper/notes/members.yaml",
+        macros_text="paper/macros/members.yaml",
     output:
         members="results/members/members.json",
         reproduced="results/members/reproduced.csv",
