@@ -738,3 +738,25 @@ def test_a_body_only_table_is_the_tabular_of_the_float(tmp_path):
         latex.table_tex(frame)
     with pytest.raises(ValueError, match="longtable"):
         latex.table_tex(frame, body_only=True, longtable=True, align="p{1cm}p{1cm}")
+
+
+def test_write_frames_writes_every_csv_and_the_bodies_of_the_tabled_ones(tmp_path):
+    import pandas as pd
+
+    from pipeline.io import write_frames
+    from pipeline.latex import Table
+
+    frames = {
+        "shown": pd.DataFrame({"a": [1.5, 2.25]}),
+        "data_only": pd.DataFrame({"b": [3.0]}),
+    }
+    tables = {"shown": Table(columns=("a",), headers={"a": "$a$"}, formats={"a": "{:.2f}"})}
+    outputs = {
+        "shown_csv": tmp_path / "shown.csv",
+        "shown_tex": tmp_path / "shown.tex",
+        "data_only_csv": tmp_path / "data_only.csv",
+    }
+    write_frames(frames, tables, outputs)
+    assert (tmp_path / "data_only.csv").read_text().splitlines()[0] == "b"
+    assert "2.25" in (tmp_path / "shown.tex").read_text()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["data_only.csv", "shown.csv", "shown.tex"]

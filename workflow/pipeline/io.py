@@ -132,6 +132,15 @@ def write_csv(
     atomic_write_text(path, text)
 
 
+def write_frames(frames: Mapping[str, pd.DataFrame], tables: Mapping, outputs) -> None:
+    """A stage's tables: each frame to ``outputs[<name>_csv]``, and the tabular body of each
+    that has a table (:class:`pipeline.latex.Table`) to ``outputs[<name>_tex]``."""
+    for name, frame in frames.items():
+        write_csv(frame, outputs[f"{name}_csv"])
+        if name in tables:
+            tables[name].write(frame, outputs[f"{name}_tex"])
+
+
 def _csv_cell(value, float_format: str = FLOAT_FORMAT):
     if value is None or (isinstance(value, float) and math.isnan(value)):
         return ""

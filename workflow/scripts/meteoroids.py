@@ -5,7 +5,7 @@ The analysis is `studies.meteoroids`, the tables, figures, macros and scored row
 """
 
 from pipeline import figures, latex, ledger_text, unit_factors
-from pipeline.io import read_json, write_csv, write_json
+from pipeline.io import read_json, write_frames, write_json
 from pipeline.record import printed_values, recording
 from pipeline.scoring import read_published_rows
 from presentation import meteoroids as presentation
@@ -28,10 +28,7 @@ def main(smk) -> None:
     results = study.run(inputs)
 
     with figures.batch():
-        for name, frame in presentation.frames(results).items():
-            write_csv(frame, out[f"{name}_csv"])
-            if name in presentation.TABLES:
-                presentation.TABLES[name].write(frame, out[f"{name}_tex"])
+        write_frames(presentation.frames(results), presentation.TABLES, out)
         for name, draw in presentation.FIGURES.items():
             figures.save(draw(results), out[name])
 

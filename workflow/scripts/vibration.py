@@ -6,7 +6,7 @@ and `studies.vibration_design`), the tables, figures, macros and scored rows are
 """
 
 from pipeline import figures, latex, ledger_text, parallel, unit_factors
-from pipeline.io import read_json, write_csv, write_json
+from pipeline.io import read_json, write_frames, write_json
 from pipeline.record import recording
 from pipeline.scoring import read_published_rows
 from presentation import vibration as presentation
@@ -34,10 +34,7 @@ def main(smk) -> None:
     results = study.run(inputs, parallel.run_side_by_side)
 
     with figures.batch():  # the figures are written side by side at the end
-        for name, frame in presentation.frames(results).items():
-            write_csv(frame, out[f"{name}_csv"])
-            if name in presentation.TABLES:
-                presentation.TABLES[name].write(frame, out[f"{name}_tex"])
+        write_frames(presentation.frames(results), presentation.TABLES, out)
         for name, draw in presentation.FIGURES.items():
             figures.save(draw(results), out[name])
 
