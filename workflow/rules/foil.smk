@@ -18,7 +18,16 @@ rule foil:
         b4=f"{FOIL_DATA}/table_b4_wrinkle_test_lengths.csv",
         b5=f"{FOIL_DATA}/table_b5_wrinkle_heights.csv",
         published="workflow/resources/published/foil.csv",
-        lib=lib_sources("lss/foil_fold.py", "lss/foil_tables.py", "lss/foil_fit.py"),
+        notes_text="paper/notes/foil.yaml",
+        lib=stage_sources(
+            "foil",
+            "studies/foil_inputs.py",
+            "studies/foil_derived.py",
+            "studies/foil_model.py",
+            "lss/foil_fold.py",
+            "lss/foil_tables.py",
+            "lss/foil_fit.py",
+        ),
     output:
         reproduced="results/foil/reproduced.csv",
         ledger="results/foil/ledger.json",

@@ -1,0 +1,201 @@
+"""The foil study's models (seed 003 ch. 3): Section 2's fold model (Eqs 1-3, 6, 9, 10, 13)
+against the third strip test, and the empirical deployment law u = a N^-p of the three strip
+tests and of the square sheet."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from lss import foil_fit, foil_fold
+from studies.foil_inputs import TESTS, FoilSettings
+
+# Relative gap under which the isolated-tail approximation counts as close to the periodic cell.
+TAIL_CLOSE_RELATIVE = 0.01
+
+
+def fold_model(settings: FoilSettings, data: dict) -> dict:
+    """Section 2: Eq 10 against Eq 9 and Eqs 1-3, Eq 6, Eq 13, and the model against test 3."""
+    stiffness = foil_fold.bending_stiffness_per_width(
+        settings.youngs_modulus_pa, settings.foil_thickness_m
+    )
+    theta5 = math.radians(settings.figure5_theta0_deg)
+    tail_ode = foil_fold.tail_from_far_field(theta5)
+    tail_exact = foil_fold.tail_closed_form(theta5)
+    tau_check = settings.figure2_tension_parameter_max / 10.0
+    eq10 = float(foil_fold.rms_ratio_eq10(tau_check, theta5))
+    eq9 = foil_fold.rms_ratio_eq9_quadrature(tau_check, theta5)
+    direct = float(foil_fold.rms_ratio_direct(tau_check, theta5))
+
+    half_cell = settings.fold_spacing_m / 2.0  # the source's b: folds are 2b apart
+    third = data["third"]
+    rows = []
+    for load, angle, height, ext in zip(
+        third["effective_load"],
+        third["angle_deg"],
+        third["height_m"],
+        third["extension_pct"],
+        strict=True,
+    ):
+        lam = foil_fold.boundary_layer_length(stiffness, load)
+        theta0 = math.radians(angle)
+        if angle >= 90.0:
+            periodic_u, tail_u, w0 = 0.0, 0.0, 0.0
+        else:
+            tail = foil_fold.tail_closed_form(theta0)
+            tail_u = tail.shortening_nd * lam / half_cell
+            periodic = foil_fold.periodic_arc(theta0, half_cell / lam)
+            periodic_u, w0 = periodic.undeployed_fraction, periodic.fold_height_nd * lam
+        rows.append(
+            {
+                "effective_load_n_per_m": load,
+                "fold_angle_deg": angle,
+                "measured_undeployed_pct": 100.0 - ext,
+                "tail_model_undeployed_pct": 100.0 * tail_u,
+                "periodic_model_undeployed_pct": 100.0 * periodic_u,
+                "boundary_layer_over_b": lam / half_cell,
+                "measured_fold_height_m": height,
+                "model_fold_height_m": w0,
+                "eq6_60deg_fold_height_m": float(
+                    foil_fold.fold_height_eq6(stiffness, load, theta5)
+                ),
+                "eq13_angle_deg": math.degrees(
+                    float(
+                        foil_fold.hinge_angle_eq13(
+                            settings.yield_stress_pa,
+                            settings.foil_thickness_m,
+                            settings.youngs_modulus_pa,
+                            load,
+                        )
+                    )
+                ),
+                "implied_yield_stress_pa": float(
+                    foil_fold.implied_yield_stress(
+                        theta0, settings.foil_thickness_m, settings.youngs_modulus_pa, load
+                    )
+                ),
+            }
+        )
+    compare = pd.DataFrame(rows)
+    # Eq 13 against the moment balance it comes from, at the tension where theta0 = 60 deg.
+    k = (
+        3.0
+        * settings.yield_stress_pa**2
+        * settings.foil_thickness_m
+        / (8.0 * settings.youngs_modulus_pa)
+    )
+    n60 = k / (1.0 - math.sin(theta5))
+    balance = foil_fold.hinge_angle_from_moment_balance(
+        settings.yield_stress_pa, settings.foil_thickness_m, settings.youngs_modulus_pa, n60
+    )
+    opened = compare["fold_angle_deg"] < 90.0
+    return {
+        "comparison": model_comparison(compare),
+        "stiffness": stiffness,
+        "tail_ode": tail_ode,
+        "tail_exact": tail_exact,
+        "tau_check": tau_check,
+        "eq10": eq10,
+        "eq9": eq9,
+        "direct": direct,
+        "compare": compare,
+        "hinge_open_load": k,  # N at which Eq 13 gives theta0 = 0
+        "hinge_60_load": n60,
+        "hinge_60_balance_deg": math.degrees(balance),
+        "third_reaches_60_load": float(
+            compare.loc[
+                compare["fold_angle_deg"] >= settings.figure5_theta0_deg,
+                "effective_load_n_per_m",
+            ].min()
+        ),
+        "implied_yield_median_pa": float(compare.loc[opened, "implied_yield_stress_pa"].median()),
+        "implied_yield_min_pa": float(compare.loc[opened, "implied_yield_stress_pa"].min()),
+        "implied_yield_max_pa": float(compare.loc[opened, "implied_yield_stress_pa"].max()),
+    }
+
+
+def deployment_law(settings: FoilSettings, data: dict) -> dict:
+    """Fit u = a N^-p to the three strip tests: pooled, per test, and with L_F as reference."""
+    umax = settings.fit_max_undeployed_fraction
+    ref, flat = settings.strip_folded_length_m, settings.strip_rolled_flat_length_m
+
+    def points(reference):
+        loads, us, tags = [], [], []
+        for test in TESTS:
+            d = data[test]
+            u = 1.0 - d["loaded_m"] / reference
+            keep = (u < umax) & (u > 0.0) & (d["effective_load"] > 0.0)
+            loads += list(d["effective_load"][keep])
+            us += list(u[keep])
+            tags += [test] * int(keep.sum())
+        return np.array(loads), np.array(us), np.array(tags)
+
+    loads, us, tags = points(ref)
+    pooled = foil_fit.fit_power_law(loads, us)
+    per_test = {t: foil_fit.fit_power_law(loads[tags == t], us[tags == t]) for t in TESTS}
+    loads_f, us_f, _ = points(flat)
+    pooled_flat = foil_fit.fit_power_law(loads_f, us_f)
+    conf = settings.fit_confidence
+    rows = []
+    for label, law in [
+        ("pooled", pooled),
+        *per_test.items(),
+        ("pooled, L_F reference", pooled_flat),
+    ]:
+        row = {
+            "data": label,
+            "points": law.points,
+            "a": law.a,
+            "p": law.p,
+            "p_se": law.p_se,
+            "residual_sd_ln": law.residual_sd,
+        }
+        for target in settings.fit_target_deployed_fractions:
+            u_target = 1.0 - target
+            tag = f"{100 * target:g}"
+            row[f"load_{tag}_n_per_m"] = law.load_for(u_target)
+            lo, hi = law.load_interval(u_target, conf)
+            row[f"load_{tag}_low"], row[f"load_{tag}_high"] = lo, hi
+        rows.append(row)
+    # The square sheet against the strip law: undeployed area over twice the strips' undeployed
+    # length (a sheet shortened by u in both directions loses about 2u of its area).
+    sq = data["square"]
+    u_area = 1.0 - sq["area_pct"] / 100.0
+    in_range = (u_area < umax) & np.isfinite(sq["effective_load"])
+    square_ratio = u_area[in_range] / (2.0 * pooled.undeployed(sq["effective_load"][in_range]))
+    return {
+        "square_ratio": square_ratio,
+        "square_loads": sq["effective_load"][in_range],
+        "pooled": pooled,
+        "per_test": per_test,
+        "pooled_flat": pooled_flat,
+        "table": pd.DataFrame(rows),
+        "points": (loads, us, tags),
+        "max_load": float(max(data[t]["effective_load"].max() for t in TESTS)),
+    }
+
+
+def model_comparison(compare: pd.DataFrame) -> dict:
+    """The elastica's undeployed fraction over the third test's, where both are positive, and
+    how far the isolated tail is from the periodic cell (relative, at the lowest such load)."""
+    both = compare[
+        (compare["measured_undeployed_pct"] > 0) & (compare["periodic_model_undeployed_pct"] > 0)
+    ]
+    ratio = both["periodic_model_undeployed_pct"] / both["measured_undeployed_pct"]
+    under = both.loc[ratio < 1.0, "effective_load_n_per_m"]
+    tail_error = (
+        both["tail_model_undeployed_pct"] / both["periodic_model_undeployed_pct"] - 1.0
+    ).abs()
+    close = both.loc[tail_error < TAIL_CLOSE_RELATIVE, "effective_load_n_per_m"]
+    return {
+        "ratio_max": float(ratio.max()),
+        "ratio_min": float(ratio.min()),
+        "ratio_lowest_load": float(ratio.iloc[0]),
+        "lowest_load_n_per_m": float(both["effective_load_n_per_m"].min()),
+        "first_load_n_per_m": float(both["effective_load_n_per_m"].iloc[0]),
+        "tail_error_lowest_load": float(tail_error.iloc[0]),
+        "tail_close_load_n_per_m": float(close.min()) if len(close) else None,
+        "under_load_n_per_m": float(under.min()) if len(under) else math.nan,
+    }
