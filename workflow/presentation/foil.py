@@ -16,6 +16,8 @@ import pandas as pd
 from lss import foil_fold
 from pipeline import figures, ledger_text
 from pipeline.latex import number_tex
+from pipeline.record import FINDING_FIELDS, Recorder
+from pipeline.scoring import equals_prediction, format_prediction, span_prediction
 from studies.foil import FoilResults
 from studies.foil_inputs import STANDARD_GRAVITY, TESTS
 
@@ -619,9 +621,45 @@ FIGURES = {
 }
 
 
-def record(recorder, results: FoilResults, note_templates: Mapping[str, str], entries) -> None:
+def prediction_spec(prediction) -> str:
+    """The scorecard's spec of a study's prediction (``studies.foil_findings.Prediction``)."""
+    if not prediction:
+        return ""
+    kind, *args = prediction
+    if kind == "span":
+        return span_prediction(*args)
+    if kind == "equals":
+        return equals_prediction(*args)
+    return format_prediction(kind, *args)
+
+
+def ledger_entries(templates: Mapping[str, Mapping], results: FoilResults) -> list[dict]:
+    """The study's findings in the words of ``templates`` (paper/ledger/foil.yaml)."""
+    facts_common = {"printed": results.rows.printed}
+    entries = []
+    for found in results.findings:
+        fields = templates[found.template]
+        if set(fields) != set(FINDING_FIELDS):
+            raise ValueError(f"ledger template {found.template!r}: fields {sorted(fields)}")
+        facts = facts_common | dict(found.facts)
+        entries.append(
+            {"id": found.id}
+            | {
+                name: ledger_text.render(str(fields[name]), facts, f"{found.template}.{name}")
+                for name in FINDING_FIELDS
+            }
+        )
+    return entries
+
+
+def record(
+    recorder: Recorder,
+    results: FoilResults,
+    note_templates: Mapping[str, str],
+    ledger_templates: Mapping[str, Mapping],
+) -> None:
     """Hand the scored rows (their notes rendered from ``note_templates``, paper/notes/foil.yaml)
-    and the ledger ``entries`` to ``recorder``."""
+    and the ledger entries (from ``ledger_templates``, paper/ledger/foil.yaml) to ``recorder``."""
     for pid, row in sorted(results.rows.rows.items()):
         note = row["note"]
         recorder.value(
@@ -629,7 +667,7 @@ def record(recorder, results: FoilResults, note_templates: Mapping[str, str], en
             row["reproduced"],
             note=ledger_text.render(note_templates[note], row["note_facts"], note) if note else "",
             ledger=row["ledger"],
-            prediction=row["prediction"] or "",
+            prediction=prediction_spec(row["prediction"]),
         )
-    for entry in entries:
+    for entry in ledger_entries(ledger_templates, results):
         recorder.finding(entry["id"], **{k: v for k, v in entry.items() if k != "id"})

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from studies.foil_derived import derived_tables, fill_from_ocr_alignments, gravity_scan
+from studies.foil_findings import Finding, findings
 from studies.foil_inputs import FoilInputs, ScoredRows, build_inputs, status_of
 from studies.foil_model import deployment_law, fold_model
 
@@ -35,6 +36,7 @@ class FoilResults:
     scan: dict
     model: dict
     law: dict
+    findings: tuple[Finding, ...]
 
     def agrees(self, pid: str) -> bool:
         """Whether row ``pid`` agrees with the print (digits or stated tolerance)."""
@@ -42,11 +44,13 @@ class FoilResults:
 
 
 def run(inputs: FoilInputs) -> FoilResults:
-    """The derived tables, the OCR alignment search, the scan of g, the model and the law."""
+    """The derived tables, the OCR alignment search, the scan of g, the model, the law and the
+    findings on the rows that disagree."""
     rows = ScoredRows(inputs.printed)
     data = derived_tables(inputs, rows)
     data["ocr_search"], data["ocr_search_all"] = fill_from_ocr_alignments(inputs, rows)
     scan = gravity_scan(inputs, data)
     model = fold_model(inputs.settings, data)
     law = deployment_law(inputs.settings, data)
-    return FoilResults(inputs, rows, data, scan, model, law)
+    found = tuple(findings(inputs, rows, data, scan, model))
+    return FoilResults(inputs, rows, data, scan, model, law, found)
