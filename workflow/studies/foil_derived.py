@@ -16,6 +16,7 @@ from studies.foil_inputs import (
     IN_TO_M,
     STANDARD_GRAVITY,
     FoilInputs,
+    FoilSettings,
     ScoredRows,
     agrees_value,
     numbers,
@@ -26,51 +27,64 @@ from studies.foil_inputs import (
 
 def derived_tables(inputs: FoilInputs, rows: ScoredRows) -> dict:
     """Recompute Tables A-2, A-7, A-9, B-2, B-3, B-6 into ``rows``; return the data the model,
-    the law, the findings and the figures use."""
+    the law, the findings and the figures use (SI units inside; percentages as printed)."""
     settings, tables = inputs.settings, inputs.tables
-    g, width = settings.gravity_m_per_s2, settings.strip_width_m
-    ref = settings.strip_folded_length_m
-    out = {}
+    out = {
+        "first": _first_strip_test(settings, tables["a1"], rows),
+        "second": _second_strip_test(settings, tables, rows),
+        "third": _third_strip_test(settings, tables["a8"], rows),
+    }
+    out["square"] = _square_sheet(settings, tables, rows)
+    out["wrinkle"] = _wrinkle_test(settings, tables, rows, out["square"])
+    # Table B-2's average of the first test's sheet rolled flat: a measured average that no
+    # published row scores, among the averages the source could have copied.
+    b2 = tables["b2"]
+    out["b2_rolled_flat_lavg_in"] = b2.loc[
+        b2["load_case"] == "rolled_flat", "average_length_in"
+    ].iloc[0]
+    out["b3_rolled_flat_area_in2"] = out["square"]["rolled_flat_area_in2"]
+    # The chapter's text values.
+    rows.put("s3-folded-length", settings.strip_fold_count * settings.fold_spacing_m)
+    rows.put(
+        "a-flat-shortening", settings.strip_folded_length_m - settings.strip_rolled_flat_length_m
+    )
+    out["a2_weights_kg"] = out["first"]["weights_kg"]
+    out["a3_weights_kg"] = out["second"]["weights_kg"]
+    out["a8_weights_kg"] = out["third"]["weights_kg"]
+    out["b1_grams"] = out["square"]["b1_grams"]
+    out["b4_grams"] = out["wrinkle"]["grams"]
+    return out
 
-    a1 = tables["a1"]
+
+def _first_strip_test(settings: FoilSettings, a1: pd.DataFrame, rows: ScoredRows) -> dict:
+    """Table A-2 from Table A-1: load, extension, relative contraction, effective load."""
+    reference = settings.strip_folded_length_m
+    weights = numbers(a1["weight_g"]) * G_TO_KG
+    loaded, relieved = numbers(a1["loaded_extension_m"]), numbers(a1["relieved_extension_m"])
     a2 = foil_tables.strip_first_test(
-        numbers(a1["weight_g"]) * G_TO_KG,
-        numbers(a1["loaded_extension_m"]),
-        numbers(a1["relieved_extension_m"]),
-        g,
-        width,
-        ref,
+        weights, loaded, relieved, settings.gravity_m_per_s2, settings.strip_width_m, reference
     )
     # The source's own procedure for two columns: the effective load written to a fixed number
     # of significant figures, and the relative contraction of some cases over the reference
     # length (ledger foil-a2-contraction, foil-a2-effective-load keep how far that is off).
-    over_reference = foil_tables.relative_contraction_pct(
-        numbers(a1["loaded_extension_m"]), numbers(a1["relieved_extension_m"]), ref
-    )
-    eff_written = foil_tables.round_significant(
+    over_reference = foil_tables.relative_contraction_pct(loaded, relieved, reference)
+    effective_written = foil_tables.round_significant(
         a2["effective_load_n_per_m"], settings.a2_effective_load_significant_figures
     )
-    slipped = set(settings.a2_contraction_over_reference_cases)
-    for i, c in enumerate(a1["load_case"].astype(int)):
-        rows.put(f"a2-{c:02d}-load", a2["load_n"][i])
-        rows.put(f"a2-{c:02d}-ext", a2["extension_loaded_pct"][i])
-        if c in slipped:
-            rows.put(
-                f"a2-{c:02d}-rc",
-                over_reference[i],
-                "a2-contraction-over-reference",
-            )
+    over_reference_cases = set(settings.a2_contraction_over_reference_cases)
+    for i, case in enumerate(a1["load_case"].astype(int)):
+        rows.put(f"a2-{case:02d}-load", a2["load_n"][i])
+        rows.put(f"a2-{case:02d}-ext", a2["extension_loaded_pct"][i])
+        if case in over_reference_cases:
+            rows.put(f"a2-{case:02d}-rc", over_reference[i], "a2-contraction-over-reference")
         else:
-            rows.put(f"a2-{c:02d}-rc", a2["relative_contraction_pct"][i])
-        rows.put(
-            f"a2-{c:02d}-eff",
-            eff_written[i],
-            "a2-effective-load-written",
-        )
-        rows.put(f"a2-{c:02d}-extsq", a2["extension_loaded_squared_pct"][i])
-    out["first"] = {
+            rows.put(f"a2-{case:02d}-rc", a2["relative_contraction_pct"][i])
+        rows.put(f"a2-{case:02d}-eff", effective_written[i], "a2-effective-load-written")
+        rows.put(f"a2-{case:02d}-extsq", a2["extension_loaded_squared_pct"][i])
+    return {
+        "weights_kg": weights,
         "effective_load": a2["effective_load_n_per_m"],
-        "loaded_m": numbers(a1["loaded_extension_m"]),
+        "loaded_m": loaded,
         "extension_pct": a2["extension_loaded_pct"],
         "relative_contraction_pct": a2["relative_contraction_pct"],
         "relative_contraction_over_reference_pct": over_reference,
@@ -78,200 +92,207 @@ def derived_tables(inputs: FoilInputs, rows: ScoredRows) -> dict:
         "extension_squared_pct": a2["extension_loaded_squared_pct"],
     }
 
-    a3 = tables["a3_loads"]
-    cases = len(a3)
-    eff7 = foil_tables.strip_effective_load(numbers(a3["weight_g"]) * G_TO_KG, g, width)
-    ext7 = foil_tables.percent_of(numbers(a3["loaded_extension_m"]), ref)
-    heights, h_censored = wide_by_fold(tables["a3_heights"], "fold_height_m", cases)
-    angles, a_censored = wide_by_fold(tables["a4_angles"], "fold_angle_deg", cases)
-    mean_h, all_small = foil_tables.fold_means(heights, h_censored)
-    mean_a, _ = foil_tables.fold_means(angles, a_censored)
-    resolution = settings.reading_resolution_m
+
+def _second_strip_test(settings: FoilSettings, tables, rows: ScoredRows) -> dict:
+    """Table A-7 from Tables A-3 and A-4: effective load, extension, five-fold means."""
+    loads = tables["a3_loads"]
+    cases = len(loads)
+    weights = numbers(loads["weight_g"]) * G_TO_KG
+    loaded = numbers(loads["loaded_extension_m"])
+    effective_load = foil_tables.strip_effective_load(
+        weights, settings.gravity_m_per_s2, settings.strip_width_m
+    )
+    extension = foil_tables.percent_of(loaded, settings.strip_folded_length_m)
+    heights, heights_unreadable = wide_by_fold(tables["a3_heights"], "fold_height_m", cases)
+    angles, angles_unreadable = wide_by_fold(tables["a4_angles"], "fold_angle_deg", cases)
+    mean_height, all_too_small = foil_tables.fold_means(heights, heights_unreadable)
+    mean_angle, _ = foil_tables.fold_means(angles, angles_unreadable)
     for i in range(cases):
-        c = i + 1
-        rows.put(f"a7-{c:02d}-eff", eff7[i])
-        rows.put(f"a7-{c:02d}-ext", ext7[i])
-        if math.isfinite(mean_a[i]):
-            rows.put(f"a7-{c:02d}-angle", mean_a[i], "a7-five-fold-mean")
-        if all_small[i]:
-            rows.put(
-                f"a7-{c:02d}-height",
-                resolution,
-                "a7-height-resolution",
-            )
-        elif math.isfinite(mean_h[i]):
-            rows.put(f"a7-{c:02d}-height", mean_h[i], "a7-five-fold-mean")
-    out["second"] = {
-        "effective_load": eff7,
-        "loaded_m": numbers(a3["loaded_extension_m"]),
-        "extension_pct": ext7,
-        "mean_height_m": mean_h,
-        "mean_angle_deg": mean_a,
+        case = i + 1
+        rows.put(f"a7-{case:02d}-eff", effective_load[i])
+        rows.put(f"a7-{case:02d}-ext", extension[i])
+        if math.isfinite(mean_angle[i]):
+            rows.put(f"a7-{case:02d}-angle", mean_angle[i], "a7-five-fold-mean")
+        if all_too_small[i]:
+            rows.put(f"a7-{case:02d}-height", settings.reading_resolution_m, "a7-height-resolution")
+        elif math.isfinite(mean_height[i]):
+            rows.put(f"a7-{case:02d}-height", mean_height[i], "a7-five-fold-mean")
+    return {
+        "weights_kg": weights,
+        "effective_load": effective_load,
+        "loaded_m": loaded,
+        "extension_pct": extension,
+        "mean_height_m": mean_height,
+        "mean_angle_deg": mean_angle,
         "angles": angles,
     }
 
-    a8 = tables["a8"]
-    eff9 = foil_tables.strip_effective_load(numbers(a8["weight_g"]) * G_TO_KG, g, width)
-    ext9 = foil_tables.percent_of(numbers(a8["loaded_extension_m"]), ref)
-    for i, c in enumerate(a8["load_case"].astype(int)):
-        rows.put(f"a9-{c:02d}-eff", eff9[i])
-        rows.put(f"a9-{c:02d}-ext", ext9[i])
-    height8 = numbers(a8["fold_height_loaded_m"])
-    out["third"] = {
-        "effective_load": eff9,
-        "loaded_m": numbers(a8["loaded_extension_m"]),
-        "extension_pct": ext9,
+
+def _third_strip_test(settings: FoilSettings, a8: pd.DataFrame, rows: ScoredRows) -> dict:
+    """Table A-9 from Table A-8: effective load and extension; the fold angles and heights."""
+    weights = numbers(a8["weight_g"]) * G_TO_KG
+    loaded = numbers(a8["loaded_extension_m"])
+    effective_load = foil_tables.strip_effective_load(
+        weights, settings.gravity_m_per_s2, settings.strip_width_m
+    )
+    extension = foil_tables.percent_of(loaded, settings.strip_folded_length_m)
+    for i, case in enumerate(a8["load_case"].astype(int)):
+        rows.put(f"a9-{case:02d}-eff", effective_load[i])
+        rows.put(f"a9-{case:02d}-ext", extension[i])
+    return {
+        "weights_kg": weights,
+        "effective_load": effective_load,
+        "loaded_m": loaded,
+        "extension_pct": extension,
         "angle_deg": numbers(a8["fold_angle_loaded_deg"]),
-        "height_m": height8,
+        "height_m": numbers(a8["fold_height_loaded_m"]),
         "height_bound": (a8["fold_height_qualifier"] == "less_than").to_numpy(),
     }
 
-    # Square sheet (App. B): lengths in inches in the tables, SI inside.
+
+def _by_case(frame: pd.DataFrame, cases, column: str) -> np.ndarray:
+    """cases x readings array of a long table's ``column`` (one row per reading)."""
+    return np.array([numbers(frame.loc[frame["load_case"] == str(c), column]) for c in cases])
+
+
+def _first_of_case(frame: pd.DataFrame, cases, column: str) -> np.ndarray:
+    """Each case's ``column`` (repeated on every reading of the case), as floats."""
+    return np.array([float(frame.loc[frame["load_case"] == str(c), column].iloc[0]) for c in cases])
+
+
+def _square_sheet(settings: FoilSettings, tables, rows: ScoredRows) -> dict:
+    """Tables B-2 and B-3 (App. B) from Table B-1 and the recorded areas: lengths in inches in
+    the tables, SI inside."""
+    g = settings.gravity_m_per_s2
     side = settings.square_side_in * IN_TO_M
     removed = settings.square_removed_area_fraction
     corner = side / math.sqrt(2.0)
     flat_area = (1.0 - removed) * side**2
-    radius0 = foil_tables.catenary_radius(side, removed)
+    radius_original = foil_tables.catenary_radius(side, removed)
     rows.put("b2-orig-lavg", corner / IN_TO_M, "b2-half-diagonal")
     rows.put("b3-orig-area", flat_area / IN_TO_M**2, "b3-flat-area")
-    rows.put(
-        "b3-orig-radius",
-        radius0 / IN_TO_M,
-        "b3-circular-arcs",
-    )
+    rows.put("b3-orig-radius", radius_original / IN_TO_M, "b3-circular-arcs")
     rows.put("s3-square-side", side)
-    out["square"] = {"side_m": side, "corner_m": corner, "flat_area_m2": flat_area}
-    out["square"]["radius0_m"] = radius0
 
     b1 = tables["b1"]
-    b1_cases = sorted({int(c) for c in b1["load_case"]})
-    lengths = np.array(
-        [numbers(b1.loc[b1["load_case"] == str(c), "center_to_corner_length_in"]) for c in b1_cases]
-    )
-    grams = np.array(
-        [float(b1.loc[b1["load_case"] == str(c), "tension_load_2t_g"].iloc[0]) for c in b1_cases]
-    )
-    tension_2t = foil_tables.weight_force(grams * G_TO_KG, g)
+    cases = sorted({int(c) for c in b1["load_case"]})
+    lengths = _by_case(b1, cases, "center_to_corner_length_in")
+    b1_grams = _first_of_case(b1, cases, "tension_load_2t_g")
+    tension_2t = foil_tables.weight_force(b1_grams * G_TO_KG, g)
     # The source's chain: Table B-2 converts its own gram column (which differs from B-1 in
     # three cases, ledger foil-b2-grams), and Table B-3 divides half of that load by R.
     b2_grams = np.array(
         [
-            rows.printed_value(f"b2-{c:02d}-grams") if f"b2-{c:02d}-grams" in rows.printed else b1
-            for c, b1 in zip(b1_cases, grams, strict=True)
+            rows.printed_value(f"b2-{case:02d}-grams")
+            if f"b2-{case:02d}-grams" in rows.printed
+            else recorded
+            for case, recorded in zip(cases, b1_grams, strict=True)
         ]
     )
     tension_b2 = foil_tables.weight_force(b2_grams * G_TO_KG, g)
-    mean_len, len_pct = foil_tables.square_length_deployment(lengths * IN_TO_M, corner)
-    for i, c in enumerate(b1_cases):
-        rows.put(f"b2-{c:02d}-grams", grams[i], "b2-b1-grams")
-        rows.put(f"b2-{c:02d}-newtons", tension_b2[i], "b2-own-grams-newtons")
-        rows.put(f"b2-{c:02d}-lavg", mean_len[i] / IN_TO_M)
-        rows.put(f"b2-{c:02d}-pct", len_pct[i])
+    mean_length, length_pct = foil_tables.square_length_deployment(lengths * IN_TO_M, corner)
+    for i, case in enumerate(cases):
+        rows.put(f"b2-{case:02d}-grams", b1_grams[i], "b2-b1-grams")
+        rows.put(f"b2-{case:02d}-newtons", tension_b2[i], "b2-own-grams-newtons")
+        rows.put(f"b2-{case:02d}-lavg", mean_length[i] / IN_TO_M)
+        rows.put(f"b2-{case:02d}-pct", length_pct[i])
 
     b3 = tables["b3"]
     numbered = b3[b3["load_case"].str.isdigit()]
     area = numbers(numbered["area_in2"]) * IN_TO_M**2
     radius = numbers(numbered["radius_in"]) * IN_TO_M
-    eff_b3, area_pct = foil_tables.square_area_table(tension_2t, area, radius, flat_area)
-    eff_b3_source, _ = foil_tables.square_area_table(tension_b2, area, radius, flat_area)
-    for i, c in enumerate(numbered["load_case"].astype(int)):
-        if math.isfinite(eff_b3[i]):
-            rows.put(f"b3-{c:02d}-eff", eff_b3_source[i], "b3-own-grams-load")
+    effective_load, area_pct = foil_tables.square_area_table(tension_2t, area, radius, flat_area)
+    effective_load_source, _ = foil_tables.square_area_table(tension_b2, area, radius, flat_area)
+    b3_cases = list(numbered["load_case"].astype(int))
+    for i, case in enumerate(b3_cases):
+        if math.isfinite(effective_load[i]):
+            rows.put(f"b3-{case:02d}-eff", effective_load_source[i], "b3-own-grams-load")
         if math.isfinite(area_pct[i]):
-            rows.put(f"b3-{c:02d}-pct", area_pct[i])
-    original_row = b3[b3["load_case"] == "original"].iloc[0]
-    rows.put(
-        "b3-orig-pct",
-        100.0 * float(original_row["area_in2"]) * IN_TO_M**2 / flat_area,
-        "b3-original-area",
-    )
-    flat_row = b3[b3["load_case"] == "rolled_flat"].iloc[0]
-    out["b3_rolled_flat_area_in2"] = float(flat_row["area_in2"])
-    rows.put("b3-flat-pct", 100.0 * float(flat_row["area_in2"]) * IN_TO_M**2 / flat_area)
-    out["square"].update(
-        {
-            "tension_2t_n": tension_2t,
-            "effective_load": eff_b3,
-            "area_pct": area_pct,
-            "b2_grams": b2_grams,
-            "tension_b2_n": tension_b2,
-            "effective_load_source": eff_b3_source,
-            "area_m2": area,
-            "radius_m": radius,
-        }
-    )
-    out["square"]["length_pct"] = len_pct
+            rows.put(f"b3-{case:02d}-pct", area_pct[i])
+    original_area_in2 = float(b3.loc[b3["load_case"] == "original", "area_in2"].iloc[0])
+    rows.put("b3-orig-pct", 100.0 * original_area_in2 * IN_TO_M**2 / flat_area, "b3-original-area")
+    rolled_flat_area_in2 = float(b3.loc[b3["load_case"] == "rolled_flat", "area_in2"].iloc[0])
+    rows.put("b3-flat-pct", 100.0 * rolled_flat_area_in2 * IN_TO_M**2 / flat_area)
+    return {
+        "side_m": side,
+        "corner_m": corner,
+        "flat_area_m2": flat_area,
+        "radius0_m": radius_original,
+        "b1_grams": b1_grams,
+        "tension_2t_n": tension_2t,
+        "effective_load": effective_load,
+        "area_pct": area_pct,
+        "b2_grams": b2_grams,
+        "tension_b2_n": tension_b2,
+        "effective_load_source": effective_load_source,
+        "area_m2": area,
+        "radius_m": radius,
+        "length_pct": length_pct,
+        "b3_cases": b3_cases,
+        "rolled_flat_area_in2": rolled_flat_area_in2,
+    }
 
+
+def _wrinkle_test(settings: FoilSettings, tables, rows: ScoredRows, square: dict) -> dict:
+    """Table B-6 from Tables B-4 and B-5 and the square's Table B-3: loads, average lengths and
+    wrinkle heights, and the area deployment and effective load interpolated in load."""
     b4 = tables["b4"]
-    b4_cases = sorted({int(c) for c in b4["load_case"]})
-    grams4 = np.array(
-        [float(b4.loc[b4["load_case"] == str(c), "tension_load_2t_g"].iloc[0]) for c in b4_cases]
+    cases = sorted({int(c) for c in b4["load_case"]})
+    grams = _first_of_case(b4, cases, "tension_load_2t_g")
+    lengths_in = _by_case(b4, cases, "center_to_corner_length_in")
+    heights_in = _by_case(tables["b5"], cases, "fold_wrinkle_height_in")
+    tension = foil_tables.weight_force(grams * G_TO_KG, settings.gravity_m_per_s2)
+    mean_length = lengths_in.mean(axis=1) * IN_TO_M
+    mean_height = heights_in.mean(axis=1) * IN_TO_M
+    square_tension = square["tension_2t_n"]
+    area_pct = foil_tables.interpolate_in_load(tension, square_tension, square["area_pct"])
+    effective_load = foil_tables.interpolate_in_load(
+        tension, square_tension, square["effective_load"]
     )
-    len4 = np.array(
-        [numbers(b4.loc[b4["load_case"] == str(c), "center_to_corner_length_in"]) for c in b4_cases]
-    )
-    b5 = tables["b5"]
-    h5 = np.array(
-        [numbers(b5.loc[b5["load_case"] == str(c), "fold_wrinkle_height_in"]) for c in b4_cases]
-    )
-    tension4 = foil_tables.weight_force(grams4 * G_TO_KG, g)
-    mean_len4 = len4.mean(axis=1) * IN_TO_M
-    mean_h4 = h5.mean(axis=1) * IN_TO_M
-    pct6 = foil_tables.interpolate_in_load(tension4, tension_2t, area_pct)
-    eff6 = foil_tables.interpolate_in_load(tension4, tension_2t, eff_b3)
     # The source's Table B-6: the same interpolation, in Table B-2's loads, of the columns that
     # Table B-3 prints; where the OCR garbled a B-3 value the chain's value, written to the
     # printed digits, stands in (ledger foil-b3-row14).
-    printed_eff3, printed_pct3 = [], []
+    printed_b3_eff, printed_b3_pct = [], []
     garbled = set(settings.b3_garbled_cases)
-    for i, c in enumerate(numbered["load_case"].astype(int)):
-        pid = f"b3-{c:02d}-eff"
-        if pid not in rows.printed:
-            printed_eff3.append(math.nan)
-        elif c in garbled:
-            printed_eff3.append(written_like(eff_b3_source[i], rows.printed[pid]))
+    for i, case in enumerate(square["b3_cases"]):
+        eff_id, pct_id = f"b3-{case:02d}-eff", f"b3-{case:02d}-pct"
+        if eff_id not in rows.printed:
+            printed_b3_eff.append(math.nan)
+        elif case in garbled:
+            chain = square["effective_load_source"][i]
+            printed_b3_eff.append(written_like(chain, rows.printed[eff_id]))
         else:
-            printed_eff3.append(rows.printed_value(pid))
-        pct_id = f"b3-{c:02d}-pct"
-        printed_pct3.append(rows.printed_value(pct_id) if pct_id in rows.printed else math.nan)
-    pct6_source = foil_tables.interpolate_in_load(tension4, tension_b2, printed_pct3)
-    eff6_source = foil_tables.interpolate_in_load(tension4, tension_b2, printed_eff3)
-    for i, c in enumerate(b4_cases):
-        rows.put(f"b6-{c:02d}-newtons", tension4[i])
-        rows.put(f"b6-{c:02d}-lavg-in", mean_len4[i] / IN_TO_M)
-        rows.put(f"b6-{c:02d}-lavg-m", mean_len4[i])
-        rows.put(f"b6-{c:02d}-h-in", mean_h4[i] / IN_TO_M)
-        rows.put(f"b6-{c:02d}-h-m", mean_h4[i])
-        rows.put(f"b6-{c:02d}-pct", pct6_source[i], "b6-interpolated")
-        rows.put(f"b6-{c:02d}-eff", eff6_source[i], "b6-interpolated")
-    out["wrinkle"] = {
-        "tension_2t_n": tension4,
-        "height_m": mean_h4,
-        "effective_load": eff6,
+            printed_b3_eff.append(rows.printed_value(eff_id))
+        printed_b3_pct.append(rows.printed_value(pct_id) if pct_id in rows.printed else math.nan)
+    area_pct_source = foil_tables.interpolate_in_load(
+        tension, square["tension_b2_n"], printed_b3_pct
+    )
+    effective_load_source = foil_tables.interpolate_in_load(
+        tension, square["tension_b2_n"], printed_b3_eff
+    )
+    for i, case in enumerate(cases):
+        rows.put(f"b6-{case:02d}-newtons", tension[i])
+        rows.put(f"b6-{case:02d}-lavg-in", mean_length[i] / IN_TO_M)
+        rows.put(f"b6-{case:02d}-lavg-m", mean_length[i])
+        rows.put(f"b6-{case:02d}-h-in", mean_height[i] / IN_TO_M)
+        rows.put(f"b6-{case:02d}-h-m", mean_height[i])
+        rows.put(f"b6-{case:02d}-pct", area_pct_source[i], "b6-interpolated")
+        rows.put(f"b6-{case:02d}-eff", effective_load_source[i], "b6-interpolated")
+    return {
+        "grams": grams,
+        "tension_2t_n": tension,
+        "height_m": mean_height,
+        "effective_load": effective_load,
+        "area_pct": area_pct,
+        "effective_load_source": effective_load_source,
+        "area_pct_source": area_pct_source,
+        "printed_b3_eff": np.array(printed_b3_eff),
+        "lengths_in": lengths_in,
+        # the readings as printed (their digits, for the search over averaging slips)
+        "length_readings": [
+            list(b4.loc[b4["load_case"] == str(c), "center_to_corner_length_in"]) for c in cases
+        ],
     }
-    out["wrinkle"]["area_pct"] = pct6
-    out["wrinkle"]["effective_load_source"] = eff6_source
-    out["wrinkle"]["area_pct_source"] = pct6_source
-    out["wrinkle"]["printed_b3_eff"] = np.array(printed_eff3)
-    out["wrinkle"]["lengths_in"] = len4
-    # The readings as printed (their digits, for the search over averaging slips).
-    out["wrinkle"]["length_readings"] = [
-        list(b4.loc[b4["load_case"] == str(c), "center_to_corner_length_in"]) for c in b4_cases
-    ]
-    # Table B-2's average of the first test's sheet rolled flat: a measured average that no
-    # published row scores, among the averages the source could have copied.
-    b2 = tables["b2"]
-    out["b2_rolled_flat_lavg_in"] = b2.loc[
-        b2["load_case"] == "rolled_flat", "average_length_in"
-    ].iloc[0]
-
-    rows.put("s3-folded-length", settings.strip_fold_count * settings.fold_spacing_m)
-    rows.put("a-flat-shortening", ref - settings.strip_rolled_flat_length_m)
-    out["a2_weights_kg"] = numbers(a1["weight_g"]) * G_TO_KG
-    out["a3_weights_kg"] = numbers(a3["weight_g"]) * G_TO_KG
-    out["a8_weights_kg"] = numbers(a8["weight_g"]) * G_TO_KG
-    out["b1_grams"], out["b4_grams"] = grams, grams4
-    return out
 
 
 def ocr_alignment_search(
