@@ -431,12 +431,12 @@ def figure_fig6_7(results: FoilResults):
     data = results.data
     third = data["third"]
     shown = ~third["height_bound"]
-    sq, wr = data["square"], data["wrinkle"]
+    square, wrinkle = data["square"], data["wrinkle"]
     fig, axes = figures.new(1, 3, figsize=(11.0, 3.6))
-    axes[0].semilogx(sq["tension_2t_n"], sq["area_pct"], "o-", ms=4, label="area (B-3)")
+    axes[0].semilogx(square["tension_2t_n"], square["area_pct"], "o-", ms=4, label="area (B-3)")
     axes[0].semilogx(
-        sq["tension_2t_n"],
-        sq["length_pct"],
+        square["tension_2t_n"],
+        square["length_pct"],
         "s-",
         ms=4,
         label="centre-to-corner length (B-2)",
@@ -444,9 +444,9 @@ def figure_fig6_7(results: FoilResults):
     axes[0].set_xlabel("tension load 2T (N)")
     axes[0].set_ylabel("deployment (% of flat sheet)")
     axes[0].legend(fontsize=8)
-    axes[1].semilogx(sq["effective_load"], sq["area_pct"], "o", ms=4, label="test 1 (B-3)")
+    axes[1].semilogx(square["effective_load"], square["area_pct"], "o", ms=4, label="test 1 (B-3)")
     axes[1].semilogx(
-        wr["effective_load"], wr["area_pct"], "x", ms=5, label="test 2 (B-6, from load)"
+        wrinkle["effective_load"], wrinkle["area_pct"], "x", ms=5, label="test 2 (B-6, from load)"
     )
     for test in TESTS:
         d = data[test]
@@ -462,7 +462,9 @@ def figure_fig6_7(results: FoilResults):
     axes[1].set_xlabel("effective load N = T/R (N/m)")
     axes[1].set_ylabel("deployment (%)")
     axes[1].legend(fontsize=8)
-    axes[2].loglog(wr["effective_load"], wr["height_m"], "x-", ms=5, label="square, wrinkles (B-6)")
+    axes[2].loglog(
+        wrinkle["effective_load"], wrinkle["height_m"], "x-", ms=5, label="square, wrinkles (B-6)"
+    )
     axes[2].loglog(
         third["effective_load"][shown],
         third["height_m"][shown],

@@ -521,8 +521,8 @@ def _b_tables(entry, rows, tolerance, settings, data, disagreeing, slip_predicti
             pid for pid in ids if last_digit_units(rows, pid) <= settings.slip_last_digit_units_1
         ]
 
-    sq, wr = data["square"], data["wrinkle"]
-    cases_b = list(range(1, len(sq["b2_grams"]) + 1))
+    square, wrinkle = data["square"], data["wrinkle"]
+    cases_b = list(range(1, len(square["b2_grams"]) + 1))
     # Table B-2's gram column against B-1's: does any rounding of the recorded loads give it?
     b1_grams = data["b1_grams"]
     gram_ids = [f"b2-{c:02d}-grams" for c in cases_b if f"b2-{c:02d}-grams" in rows.printed]
@@ -563,8 +563,8 @@ def _b_tables(entry, rows, tolerance, settings, data, disagreeing, slip_predicti
                 "id": pid,
                 "printed": rows.printed[pid],
                 "b2": rows.value(pid),
-                "b1": sq["tension_2t_n"][_case(pid) - 1],
-                "pct": 100 * (rows.value(pid) / sq["tension_2t_n"][_case(pid) - 1] - 1),
+                "b1": square["tension_2t_n"][_case(pid) - 1],
+                "pct": 100 * (rows.value(pid) / square["tension_2t_n"][_case(pid) - 1] - 1),
             }
             for pid in newton_ids
         ],
@@ -578,10 +578,10 @@ def _b_tables(entry, rows, tolerance, settings, data, disagreeing, slip_predicti
         predict=b2_grams_prediction,
     )
     # Table B-3's effective load: the chains the source may have used, per case.
-    radius = sq["radius_m"]
+    radius = square["radius_m"]
     chains = {
-        "b1_grams": sq["tension_2t_n"] / 2.0 / radius,
-        "b2_grams": sq["tension_b2_n"] / 2.0 / radius,
+        "b1_grams": square["tension_2t_n"] / 2.0 / radius,
+        "b2_grams": square["tension_b2_n"] / 2.0 / radius,
         "b2_printed_newtons": np.array(
             [
                 rows.printed_value(f"b2-{c:02d}-newtons")
@@ -641,15 +641,17 @@ def _b_tables(entry, rows, tolerance, settings, data, disagreeing, slip_predicti
         i = _case(pid) - 1
         # The Table B-6 rows interpolated across this case: with the OCR's value and with the
         # chain's, in the same procedure that reproduces B-6.
-        as_ocr = wr["printed_b3_eff"].copy()
+        as_ocr = wrinkle["printed_b3_eff"].copy()
         as_ocr[i] = rows.printed_value(pid)
-        with_ocr = foil_tables.interpolate_in_load(wr["tension_2t_n"], sq["tension_b2_n"], as_ocr)
+        with_ocr = foil_tables.interpolate_in_load(
+            wrinkle["tension_2t_n"], square["tension_b2_n"], as_ocr
+        )
         across = [
             k
-            for k, load in enumerate(wr["tension_2t_n"])
-            if sq["tension_b2_n"][max(i - 1, 0)]
+            for k, load in enumerate(wrinkle["tension_2t_n"])
+            if square["tension_b2_n"][max(i - 1, 0)]
             < load
-            <= sq["tension_b2_n"][min(i + 1, len(cases_b) - 1)]
+            <= square["tension_b2_n"][min(i + 1, len(cases_b) - 1)]
             and f"b6-{k + 1:02d}-eff" in rows.rows
         ]
         facts = {
@@ -676,7 +678,7 @@ def _b_tables(entry, rows, tolerance, settings, data, disagreeing, slip_predicti
             template="foil-b3-row",
         )
     # Table B-3's original radius: the segment-area rules a hand computation may have used.
-    side = sq["side_m"]
+    side = square["side_m"]
     fraction = settings.square_removed_area_fraction
     radii = {
         rule: foil_tables.catenary_radius(side, fraction, rule) / IN_TO_M
@@ -720,14 +722,14 @@ def _b4_row5(entry, rows, tolerance, data, disagreeing) -> None:
     """Table B-6 average length against the B-4 readings: statistics, and every single slip in
     averaging the printed readings (``foil_tables.averaging_slips``), kept when it reproduces
     both the inch and the metre column."""
-    wr = data["wrinkle"]
+    wrinkle = data["wrinkle"]
     ids = disagreeing({"b6"}, ("-lavg-in", "-lavg-m"))
     length_search, slip_search = [], {}
-    readings_by_case = wr["length_readings"]
+    readings_by_case = wrinkle["length_readings"]
     factor = Decimal(repr(IN_TO_M))
     for pid in [p for p in ids if p.endswith("-in")]:
         case = _case(pid)
-        row = wr["lengths_in"][case - 1]
+        row = wrinkle["lengths_in"][case - 1]
         stats = {
             "mean": float(np.mean(row)),
             "median": float(np.median(row)),
@@ -800,9 +802,9 @@ def _b4_row5(entry, rows, tolerance, data, disagreeing) -> None:
 def _b6_chain(entry, rows, tolerance, data) -> None:
     """Table B-6 "based on load": the source interpolates, in B-2's loads, the columns B-3
     prints."""
-    wr = data["wrinkle"]
+    wrinkle = data["wrinkle"]
     b6_ids = sorted(p for p in rows.rows if p.startswith("b6-") and p.endswith(("-eff", "-pct")))
-    exact = {"eff": wr["effective_load"], "pct": wr["area_pct"]}
+    exact = {"eff": wrinkle["effective_load"], "pct": wrinkle["area_pct"]}
     facts = {
         "rows": [
             {
@@ -819,7 +821,7 @@ def _b6_chain(entry, rows, tolerance, data) -> None:
 
 def _b_slips(entry, rows, settings, data, scan, disagreeing, slip_prediction, chains) -> None:
     """Last-digit slips of Tables B-2 and B-3, each with the procedures tried."""
-    sq = data["square"]
+    square = data["square"]
     ids = disagreeing({"b2", "b3"}, ("-newtons", "-pct", "-eff"))
     ids = [
         pid
@@ -828,15 +830,17 @@ def _b_slips(entry, rows, settings, data, scan, disagreeing, slip_prediction, ch
         and last_digit_units(rows, pid) <= settings.slip_last_digit_units_1
     ]
     areas = {
-        "flat": sq["flat_area_m2"],
+        "flat": square["flat_area_m2"],
         "rolled_flat": float(data["b3_rolled_flat_area_in2"]) * IN_TO_M**2,
-        "square": sq["side_m"] ** 2,
+        "square": square["side_m"] ** 2,
     }
     tried = []
     for pid in ids:
         i = _case(pid) - 1
         if pid.endswith("-newtons"):
-            one = foil_tables.consistent_scale([sq["b2_grams"][i] * G_TO_KG], [rows.printed[pid]])
+            one = foil_tables.consistent_scale(
+                [square["b2_grams"][i] * G_TO_KG], [rows.printed[pid]]
+            )
             tried.append({"form": "newtons", "id": pid, "low": one["low"], "high": one["high"]})
         elif pid.endswith("-pct"):
             tried.append(
@@ -844,7 +848,7 @@ def _b_slips(entry, rows, settings, data, scan, disagreeing, slip_prediction, ch
                     "form": "area",
                     "id": pid,
                     "areas": [
-                        {"area": name, "pct": 100 * sq["area_m2"][i] / a}
+                        {"area": name, "pct": 100 * square["area_m2"][i] / a}
                         for name, a in areas.items()
                     ],
                 }

@@ -21,45 +21,48 @@ def fold_model(settings: FoilSettings, data: dict) -> dict:
     stiffness = foil_fold.bending_stiffness_per_width(
         settings.youngs_modulus_pa, settings.foil_thickness_m
     )
-    theta5 = math.radians(settings.figure5_theta0_deg)
-    tail_ode = foil_fold.tail_from_far_field(theta5)
-    tail_exact = foil_fold.tail_closed_form(theta5)
+    theta_figure5 = math.radians(settings.figure5_theta0_deg)
+    tail_ode = foil_fold.tail_from_far_field(theta_figure5)
+    tail_exact = foil_fold.tail_closed_form(theta_figure5)
     tau_check = settings.figure2_tension_parameter_max / 10.0
-    eq10 = float(foil_fold.rms_ratio_eq10(tau_check, theta5))
-    eq9 = foil_fold.rms_ratio_eq9_quadrature(tau_check, theta5)
-    direct = float(foil_fold.rms_ratio_direct(tau_check, theta5))
+    eq10 = float(foil_fold.rms_ratio_eq10(tau_check, theta_figure5))
+    eq9 = foil_fold.rms_ratio_eq9_quadrature(tau_check, theta_figure5)
+    direct = float(foil_fold.rms_ratio_direct(tau_check, theta_figure5))
 
     half_cell = settings.fold_spacing_m / 2.0  # the source's b: folds are 2b apart
     third = data["third"]
     rows = []
-    for load, angle, height, ext in zip(
+    for load, angle, height, extension in zip(
         third["effective_load"],
         third["angle_deg"],
         third["height_m"],
         third["extension_pct"],
         strict=True,
     ):
-        lam = foil_fold.boundary_layer_length(stiffness, load)
+        boundary_layer = foil_fold.boundary_layer_length(stiffness, load)
         theta0 = math.radians(angle)
         if angle >= 90.0:
-            periodic_u, tail_u, w0 = 0.0, 0.0, 0.0
+            periodic_undeployed, tail_undeployed, fold_height = 0.0, 0.0, 0.0
         else:
             tail = foil_fold.tail_closed_form(theta0)
-            tail_u = tail.shortening_nd * lam / half_cell
-            periodic = foil_fold.periodic_arc(theta0, half_cell / lam)
-            periodic_u, w0 = periodic.undeployed_fraction, periodic.fold_height_nd * lam
+            tail_undeployed = tail.shortening_nd * boundary_layer / half_cell
+            periodic = foil_fold.periodic_arc(theta0, half_cell / boundary_layer)
+            periodic_undeployed, fold_height = (
+                periodic.undeployed_fraction,
+                periodic.fold_height_nd * boundary_layer,
+            )
         rows.append(
             {
                 "effective_load_n_per_m": load,
                 "fold_angle_deg": angle,
-                "measured_undeployed_pct": 100.0 - ext,
-                "tail_model_undeployed_pct": 100.0 * tail_u,
-                "periodic_model_undeployed_pct": 100.0 * periodic_u,
-                "boundary_layer_over_b": lam / half_cell,
+                "measured_undeployed_pct": 100.0 - extension,
+                "tail_model_undeployed_pct": 100.0 * tail_undeployed,
+                "periodic_model_undeployed_pct": 100.0 * periodic_undeployed,
+                "boundary_layer_over_b": boundary_layer / half_cell,
                 "measured_fold_height_m": height,
-                "model_fold_height_m": w0,
+                "model_fold_height_m": fold_height,
                 "eq6_60deg_fold_height_m": float(
-                    foil_fold.fold_height_eq6(stiffness, load, theta5)
+                    foil_fold.fold_height_eq6(stiffness, load, theta_figure5)
                 ),
                 "eq13_angle_deg": math.degrees(
                     float(
@@ -80,15 +83,18 @@ def fold_model(settings: FoilSettings, data: dict) -> dict:
         )
     compare = pd.DataFrame(rows)
     # Eq 13 against the moment balance it comes from, at the tension where theta0 = 60 deg.
-    k = (
+    hinge_open_load = (
         3.0
         * settings.yield_stress_pa**2
         * settings.foil_thickness_m
         / (8.0 * settings.youngs_modulus_pa)
     )
-    n60 = k / (1.0 - math.sin(theta5))
+    hinge_60_load = hinge_open_load / (1.0 - math.sin(theta_figure5))
     balance = foil_fold.hinge_angle_from_moment_balance(
-        settings.yield_stress_pa, settings.foil_thickness_m, settings.youngs_modulus_pa, n60
+        settings.yield_stress_pa,
+        settings.foil_thickness_m,
+        settings.youngs_modulus_pa,
+        hinge_60_load,
     )
     opened = compare["fold_angle_deg"] < 90.0
     return {
@@ -101,8 +107,8 @@ def fold_model(settings: FoilSettings, data: dict) -> dict:
         "eq9": eq9,
         "direct": direct,
         "compare": compare,
-        "hinge_open_load": k,  # N at which Eq 13 gives theta0 = 0
-        "hinge_60_load": n60,
+        "hinge_open_load": hinge_open_load,  # N/m at which Eq 13 gives theta0 = 0
+        "hinge_60_load": hinge_60_load,
         "hinge_60_balance_deg": math.degrees(balance),
         "third_reaches_60_load": float(
             compare.loc[
@@ -118,26 +124,31 @@ def fold_model(settings: FoilSettings, data: dict) -> dict:
 
 def deployment_law(settings: FoilSettings, data: dict) -> dict:
     """Fit u = a N^-p to the three strip tests: pooled, per test, and with L_F as reference."""
-    umax = settings.fit_max_undeployed_fraction
-    ref, flat = settings.strip_folded_length_m, settings.strip_rolled_flat_length_m
+    max_undeployed = settings.fit_max_undeployed_fraction
+    reference_length, flat_length = (
+        settings.strip_folded_length_m,
+        settings.strip_rolled_flat_length_m,
+    )
 
     def points(reference):
-        loads, us, tags = [], [], []
+        loads, undeployed, tags = [], [], []
         for test in TESTS:
-            d = data[test]
-            u = 1.0 - d["loaded_m"] / reference
-            keep = (u < umax) & (u > 0.0) & (d["effective_load"] > 0.0)
-            loads += list(d["effective_load"][keep])
-            us += list(u[keep])
+            measured = data[test]
+            fraction = 1.0 - measured["loaded_m"] / reference
+            keep = (
+                (fraction < max_undeployed) & (fraction > 0.0) & (measured["effective_load"] > 0.0)
+            )
+            loads += list(measured["effective_load"][keep])
+            undeployed += list(fraction[keep])
             tags += [test] * int(keep.sum())
-        return np.array(loads), np.array(us), np.array(tags)
+        return np.array(loads), np.array(undeployed), np.array(tags)
 
-    loads, us, tags = points(ref)
-    pooled = foil_fit.fit_power_law(loads, us)
-    per_test = {t: foil_fit.fit_power_law(loads[tags == t], us[tags == t]) for t in TESTS}
-    loads_f, us_f, _ = points(flat)
-    pooled_flat = foil_fit.fit_power_law(loads_f, us_f)
-    conf = settings.fit_confidence
+    loads, undeployed, tags = points(reference_length)
+    pooled = foil_fit.fit_power_law(loads, undeployed)
+    per_test = {t: foil_fit.fit_power_law(loads[tags == t], undeployed[tags == t]) for t in TESTS}
+    loads_flat, undeployed_flat, _ = points(flat_length)
+    pooled_flat = foil_fit.fit_power_law(loads_flat, undeployed_flat)
+    confidence = settings.fit_confidence
     rows = []
     for label, law in [
         ("pooled", pooled),
@@ -156,23 +167,25 @@ def deployment_law(settings: FoilSettings, data: dict) -> dict:
             u_target = 1.0 - target
             tag = f"{100 * target:g}"
             row[f"load_{tag}_n_per_m"] = law.load_for(u_target)
-            lo, hi = law.load_interval(u_target, conf)
-            row[f"load_{tag}_low"], row[f"load_{tag}_high"] = lo, hi
+            low, high = law.load_interval(u_target, confidence)
+            row[f"load_{tag}_low"], row[f"load_{tag}_high"] = low, high
         rows.append(row)
     # The square sheet against the strip law: undeployed area over twice the strips' undeployed
     # length (a sheet shortened by u in both directions loses about 2u of its area).
-    sq = data["square"]
-    u_area = 1.0 - sq["area_pct"] / 100.0
-    in_range = (u_area < umax) & np.isfinite(sq["effective_load"])
-    square_ratio = u_area[in_range] / (2.0 * pooled.undeployed(sq["effective_load"][in_range]))
+    square = data["square"]
+    undeployed_area = 1.0 - square["area_pct"] / 100.0
+    in_range = (undeployed_area < max_undeployed) & np.isfinite(square["effective_load"])
+    square_ratio = undeployed_area[in_range] / (
+        2.0 * pooled.undeployed(square["effective_load"][in_range])
+    )
     return {
         "square_ratio": square_ratio,
-        "square_loads": sq["effective_load"][in_range],
+        "square_loads": square["effective_load"][in_range],
         "pooled": pooled,
         "per_test": per_test,
         "pooled_flat": pooled_flat,
         "table": pd.DataFrame(rows),
-        "points": (loads, us, tags),
+        "points": (loads, undeployed, tags),
         "max_load": float(max(data[t]["effective_load"].max() for t in TESTS)),
     }
 
