@@ -220,7 +220,10 @@ def findings(inputs: FoilInputs, rows: ScoredRows, data: dict, scan: dict, model
     _a7_heights(entry, rows, settings, data, disagreeing)
     _a7_angles(entry, rows, tolerance, settings, data, disagreeing)
     _ocr_alignment(entry, rows, data)
-    chains = _b_tables(entry, rows, tolerance, settings, data, disagreeing, slip_prediction)
+    _b2_grams(entry, rows, tolerance, settings, data)
+    chains = _b3_chain(entry, rows, tolerance, settings, data)
+    _b3_garbled_rows(entry, rows, tolerance, settings, data)
+    _b3_radius(entry, rows, settings, data, disagreeing)
     _b4_row5(entry, rows, tolerance, data, disagreeing)
     _b6_chain(entry, rows, tolerance, data)
     _b_slips(entry, rows, settings, data, scan, disagreeing, slip_prediction, chains)
@@ -511,17 +514,14 @@ def _ocr_alignment(entry, rows, data) -> None:
     )
 
 
-def _b_tables(entry, rows, tolerance, settings, data, disagreeing, slip_prediction) -> dict:
-    """Tables B-2 and B-3: the gram column, the load chain of B-3, its garbled rows and its
-    original radius. Returns the chains of B-3's effective load (for the slips' evidence)."""
+def _slips(rows: ScoredRows, settings, ids) -> list[str]:
+    """Only disagreements of the size a last-digit slip accounts for; larger ones stay open."""
+    return [pid for pid in ids if last_digit_units(rows, pid) <= settings.slip_last_digit_units_1]
 
-    def slips(ids):
-        # Only disagreements of the size a last-digit slip accounts for; larger ones stay open.
-        return [
-            pid for pid in ids if last_digit_units(rows, pid) <= settings.slip_last_digit_units_1
-        ]
 
-    square, wrinkle = data["square"], data["wrinkle"]
+def _b2_grams(entry, rows, tolerance, settings, data) -> None:
+    """Table B-2's gram column against B-1's: does any rounding of the recorded loads give it?"""
+    square = data["square"]
     cases_b = list(range(1, len(square["b2_grams"]) + 1))
     # Table B-2's gram column against B-1's: does any rounding of the recorded loads give it?
     b1_grams = data["b1_grams"]
@@ -577,6 +577,13 @@ def _b_tables(entry, rows, tolerance, settings, data, disagreeing, slip_predicti
         + [pid for pid in newton_ids if status_of(rows, pid, tolerance)],
         predict=b2_grams_prediction,
     )
+
+
+def _b3_chain(entry, rows, tolerance, settings, data) -> dict:
+    """Table B-3's effective load N = T/R: which load the source divided. Returns the chains
+    (chain -> N per case, N/m) for the slips' evidence."""
+    square = data["square"]
+    cases_b = list(range(1, len(square["b2_grams"]) + 1))
     # Table B-3's effective load: the chains the source may have used, per case.
     radius = square["radius_m"]
     chains = {
@@ -622,7 +629,7 @@ def _b_tables(entry, rows, tolerance, settings, data, disagreeing, slip_predicti
     entry(
         "foil-b3-chain",
         facts,
-        slips(chain_open) + by_b2_grams,
+        _slips(rows, settings, chain_open) + by_b2_grams,
         # what it predicts: an open case stays among the chains' values (the printed one lies
         # among them); a case through B-2's grams alone is reproduced
         predict=lambda pid: (
@@ -635,6 +642,16 @@ def _b_tables(entry, rows, tolerance, settings, data, disagreeing, slip_predicti
             else ("digits", 0.5)
         ),
     )
+    return chains
+
+
+def _b3_garbled_rows(entry, rows, tolerance, settings, data) -> None:
+    """Table B-3's rows the OCR garbled (configured): the chain's value, and the Table B-6 rows
+    interpolated across the case with it and with the OCR's."""
+    square = data["square"]
+    cases_b = list(range(1, len(square["b2_grams"]) + 1))
+    wrinkle = data["wrinkle"]
+    garbled = {f"b3-{c:02d}-eff" for c in settings.b3_garbled_cases}
     for pid in sorted(garbled):
         if pid not in rows.rows or status_of(rows, pid, tolerance):
             continue
@@ -677,6 +694,11 @@ def _b_tables(entry, rows, tolerance, settings, data, disagreeing, slip_predicti
             predict=lambda pid: ("one_digit",),
             template="foil-b3-row",
         )
+
+
+def _b3_radius(entry, rows, settings, data, disagreeing) -> None:
+    """Table B-3's original radius: the segment-area rules a hand computation may have used."""
+    square = data["square"]
     # Table B-3's original radius: the segment-area rules a hand computation may have used.
     side = square["side_m"]
     fraction = settings.square_removed_area_fraction
@@ -705,7 +727,6 @@ def _b_tables(entry, rows, tolerance, settings, data, disagreeing, slip_predicti
         # lies among them)
         predict=lambda pid: ("span", rows.printed_value(pid), list(radii.values())),
     )
-    return chains
 
 
 def _chain_report(rows, chains, pid) -> dict:
