@@ -2,7 +2,7 @@
 its macros, its headline and its scored rows.
 
 The words are the paper's: the ledger's in ``paper/ledger/foil.yaml``, the scored rows' notes in
-``paper/notes/foil.yaml``, the figure captions in ``paper/sections/foil.tex``.
+``paper/notes/foil.yaml``, the table and figure captions in ``paper/sections/foil.tex``.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from lss import foil_fold
-from pipeline import figures, ledger_text
+from pipeline import figures, latex, ledger_text
 from pipeline.latex import number_tex
 from pipeline.record import FINDING_FIELDS, Recorder
 from pipeline.scoring import equals_prediction, format_prediction, span_prediction
@@ -127,55 +127,39 @@ def model_table(results: FoilResults) -> pd.DataFrame:
     return compare.iloc[:: max(1, len(compare) // MODEL_TABLE_ROWS)][MODEL_COLUMNS]
 
 
-def table_specs(results: FoilResults) -> dict[str, dict]:
-    """Keyword arguments of :func:`pipeline.latex.write_table` for each printed table."""
-    settings = results.inputs.settings
-    return {
-        "summary": {
-            "caption": "Derived experiment tables recomputed from the recorded ones: rows that "
-            "agree with the printed digits (or the stated rounding tolerance), rows whose "
-            "disagreement a ledger entry explains, and rows left unexplained.",
-            "label": "tab:foil-derived",
+TABLES = {
+    "summary": latex.Table(),
+    "fit": latex.Table(
+        headers={
+            "data": "Data",
+            "points": "Points",
+            "p": "$p$",
+            "p_se": "s.e. $p$",
+            "a": "$a$",
         },
-        "fit": {
-            "headers": {
-                "data": "Data",
-                "points": "Points",
-                "p": "$p$",
-                "p_se": "s.e. $p$",
-                "a": "$a$",
-            },
-            "formats": {"a": "{:.3g}", "p": "{:.3f}", "p_se": "{:.3f}"},
-            "caption": f"Empirical law $u = a N^{{-p}}$ for the undeployed fraction $u$ of the "
-            f"folded strips against effective load $N$ (N/m), fitted where $u < "
-            f"{settings.fit_max_undeployed_fraction:g}$; tensions (N/m) for the target "
-            f"deployments with {100 * settings.fit_confidence:g}\\,\\% confidence intervals.",
-            "label": "tab:foil-law",
+        formats={"a": "{:.3g}", "p": "{:.3f}", "p_se": "{:.3f}"},
+    ),
+    "model": latex.Table(
+        headers={
+            "effective_load_n_per_m": "$N$ (N/m)",
+            "fold_angle_deg": r"$\theta_0$ (deg)",
+            "measured_undeployed_pct": r"$u$ test (\%)",
+            "periodic_model_undeployed_pct": r"$u$ elastica (\%)",
+            "tail_model_undeployed_pct": r"$u$ tail (\%)",
+            "measured_fold_height_m": "height test (m)",
+            "model_fold_height_m": "$w_0$ elastica (m)",
         },
-        "model": {
-            "headers": {
-                "effective_load_n_per_m": "$N$ (N/m)",
-                "fold_angle_deg": r"$\theta_0$ (deg)",
-                "measured_undeployed_pct": r"$u$ test (\%)",
-                "periodic_model_undeployed_pct": r"$u$ elastica (\%)",
-                "tail_model_undeployed_pct": r"$u$ tail (\%)",
-                "measured_fold_height_m": "height test (m)",
-                "model_fold_height_m": "$w_0$ elastica (m)",
-            },
-            "formats": {
-                "effective_load_n_per_m": "{:.3g}",
-                "fold_angle_deg": "{:.0f}",
-                "measured_undeployed_pct": "{:.3g}",
-                "periodic_model_undeployed_pct": "{:.3g}",
-                "tail_model_undeployed_pct": "{:.3g}",
-                "measured_fold_height_m": "{:.4f}",
-                "model_fold_height_m": "{:.4f}",
-            },
-            "caption": "Section 2's elastica, fed with the fold angles measured in the third "
-            "strip test, against that test: undeployed fraction and fold height.",
-            "label": "tab:foil-model",
+        formats={
+            "effective_load_n_per_m": "{:.3g}",
+            "fold_angle_deg": "{:.0f}",
+            "measured_undeployed_pct": "{:.3g}",
+            "periodic_model_undeployed_pct": "{:.3g}",
+            "tail_model_undeployed_pct": "{:.3g}",
+            "measured_fold_height_m": "{:.4f}",
+            "model_fold_height_m": "{:.4f}",
         },
-    }
+    ),
+}
 
 
 def frames(results: FoilResults) -> dict[str, pd.DataFrame]:
@@ -190,7 +174,7 @@ def frames(results: FoilResults) -> dict[str, pd.DataFrame]:
 
 
 def tables(results: FoilResults, written: dict[str, pd.DataFrame]) -> dict[str, pd.DataFrame]:
-    """The frames the printed tables show, by output name."""
+    """The frames the printed tables (:data:`TABLES`) show, by output name."""
     return {
         "summary": written["summary"].rename(columns={"table": "Source table"}),
         "fit": law_table(results),

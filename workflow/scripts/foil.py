@@ -4,7 +4,7 @@ import pandas as pd
 
 from pipeline import figures, ledger_text, unit_factors
 from pipeline.io import write_csv, write_json
-from pipeline.latex import write_macros, write_table
+from pipeline.latex import write_macros
 from pipeline.record import Recorder
 from pipeline.scoring import read_published_rows
 from presentation import foil as presentation
@@ -37,9 +37,8 @@ def main(smk) -> None:
         for name, frame in written.items():
             write_csv(frame, paths[name])
         tex = {"summary": out.summary_tex, "fit": out.fit_tex, "model": out.model_tex}
-        specs = presentation.table_specs(results)
         for name, frame in presentation.tables(results, written).items():
-            write_table(frame, tex[name], **specs[name])
+            presentation.TABLES[name].write(frame, tex[name])
         write_macros(out.macros, "Foil", presentation.macros(results, written["derived"]))
         write_json(presentation.headline(results), out.headline)
         for name, draw in presentation.FIGURES.items():
