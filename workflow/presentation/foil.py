@@ -182,7 +182,7 @@ def tables(results: FoilResults, written: dict[str, pd.DataFrame]) -> dict[str, 
     }
 
 
-def macros(results: FoilResults, derived: pd.DataFrame) -> dict:
+def macros(results: FoilResults) -> dict:
     """The numbers the section's prose quotes (``\\Foil...``)."""
     settings, model, law, scan = (
         results.inputs.settings,
@@ -191,19 +191,14 @@ def macros(results: FoilResults, derived: pd.DataFrame) -> dict:
         results.scan,
     )
     rows = results.rows
-    targets = settings.fit_target_deployed_fractions
     comparison = model["comparison"]
     pooled = law["pooled"]
-    per_test_high = [law["per_test"][t].load_for(1.0 - targets[-1]) for t in TESTS]
-    counts = (
-        derived["agrees"].sum(),
-        ((~derived["agrees"]) & (derived["ledger"] != "")).sum(),
-    )
+    counts = results.row_counts()
     macros = {
-        "Rows": len(derived),
-        "RowsAgree": int(counts[0]),
-        "RowsExplained": int(counts[1]),
-        "RowsOpen": int(len(derived) - counts[0] - counts[1]),
+        "Rows": counts["rows"],
+        "RowsAgree": counts["agree"],
+        "RowsExplained": counts["explained"],
+        "RowsOpen": counts["open"],
         "GravityLow": number_tex(f"{scan['low']:.5f}"),
         "GravityHigh": number_tex(f"{scan['high']:.5f}"),
         "GravityStandard": number_tex(f"{STANDARD_GRAVITY:.5f}"),
@@ -211,7 +206,7 @@ def macros(results: FoilResults, derived: pd.DataFrame) -> dict:
         "GravityCovered": int(scan["covered"]),
         "GravityStandardRows": int(scan["standard_rows"]),
         "Gravity": float(settings.gravity_m_per_s2),
-        "EqTenRatio": model["eq10"] / model["direct"],
+        "EqTenRatio": model["eq10_over_direct"],
         "EqTenTau": model["tau_check"],
         "ThetaFive": float(settings.figure5_theta0_deg),
         "TailShortening": model["tail_exact"].shortening_nd,
@@ -233,15 +228,15 @@ def macros(results: FoilResults, derived: pd.DataFrame) -> dict:
         "LawFlatP": _num(law["pooled_flat"].p, 3),
         "LawUmax": settings.fit_max_undeployed_fraction,
         "Confidence": 100.0 * settings.fit_confidence,
-        "PerTestHighMin": _num(min(per_test_high), 3),
-        "PerTestHighMax": _num(max(per_test_high), 3),
-        "FlatHigh": law["pooled_flat"].load_for(1.0 - targets[-1]),
+        "PerTestHighMin": _num(min(law["per_test_final_loads"]), 3),
+        "PerTestHighMax": _num(max(law["per_test_final_loads"]), 3),
+        "FlatHigh": law["flat_final_load"],
         "YoungsGPa": settings.youngs_modulus_pa / 1e9,
         "Thickness": settings.foil_thickness_m,
         "FoldSpacing": settings.fold_spacing_m,
         "RefLength": number_tex(f"{settings.strip_folded_length_m:.3f}"),
         "RemovedPct": 100.0 * settings.square_removed_area_fraction,
-        "HingeRatio": _num(model["third_reaches_60_load"] / model["hinge_60_load"], 2),
+        "HingeRatio": _num(model["third_over_hinge_60"], 2),
         "BThreeRowFourteenPrinted": number_tex(f"{rows.printed['b3-14-eff']}"),
         "BThreeRowFourteenOurs": _num(rows.value("b3-14-eff"), 4),
         "SquareRatioMin": _num(float(law["square_ratio"].min()), 2),
@@ -262,57 +257,30 @@ def macros(results: FoilResults, derived: pd.DataFrame) -> dict:
         "ModelLowLoad": comparison["lowest_load_n_per_m"],
         "TestOneLowRatio": comparison["ratio_lowest_load"],
     }
-    headline = {
-        "gravity_interval_m_per_s2": [scan["low"], scan["high"]],
-        "eq10_over_direct_rms": model["eq10"] / model["direct"],
-        "implied_hinge_yield_stress_median_pa": model["implied_yield_median_pa"],
-        "law": {
-            "a": pooled.a,
-            "p": pooled.p,
-            "p_se": pooled.p_se,
-            "points": pooled.points,
-        },
-        "targets": {},
-    }
-    for k, target in enumerate(targets):
-        n = pooled.load_for(1.0 - target)
-        lo, hi = pooled.load_interval(1.0 - target, settings.fit_confidence)
+    for k, target in enumerate(law["targets"]):
         name = ORDINALS[k] if k < len(ORDINALS) else "Later"
-        macros[f"Target{name}Pct"] = 100.0 * target
-        macros[f"Target{name}Load"] = _num(n, 3)
-        macros[f"Target{name}Low"] = _num(lo, 3)
-        macros[f"Target{name}High"] = _num(hi, 3)
-        headline["targets"][f"{100 * target:g}"] = {
-            "load_n_per_m": n,
-            "interval": [lo, hi],
-        }
-    for k, target in enumerate(targets):
-        name = ORDINALS[k] if k < len(ORDINALS) else "Later"
-        load = pooled.load_for(1.0 - target)
-        low, high = pooled.load_interval(1.0 - target, settings.fit_confidence)
-        macros[f"Target{name}Pct"] = 100.0 * target
-        macros[f"Target{name}Load"] = _num(load, 3)
-        macros[f"Target{name}Low"] = _num(low, 3)
-        macros[f"Target{name}High"] = _num(high, 3)
+        macros[f"Target{name}Pct"] = 100.0 * target["fraction"]
+        macros[f"Target{name}Load"] = _num(target["load"], 3)
+        macros[f"Target{name}Low"] = _num(target["low"], 3)
+        macros[f"Target{name}High"] = _num(target["high"], 3)
     return macros
 
 
 def headline(results: FoilResults) -> dict:
     """The stage's headline numbers (results/foil/headline.json)."""
-    settings, model, pooled = results.inputs.settings, results.model, results.law["pooled"]
-    targets = {}
-    for target in settings.fit_target_deployed_fractions:
-        low, high = pooled.load_interval(1.0 - target, settings.fit_confidence)
-        targets[f"{100 * target:g}"] = {
-            "load_n_per_m": pooled.load_for(1.0 - target),
-            "interval": [low, high],
-        }
+    model, pooled = results.model, results.law["pooled"]
     return {
         "gravity_interval_m_per_s2": [results.scan["low"], results.scan["high"]],
-        "eq10_over_direct_rms": model["eq10"] / model["direct"],
+        "eq10_over_direct_rms": model["eq10_over_direct"],
         "implied_hinge_yield_stress_median_pa": model["implied_yield_median_pa"],
         "law": {"a": pooled.a, "p": pooled.p, "p_se": pooled.p_se, "points": pooled.points},
-        "targets": targets,
+        "targets": {
+            f"{100 * target['fraction']:g}": {
+                "load_n_per_m": target["load"],
+                "interval": [target["low"], target["high"]],
+            }
+            for target in results.law["targets"]
+        },
     }
 
 

@@ -39,7 +39,7 @@ def main(smk) -> None:
         tex = {"summary": out.summary_tex, "fit": out.fit_tex, "model": out.model_tex}
         for name, frame in presentation.tables(results, written).items():
             presentation.TABLES[name].write(frame, tex[name])
-        write_macros(out.macros, "Foil", presentation.macros(results, written["derived"]))
+        write_macros(out.macros, "Foil", presentation.macros(results))
         write_json(presentation.headline(results), out.headline)
         for name, draw in presentation.FIGURES.items():
             figures.save(draw(results), out[name])

@@ -42,6 +42,20 @@ class FoilResults:
         """Whether row ``pid`` agrees with the print (digits or stated tolerance)."""
         return status_of(self.rows, pid, self.inputs.tolerance)
 
+    def row_counts(self) -> dict[str, int]:
+        """Scored rows: all, agreeing, disagreeing with a ledger entry, disagreeing without."""
+        agree = sum(self.agrees(pid) for pid in self.rows.rows)
+        explained = sum(
+            not self.agrees(pid) and row["ledger"] != "" for pid, row in self.rows.rows.items()
+        )
+        total = len(self.rows.rows)
+        return {
+            "rows": total,
+            "agree": agree,
+            "explained": explained,
+            "open": total - agree - explained,
+        }
+
 
 def run(inputs: FoilInputs) -> FoilResults:
     """The derived tables, the OCR alignment search, the scan of g, the model, the law and the

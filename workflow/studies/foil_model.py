@@ -97,8 +97,14 @@ def fold_model(settings: FoilSettings, data: dict) -> dict:
         hinge_60_load,
     )
     opened = compare["fold_angle_deg"] < 90.0
+    third_reaches_60_load = float(
+        compare.loc[
+            compare["fold_angle_deg"] >= settings.figure5_theta0_deg, "effective_load_n_per_m"
+        ].min()
+    )
     return {
         "comparison": model_comparison(compare),
+        "eq10_over_direct": eq10 / direct,
         "stiffness": stiffness,
         "tail_ode": tail_ode,
         "tail_exact": tail_exact,
@@ -110,12 +116,9 @@ def fold_model(settings: FoilSettings, data: dict) -> dict:
         "hinge_open_load": hinge_open_load,  # N/m at which Eq 13 gives theta0 = 0
         "hinge_60_load": hinge_60_load,
         "hinge_60_balance_deg": math.degrees(balance),
-        "third_reaches_60_load": float(
-            compare.loc[
-                compare["fold_angle_deg"] >= settings.figure5_theta0_deg,
-                "effective_load_n_per_m",
-            ].min()
-        ),
+        "third_reaches_60_load": third_reaches_60_load,
+        # how many times the tension Eq 13 needs the third test needs to reach the angle
+        "third_over_hinge_60": third_reaches_60_load / hinge_60_load,
         "implied_yield_median_pa": float(compare.loc[opened, "implied_yield_stress_pa"].median()),
         "implied_yield_min_pa": float(compare.loc[opened, "implied_yield_stress_pa"].min()),
         "implied_yield_max_pa": float(compare.loc[opened, "implied_yield_stress_pa"].max()),
@@ -178,7 +181,19 @@ def deployment_law(settings: FoilSettings, data: dict) -> dict:
     square_ratio = undeployed_area[in_range] / (
         2.0 * pooled.undeployed(square["effective_load"][in_range])
     )
+    final = 1.0 - settings.fit_target_deployed_fractions[-1]
+    targets = []
+    for target in settings.fit_target_deployed_fractions:
+        low, high = pooled.load_interval(1.0 - target, confidence)
+        targets.append(
+            {"fraction": target, "load": pooled.load_for(1.0 - target), "low": low, "high": high}
+        )
     return {
+        # the pooled law's loads (N/m) for the target deployments, with their intervals
+        "targets": targets,
+        # each test's and the L_F law's load for the last target deployment
+        "per_test_final_loads": [per_test[t].load_for(final) for t in TESTS],
+        "flat_final_load": pooled_flat.load_for(final),
         "square_ratio": square_ratio,
         "square_loads": square["effective_load"][in_range],
         "pooled": pooled,
