@@ -315,10 +315,10 @@ def figure_fig4(results: FoilResults):
     data = results.data
     fig, ax = figures.new()
     for test in TESTS:
-        d = data[test]
+        measured = data[test]
         ax.semilogx(
-            d["effective_load"],
-            d["extension_pct"],
+            measured["effective_load"],
+            measured["extension_pct"],
             MARKERS[test],
             ms=4,
             label=LABELS[test],
@@ -335,17 +335,17 @@ def figure_fig5(results: FoilResults):
     settings = results.inputs.settings
     data = results.data
     model = results.model
-    theta5 = math.radians(settings.figure5_theta0_deg)
+    theta_figure5 = math.radians(settings.figure5_theta0_deg)
     load = np.geomspace(*EQ6_LOAD_GRID_N_PER_M)
-    w0 = foil_fold.fold_height_eq6(model["stiffness"], load, theta5)
+    eq6_height = foil_fold.fold_height_eq6(model["stiffness"], load, theta_figure5)
     fig, ax = figures.new()
     ax.loglog(
         load,
-        w0,
+        eq6_height,
         "k-",
         label=f"Eq 6, w0, θ0 = {settings.figure5_theta0_deg:g}°",
     )
-    ax.loglog(load, 2.0 * w0, "k:", label="Eq 6, 2 w0")
+    ax.loglog(load, 2.0 * eq6_height, "k:", label="Eq 6, 2 w0")
     second, third = data["second"], data["third"]
     ax.loglog(
         second["effective_load"],
@@ -401,10 +401,10 @@ def figure_fig6_7(results: FoilResults):
         wrinkle["effective_load"], wrinkle["area_pct"], "x", ms=5, label="test 2 (B-6, from load)"
     )
     for test in TESTS:
-        d = data[test]
+        measured = data[test]
         axes[1].semilogx(
-            d["effective_load"],
-            d["extension_pct"],
+            measured["effective_load"],
+            measured["extension_pct"],
             MARKERS[test],
             ms=3,
             color="0.6",
@@ -483,11 +483,11 @@ def figure_fig_law(results: FoilResults):
     pooled = law["pooled"]
     fig, ax = figures.new()
     for test in TESTS:
-        d = data[test]
-        u_all = 1.0 - d["loaded_m"] / settings.strip_folded_length_m
+        measured = data[test]
+        undeployed = 1.0 - measured["loaded_m"] / settings.strip_folded_length_m
         ax.loglog(
-            d["effective_load"],
-            u_all,
+            measured["effective_load"],
+            undeployed,
             MARKERS[test],
             ms=4,
             mfc="none",

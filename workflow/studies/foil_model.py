@@ -12,6 +12,9 @@ import pandas as pd
 from lss import foil_fit, foil_fold
 from studies.foil_inputs import TESTS, FoilSettings
 
+# Eq 10 is checked against Eq 9 and Eqs 1-3 at this fraction of Figure 2's largest tension
+# parameter: inside the figure's range, where the three differ by their factors alone.
+TENSION_CHECK_DIVISOR = 10.0
 # Relative gap under which the isolated-tail approximation counts as close to the periodic cell.
 TAIL_CLOSE_RELATIVE = 0.01
 
@@ -24,7 +27,7 @@ def fold_model(settings: FoilSettings, data: dict) -> dict:
     theta_figure5 = math.radians(settings.figure5_theta0_deg)
     tail_ode = foil_fold.tail_from_far_field(theta_figure5)
     tail_exact = foil_fold.tail_closed_form(theta_figure5)
-    tau_check = settings.figure2_tension_parameter_max / 10.0
+    tau_check = settings.figure2_tension_parameter_max / TENSION_CHECK_DIVISOR
     eq10 = float(foil_fold.rms_ratio_eq10(tau_check, theta_figure5))
     eq9 = foil_fold.rms_ratio_eq9_quadrature(tau_check, theta_figure5)
     direct = float(foil_fold.rms_ratio_direct(tau_check, theta_figure5))
