@@ -402,3 +402,33 @@ def test_settings_refuse_a_block_with_a_missing_or_unknown_key():
             {k: v for k, v in BLOCK.items() if k != "gravity_m_per_s2"}, read_tables(), PUBLISHED
         )
     assert dataclasses.asdict(study.build_inputs(BLOCK, read_tables(), PUBLISHED).settings)
+
+
+def test_macros_and_headline_from_the_results(results):
+    """The counts the section quotes, recounted from the rows with the scorer's digit rule, and
+    the headline's target loads from the fitted law's closed form N = (u / a)^(-1/p)."""
+    tolerance = results.inputs.tolerance
+    agree = 0
+    for pid, row in results.rows.rows.items():
+        ours = row["reproduced"]
+        if math.isfinite(ours) and (
+            rounds_to_printed(ours, PRINTED[pid])
+            or (pid in tolerance and abs(ours / printed(pid) - 1.0) <= tolerance[pid])
+        ):
+            agree += 1
+    macros = presentation.macros(results)
+    assert macros["Rows"] == len(PRINTED)
+    assert macros["RowsAgree"] == agree
+    assert macros["RowsOpen"] == 0  # every disagreement is explained
+    assert macros["RowsAgree"] + macros["RowsExplained"] == len(PRINTED)
+    headline = presentation.headline(results)
+    law = headline["law"]
+    for fraction in BLOCK["fit_target_deployed_fractions"]:
+        target = headline["targets"][f"{100 * fraction:g}"]
+        expected = ((1.0 - fraction) / law["a"]) ** (-1.0 / law["p"])
+        assert target["load_n_per_m"] == pytest.approx(expected, rel=1e-12)
+        low, high = target["interval"]
+        assert low < target["load_n_per_m"] < high
+    assert headline["eq10_over_direct_rms"] == pytest.approx(math.sqrt(2.0), rel=1e-8)
+    low, high = headline["gravity_interval_m_per_s2"]
+    assert low <= BLOCK["gravity_m_per_s2"] <= high
