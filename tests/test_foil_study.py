@@ -165,16 +165,16 @@ def test_the_printed_loads_admit_one_g_that_is_not_standard_gravity(results):
         low = max(low, (float(text) - half) / mass)
         high = min(high, (float(text) + half) / mass)
     scan = results.scan
-    assert low - 1e-12 <= scan["low"] <= scan["high"] <= high + 1e-12
-    assert scan["low"] <= BLOCK["gravity_m_per_s2"] <= scan["high"]
-    assert not scan["low"] <= STANDARD_G <= scan["high"]
-    assert scan["standard_rows"] < scan["configured_rows"] <= scan["rows"]
+    assert low - 1e-12 <= scan.low <= scan.high <= high + 1e-12
+    assert scan.low <= BLOCK["gravity_m_per_s2"] <= scan.high
+    assert not scan.low <= STANDARD_G <= scan.high
+    assert scan.standard_rows < scan.configured_rows <= scan.rows
 
 
 def test_eq10_overstates_the_rms_by_root_two_and_eq13_has_its_closed_form(results):
     model = results.model
-    assert model["eq10"] / model["direct"] == pytest.approx(math.sqrt(2.0), rel=1e-8)
-    assert model["eq9"] == pytest.approx(model["eq10"], rel=1e-6)  # Eq 10 integrates Eq 9
+    assert model.eq10 / model.direct == pytest.approx(math.sqrt(2.0), rel=1e-8)
+    assert model.eq9 == pytest.approx(model.eq10, rel=1e-6)  # Eq 10 integrates Eq 9
     # Eq 13 at 60 deg: N = 3 sigma^2 t / (8 E) / (1 - sin 60 deg)
     sigma, t, modulus = (
         BLOCK["yield_stress_pa"],
@@ -182,10 +182,10 @@ def test_eq10_overstates_the_rms_by_root_two_and_eq13_has_its_closed_form(result
         BLOCK["youngs_modulus_pa"],
     )
     opening = 3.0 * sigma**2 * t / (8.0 * modulus)
-    assert model["hinge_open_load"] == pytest.approx(opening, rel=1e-12)
+    assert model.hinge_open_load == pytest.approx(opening, rel=1e-12)
     at_60 = opening / (1.0 - math.sin(math.radians(BLOCK["figure5_theta0_deg"])))
-    assert model["hinge_60_load"] == pytest.approx(at_60, rel=1e-12)
-    assert model["hinge_60_balance_deg"] == pytest.approx(BLOCK["figure5_theta0_deg"], abs=1e-6)
+    assert model.hinge_60_load == pytest.approx(at_60, rel=1e-12)
+    assert model.hinge_60_balance_deg == pytest.approx(BLOCK["figure5_theta0_deg"], abs=1e-6)
 
 
 def test_deployment_law_is_the_least_squares_line_through_the_tests(results):
@@ -199,7 +199,7 @@ def test_deployment_law_is_the_least_squares_line_through_the_tests(results):
         loads += list(data["effective_load"][keep])
         undeployed += list(u[keep])
     slope, intercept = np.polyfit(np.log(loads), np.log(undeployed), 1)
-    pooled = results.law["pooled"]
+    pooled = results.law.pooled
     assert pooled.points == len(loads)
     assert pooled.p == pytest.approx(-slope, rel=1e-9)
     assert pooled.a == pytest.approx(math.exp(intercept), rel=1e-9)
@@ -425,7 +425,7 @@ def test_macros_and_headline_from_the_results(results):
     law = headline["law"]
     for fraction in BLOCK["fit_target_deployed_fractions"]:
         target = headline["targets"][f"{100 * fraction:g}"]
-        expected = ((1.0 - fraction) / law["a"]) ** (-1.0 / law["p"])
+        expected = ((1.0 - fraction) / law.a) ** (-1.0 / law.p)
         assert target["load_n_per_m"] == pytest.approx(expected, rel=1e-12)
         low, high = target["interval"]
         assert low < target["load_n_per_m"] < high

@@ -94,7 +94,7 @@ def summary_frame(derived: pd.DataFrame) -> pd.DataFrame:
 
 def law_table(results: FoilResults) -> pd.DataFrame:
     """The fitted laws as printed: a, p, its standard error, the target loads with intervals."""
-    fit = results.law["table"]
+    fit = results.law.table
     shown = fit[["data", "points", "a", "p", "p_se"]].copy()
     for target in results.inputs.settings.fit_target_deployed_fractions:
         tag = f"{100 * target:g}"
@@ -123,7 +123,7 @@ MODEL_COLUMNS = [
 
 def model_table(results: FoilResults) -> pd.DataFrame:
     """About :data:`MODEL_TABLE_ROWS` rows of the model against the third test."""
-    compare = results.model["compare"]
+    compare = results.model.compare
     return compare.iloc[:: max(1, len(compare) // MODEL_TABLE_ROWS)][MODEL_COLUMNS]
 
 
@@ -168,8 +168,8 @@ def frames(results: FoilResults) -> dict[str, pd.DataFrame]:
     return {
         "derived": derived,
         "summary": summary_frame(derived),
-        "fit": results.law["table"],
-        "model": results.model["compare"],
+        "fit": results.law.table,
+        "model": results.model.compare,
     }
 
 
@@ -191,59 +191,59 @@ def macros(results: FoilResults) -> dict:
         results.scan,
     )
     rows = results.rows
-    comparison = model["comparison"]
-    pooled = law["pooled"]
+    comparison = model.comparison
+    pooled = law.pooled
     counts = results.row_counts()
     macros = {
         "Rows": counts["rows"],
         "RowsAgree": counts["agree"],
         "RowsExplained": counts["explained"],
         "RowsOpen": counts["open"],
-        "GravityLow": number_tex(f"{scan['low']:.5f}"),
-        "GravityHigh": number_tex(f"{scan['high']:.5f}"),
+        "GravityLow": number_tex(f"{scan.low:.5f}"),
+        "GravityHigh": number_tex(f"{scan.high:.5f}"),
         "GravityStandard": number_tex(f"{STANDARD_GRAVITY:.5f}"),
-        "GravityRows": int(scan["rows"]),
-        "GravityCovered": int(scan["covered"]),
-        "GravityStandardRows": int(scan["standard_rows"]),
+        "GravityRows": int(scan.rows),
+        "GravityCovered": int(scan.covered),
+        "GravityStandardRows": int(scan.standard_rows),
         "Gravity": float(settings.gravity_m_per_s2),
-        "EqTenRatio": model["eq10_over_direct"],
-        "EqTenTau": model["tau_check"],
+        "EqTenRatio": model.eq10_over_direct,
+        "EqTenTau": model.tau_check,
         "ThetaFive": float(settings.figure5_theta0_deg),
-        "TailShortening": model["tail_exact"].shortening_nd,
-        "TailHeight": model["tail_exact"].fold_height_nd,
-        "Stiffness": model["stiffness"],
+        "TailShortening": model.tail_exact.shortening_nd,
+        "TailHeight": model.tail_exact.fold_height_nd,
+        "Stiffness": model.stiffness,
         "YieldAssumedMPa": settings.yield_stress_pa / 1e6,
-        "HingeSixtyLoad": _num(model["hinge_60_load"], 3),
-        "HingeOpenLoad": _num(model["hinge_open_load"], 3),
-        "ThirdSixtyLoad": _num(model["third_reaches_60_load"], 3),
-        "YieldMedianMPa": _num(model["implied_yield_median_pa"] / 1e6, 2),
-        "YieldMinMPa": _num(model["implied_yield_min_pa"] / 1e6, 2),
-        "YieldMaxMPa": _num(model["implied_yield_max_pa"] / 1e6, 2),
+        "HingeSixtyLoad": _num(model.hinge_60_load, 3),
+        "HingeOpenLoad": _num(model.hinge_open_load, 3),
+        "ThirdSixtyLoad": _num(model.third_reaches_60_load, 3),
+        "YieldMedianMPa": _num(model.implied_yield_median_pa / 1e6, 2),
+        "YieldMinMPa": _num(model.implied_yield_min_pa / 1e6, 2),
+        "YieldMaxMPa": _num(model.implied_yield_max_pa / 1e6, 2),
         "LawA": _num(pooled.a, 3),
         "LawP": _num(pooled.p, 3),
         "LawPse": _num(pooled.p_se, 2),
         "LawPoints": pooled.points,
         "LawSd": _num(pooled.residual_sd, 2),
-        "LawMaxLoad": law["max_load"],
-        "LawFlatP": _num(law["pooled_flat"].p, 3),
+        "LawMaxLoad": law.max_load,
+        "LawFlatP": _num(law.pooled_flat.p, 3),
         "LawUmax": settings.fit_max_undeployed_fraction,
         "Confidence": 100.0 * settings.fit_confidence,
-        "PerTestHighMin": _num(min(law["per_test_final_loads"]), 3),
-        "PerTestHighMax": _num(max(law["per_test_final_loads"]), 3),
-        "FlatHigh": law["flat_final_load"],
+        "PerTestHighMin": _num(min(law.per_test_final_loads), 3),
+        "PerTestHighMax": _num(max(law.per_test_final_loads), 3),
+        "FlatHigh": law.flat_final_load,
         "YoungsGPa": settings.youngs_modulus_pa / 1e9,
         "Thickness": settings.foil_thickness_m,
         "FoldSpacing": settings.fold_spacing_m,
         "RefLength": number_tex(f"{settings.strip_folded_length_m:.3f}"),
         "RemovedPct": 100.0 * settings.square_removed_area_fraction,
-        "HingeRatio": _num(model["third_over_hinge_60"], 2),
+        "HingeRatio": _num(model.third_over_hinge_60, 2),
         "BThreeRowFourteenPrinted": number_tex(f"{rows.printed['b3-14-eff']}"),
         "BThreeRowFourteenOurs": _num(rows.value("b3-14-eff"), 4),
-        "SquareRatioMin": _num(float(law["square_ratio"].min()), 2),
-        "SquareRatioMax": _num(float(law["square_ratio"].max()), 2),
-        "SquareLoadMin": _num(float(law["square_loads"].min()), 2),
-        "SquareLoadMax": _num(float(law["square_loads"].max()), 2),
-        "SquarePoints": len(law["square_ratio"]),
+        "SquareRatioMin": _num(float(law.square_ratio.min()), 2),
+        "SquareRatioMax": _num(float(law.square_ratio.max()), 2),
+        "SquareLoadMin": _num(float(law.square_loads.min()), 2),
+        "SquareLoadMax": _num(float(law.square_loads.max()), 2),
+        "SquarePoints": len(law.square_ratio),
         "TailErrLow": _num(100.0 * comparison["tail_error_lowest_load"], 2),
         "TailErrLowLoad": _num(comparison["first_load_n_per_m"], 3),
         "TailCloseLoad": (
@@ -257,7 +257,7 @@ def macros(results: FoilResults) -> dict:
         "ModelLowLoad": comparison["lowest_load_n_per_m"],
         "TestOneLowRatio": comparison["ratio_lowest_load"],
     }
-    for k, target in enumerate(law["targets"]):
+    for k, target in enumerate(law.targets):
         name = ORDINALS[k] if k < len(ORDINALS) else "Later"
         macros[f"Target{name}Pct"] = 100.0 * target["fraction"]
         macros[f"Target{name}Load"] = _num(target["load"], 3)
@@ -268,18 +268,18 @@ def macros(results: FoilResults) -> dict:
 
 def headline(results: FoilResults) -> dict:
     """The stage's headline numbers (results/foil/headline.json)."""
-    model, pooled = results.model, results.law["pooled"]
+    model, pooled = results.model, results.law.pooled
     return {
-        "gravity_interval_m_per_s2": [results.scan["low"], results.scan["high"]],
-        "eq10_over_direct_rms": model["eq10_over_direct"],
-        "implied_hinge_yield_stress_median_pa": model["implied_yield_median_pa"],
+        "gravity_interval_m_per_s2": [results.scan.low, results.scan.high],
+        "eq10_over_direct_rms": model.eq10_over_direct,
+        "implied_hinge_yield_stress_median_pa": model.implied_yield_median_pa,
         "law": {"a": pooled.a, "p": pooled.p, "p_se": pooled.p_se, "points": pooled.points},
         "targets": {
             f"{100 * target['fraction']:g}": {
                 "load_n_per_m": target["load"],
                 "interval": [target["low"], target["high"]],
             }
-            for target in results.law["targets"]
+            for target in results.law.targets
         },
     }
 
@@ -337,7 +337,7 @@ def figure_fig5(results: FoilResults):
     model = results.model
     theta_figure5 = math.radians(settings.figure5_theta0_deg)
     load = np.geomspace(*EQ6_LOAD_GRID_N_PER_M)
-    eq6_height = foil_fold.fold_height_eq6(model["stiffness"], load, theta_figure5)
+    eq6_height = foil_fold.fold_height_eq6(model.stiffness, load, theta_figure5)
     fig, ax = figures.new()
     ax.loglog(
         load,
@@ -479,8 +479,8 @@ def figure_fig_law(results: FoilResults):
     data = results.data
     model = results.model
     law = results.law
-    loads = law["points"][0]
-    pooled = law["pooled"]
+    loads = law.points[0]
+    pooled = law.pooled
     fig, ax = figures.new()
     for test in TESTS:
         measured = data[test]
@@ -504,7 +504,7 @@ def figure_fig_law(results: FoilResults):
         "k-",
         label=f"fit u = {pooled.a:.3g} N^-{pooled.p:.3f}",
     )
-    compare = model["compare"]
+    compare = model.compare
     opened = compare["periodic_model_undeployed_pct"] > 0.0
     ax.loglog(
         compare.loc[opened, "effective_load_n_per_m"],
@@ -532,7 +532,7 @@ def figure_fig_hinge(results: FoilResults):
         settings.yield_stress_pa, settings.foil_thickness_m, settings.youngs_modulus_pa, load
     )
     theta_implied = foil_fold.hinge_angle_eq13(
-        model["implied_yield_median_pa"],
+        model.implied_yield_median_pa,
         settings.foil_thickness_m,
         settings.youngs_modulus_pa,
         load,
@@ -547,7 +547,7 @@ def figure_fig_hinge(results: FoilResults):
         load,
         np.degrees(theta_implied),
         "k--",
-        label=f"Eq 13, σy = {model['implied_yield_median_pa'] / 1e6:.0f} MPa (median implied)",
+        label=f"Eq 13, σy = {model.implied_yield_median_pa / 1e6:.0f} MPa (median implied)",
     )
     ax.semilogx(
         third["effective_load"],

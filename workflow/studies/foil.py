@@ -11,10 +11,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from studies.foil_derived import derived_tables, fill_from_ocr_alignments, gravity_scan
+from studies.foil_derived import (
+    GravityScan,
+    derived_tables,
+    fill_from_ocr_alignments,
+    gravity_scan,
+)
 from studies.foil_findings import Finding, findings
 from studies.foil_inputs import FoilInputs, ScoredRows, build_inputs, status_of
-from studies.foil_model import deployment_law, fold_model
+from studies.foil_model import DeploymentLaw, FoldModel, deployment_law, fold_model
 
 __all__ = ["FoilInputs", "FoilResults", "build_inputs", "run"]
 
@@ -33,9 +38,9 @@ class FoilResults:
     inputs: FoilInputs
     rows: ScoredRows
     data: dict
-    scan: dict
-    model: dict
-    law: dict
+    scan: GravityScan
+    model: FoldModel
+    law: DeploymentLaw
     findings: tuple[Finding, ...]
 
     def agrees(self, pid: str) -> bool:

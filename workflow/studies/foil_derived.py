@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -23,6 +24,20 @@ from studies.foil_inputs import (
     wide_by_fold,
     written_like,
 )
+
+
+@dataclass(frozen=True)
+class GravityScan:
+    """The g (m/s^2) the printed load columns admit: of ``rows`` printed loads, ``covered``
+    admit one common g in [``low``, ``high``]; standard gravity and the configured g reproduce
+    ``standard_rows`` and ``configured_rows`` of them."""
+
+    rows: int
+    covered: int
+    low: float
+    high: float
+    standard_rows: int
+    configured_rows: int
 
 
 def derived_tables(inputs: FoilInputs, rows: ScoredRows) -> dict:
@@ -385,7 +400,7 @@ def fill_from_ocr_alignments(inputs: FoilInputs, rows: ScoredRows) -> tuple[dict
     return found, searches
 
 
-def gravity_scan(inputs: FoilInputs, data: dict) -> dict:
+def gravity_scan(inputs: FoilInputs, data: dict) -> GravityScan:
     """Which g reproduces the printed load columns, and how many rows standard gravity misses.
 
     Uses every column that is weight times g (A-2 load; A-7, A-9 effective load times the
@@ -415,7 +430,11 @@ def gravity_scan(inputs: FoilInputs, data: dict) -> dict:
             for m, p in pairs
         )
 
-    return scan | {
-        "standard_rows": admitted(STANDARD_GRAVITY),
-        "configured_rows": admitted(settings.gravity_m_per_s2),
-    }
+    return GravityScan(
+        rows=scan["rows"],
+        covered=scan["covered"],
+        low=scan["low"],
+        high=scan["high"],
+        standard_rows=admitted(STANDARD_GRAVITY),
+        configured_rows=admitted(settings.gravity_m_per_s2),
+    )

@@ -5,6 +5,7 @@ tests and of the square sheet."""
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -19,7 +20,53 @@ TENSION_CHECK_DIVISOR = 10.0
 TAIL_CLOSE_RELATIVE = 0.01
 
 
-def fold_model(settings: FoilSettings, data: dict) -> dict:
+@dataclass(frozen=True)
+class FoldModel:
+    """Section 2's model: Eq 10 against Eq 9 and Eqs 1-3 at ``tau_check`` (EI/(b^2 N l)), the
+    isolated tail by ODE and closed form, Eq 13's hinge (loads in N/m, angles in deg), and the
+    elastica against the third test (``compare``, one row per load case; ``comparison``, its
+    ratios and the loads where they are taken)."""
+
+    comparison: dict
+    eq10_over_direct: float
+    stiffness: float  # EI per width, N m
+    tail_ode: foil_fold.FoldArc
+    tail_exact: foil_fold.FoldArc
+    tau_check: float
+    eq10: float
+    eq9: float
+    direct: float
+    compare: pd.DataFrame
+    hinge_open_load: float
+    hinge_60_load: float
+    hinge_60_balance_deg: float
+    third_reaches_60_load: float
+    third_over_hinge_60: float
+    implied_yield_median_pa: float
+    implied_yield_min_pa: float
+    implied_yield_max_pa: float
+
+
+@dataclass(frozen=True)
+class DeploymentLaw:
+    """The fitted laws u = a N^-p (N in N/m): pooled over the three strip tests, per test, and
+    pooled with the rolled-flat length L_F as reference; the pooled law's loads for the target
+    deployments; the square sheet's undeployed area over twice the law's undeployed length."""
+
+    targets: list
+    per_test_final_loads: list
+    flat_final_load: float
+    square_ratio: np.ndarray
+    square_loads: np.ndarray
+    pooled: foil_fit.PowerLaw
+    per_test: dict
+    pooled_flat: foil_fit.PowerLaw
+    table: pd.DataFrame
+    points: tuple
+    max_load: float
+
+
+def fold_model(settings: FoilSettings, data: dict) -> FoldModel:
     """Section 2: Eq 10 against Eq 9 and Eqs 1-3, Eq 6, Eq 13, and the model against test 3."""
     stiffness = foil_fold.bending_stiffness_per_width(
         settings.youngs_modulus_pa, settings.foil_thickness_m
@@ -105,30 +152,30 @@ def fold_model(settings: FoilSettings, data: dict) -> dict:
             compare["fold_angle_deg"] >= settings.figure5_theta0_deg, "effective_load_n_per_m"
         ].min()
     )
-    return {
-        "comparison": model_comparison(compare),
-        "eq10_over_direct": eq10 / direct,
-        "stiffness": stiffness,
-        "tail_ode": tail_ode,
-        "tail_exact": tail_exact,
-        "tau_check": tau_check,
-        "eq10": eq10,
-        "eq9": eq9,
-        "direct": direct,
-        "compare": compare,
-        "hinge_open_load": hinge_open_load,  # N/m at which Eq 13 gives theta0 = 0
-        "hinge_60_load": hinge_60_load,
-        "hinge_60_balance_deg": math.degrees(balance),
-        "third_reaches_60_load": third_reaches_60_load,
+    return FoldModel(
+        comparison=model_comparison(compare),
+        eq10_over_direct=eq10 / direct,
+        stiffness=stiffness,
+        tail_ode=tail_ode,
+        tail_exact=tail_exact,
+        tau_check=tau_check,
+        eq10=eq10,
+        eq9=eq9,
+        direct=direct,
+        compare=compare,
+        hinge_open_load=hinge_open_load,  # N/m at which Eq 13 gives theta0 = 0
+        hinge_60_load=hinge_60_load,
+        hinge_60_balance_deg=math.degrees(balance),
+        third_reaches_60_load=third_reaches_60_load,
         # how many times the tension Eq 13 needs the third test needs to reach the angle
-        "third_over_hinge_60": third_reaches_60_load / hinge_60_load,
-        "implied_yield_median_pa": float(compare.loc[opened, "implied_yield_stress_pa"].median()),
-        "implied_yield_min_pa": float(compare.loc[opened, "implied_yield_stress_pa"].min()),
-        "implied_yield_max_pa": float(compare.loc[opened, "implied_yield_stress_pa"].max()),
-    }
+        third_over_hinge_60=third_reaches_60_load / hinge_60_load,
+        implied_yield_median_pa=float(compare.loc[opened, "implied_yield_stress_pa"].median()),
+        implied_yield_min_pa=float(compare.loc[opened, "implied_yield_stress_pa"].min()),
+        implied_yield_max_pa=float(compare.loc[opened, "implied_yield_stress_pa"].max()),
+    )
 
 
-def deployment_law(settings: FoilSettings, data: dict) -> dict:
+def deployment_law(settings: FoilSettings, data: dict) -> DeploymentLaw:
     """Fit u = a N^-p to the three strip tests: pooled, per test, and with L_F as reference."""
     max_undeployed = settings.fit_max_undeployed_fraction
     reference_length, flat_length = (
@@ -191,21 +238,21 @@ def deployment_law(settings: FoilSettings, data: dict) -> dict:
         targets.append(
             {"fraction": target, "load": pooled.load_for(1.0 - target), "low": low, "high": high}
         )
-    return {
+    return DeploymentLaw(
         # the pooled law's loads (N/m) for the target deployments, with their intervals
-        "targets": targets,
+        targets=targets,
         # each test's and the L_F law's load for the last target deployment
-        "per_test_final_loads": [per_test[t].load_for(final) for t in TESTS],
-        "flat_final_load": pooled_flat.load_for(final),
-        "square_ratio": square_ratio,
-        "square_loads": square["effective_load"][in_range],
-        "pooled": pooled,
-        "per_test": per_test,
-        "pooled_flat": pooled_flat,
-        "table": pd.DataFrame(rows),
-        "points": (loads, undeployed, tags),
-        "max_load": float(max(data[t]["effective_load"].max() for t in TESTS)),
-    }
+        per_test_final_loads=[per_test[t].load_for(final) for t in TESTS],
+        flat_final_load=pooled_flat.load_for(final),
+        square_ratio=square_ratio,
+        square_loads=square["effective_load"][in_range],
+        pooled=pooled,
+        per_test=per_test,
+        pooled_flat=pooled_flat,
+        table=pd.DataFrame(rows),
+        points=(loads, undeployed, tags),
+        max_load=float(max(data[t]["effective_load"].max() for t in TESTS)),
+    )
 
 
 def model_comparison(compare: pd.DataFrame) -> dict:
