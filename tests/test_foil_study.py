@@ -422,10 +422,10 @@ def test_macros_and_headline_from_the_results(results):
     assert macros["RowsOpen"] == 0  # every disagreement is explained
     assert macros["RowsAgree"] + macros["RowsExplained"] == len(PRINTED)
     headline = presentation.headline(results)
-    law = headline["law"]
+    headline_law = headline["law"]
     for fraction in BLOCK["fit_target_deployed_fractions"]:
         target = headline["targets"][f"{100 * fraction:g}"]
-        expected = ((1.0 - fraction) / law.a) ** (-1.0 / law.p)
+        expected = ((1.0 - fraction) / headline_law["a"]) ** (-1.0 / headline_law["p"])
         assert target["load_n_per_m"] == pytest.approx(expected, rel=1e-12)
         low, high = target["interval"]
         assert low < target["load_n_per_m"] < high
