@@ -32,7 +32,8 @@ class FoilResults:
     ``note_facts``, the ``ledger`` entry that cites it and its ``prediction``); ``data``: the
     recomputed tables and curves (SI units, percentages where the source prints them);
     ``scan``: the interval of g (m/s^2) the printed load columns admit; ``model``: Section 2's
-    model against the third test; ``law``: the fitted deployment laws.
+    model against the third test; ``law``: the fitted deployment laws; ``findings``: the ledger
+    entries with the facts their words (paper/ledger/foil.yaml) are filled from.
     """
 
     inputs: FoilInputs
