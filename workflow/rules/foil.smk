@@ -19,6 +19,8 @@ rule foil:
         b5=f"{FOIL_DATA}/table_b5_wrinkle_heights.csv",
         published="workflow/resources/published/foil.csv",
         lib=script_sources("foil.py"),
+        ledger_text="paper/ledger/foil.yaml",
+        notes_text="paper/notes/foil.yaml",
     output:
         reproduced="results/foil/reproduced.csv",
         ledger="results/foil/ledger.json",
