@@ -281,6 +281,12 @@ foil:
   figure2_theta0_deg: [0.0, 30.0, 60.0, 80.0]
   figure2_tension_parameter_min: 1.0e-6 # assumption: abscissa range of Figure 2, EI/(b^2 N l)
   figure2_tension_parameter_max: 1.0e-1 # assumption
+  # Numerical settings (not physical). Eq 10 is checked against Eq 9 and Eqs 1-3 at Figure 2's
+  # largest tension parameter divided by this: inside the figure's range, where the three
+  # differ by their factors alone. Relative gap under which the isolated-tail approximation
+  # counts as close to the periodic cell.
+  eq10_check_divisor_1: 10.0
+  tail_close_relative_1: 0.01
   square_side_in: 18.0 # App. B: "square sheet of aluminum foil with 18.0-inch-long sides"
   square_removed_area_fraction: 0.10 # App. B: catenaries cut 10 % of the square's area
   # Assumption: the empirical law is fitted where the strip is past its initial unrolling

@@ -4,7 +4,7 @@ additionalProperties: false
 required: [gravity_m_per_s2, foil_thickness_m, youngs_modulus_pa, yield_stress_pa, strip_width_m,
   strip_folded_length_m, strip_rolled_flat_length_m, strip_fold_count, fold_spacing_m,
   reading_resolution_m, figure5_theta0_deg, figure2_theta0_deg, figure2_tension_parameter_min,
-  figure2_tension_parameter_max, square_side_in, square_removed_area_fraction,
+  figure2_tension_parameter_max, eq10_check_divisor_1, tail_close_relative_1, square_side_in, square_removed_area_fraction,
   fit_max_undeployed_fraction, fit_target_deployed_fractions, fit_confidence,
   slip_last_digit_units_1, fold_angle_accuracy_deg, a2_effective_load_significant_figures,
   a2_contraction_over_reference_cases, b3_garbled_cases]
@@ -26,6 +26,8 @@ properties:
     items: {type: number, minimum: 0, exclusiveMaximum: 90}
   figure2_tension_parameter_min: {type: number, exclusiveMinimum: 0}
   figure2_tension_parameter_max: {type: number, exclusiveMinimum: 0}
+  eq10_check_divisor_1: {type: number, minimum: 1}
+  tail_close_relative_1: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
   square_side_in: {type: number, exclusiveMinimum: 0}
   square_removed_area_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5}
   fit_max_undeployed_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}

@@ -59,6 +59,8 @@ class FoilSettings:
     figure2_theta0_deg: tuple[float, ...]
     figure2_tension_parameter_min: float
     figure2_tension_parameter_max: float
+    eq10_check_divisor_1: float
+    tail_close_relative_1: float
     square_side_in: float
     square_removed_area_fraction: float
     fit_max_undeployed_fraction: float

@@ -13,12 +13,6 @@ import pandas as pd
 from lss import foil_fit, foil_fold
 from studies.foil_inputs import TESTS, FoilSettings
 
-# Eq 10 is checked against Eq 9 and Eqs 1-3 at this fraction of Figure 2's largest tension
-# parameter: inside the figure's range, where the three differ by their factors alone.
-TENSION_CHECK_DIVISOR = 10.0
-# Relative gap under which the isolated-tail approximation counts as close to the periodic cell.
-TAIL_CLOSE_RELATIVE = 0.01
-
 
 @dataclass(frozen=True)
 class FoldModel:
@@ -74,7 +68,7 @@ def fold_model(settings: FoilSettings, data: dict) -> FoldModel:
     theta_figure5 = math.radians(settings.figure5_theta0_deg)
     tail_ode = foil_fold.tail_from_far_field(theta_figure5)
     tail_exact = foil_fold.tail_closed_form(theta_figure5)
-    tau_check = settings.figure2_tension_parameter_max / TENSION_CHECK_DIVISOR
+    tau_check = settings.figure2_tension_parameter_max / settings.eq10_check_divisor_1
     eq10 = float(foil_fold.rms_ratio_eq10(tau_check, theta_figure5))
     eq9 = foil_fold.rms_ratio_eq9_quadrature(tau_check, theta_figure5)
     direct = float(foil_fold.rms_ratio_direct(tau_check, theta_figure5))
@@ -153,7 +147,7 @@ def fold_model(settings: FoilSettings, data: dict) -> FoldModel:
         ].min()
     )
     return FoldModel(
-        comparison=model_comparison(compare),
+        comparison=model_comparison(compare, settings.tail_close_relative_1),
         eq10_over_direct=eq10 / direct,
         stiffness=stiffness,
         tail_ode=tail_ode,
@@ -255,9 +249,10 @@ def deployment_law(settings: FoilSettings, data: dict) -> DeploymentLaw:
     )
 
 
-def model_comparison(compare: pd.DataFrame) -> dict:
+def model_comparison(compare: pd.DataFrame, tail_close_relative: float) -> dict:
     """The elastica's undeployed fraction over the third test's, where both are positive, and
-    how far the isolated tail is from the periodic cell (relative, at the lowest such load)."""
+    how far the isolated tail is from the periodic cell (relative, at the lowest such load), and
+    the lowest load where it is within ``tail_close_relative`` of it."""
     both = compare[
         (compare["measured_undeployed_pct"] > 0) & (compare["periodic_model_undeployed_pct"] > 0)
     ]
@@ -266,7 +261,7 @@ def model_comparison(compare: pd.DataFrame) -> dict:
     tail_error = (
         both["tail_model_undeployed_pct"] / both["periodic_model_undeployed_pct"] - 1.0
     ).abs()
-    close = both.loc[tail_error < TAIL_CLOSE_RELATIVE, "effective_load_n_per_m"]
+    close = both.loc[tail_error < tail_close_relative, "effective_load_n_per_m"]
     return {
         "ratio_max": float(ratio.max()),
         "ratio_min": float(ratio.min()),
