@@ -34,6 +34,12 @@ def _describe(root: Path) -> dict:
                 # an input function's files are known only to the rule's jobs
                 "input": None if dynamic else sorted(str(f) for f in inputs),
                 "output": {name: str(path) for name, path in rule.output.items()},
+                # the named inputs that are files (an input function's are left out)
+                "named_input": {
+                    name: str(path)
+                    for name, path in rule.input.items()
+                    if isinstance(path, str) and not callable(path)
+                },
                 "script": script,
                 "params": {
                     name: sorted(value) if isinstance(value, dict) else None
@@ -45,8 +51,8 @@ def _describe(root: Path) -> dict:
 
 @cache
 def rule_table(workdir: Path = ROOT) -> dict:
-    """``{rule: {"input": [...], "output": {name: path}, "script": path | None,
-    "params": {name: keys | None}}}`` of the workflow in ``workdir``."""
+    """``{rule: {"input": [...], "output": {name: path}, "named_input": {name: path},
+    "script": path | None, "params": {name: keys | None}}}`` of the workflow in ``workdir``."""
     proc = subprocess.run(
         [sys.executable, __file__, str(workdir)],
         cwd=workdir,

@@ -32,96 +32,12 @@ import pytest
 
 from pipeline import configcheck, figures
 from pipeline.io import INTERFACE_DIGITS, read_json
+from tests.snakemake_rules import rule_table
 
 ROOT = Path(__file__).resolve().parents[1]
 CLOSED_FORM = 1e-12  # closed forms evaluated two ways: a few hundred ulps at most
 EPS = np.finfo(float).eps
 
-# The stages' rule wiring (workflow/rules/<stage>.smk): the output names each script writes.
-OUTPUTS = {
-    "spin": [
-        ("reproduced", "reproduced.csv"),
-        ("ledger", "ledger.json"),
-        ("macros", "macros.tex"),
-        ("headline", "headline.json"),
-        ("selection", "selection.json"),
-        ("precession", "precession.csv"),
-        ("appendix_b_tex", "appendix_b.tex"),
-        ("variants", "variants.csv"),
-        ("precession_search", "precession_search.csv"),
-        ("variants_tex", "variants.tex"),
-        ("study", "selection_study.csv"),
-        ("study_tex", "selection_study.tex"),
-        ("history", "history.csv"),
-        ("fig_3_1", "fig_3_1_precession.pdf"),
-        ("fig_3_2", "fig_3_2_history.pdf"),
-        ("fig_study", "fig_selection_study.pdf"),
-        ("declination", "declination_study.csv"),
-        ("fig_declination", "fig_declination.pdf"),
-    ],
-    "sizing": [
-        ("reproduced", "reproduced.csv"),
-        ("ledger", "ledger.json"),
-        ("macros", "macros.tex"),
-        ("headline", "headline.json"),
-        ("stick_design", "stick_design.json"),
-        ("designs", "designs.csv"),
-        ("designs_fixed_point", "designs_fixed_point.csv"),
-        ("designs_consistent", "designs_consistent.csv"),
-        ("table_2_1", "table_2_1.tex"),
-        ("table_2_2", "table_2_2.tex"),
-        ("section_4_2", "section_4_2.csv"),
-        ("section_4_2_tex", "section_4_2.tex"),
-        ("variants", "variants.csv"),
-        ("variants_tex", "variants.tex"),
-        ("segments", "segments.csv"),
-        ("segments_tex", "segments.tex"),
-        ("fig_2_2", "fig_2_2_gyration.pdf"),
-        ("fig_2_4", "fig_2_4_tube_mass.pdf"),
-        ("fig_2_5", "fig_2_5_truss_mass.pdf"),
-        ("fig_mass_ratio", "fig_mass_ratio.pdf"),
-        ("fig_segments", "fig_segments.pdf"),
-    ],
-    "loads": [
-        ("reproduced", "reproduced.csv"),
-        ("ledger", "ledger.json"),
-        ("macros", "macros.tex"),
-        ("headline", "headline.json"),
-        ("design", "design_loads.json"),
-        ("nodes", "nodes.csv"),
-        ("members", "member_loads.csv"),
-        ("nodal_loads", "nodal_loads.csv"),
-        ("influence", "influence.csv"),
-        ("worst", "worst_cases.csv"),
-        ("envelope", "envelope_by_count.csv"),
-        ("summary", "worst_by_type.csv"),
-        ("members_tex", "member_loads.tex"),
-        ("summary_tex", "worst_by_type.tex"),
-        ("figure_governing", "governing_cases.pdf"),
-        ("figure_envelope", "envelope.pdf"),
-    ],
-    "members": [
-        ("members", "members.json"),
-        ("reproduced", "reproduced.csv"),
-        ("ledger", "ledger.json"),
-        ("macros", "macros.tex"),
-        ("headline", "headline.json"),
-        ("designs_csv", "designs.csv"),
-        ("designs_tex", "designs.tex"),
-        ("compare_csv", "compare.csv"),
-        ("compare_tex", "compare.tex"),
-        ("curves_csv", "mass_vs_bays.csv"),
-        ("budget_csv", "mass_budget.csv"),
-        ("budget_tex", "mass_budget.tex"),
-        ("alternatives_csv", "load_conventions.csv"),
-        ("fig_cross", "cross_mass_vs_bays.pdf"),
-        ("fig_diagonal", "diagonal_mass_vs_bays.pdf"),
-        ("fig_phi", "mass_vs_phi.pdf"),
-        ("phi_csv", "mass_vs_phi.csv"),
-        ("properties_csv", "properties.csv"),
-        ("properties_tex", "properties.tex"),
-    ],
-}
 PUBLISHED = ROOT / "workflow" / "resources" / "published"
 
 
@@ -133,12 +49,32 @@ def config():
     return settings
 
 
-def _run_stage(stage, tmp, inputs, params):
+class Files(SimpleNamespace):
+    """Snakemake's named file lists: read by attribute or by name."""
+
+    def __getitem__(self, name):
+        return getattr(self, name)
+
+
+def _run_stage(stage, tmp, upstream, params):
+    """The stage's script as its rule runs it: the rule's own files (published values, word
+    templates, data) and outputs as Snakemake parses them, the upstream interfaces from
+    ``upstream`` (the chain's earlier stages, in ``tmp``)."""
+    rule = rule_table()[stage]
     out = tmp / stage
     out.mkdir()
+    inputs = {
+        name: str(ROOT / path)
+        for name, path in rule["named_input"].items()
+        if not path.startswith("results/")
+    }
+    assert {
+        name for name, path in rule["named_input"].items() if path.startswith("results/")
+    } == set(upstream), f"{stage}: the rule reads other upstream files"
+    inputs |= {name: str(path) for name, path in upstream.items()}
     sm = SimpleNamespace(
-        input=SimpleNamespace(**{k: str(v) for k, v in inputs.items()}),
-        output=SimpleNamespace(**{k: str(out / name) for k, name in OUTPUTS[stage]}),
+        input=Files(**inputs),
+        output=Files(**{name: str(out / Path(path).name) for name, path in rule["output"].items()}),
         params=SimpleNamespace(**params),
         log=[str(tmp / f"{stage}.log")],
     )
@@ -165,46 +101,25 @@ def built(config, tmp_path_factory):
         spin = _run_stage(
             "spin",
             tmp,
-            {
-                "published": PUBLISHED / "spin.csv",
-                "ledger_text": ROOT / "paper/ledger/spin.yaml",
-                "notes_text": ROOT / "paper/notes/spin.yaml",
-            },
+            {},
             {"cfg": config["spin"], "sizing": config["sizing"]},
         )
         sizing = _run_stage(
             "sizing",
             tmp,
-            {
-                "published": PUBLISHED / "sizing.csv",
-                "selection": spin / "selection.json",
-                "ledger_text": ROOT / "paper/ledger/sizing.yaml",
-                "notes_text": ROOT / "paper/notes/sizing.yaml",
-            },
+            {"selection": spin / "selection.json"},
             {"cfg": config["sizing"]},
         )
         loads = _run_stage(
             "loads",
             tmp,
-            {
-                "stick_design": sizing / "stick_design.json",
-                "spin": spin / "selection.json",
-                "published": PUBLISHED / "loads.csv",
-                "c11_printed": ROOT / "workflow/resources/loads/table_c11_printed.csv",
-                "ledger_text": ROOT / "paper/ledger/loads.yaml",
-                "notes_text": ROOT / "paper/notes/loads.yaml",
-            },
+            {"stick_design": sizing / "stick_design.json", "spin": spin / "selection.json"},
             {"cfg": config["loads"]},
         )
         members = _run_stage(
             "members",
             tmp,
-            {
-                "loads": loads / "design_loads.json",
-                "stick": sizing / "stick_design.json",
-                "published": PUBLISHED / "members.csv",
-                "published_loads": PUBLISHED / "loads.csv",
-            },
+            {"loads": loads / "design_loads.json", "stick": sizing / "stick_design.json"},
             {"cfg": config["members"]},
         )
     return SimpleNamespace(
