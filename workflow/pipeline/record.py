@@ -91,3 +91,9 @@ class Recorder:
             raise RecordError(f"rows name ledger entries that were not recorded: {dangling}")
         write_reproduced(self._values.values(), reproduced_path)
         write_ledger(self._findings.values(), ledger_path)
+
+    def write_findings(self, ledger_path: str | os.PathLike) -> None:
+        """Write ``ledger.json`` of a part that scores no published value."""
+        if self._values:
+            raise RecordError("a part with reproduced values writes them with write()")
+        write_ledger(self._findings.values(), ledger_path)

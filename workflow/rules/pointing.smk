@@ -192,10 +192,12 @@ rule pointing_stability:
 
 rule pointing_feedback:
     input:
-        lib=lib_sources("lss/pointing_dynamics.py"),
+        lib=stage_sources("pointing_feedback", "lss/pointing_dynamics.py"),
+        ledger_text="paper/ledger/pointing_feedback.yaml",
     output:
         feedback="results/pointing/feedback.csv",
         feedback_tex="results/pointing/feedback.tex",
+        macros="results/pointing/feedback_macros.tex",
         ledger="results/pointing/feedback_ledger.json",
     log:
         "results/logs/pointing_feedback.log",
