@@ -41,6 +41,15 @@ class Namespace(dict):
     __getattr__ = dict.__getitem__
 
 
+def templates(rule):
+    """The ledger and notes templates a rule reads (paper/ledger/, paper/notes/)."""
+    paths = {
+        "ledger_text": ROOT / "paper" / "ledger" / f"{rule}.yaml",
+        "notes_text": ROOT / "paper" / "notes" / f"{rule}.yaml",
+    }
+    return {name: str(path) for name, path in paths.items() if path.exists()}
+
+
 def run(cfg, out):
     """The chapter's rule, Chapter 4's and the stability appendices', each script given only the
     keys its rule passes it (a key read elsewhere fails here)."""
@@ -63,11 +72,11 @@ def run(cfg, out):
     ):
         fake = types.SimpleNamespace(
             params=Namespace(cfg={k: v for k, v in cfg.items() if k in KEYS[name]}),
-            input=Namespace(published=str(PUBLISHED)),
+            input=Namespace(published=str(PUBLISHED), **templates(name)),
             output=Namespace({k: str(out / v) for k, v in outputs.items()}),
         )
         script = ROOT / "workflow" / "scripts" / f"{name}.py"
-        runpy.run_path(str(script), run_name=name)["main"](fake)
+        runpy.run_path(str(script), init_globals={"snakemake": fake}, run_name="__main__")
     return out
 
 
@@ -82,6 +91,7 @@ def feedback_outputs(tmp_path_factory):
     cfg = {k: v for k, v in CFG.items() if k in KEYS["pointing_feedback"]}
     fake = types.SimpleNamespace(
         params=Namespace(cfg=cfg),
+        input=Namespace(templates("pointing_feedback")),
         output=Namespace({k: str(out / v) for k, v in FEEDBACK_OUTPUTS.items()}),
     )
     script = ROOT / "workflow" / "scripts" / "pointing_feedback.py"
@@ -90,7 +100,7 @@ def feedback_outputs(tmp_path_factory):
 
 
 def test_the_feedback_study_writes_its_table_and_ledger_entries(feedback_outputs, outputs):
-    assert set(FEEDBACK_OUTPUTS) == {"feedback", "feedback_tex", "ledger"}
+    assert set(FEEDBACK_OUTPUTS) == {"feedback", "feedback_tex", "macros", "ledger"}
     for name in FEEDBACK_OUTPUTS.values():
         assert (feedback_outputs / name).stat().st_size > 0, name
     ledger = read_json(feedback_outputs / FEEDBACK_OUTPUTS["ledger"])
@@ -193,7 +203,7 @@ def test_each_study_writes_its_own_files_and_the_section_inputs_its_tables():
     names.append(set(FEEDBACK_OUTPUTS.values()))
     assert sum(map(len, names)) == len(set.union(*names))
     assert set(CONTROL_OUTPUTS) == {"reproduced", "ledger", "macros"}
-    assert set(FEEDBACK_OUTPUTS) == {"feedback", "feedback_tex", "ledger"}
+    assert set(FEEDBACK_OUTPUTS) == {"feedback", "feedback_tex", "macros", "ledger"}
     section = (ROOT / "paper" / "sections" / "pointing.tex").read_text()
     # every table a rule writes is typeset, and the sub-studies' macros are read, by the section
     wanted = [CONTROL_OUTPUTS["macros"], STABILITY_OUTPUTS["macros"]]

@@ -34,7 +34,13 @@ from tests.workflow_util import (
 # last good build, made after them.
 SCORECARD_RULES = {"scorecard", "scorecard_page", "last_good"}
 # What a study may import of the pipeline: pure functions of numbers.
-PURE_SCORING = {"printed_decimal", "printed_bound", "rounds_to_printed", "satisfies_bound"}
+PURE_SCORING = {
+    "printed_decimal",
+    "printed_bound",
+    "rounds_to_printed",
+    "satisfies_bound",
+    "span_prediction",
+}
 PURE_IO = {"snap_round_off", "resolve", "ROUND_OFF_RELATIVE"}
 # The reproduction's keys the design part reads: the source's design, constants and numerics.
 DESIGN_READS = set(SOURCE_KEYS.values()) | set(DESIGN_SETTINGS_KEYS)

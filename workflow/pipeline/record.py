@@ -38,8 +38,11 @@ class RecordError(ValueError):
 class Recorder:
     """Reproduced values and ledger entries of one stage (or one part of a stage)."""
 
-    def __init__(self, published_rows: Iterable[Mapping]):
+    def __init__(self, published_rows: Iterable[Mapping], elsewhere: Iterable[str] = ()):
+        """``elsewhere``: ledger ids that another part of the stage records, which a value of
+        this part may name (the scorecard joins the parts' ledgers)."""
         self._published = frozenset(str(row["id"]) for row in published_rows)
+        self._elsewhere = frozenset(elsewhere)
         self._values: dict[str, dict] = {}
         self._findings: dict[str, dict] = {}
 
@@ -85,7 +88,9 @@ class Recorder:
         dangling = sorted(
             (row["id"], row["ledger"])
             for row in self._values.values()
-            if row["ledger"] and row["ledger"] not in self._findings
+            if row["ledger"]
+            and row["ledger"] not in self._findings
+            and row["ledger"] not in self._elsewhere
         )
         if dangling:
             raise RecordError(f"rows name ledger entries that were not recorded: {dangling}")

@@ -125,7 +125,9 @@ REPORT_EXTRA_RULES["pointing"] = [
 rule pointing_control:
     input:
         published="workflow/resources/published/pointing.csv",
-        lib=lib_sources("lss/pointing.py"),
+        lib=stage_sources("pointing_control", "lss/pointing.py", "studies/pointing_common.py"),
+        ledger_text="paper/ledger/pointing_control.yaml",
+        notes_text="paper/notes/pointing_control.yaml",
     output:
         reproduced="results/pointing/control_reproduced.csv",
         ledger="results/pointing/control_ledger.json",
