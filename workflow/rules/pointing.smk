@@ -1,69 +1,9 @@
 # Stage `pointing`: disturbing torques and pointing errors of large Earth-oriented reflectors
 # (seed 003 ch. 1; Appendix C belongs to the `meteoroids` stage).
 
-# The keys of the Appendix F feedback study (rule pointing_feedback, below).
-FEEDBACK_PREFIX = "feedback_"
-# The keys that only Chapter 4's sources of control moment read (rule pointing_control, below),
-# and the chapter's keys that it reads too.
-CONTROL_KEYS = [
-    "mission_years",
-    "year_s",
-    "standard_gravity_m_per_s2",
-    "standard_gravity_exact_m_per_s2",
-    "specific_impulse_s",
-    "average_to_maximum_moment_1",
-    "expellant_per_area_kg_per_m2",
-    "expellant_factor_1",
-    "example_drag_coefficient_1",
-    "wheel_stress_pa",
-    "wheel_density_kg_per_m3",
-    "wheel_radius_m",
-    "wheel_mass_fraction_1",
-    "favourable_diameter_m",
-    "favourable_mass_per_area_kg_per_m2",
-    "unfavourable_diameter_m",
-    "unfavourable_mass_per_area_kg_per_m2",
-    "yaw_diameter_m",
-    "yaw_wheel_mass_per_area_kg_per_m2",
-    "control_arm_over_diameter_1",
-    "dipole_surface_field_t",
-    "magnetic_field_t",
-    "magnetic_altitude_km",
-    "magnetic_latitude_deg",
-    "power_mass_kg_per_w",
-    "conductor_resistivity_ohm_m",
-    "conductor_density_kg_per_m3",
-    "panel_area_per_mass_m2_per_kg",
-]
-# The keys that only the attitude-stability appendices read (rule pointing_stability, below), and
-# the chapter's key that they read too.
-STABILITY_KEYS = [
-    "mathieu_epsilon_1",
-    "mathieu_band_brackets_1",
-    "mathieu_map_frequency_range_1",
-    "mathieu_map_epsilon_max_1",
-    "stability_map_range_1",
-    "stability_map_points",
-    "participation_alpha_1",
-    "participation_harness_ratios_1",
-    "participation_first_mode_ratios_1",
-    "damping_cases_1",
-    "damping_search_digits",
-    "damping_table_slip_1",
-    "figure_e4_alpha_1",
-    "alpha_range_1",
-]
-STABILITY_SHARED_KEYS = ["figure_harness_ratios_1"]
-CONTROL_SHARED_KEYS = [
-    "earth_gravitational_parameter_m3_per_s2",
-    "earth_radius_m",
-    "drag_table_altitudes_km",
-    "drag_table_pressures_pa",
-    "sun_angle_deg",
-    "control_focal_ratio_1",
-    "solar_pressure_design_pa",
-    "example_moment_coefficient_1",
-]
+# The keys each rule passes its study: one declaration (studies/pointing_keys.py), so that
+# changing a key re-runs only the rules that read it.
+from studies.pointing_keys import rule_block
 
 
 rule pointing:
@@ -99,22 +39,16 @@ rule pointing:
     conda:
         "../envs/pipeline.yaml"
     params:
-        cfg={
-            key: value
-            for key, value in config["pointing"].items()
-            if not key.startswith(FEEDBACK_PREFIX)
-            and key not in CONTROL_KEYS
-            and key not in STABILITY_KEYS
-        },
+        cfg=rule_block(config["pointing"], "pointing"),
         constants=config["constants"],
     script:
         "../scripts/pointing.py"
 
 
 # Chapter 4 (expelled mass, stored momentum, control surfaces, solar panels, magnetic loops) is
-# the only reader of CONTROL_KEYS: a rule of its own, so that changing one (the mission length,
-# say) re-runs this study, not the chapter. Its reproduced values, ledger entries and macros join
-# the chapter's.
+# the only reader of its own keys (CONTROL_KEYS of studies/pointing_keys.py): a rule of its own,
+# so that changing one (the mission length, say) re-runs this study, not the chapter. Its
+# reproduced values, ledger entries and macros join the chapter's.
 REPORT_EXTRA_RULES["pointing"] = [
     "pointing_control",
     "pointing_stability",
@@ -125,7 +59,9 @@ REPORT_EXTRA_RULES["pointing"] = [
 rule pointing_control:
     input:
         published="workflow/resources/published/pointing.csv",
-        lib=stage_sources("pointing_control", "lss/pointing.py", "studies/pointing_common.py"),
+        lib=stage_sources(
+            "pointing_control", "lss/pointing.py", "studies/pointing_common.py"
+        ),
         ledger_text="paper/ledger/pointing_control.yaml",
         notes_text="paper/notes/pointing_control.yaml",
     output:
@@ -140,17 +76,13 @@ rule pointing_control:
     conda:
         "../envs/pipeline.yaml"
     params:
-        cfg={
-            key: value
-            for key, value in config["pointing"].items()
-            if key in CONTROL_KEYS or key in CONTROL_SHARED_KEYS
-        },
+        cfg=rule_block(config["pointing"], "pointing_control"),
     script:
         "../scripts/pointing_control.py"
 
 
 # The attitude-stability appendices (the rigid-body map of App. D, the Mathieu chart of Sec. 5.1,
-# the anchor-cable dynamics of App. E) are the only readers of STABILITY_KEYS and need nothing of
+# the anchor-cable dynamics of App. E) are the only readers of their own keys (STABILITY_KEYS) and need nothing of
 # the orbit: a rule of their own, which also lets the chapter and them run side by side.
 
 
@@ -178,11 +110,7 @@ rule pointing_stability:
     conda:
         "../envs/pipeline.yaml"
     params:
-        cfg={
-            key: value
-            for key, value in config["pointing"].items()
-            if key in STABILITY_KEYS or key in STABILITY_SHARED_KEYS
-        },
+        cfg=rule_block(config["pointing"], "pointing_stability"),
     script:
         "../scripts/pointing_stability.py"
 
@@ -209,10 +137,6 @@ rule pointing_feedback:
     conda:
         "../envs/pipeline.yaml"
     params:
-        cfg={
-            key: value
-            for key, value in config["pointing"].items()
-            if key.startswith(FEEDBACK_PREFIX)
-        },
+        cfg=rule_block(config["pointing"], "pointing_feedback"),
     script:
         "../scripts/pointing_feedback.py"

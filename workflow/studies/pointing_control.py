@@ -41,7 +41,7 @@ def build_inputs(block: Mapping, printed: Mapping[str, str]) -> ControlInputs:
     """The study's inputs: the rule's keys of the ``pointing`` block and the published values
     as printed (id -> text)."""
     return ControlInputs(
-        block=dict(block), environment=Environment.from_block(block), printed=dict(printed)
+        block=block, environment=Environment.from_block(block), printed=dict(printed)
     )
 
 

@@ -1,0 +1,298 @@
+"""The pointing stage's studies run in-process at the shipped inputs (config/config.yaml, the
+published values of workflow/resources/published/pointing.csv), checked against closed forms,
+a second method and the printed digits.
+
+Tolerances: a closed form of the same arithmetic agrees to 1e-12 relative; a value found by a
+root scan and bisection (the gain windows of Appendix F) to 1e-6; a printed value to its last
+printed digit (:func:`pipeline.scoring.rounds_to_printed`), or else the ledger entry the row
+names must predict it (:func:`pipeline.scoring.check_prediction`).
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from pipeline import ledger_text
+from pipeline.scoring import check_prediction, read_published_rows, rounds_to_printed, score_rows
+from presentation import pointing_control as control_presentation
+from presentation import pointing_feedback as feedback_presentation
+from studies import pointing_common, pointing_control, pointing_feedback
+from studies.pointing_keys import rule_block
+from tests.pointing_util import BLOCK, LEDGER_DIR, NOTES_DIR, PRINTED, PUBLISHED
+
+PUBLISHED_ROWS = read_published_rows(PUBLISHED)
+EXACT = 1e-12
+SCAN = 1e-6
+
+
+def rule_inputs(rule):
+    return rule_block(BLOCK, rule)
+
+
+def assert_scored_rows_hold(scored, ledger_ids):
+    """The scorer's verdict on a part's rows: each matches its printed value (to its last
+    digit, or within the row's stated tolerance), or names one of ``ledger_ids`` whose
+    prediction it meets; a row that matches names no entry."""
+    assert scored
+    ids = {row["id"] for row in scored}
+    published = [row for row in PUBLISHED_ROWS if row["id"] in ids]
+    verdicts = score_rows(
+        published, [{**row, "note": ""} for row in scored], ledger_ids, "pointing"
+    )
+    by_id = {row["id"]: row for row in scored}
+    for verdict in verdicts:
+        key = verdict["id"]
+        assert verdict["status"] in {"match", "explained"}, verdict
+        assert (verdict["status"] == "explained") == bool(by_id[key]["ledger"]), verdict
+        if by_id[key]["ledger"]:
+            ok, why = check_prediction(
+                by_id[key]["prediction"], by_id[key]["reproduced"], PRINTED[key]
+            )
+            assert ok, (key, why)
+
+
+# ------------------------------------------------------------------------ Appendix F
+
+
+@pytest.fixture(scope="module")
+def feedback():
+    return pointing_feedback.run(pointing_feedback.build_inputs(rule_inputs("pointing_feedback")))
+
+
+def closed_loop_polynomial(gain, damping, rolloff, mode):
+    """1 + F Z = 0 multiplied out, built here from Eqs F-2, F-4 and F-8 by hand: F = A (p^2 +
+    w0 g p + w0^2) / (p (1 + p/w1)(1 + p/w2)), Z = 1/(I p^2) [+ 1/(I_i (p^2 + g_i w_i p +
+    w_i^2))]."""
+    inertia = BLOCK["feedback_inertia_kg_m2"]
+    corner = BLOCK["feedback_corner_rad_per_s"]
+    poly = np.polynomial.Polynomial
+    p = poly([0.0, 1.0])
+    feedback_num = gain * (p**2 + corner * damping * p + corner**2)
+    feedback_den = p
+    if rolloff is not None:
+        feedback_den = feedback_den * (1 + p / rolloff[0]) * (1 + p / rolloff[1])
+    rigid = inertia * p**2
+    if mode is None:
+        impedance_num, impedance_den = poly([1.0]), rigid
+    else:
+        modal = mode[0] * (p**2 + mode[2] * mode[1] * p + mode[1] ** 2)
+        impedance_num, impedance_den = modal + rigid, rigid * modal
+    return feedback_den * impedance_den + feedback_num * impedance_num
+
+
+def stable(gain, damping, rolloff=None, mode=None):
+    return bool(np.all(closed_loop_polynomial(gain, damping, rolloff, mode).roots().real < 0))
+
+
+def test_feedback_table_has_a_row_per_damping_and_rolloff(feedback):
+    dampings, rolloffs = BLOCK["feedback_damping_1"], BLOCK["feedback_rolloffs_rad_per_s"]
+    assert len(feedback.gains) == len(dampings) * (1 + len(rolloffs))
+    expected = [(g, None) for g in dampings]
+    assert [(row["g"], None) for row in feedback.gains if math.isinf(row["w1"])] == expected
+
+
+def test_feedback_bounds_are_the_closed_forms(feedback):
+    inertia = BLOCK["feedback_inertia_kg_m2"]
+    corner = BLOCK["feedback_corner_rad_per_s"]
+    modal = (
+        BLOCK["feedback_mode_mass_kg_m2"]
+        * BLOCK["feedback_mode_damping_1"]
+        * BLOCK["feedback_mode_frequency_rad_per_s"]
+    )
+    for row in feedback.gains:
+        assert row["f7"] == pytest.approx(inertia * corner / row["g"], rel=EXACT)
+        assert row["f11"] == pytest.approx(modal, rel=EXACT)
+        if math.isinf(row["w1"]):
+            # the Hurwitz condition of the cubic is exact: the roots find F-7
+            assert row["a_min"] == pytest.approx(row["f7"], rel=SCAN)
+            assert math.isinf(row["a_max"]) and math.isinf(row["f15"])
+        else:
+            assert row["f15"] == pytest.approx(inertia * (row["w1"] + row["w2"]), rel=EXACT)
+
+
+def test_feedback_windows_are_the_edges_of_stability_by_a_second_method(feedback):
+    """Just inside each edge of each window every root of the hand-built polynomial has a
+    negative real part, just outside one does not."""
+    mode = (
+        BLOCK["feedback_mode_mass_kg_m2"],
+        BLOCK["feedback_mode_frequency_rad_per_s"],
+        BLOCK["feedback_mode_damping_1"],
+    )
+    step = 1e-3
+    for row in feedback.gains:
+        rolloff = None if math.isinf(row["w1"]) else (row["w1"], row["w2"])
+        low = row["a_min"]
+        assert stable(low * (1 + step), row["g"], rolloff)
+        assert not stable(low * (1 - step), row["g"], rolloff)
+        for high, with_mode in ((row["a_max"], None), (row["a_max_mode"], mode)):
+            if math.isinf(high):
+                assert stable(1e3 * low, row["g"], rolloff, with_mode)
+                continue
+            assert stable(high * (1 - step), row["g"], rolloff, with_mode)
+            assert not stable(high * (1 + step), row["g"], rolloff, with_mode)
+
+
+def test_feedback_loop_gain_and_the_simple_forms(feedback):
+    mass, frequency, damping = (
+        BLOCK["feedback_mode_mass_kg_m2"],
+        BLOCK["feedback_mode_frequency_rad_per_s"],
+        BLOCK["feedback_mode_damping_1"],
+    )
+    inertia = BLOCK["feedback_inertia_kg_m2"]
+    corner = BLOCK["feedback_corner_rad_per_s"]
+    g = BLOCK["feedback_damping_1"][0]
+    gain = mass * damping * frequency
+    p = 1j * frequency
+    loop = gain * (p * p + corner * g * p + corner**2) / p
+    loop *= 1 / (inertia * p * p) + 1 / (mass * (p * p + damping * frequency * p + frequency**2))
+    assert feedback.loop_gain_exact == pytest.approx(abs(loop), rel=EXACT)
+    assert feedback.loop_gain_approximate == pytest.approx(1.0, rel=EXACT)  # A = I_i g_i w_i
+    # A/p and A(p + p0)/p on I p^2: I p^3 + A and I p^3 + A p + A p0 have roots in the right
+    # half plane
+    assert not feedback.integral_form_stable and not feedback.lead_form_stable
+    assert np.roots([inertia, 0, 0, corner]).real.max() > 0
+
+
+def test_feedback_ledger_quotes_the_computed_windows(feedback):
+    entries = ledger_text.ledger_entries(LEDGER_DIR / "pointing_feedback.yaml", feedback.facts)
+    assert set(entries) == {"pointing-feedback", "pointing-feedback-mode"}
+    evidence = entries["pointing-feedback"]["evidence"]
+    for row in feedback.gains:
+        if not math.isinf(row["w1"]):
+            assert f"A_max {row['a_max']:.4g} ({row['f15']:.4g})" in evidence
+    assert f"{feedback.loop_gain_exact:.4f}" in entries["pointing-feedback-mode"]["evidence"]
+    assert "A/p stable: False" in evidence
+    # a fact the study did not compute is an error, not an empty string
+    facts = dict(feedback.facts)
+    del facts["loop_gain_exact"]
+    with pytest.raises(ledger_text.TemplateError):
+        ledger_text.ledger_entries(LEDGER_DIR / "pointing_feedback.yaml", facts)
+
+
+def test_feedback_caption_macros_are_the_unit_case():
+    inputs = pointing_feedback.build_inputs(rule_inputs("pointing_feedback"))
+    macros = feedback_presentation.macros(
+        pointing_feedback.FeedbackResults(inputs, (), *[0] * 5, {})
+    )
+    assert macros["FeedbackModeFrequency"] == f"{BLOCK['feedback_mode_frequency_rad_per_s']:g}"
+    assert macros["FeedbackInertia"] == f"{BLOCK['feedback_inertia_kg_m2']:g}"
+
+
+# ------------------------------------------------------------------------ Chapter 4
+
+
+@pytest.fixture(scope="module")
+def control():
+    return pointing_control.run(
+        pointing_control.build_inputs(rule_inputs("pointing_control"), PRINTED)
+    )
+
+
+def scored(results):
+    return {row["id"]: row for row in results.scored}
+
+
+def test_control_rows_match_the_print_or_are_explained(control):
+    # pointing-cm is the chapter's entry (rule pointing), which two of these rows name
+    assert_scored_rows_hold(control.scored, [*control_presentation.LEDGER_IDS, "pointing-cm"])
+    explained = {key for key, row in scored(control).items() if row["ledger"]}
+    assert explained == {"eq15_cd", "eq19_coefficient", "eq19_gravity", "eq33_cm"}
+
+
+def test_control_values_are_the_chapters_closed_forms(control):
+    rows = {key: row["reproduced"] for key, row in scored(control).items()}
+    cfg = BLOCK
+    mission = cfg["mission_years"] * cfg["year_s"]
+    assert rows["s41_mission_s"] == pytest.approx(mission, rel=EXACT)
+    assert rows["eq12_coefficient"] == pytest.approx(4 * float(PRINTED["eq10_coefficient"]))
+    tip = math.sqrt(cfg["wheel_stress_pa"] / cfg["wheel_density_kg_per_m3"])
+    assert rows["s42_tip_speed"] == pytest.approx(tip, rel=EXACT)
+    gravity, isp = cfg["standard_gravity_m_per_s2"], cfg["specific_impulse_s"]
+    assert rows["eq19_coefficient"] == pytest.approx(4 * tip / (gravity * isp), rel=EXACT)
+    # Newtonian flat plate: sin^2 a cos a is greatest at tan a = sqrt 2, where it is 2/(3 sqrt 3)
+    assert rows["s44_best_angle"] == pytest.approx(math.degrees(math.atan(math.sqrt(2))))
+    assert rows["s44_max_plate"] == pytest.approx(2 / (3 * math.sqrt(3)), rel=EXACT)
+    ratio = cfg["earth_radius_m"] / (cfg["earth_radius_m"] + 1e3 * cfg["magnetic_altitude_km"])
+    latitude = math.radians(cfg["magnetic_latitude_deg"])
+    field = cfg["dipole_surface_field_t"] * ratio**3 * math.sqrt(1 + 3 * math.sin(latitude) ** 2)
+    assert rows["s46_field"] == pytest.approx(field, rel=EXACT)
+    assert control.values["field_equator_t"] == pytest.approx(
+        cfg["dipole_surface_field_t"] * ratio**3, rel=EXACT
+    )
+    panel = 0.25 * cfg["solar_pressure_design_pa"] * cfg["panel_area_per_mass_m2_per_kg"]
+    assert rows["eq45_coefficient"] == pytest.approx(panel, rel=EXACT)
+    assert rows["eq40_area_ratio"] == pytest.approx(4 * rows["eq37_coefficient"], rel=EXACT)
+    assert rows["eq10_coefficient"] == pytest.approx(
+        cfg["average_to_maximum_moment_1"] * rows["eq37_coefficient"], rel=EXACT
+    )
+    # Eq 12 exact: 4 k p_s t_m / (G I_sp) with the unrounded coefficient
+    expelled = 4 * rows["eq10_coefficient"] * cfg["solar_pressure_design_pa"] * mission
+    assert control.values["expelled_mass_kg_per_m2"] == pytest.approx(
+        expelled / (gravity * isp), rel=EXACT
+    )
+
+
+def test_control_printed_digits_of_the_examples(control):
+    """The worked examples of Secs. 4.1-4.6 at their printed digits (to 1 % beside them)."""
+    rows = scored(control)
+    for key in ("eq12_example", "eq32_yaw", "eq29_roll", "eq30_roll", "eq43_coefficient"):
+        value, printed = rows[key]["reproduced"], float(PRINTED[key])
+        assert rounds_to_printed(value, PRINTED[key]), key
+        assert value == pytest.approx(printed, rel=1e-2), key
+
+
+def test_control_ledger_and_notes_render_from_the_facts(control):
+    entries = ledger_text.ledger_entries(LEDGER_DIR / "pointing_control.yaml", control.facts)
+    assert set(entries) == set(control_presentation.LEDGER_IDS)
+    assert f"{control.values['yaw_rad']:.2f} rad exact" in entries["pointing-eq32"]["evidence"]
+    assert f"G = {PRINTED['eq19_gravity']}" in entries["pointing-eq19"]["source_says"]
+    notes = ledger_text.notes(NOTES_DIR / "pointing_control.yaml", control.facts)
+    assert set(notes) <= set(scored(control))
+    assert notes["s46_field"].endswith(f"{BLOCK['magnetic_latitude_deg']:g} deg")
+
+
+def test_control_rows_follow_a_changed_input():
+    """Negative control: a longer mission changes the mission time and the exact expelled mass,
+    and the rows that take the printed t_m stay."""
+    block = dict(rule_inputs("pointing_control"))
+    block["mission_years"] *= 2
+    changed = pointing_control.run(pointing_control.build_inputs(block, PRINTED))
+    rows = scored(changed)
+    assert rows["s41_mission_s"]["reproduced"] == pytest.approx(
+        block["mission_years"] * block["year_s"], rel=EXACT
+    )
+    assert not rounds_to_printed(rows["s41_mission_s"]["reproduced"], PRINTED["s41_mission_s"])
+    base = pointing_control.run(
+        pointing_control.build_inputs(rule_inputs("pointing_control"), PRINTED)
+    )
+    assert rows["eq12_example"] == scored(base)["eq12_example"]
+
+
+# ----------------------------------------------------------------- shared score sheet
+
+
+def test_score_sheet_skips_rows_the_inputs_do_not_reach_and_explains_only_gaps():
+    sheet = pointing_common.ScoreSheet({"table": "434.5"})
+    sheet.put("elsewhere", 1.0)
+    assert not sheet.records() and math.isnan(sheet.number("elsewhere"))
+    sheet.put("table", 435.11)
+    assert sheet.slip_units("table") == pytest.approx(6.1, rel=1e-9)
+    sheet.explain("table", "entry", accounted=False, prediction="negated")
+    assert sheet.records()[0]["ledger"] == ""
+    sheet.explain("table", "entry", accounted=True, prediction="negated")
+    assert sheet.records()[0]["ledger"] == "entry"
+    sheet.put("table", 434.52)  # rounds to the print: no entry, whatever the condition
+    sheet.explain("table", "entry", accounted=True, prediction="negated")
+    assert sheet.records()[0]["ledger"] == ""
+
+
+def test_environment_orbit_rate_is_keplers():
+    env = pointing_common.Environment.from_block(BLOCK)
+    mu, radius = BLOCK["earth_gravitational_parameter_m3_per_s2"], BLOCK["earth_radius_m"]
+    assert env.orbital_rate_squared(500.0) == pytest.approx(mu / (radius + 5e5) ** 3, rel=EXACT)
+    # the table's own altitudes give its own pressures back
+    altitude_km = BLOCK["drag_table_altitudes_km"][1]
+    pressure = BLOCK["drag_table_pressures_pa"][1]
+    assert env.drag_pressure(altitude_km) == pytest.approx(pressure, rel=EXACT)
+    assert env.altitude_km(pressure) == pytest.approx(altitude_km, rel=1e-9)
