@@ -4,7 +4,7 @@ their params from it, and every key of the block reaches a rule."""
 
 import pytest
 
-from studies import pointing_control, pointing_feedback, pointing_keys
+from studies import pointing_control, pointing_feedback, pointing_keys, pointing_stability
 from tests.pointing_util import BLOCK, PRINTED, ReadKeys
 from tests.snakemake_rules import rule_table
 
@@ -17,7 +17,15 @@ def keys_read_by_control(block):
     pointing_control.run(pointing_control.build_inputs(block, PRINTED))
 
 
-STUDIES = {"pointing_feedback": keys_read_by_feedback, "pointing_control": keys_read_by_control}
+def keys_read_by_stability(block):
+    pointing_stability.run(pointing_stability.build_inputs(block, PRINTED))
+
+
+STUDIES = {
+    "pointing_feedback": keys_read_by_feedback,
+    "pointing_control": keys_read_by_control,
+    "pointing_stability": keys_read_by_stability,
+}
 
 
 @pytest.mark.parametrize("rule", sorted(STUDIES))

@@ -17,7 +17,8 @@ from pipeline import ledger_text
 from pipeline.scoring import check_prediction, read_published_rows, rounds_to_printed, score_rows
 from presentation import pointing_control as control_presentation
 from presentation import pointing_feedback as feedback_presentation
-from studies import pointing_common, pointing_control, pointing_feedback
+from presentation import pointing_stability as stability_presentation
+from studies import pointing_common, pointing_control, pointing_feedback, pointing_stability
 from studies.pointing_keys import rule_block
 from tests.pointing_util import BLOCK, LEDGER_DIR, NOTES_DIR, PRINTED, PUBLISHED
 
@@ -296,3 +297,102 @@ def test_environment_orbit_rate_is_keplers():
     pressure = BLOCK["drag_table_pressures_pa"][1]
     assert env.drag_pressure(altitude_km) == pytest.approx(pressure, rel=EXACT)
     assert env.altitude_km(pressure) == pytest.approx(altitude_km, rel=1e-9)
+
+
+# ------------------------------------------------------- attitude stability (Apps. D, E)
+
+
+@pytest.fixture(scope="module")
+def stability():
+    return pointing_stability.run(
+        pointing_stability.build_inputs(rule_inputs("pointing_stability"), PRINTED)
+    )
+
+
+def monodromy_trace(frequency_ratio, epsilon):
+    """Trace of the monodromy matrix of theta'' + w^2 (1 + eps cos t) theta = 0 over one
+    period, by an adaptive Runge-Kutta integration (a second method beside the fixed-step one
+    of the library)."""
+    from scipy.integrate import solve_ivp
+
+    def rhs(t, y):
+        stiffness = frequency_ratio**2 * (1 + epsilon * math.cos(t))
+        return [y[1], -stiffness * y[0], y[3], -stiffness * y[2]]
+
+    end = solve_ivp(rhs, (0, 2 * math.pi), [1, 0, 0, 1], rtol=1e-10, atol=1e-12).y[:, -1]
+    return end[0] + end[3]
+
+
+def test_mathieu_ranges_are_edges_of_instability_by_a_second_method(stability):
+    epsilon = BLOCK["mathieu_epsilon_1"]
+    for low, high in stability.bands:
+        width = high - low
+        assert abs(monodromy_trace(0.5 * (low + high), epsilon)) > 2
+        for edge, outward in ((low, -1), (high, 1)):
+            assert abs(monodromy_trace(edge - outward * 0.05 * width, epsilon)) > 2
+            assert abs(monodromy_trace(edge + outward * 0.05 * width, epsilon)) < 2
+
+
+def test_stability_rows_match_the_print_or_are_explained(stability):
+    assert_scored_rows_hold(stability.scored, stability_presentation.LEDGER_IDS)
+    explained = {row["id"] for row in stability.scored if row["ledger"]}
+    # the printed second Mathieu range is wider than the true one
+    assert {"s51_mathieu_band2_low", "s51_mathieu_band2_high"} <= explained
+    assert "s51_mathieu_band1_low" not in explained
+
+
+def test_participation_factors_sum_to_the_static_response(stability):
+    """sum P_i/(omega_i/Omega)^2 is the static compliance 1/(3 alpha beta), beta = 1 + l/l_a,
+    for the directly solved modes: a closed form the printed Eq E-11 misses."""
+    alpha = BLOCK["participation_alpha_1"]
+    for row in stability.participation:
+        static = 1 / (3 * alpha * (1 + row["harness_ratio"]))
+        assert row["static_exact"] == pytest.approx(static, rel=EXACT)
+        assert row["static_sum"] == pytest.approx(static, rel=1e-9)
+        assert row["p1_direct"] + row["p2_direct"] != pytest.approx(
+            row["p1_printed_formula"] + row["p2_printed_formula"], rel=1e-3
+        )
+
+
+def test_random_response_measure_is_one_and_the_energy_form_agrees(stability):
+    """sum P_i^2/A_d,i = 1 for every alpha and l/l_a with the direct factors (App. E.4's
+    measure carries no optimum), and the energy form gives Eq E-18's A_d."""
+    for row in stability.damping:
+        assert row["rss"] == pytest.approx(1.0, rel=1e-9)
+        assert row["rss_printed_formula"] != pytest.approx(1.0, rel=1e-3)
+        for i in (1, 2):
+            assert row[f"ad{i}_energy"] == pytest.approx(row[f"ad{i}"], rel=1e-9)
+            assert row[f"ad{i}_printed"] == pytest.approx(
+                float(
+                    PRINTED[
+                        f"appE_ad{i}_a{row['alpha']:g}_l{row['harness_ratio']:.2f}".replace(
+                            "l0.", "l"
+                        )
+                    ]
+                ),
+                rel=EXACT,
+            )
+
+
+def test_stability_map_holds_the_lagrange_region_and_the_debra_delp_region(stability):
+    grid = stability.stability_map
+    izz, iyy = grid["izz_grid"][None, :], grid["iyy_grid"][:, None]
+    lagrange = (izz > 1.0) & (iyy < 1.0)
+    assert grid["stable"][lagrange].all()
+    # DeBra-Delp: I_yy > I_zz > I_xx = 1 holds stable points too, the only ones outside D-10
+    debra_delp = (iyy > izz) & (izz > 1.0)
+    outside = grid["stable"] & ~lagrange
+    assert outside.sum() == grid["extra_points"] > 0
+    assert debra_delp[outside].all()
+
+
+def test_stability_ledger_notes_and_macros_render_from_the_facts(stability):
+    entries = ledger_text.ledger_entries(LEDGER_DIR / "pointing_stability.yaml", stability.facts)
+    assert set(entries) == set(stability_presentation.LEDGER_IDS)
+    band2 = stability.bands[1]
+    assert f"second {band2[0]:.4f}-{band2[1]:.4f}" in entries["pointing-mathieu"]["evidence"]
+    notes = ledger_text.notes(NOTES_DIR / "pointing_stability.yaml", stability.facts)
+    assert notes["appE_p1_01"].endswith(f"{BLOCK['participation_first_mode_ratios_1'][0]:g}")
+    macros = stability_presentation.macros(stability)
+    assert macros["ParticipationAlpha"] == f"{BLOCK['participation_alpha_1']:g}"
+    assert stability_presentation.headline(stability)["mathieu_band2"] == list(band2)

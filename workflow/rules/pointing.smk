@@ -89,7 +89,14 @@ rule pointing_control:
 rule pointing_stability:
     input:
         published="workflow/resources/published/pointing.csv",
-        lib=lib_sources("lss/pointing.py", "lss/pointing_dynamics.py"),
+        lib=stage_sources(
+            "pointing_stability",
+            "lss/pointing.py",
+            "lss/pointing_dynamics.py",
+            "studies/pointing_common.py",
+        ),
+        ledger_text="paper/ledger/pointing_stability.yaml",
+        notes_text="paper/notes/pointing_stability.yaml",
     output:
         reproduced="results/pointing/stability_reproduced.csv",
         ledger="results/pointing/stability_ledger.json",

@@ -17,8 +17,9 @@ from lss import pointing as pt
 from pipeline import figures
 from pipeline.io import agreement, write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
-from pipeline.pointing_common import KM, Book, Environment
-from pipeline.scoring import format_prediction, span_prediction
+from pipeline.record import Recorder
+from pipeline.scoring import format_prediction, read_published_rows, span_prediction
+from studies.pointing_common import KM, Environment, ScoreSheet
 
 TAGS = {0.5: "05", 1.0: "10", 2.0: "20"}
 
@@ -36,10 +37,23 @@ def main(snakemake):
     cfg = snakemake.params.cfg
     constants = snakemake.params.constants
     out = snakemake.output
-    env = Environment(cfg)
-    book = Book(snakemake.input.published)
-    printed = book.printed
-    pub, say, matches, put, finding = book.pub, book.say, book.matches, book.put, book.finding
+    env = Environment.from_block(cfg)
+    published_rows = read_published_rows(snakemake.input.published)
+    printed = {row["id"]: row["published"] for row in published_rows}
+    book = ScoreSheet(printed)
+    pub, say, matches = book.number, book.text, book.matches
+    notes, findings = {}, []
+
+    def put(key, value, ledger="", note=""):
+        book.put(key, value)
+        if key in book.rows:
+            book.rows[key]["ledger"] = ledger
+            notes[key] = note
+
+    def finding(key, topic, source_says, text, evidence):
+        findings.append(
+            (key, {"topic": topic, "source_says": source_says, "finding": text, "evidence": evidence})
+        )
 
     focal_ratios = cfg["focal_ratios_1"]
     gamma = math.radians(cfg["sun_angle_deg"])
@@ -50,8 +64,8 @@ def main(snakemake):
     # ------------------------------------------------------------ orbit and penumbra
     h_pen = cfg["penumbra_altitude_km"] * KM
     sun_diameter = pt.sun_angular_diameter(cfg["sun_radius_m"], cfg["astronomical_unit_m"])
-    pen_time, pen_length = pt.penumbra_crossing(env.mu, env.radius, h_pen, sun_diameter)
-    period = pt.orbital_period(env.mu, env.radius, h_pen)
+    pen_time, pen_length = pt.penumbra_crossing(env.gravitational_parameter_m3_per_s2, env.earth_radius_m, h_pen, sun_diameter)
+    period = pt.orbital_period(env.gravitational_parameter_m3_per_s2, env.earth_radius_m, h_pen)
     put("s31_penumbra_time", pen_time, note="Sun's angular diameter / Omega")
     put("s33_penumbra_length", pen_length / KM, note="circular speed x crossing time")
     put("s33_period_over_penumbra", period / pen_time)
@@ -91,11 +105,11 @@ def main(snakemake):
         tail = key.rsplit("_", 1)[1]
         if tail == "geo":
             exact = pt.synchronous_rate_squared(cfg["sidereal_day_s"])
-            h_km = (env.mu / exact) ** (1 / 3) / KM - env.radius / KM
+            h_km = (env.gravitational_parameter_m3_per_s2 / exact) ** (1 / 3) / KM - env.earth_radius_m / KM
             table = exact  # a rate, not a radius: the sidereal day fixes it
         else:
             h_km = float(tail)
-            exact = env.rate2(h_km)
+            exact = env.orbital_rate_squared(h_km)
             table = pt.orbital_rate_squared_from_gravity(g_table, r_table, h_km * KM)
         omega_rows.append(
             {
@@ -123,8 +137,8 @@ def main(snakemake):
         f"The table is G R^2/(R + h)^3 with the chapter's G = {g_table:g} m/s2 (Eqs 12 and 15) "
         f"and R = {r_table / KM:.1f} km (2e7/pi m, the metre's quarter meridian): it reproduces "
         f"{int(omega_table.rounds.sum())} of the {len(omega_table)} entries, against "
-        f"{int(omega_table.exact_rounds.sum())} for mu/(R + h)^3 with mu = {env.mu:.6e} m3/s2 "
-        f"and the mean radius {env.radius / KM:g} km. The table's h = 0 entry fixes G/R, and so "
+        f"{int(omega_table.exact_rounds.sum())} for mu/(R + h)^3 with mu = {env.gravitational_parameter_m3_per_s2:.6e} m3/s2 "
+        f"and the mean radius {env.earth_radius_m / KM:g} km. The table's h = 0 entry fixes G/R, and so "
         "R. "
         "The source's Omega^2 differs from the exact one by the amounts in the evidence; the "
         "design analysis keeps the exact orbit.",
@@ -148,7 +162,7 @@ def main(snakemake):
     pd_rows, pd_models = [], {}
     for h_km, rho in zip(ussa["altitude_km"], ussa["density_kg_per_m3"], strict=True):
         key = f"s32_pd_{int(h_km)}"
-        speed = pt.circular_speed(env.mu, env.radius, h_km * KM)
+        speed = pt.circular_speed(env.gravitational_parameter_m3_per_s2, env.earth_radius_m, h_km * KM)
         model = 0.5 * rho * speed**2 * cn
         if key in printed:
             put(key, model, note="1976 Standard Atmosphere, circular speed")
@@ -315,7 +329,7 @@ def main(snakemake):
 
     # Sec. 3.2 moment table at 500 km: Eq 2 with App. B's printed C_m where the table used it,
     # the exact C_m in the design table
-    p500 = env.pd(cfg["moment_table_altitude_km"])
+    p500 = env.drag_pressure(cfg["moment_table_altitude_km"])
     printed_cm_fds = cfg["moment_table_printed_cm_focal_ratios_1"]
     slip = cfg["moment_table_relative_slip_1"]
     moment_rows, moment_search = [], []
@@ -489,7 +503,7 @@ def main(snakemake):
     )
 
     omega2_stated = cfg["example_omega_squared_rad2_per_s2"]
-    rate_ex = env.rate2(cfg["example_altitude_km"])
+    rate_ex = env.orbital_rate_squared(cfg["example_altitude_km"])
     rate_table_ex = pt.orbital_rate_squared_from_gravity(
         g_table, r_table, cfg["example_altitude_km"] * KM
     )
@@ -498,7 +512,7 @@ def main(snakemake):
     book.explain(
         "eq53_omega2", "pointing-eq53-omega", book.one_digit_apart("eq53_omega2"), "one_digit"
     )
-    p_ex = env.pd(cfg["example_altitude_km"])
+    p_ex = env.drag_pressure(cfg["example_altitude_km"])
     theta0 = pt.steady_pitch_error(cm_stated, p_ex, example.coefficient, omega2_stated, 1.0)
     theta0_consistent = pt.steady_pitch_error(cm_ctrl, p_ex, example.coefficient, rate_ex, 1.0)
     put("eq53_pitch", theta0, note="stated C_m and Omega^2, C_i from the mass model")
@@ -548,8 +562,8 @@ def main(snakemake):
     )
 
     # ---------------------------------------------------------- anchor and cable
-    rate_anchor = env.rate2(cfg["anchor_altitude_km"])
-    p_anchor = env.pd(cfg["anchor_altitude_km"])
+    rate_anchor = env.orbital_rate_squared(cfg["anchor_altitude_km"])
+    p_anchor = env.drag_pressure(cfg["anchor_altitude_km"])
     anchor_min = pt.minimum_anchor_parameter(cm_stated, p_anchor, rate_anchor)
     anchor_min_exact = pt.minimum_anchor_parameter(cm_ctrl, p_anchor, rate_anchor)
     put("eq68_example", anchor_min, note="stated C_m, table P_d and Omega^2")
@@ -583,7 +597,7 @@ def main(snakemake):
                 ),
             ):
                 anchor_readings[(c_name, law, o_name)] = pt.minimum_anchor_parameter(
-                    c_value, env.pd(cfg["anchor_altitude_km"], law), o_value
+                    c_value, env.drag_pressure(cfg["anchor_altitude_km"], law), o_value
                 )
     anchor_best = max(anchor_readings.values())
     # the explanation: Figure 4 lies above every reading of Eq 68 with the chapter's atmosphere
@@ -596,13 +610,13 @@ def main(snakemake):
     # a figure drawn through the table's rows on either side of 400 km alone (log-linear, the
     # 400 km row left out): a reading that the text does not state, reported beside the others
     h_anchor = cfg["anchor_altitude_km"] * KM
-    lower = max(h for h in env.table_h if h < h_anchor)
-    upper = min(h for h in env.table_h if h > h_anchor)
-    skip = [i for i, h in enumerate(env.table_h) if h in (lower, upper)]
+    lower = max(h for h in env.table_altitudes_m if h < h_anchor)
+    upper = min(h for h in env.table_altitudes_m if h > h_anchor)
+    skip = [i for i, h in enumerate(env.table_altitudes_m) if h in (lower, upper)]
     anchor_skipping = pt.minimum_anchor_parameter(
         cm_stated,
         pt.drag_pressure(
-            h_anchor, [env.table_h[i] for i in skip], [env.table_p[i] for i in skip], "log"
+            h_anchor, [env.table_altitudes_m[i] for i in skip], [env.table_p[i] for i in skip], "log"
         ),
         rate_anchor,
     )
@@ -698,7 +712,18 @@ def main(snakemake):
     )
 
     # ------------------------------------------------------------------ outputs
-    book.write(out.reproduced, out.ledger)
+    recorder = Recorder(published_rows)
+    for row in book.records():
+        recorder.value(
+            row["id"],
+            row["reproduced"],
+            note=notes[row["id"]],
+            ledger=row["ledger"],
+            prediction=row["prediction"],
+        )
+    for key, fields in findings:
+        recorder.finding(key, **fields)
+    recorder.write(out.reproduced, out.ledger)
 
     write_csv(coefficients, out.coefficients)
     write_table(
@@ -894,13 +919,13 @@ def main(snakemake):
 def figure_pressures(cfg, env, path):
     heights = np.linspace(cfg["drag_table_altitudes_km"][0], 36000.0, 400)
     fig, ax = figures.new()
-    drag = [env.pd(h) for h in heights if h <= cfg["drag_table_altitudes_km"][-1] + 200]
+    drag = [env.drag_pressure(h) for h in heights if h <= cfg["drag_table_altitudes_km"][-1] + 200]
     ax.loglog(heights[: len(drag)], drag, label=r"drag $P_d$ (Sec. 3.2 table)")
     ax.axhline(cfg["solar_pressure_pa"], color="C1", label=r"solar $p_s$, normal incidence")
     for unbalance in cfg["unbalances_kg_per_m"]:
         ax.loglog(
             heights,
-            [pt.gravity_gradient_equivalent_pressure(env.rate2(h), unbalance) for h in heights],
+            [pt.gravity_gradient_equivalent_pressure(env.orbital_rate_squared(h), unbalance) for h in heights],
             "--",
             label=f"gravity gradient, unbalance {unbalance:g} kg/m",
         )
@@ -920,9 +945,9 @@ def figure_pitch(cfg, env, cm, ks, ps, amp, path):
         steady = label.startswith("Fig. 3")
         heights = cfg["figure_altitudes_km"] if steady else cfg["figure_harmonic_altitudes_km"]
         for h in heights:
-            rate = env.rate2(h)
+            rate = env.orbital_rate_squared(h)
             if steady:
-                theta = pt.steady_pitch_error(cm, env.pd(h), 1.0, rate, ci_md)
+                theta = pt.steady_pitch_error(cm, env.drag_pressure(h), 1.0, rate, ci_md)
             else:
                 theta = abs(amp) * pt.steady_pitch_error(ks, ps, 1.0, rate, ci_md)
             ax.loglog(ci_md, theta, label=f"{h:g} km")
@@ -942,7 +967,7 @@ def figure_anchor(cfg, env, cm_of, path):
     for fd, cm in cm_of.items():
         ax.semilogy(
             heights,
-            [pt.minimum_anchor_parameter(cm, env.pd(h), env.rate2(h)) for h in heights],
+            [pt.minimum_anchor_parameter(cm, env.drag_pressure(h), env.orbital_rate_squared(h)) for h in heights],
             label=f"f/D = {fd:g}",
         )
     ax.set_xlabel("altitude (km)")
