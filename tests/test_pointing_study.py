@@ -396,3 +396,19 @@ def test_stability_ledger_notes_and_macros_render_from_the_facts(stability):
     macros = stability_presentation.macros(stability)
     assert macros["ParticipationAlpha"] == f"{BLOCK['participation_alpha_1']:g}"
     assert stability_presentation.headline(stability)["mathieu_band2"] == list(band2)
+
+
+def test_a_tie_rounded_down_truncates_to_the_print_and_a_rounding_does_not():
+    assert pointing_common.truncates_to(0.00277 / 2, "0.00138")  # 0.001385, printed rounded down
+    assert not rounds_to_printed(0.00277 / 2, "0.00138")
+    assert pointing_common.truncates_to(0.001389, "0.00138")  # cut, not rounded: still the print
+    assert not pointing_common.truncates_to(0.001391, "0.00138")
+
+
+def test_one_misprinted_digit():
+    assert pointing_common.one_digit_from(1.2282e-6, "1.288e-6")  # 1.228 against 1.288
+    assert not pointing_common.one_digit_from(1.1782e-6, "1.288e-6")  # two digits differ
+
+
+def test_slip_units_count_the_printed_last_digit():
+    assert pointing_common.slip_in_last_digits(547.6, "700") == pytest.approx(152.4, rel=1e-9)

@@ -10,7 +10,7 @@ rule pointing:
     input:
         published="workflow/resources/published/pointing.csv",
         atmosphere="workflow/resources/pointing/ussa1976_density.csv",
-        lib=lib_sources("lss/pointing.py"),
+        lib=lib_sources("lss/pointing.py", "studies/pointing_common.py"),
     output:
         reproduced="results/pointing/reproduced.csv",
         ledger="results/pointing/ledger.json",

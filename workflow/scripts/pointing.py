@@ -52,7 +52,10 @@ def main(snakemake):
 
     def finding(key, topic, source_says, text, evidence):
         findings.append(
-            (key, {"topic": topic, "source_says": source_says, "finding": text, "evidence": evidence})
+            (
+                key,
+                {"topic": topic, "source_says": source_says, "finding": text, "evidence": evidence},
+            )
         )
 
     focal_ratios = cfg["focal_ratios_1"]
@@ -64,7 +67,9 @@ def main(snakemake):
     # ------------------------------------------------------------ orbit and penumbra
     h_pen = cfg["penumbra_altitude_km"] * KM
     sun_diameter = pt.sun_angular_diameter(cfg["sun_radius_m"], cfg["astronomical_unit_m"])
-    pen_time, pen_length = pt.penumbra_crossing(env.gravitational_parameter_m3_per_s2, env.earth_radius_m, h_pen, sun_diameter)
+    pen_time, pen_length = pt.penumbra_crossing(
+        env.gravitational_parameter_m3_per_s2, env.earth_radius_m, h_pen, sun_diameter
+    )
     period = pt.orbital_period(env.gravitational_parameter_m3_per_s2, env.earth_radius_m, h_pen)
     put("s31_penumbra_time", pen_time, note="Sun's angular diameter / Omega")
     put("s33_penumbra_length", pen_length / KM, note="circular speed x crossing time")
@@ -105,7 +110,9 @@ def main(snakemake):
         tail = key.rsplit("_", 1)[1]
         if tail == "geo":
             exact = pt.synchronous_rate_squared(cfg["sidereal_day_s"])
-            h_km = (env.gravitational_parameter_m3_per_s2 / exact) ** (1 / 3) / KM - env.earth_radius_m / KM
+            h_km = (env.gravitational_parameter_m3_per_s2 / exact) ** (
+                1 / 3
+            ) / KM - env.earth_radius_m / KM
             table = exact  # a rate, not a radius: the sidereal day fixes it
         else:
             h_km = float(tail)
@@ -162,7 +169,9 @@ def main(snakemake):
     pd_rows, pd_models = [], {}
     for h_km, rho in zip(ussa["altitude_km"], ussa["density_kg_per_m3"], strict=True):
         key = f"s32_pd_{int(h_km)}"
-        speed = pt.circular_speed(env.gravitational_parameter_m3_per_s2, env.earth_radius_m, h_km * KM)
+        speed = pt.circular_speed(
+            env.gravitational_parameter_m3_per_s2, env.earth_radius_m, h_km * KM
+        )
         model = 0.5 * rho * speed**2 * cn
         if key in printed:
             put(key, model, note="1976 Standard Atmosphere, circular speed")
@@ -616,7 +625,10 @@ def main(snakemake):
     anchor_skipping = pt.minimum_anchor_parameter(
         cm_stated,
         pt.drag_pressure(
-            h_anchor, [env.table_altitudes_m[i] for i in skip], [env.table_p[i] for i in skip], "log"
+            h_anchor,
+            [env.table_altitudes_m[i] for i in skip],
+            [env.table_pressures_pa[i] for i in skip],
+            "log",
         ),
         rate_anchor,
     )
@@ -925,7 +937,10 @@ def figure_pressures(cfg, env, path):
     for unbalance in cfg["unbalances_kg_per_m"]:
         ax.loglog(
             heights,
-            [pt.gravity_gradient_equivalent_pressure(env.orbital_rate_squared(h), unbalance) for h in heights],
+            [
+                pt.gravity_gradient_equivalent_pressure(env.orbital_rate_squared(h), unbalance)
+                for h in heights
+            ],
             "--",
             label=f"gravity gradient, unbalance {unbalance:g} kg/m",
         )
@@ -967,7 +982,10 @@ def figure_anchor(cfg, env, cm_of, path):
     for fd, cm in cm_of.items():
         ax.semilogy(
             heights,
-            [pt.minimum_anchor_parameter(cm, env.drag_pressure(h), env.orbital_rate_squared(h)) for h in heights],
+            [
+                pt.minimum_anchor_parameter(cm, env.drag_pressure(h), env.orbital_rate_squared(h))
+                for h in heights
+            ],
             label=f"f/D = {fd:g}",
         )
     ax.set_xlabel("altitude (km)")
