@@ -60,6 +60,7 @@ def run(cfg, out):
         input=Namespace(
             published=str(PUBLISHED),
             atmosphere=str(ROOT / "workflow" / "resources" / "pointing" / "ussa1976_density.csv"),
+            **templates("pointing"),
         ),
         output=Namespace({k: str(out / v) for k, v in OUTPUTS.items()}),
     )

@@ -18,6 +18,7 @@ from pipeline.scoring import check_prediction, read_published_rows, rounds_to_pr
 from presentation import pointing_control as control_presentation
 from presentation import pointing_feedback as feedback_presentation
 from presentation import pointing_stability as stability_presentation
+from studies import pointing as pointing_study
 from studies import pointing_common, pointing_control, pointing_feedback, pointing_stability
 from studies.pointing_keys import rule_block
 from tests.pointing_util import BLOCK, LEDGER_DIR, NOTES_DIR, PRINTED, PUBLISHED
@@ -412,3 +413,61 @@ def test_one_misprinted_digit():
 
 def test_slip_units_count_the_printed_last_digit():
     assert pointing_common.slip_in_last_digits(547.6, "700") == pytest.approx(152.4, rel=1e-9)
+
+
+# ------------------------------------------------------------------ the chapter: App. A
+
+
+def support_strain_ratio(focal_ratio, rim_sag):
+    """Delta eps/theta = (f/D)/(l/D)^2 (Eq A-2) for straight supports from a rim point
+    ``rim_sag`` (in D) above the vertex to the focus, D = 1."""
+    length_squared = 0.25 + (focal_ratio - rim_sag) ** 2
+    return focal_ratio / length_squared, math.sqrt(length_squared)
+
+
+@pytest.fixture(scope="module")
+def thermal():
+    sheet = pointing_common.ScoreSheet(PRINTED)
+    rows, facts = pointing_study.thermal_study(rule_inputs("pointing"), sheet)
+    return rows, facts, sheet
+
+
+def test_thermal_table_is_the_support_geometry_by_hand(thermal):
+    rows, _, _ = thermal
+    assert [row["f_over_d"] for row in rows] == BLOCK["focal_ratios_1"]
+    for row in rows:
+        focal_ratio = row["f_over_d"]
+        radius = 2 * focal_ratio  # App. B's sphere of radius 2f
+        sphere, sphere_length = support_strain_ratio(
+            focal_ratio, radius - math.sqrt(radius**2 - 0.25)
+        )
+        paraboloid, _ = support_strain_ratio(focal_ratio, 0.25 / (4 * focal_ratio))
+        assert row["sphere"] == pytest.approx(sphere, rel=EXACT)
+        assert row["paraboloid"] == pytest.approx(paraboloid, rel=EXACT)
+        assert row["support_over_d"] == pytest.approx(sphere_length, rel=EXACT)
+        # the exact two-support geometry at a strain of 1e-3 is the small-strain limit
+        assert row["exact_1e3"] == pytest.approx(row["sphere"], rel=1e-3)
+
+
+def test_thermal_rows_reproduce_the_printed_table(thermal):
+    rows, _, sheet = thermal
+    assert_scored_rows_hold(sheet.records(), [])
+    # the paraboloid misses the first printed entry: the rim is the sphere's
+    first = rows[0]
+    assert not rounds_to_printed(first["paraboloid"], PRINTED["appA_ratio_05"])
+    allowable = sheet.reproduced("appA_allowable")
+    one = next(row for row in rows if row["f_over_d"] == BLOCK["control_focal_ratio_1"])
+    assert allowable == pytest.approx(
+        BLOCK["allowable_pointing_error_rad"] * one["sphere"], rel=EXACT
+    )
+
+
+def test_thermal_ledger_and_notes_render(thermal):
+    rows, facts, _ = thermal
+    facts = {**facts, "printed": PRINTED}
+    entries = ledger_text.ledger_entries(LEDGER_DIR / "pointing.yaml", facts)
+    evidence = entries["pointing-feed-supports"]["evidence"]
+    assert evidence.startswith("Delta eps/theta (f/D = 0.5, 1, 2): sphere ")
+    assert ", ".join(f"{row['paraboloid']:.4f}" for row in rows) in evidence
+    notes = ledger_text.notes(NOTES_DIR / "pointing.yaml", facts)
+    assert notes["appA_ratio_10"] == f"supports to the focus, {BLOCK['feed_support_shape']}"

@@ -10,7 +10,9 @@ rule pointing:
     input:
         published="workflow/resources/published/pointing.csv",
         atmosphere="workflow/resources/pointing/ussa1976_density.csv",
-        lib=lib_sources("lss/pointing.py", "studies/pointing_common.py"),
+        lib=stage_sources("pointing", "lss/pointing.py", "studies/pointing_common.py"),
+        ledger_text="paper/ledger/pointing.yaml",
+        notes_text="paper/notes/pointing.yaml",
     output:
         reproduced="results/pointing/reproduced.csv",
         ledger="results/pointing/ledger.json",

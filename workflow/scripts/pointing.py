@@ -14,23 +14,19 @@ import numpy as np
 import pandas as pd
 
 from lss import pointing as pt
-from pipeline import figures
+from pipeline import figures, ledger_text
 from pipeline.io import agreement, write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.record import Recorder
 from pipeline.scoring import format_prediction, read_published_rows, span_prediction
+from presentation import pointing as presentation
+from studies import pointing as study
 from studies.pointing_common import KM, Environment, ScoreSheet
-
-TAGS = {0.5: "05", 1.0: "10", 2.0: "20"}
 
 
 def listed(values):
     """Numbers as the prose lists them ('none' for an empty list)."""
     return ", ".join(f"{v:g}" for v in values) or "none"
-
-
-def fd_tag(focal_ratio):
-    return TAGS.get(focal_ratio, f"{focal_ratio:g}".replace(".", ""))
 
 
 def main(snakemake):
@@ -218,7 +214,7 @@ def main(snakemake):
     coefficient_rows = []
     cm_of, cd_of, cm_book = {}, {}, {}
     for fd in focal_ratios:
-        tag = fd_tag(fd)
+        tag = study.focal_ratio_tag(fd)
         cm = pt.drag_moment_coefficient(fd)
         cd = pt.drag_coefficient_from_moment(fd, cm)
         cm_num, cd_num = pt.drag_coefficients_numerical(fd)
@@ -274,13 +270,21 @@ def main(snakemake):
                 variants[f"{what} to {digits} digits"] = pt.drag_moment_coefficient_rounded(
                     fd, digits, what
                 )
-        hits = [k for k, v in variants.items() if book.matches(f"appB_cm_{fd_tag(fd)}", v)]
+        hits = [
+            k
+            for k, v in variants.items()
+            if book.matches(f"appB_cm_{study.focal_ratio_tag(fd)}", v)
+        ]
         nearest = min(variants, key=lambda k: abs(variants[k] / cm_book[fd] - 1))
         cm_search[fd] = (len(variants), hits, nearest, variants[nearest])
     lead_fds = [
-        fd for fd in focal_ratios if book.matches(f"appB_cm_{fd_tag(fd)}", c1.cm_leading[fd])
+        fd
+        for fd in focal_ratios
+        if book.matches(f"appB_cm_{study.focal_ratio_tag(fd)}", c1.cm_leading[fd])
     ]
-    exact_fds = [fd for fd in focal_ratios if book.matches(f"appB_cm_{fd_tag(fd)}", c1.cm[fd])]
+    exact_fds = [
+        fd for fd in focal_ratios if book.matches(f"appB_cm_{study.focal_ratio_tag(fd)}", c1.cm[fd])
+    ]
     between_fds = [
         fd
         for fd in focal_ratios
@@ -290,8 +294,8 @@ def main(snakemake):
     tie_fds = [
         fd
         for fd in focal_ratios
-        if book.truncates(f"appB_cd_{fd_tag(fd)}")
-        and not book.matches(f"appB_cd_{fd_tag(fd)}", c1.cd_from_printed_cm[fd])
+        if book.truncates(f"appB_cd_{study.focal_ratio_tag(fd)}")
+        and not book.matches(f"appB_cd_{study.focal_ratio_tag(fd)}", c1.cd_from_printed_cm[fd])
     ]
     finding(
         "pointing-cm",
@@ -347,7 +351,7 @@ def main(snakemake):
         source_cm = cm_book[fd] if fd in printed_cm_fds else cm_of[fd]
         how = "Eq 2, App. B's printed C_m" if fd in printed_cm_fds else "Eq 2, Eq B-8's C_m"
         for d in cfg["diameters_m"]:
-            key = f"s32_md_{fd_tag(fd)}_{d:g}"
+            key = f"s32_md_{study.focal_ratio_tag(fd)}_{d:g}"
             row[f"m{d:g}"] = pt.drag_moment(cm_of[fd], p500, d)
             row[f"p{d:g}"] = pub(key) if key in printed else math.nan
             if key not in printed:
@@ -374,7 +378,7 @@ def main(snakemake):
     moments = pd.DataFrame(moment_rows)
     back = {
         fd: [
-            pub(f"s32_md_{fd_tag(fd)}_{d:g}") / (math.pi / 4 * p500 * d**3)
+            pub(f"s32_md_{study.focal_ratio_tag(fd)}_{d:g}") / (math.pi / 4 * p500 * d**3)
             for d in cfg["diameters_m"]
         ]
         for fd in focal_ratios
@@ -461,7 +465,7 @@ def main(snakemake):
     feed_shape, feed_dist = cfg["feed_table_reflector_shape"], cfg["feed_table_mass_distribution"]
     feed_rows = []
     for fd in focal_ratios:
-        tag = fd_tag(fd)
+        tag = study.focal_ratio_tag(fd)
         row = {"f_over_d": fd, "printed": pub(f"s51_feed_{tag}")}
         for s in pt.SHAPES:
             for m in pt.MASS_DISTRIBUTIONS:
@@ -681,47 +685,14 @@ def main(snakemake):
     put("s53_md_max", md_max)
 
     # ---------------------------------------------------------------- Appendix A
-    thermal_rows = []
-    for fd in focal_ratios:
-        tag = fd_tag(fd)
-        ratio_sphere = pt.strain_per_pointing_error(fd, "sphere")
-        ratio_parab = pt.strain_per_pointing_error(fd, "paraboloid")
-        chosen = pt.strain_per_pointing_error(fd, cfg["feed_support_shape"])
-        exact = 1e-3 / pt.thermal_pointing_error_exact(fd, 1e-3, cfg["feed_support_shape"])
-        thermal_rows.append(
-            {
-                "f_over_d": fd,
-                "sphere": ratio_sphere,
-                "paraboloid": ratio_parab,
-                "exact_1e3": exact,
-                "printed": pub(f"appA_ratio_{tag}"),
-                "support_over_d": pt.feed_support_length(fd, cfg["feed_support_shape"]),
-            }
-        )
-        put(f"appA_ratio_{tag}", chosen, note=f"supports to the focus, {cfg['feed_support_shape']}")
+    thermal_rows, thermal_facts = study.thermal_study(cfg, book)
     thermal = pd.DataFrame(thermal_rows)
-    put(
-        "appA_allowable",
-        cfg["allowable_pointing_error_rad"]
-        * pt.strain_per_pointing_error(fd_ctrl, cfg["feed_support_shape"]),
-    )
-    finding(
-        "pointing-feed-supports",
-        "App. A: the feed-support geometry behind the Delta eps/theta table",
-        "l/D is 'an easily computed function of f/D'; table "
-        f"{say('appA_ratio_05')}, {say('appA_ratio_10')}, {say('appA_ratio_20')}.",
-        "Straight supports from the rim to the focus of a sphere of radius 2f (the reflector of "
-        "App. B) reproduce all three entries; a paraboloid rim does not. Eq A-2 is the "
-        "small-strain limit: intersecting the lengthened and shortened supports exactly changes "
-        "nothing at these strains.",
-        "Delta eps/theta (f/D = 0.5, 1, 2): sphere "
-        + ", ".join(f"{v:.4f}" for v in thermal.sphere)
-        + "; paraboloid "
-        + ", ".join(f"{v:.4f}" for v in thermal.paraboloid)
-        + "; exact geometry at Delta eps = 1e-3 "
-        + ", ".join(f"{v:.4f}" for v in thermal.exact_1e3)
-        + ".",
-    )
+
+    # the entries and notes whose words are templates (paper/ledger/, paper/notes/)
+    facts = {**thermal_facts, "printed": printed}
+    template_notes = ledger_text.notes(snakemake.input.notes_text, facts)
+    templated = ledger_text.ledger_entries(snakemake.input.ledger_text, facts)
+    findings += [(key, templated[key]) for key in presentation.LEDGER_IDS]
 
     # ------------------------------------------------------------------ outputs
     recorder = Recorder(published_rows)
@@ -729,7 +700,7 @@ def main(snakemake):
         recorder.value(
             row["id"],
             row["reproduced"],
-            note=notes[row["id"]],
+            note=notes.get(row["id"], template_notes.get(row["id"], "")),
             ledger=row["ledger"],
             prediction=row["prediction"],
         )
@@ -840,30 +811,7 @@ def main(snakemake):
         },
     )
     write_csv(thermal, out.thermal)
-    write_table(
-        thermal[["f_over_d", "support_over_d", "sphere", "paraboloid", "exact_1e3", "printed"]],
-        out.thermal_tex,
-        caption=r"Differential strain per unit pointing error, $\Delta\epsilon/\theta$ (App. A): "
-        "supports from the rim to the focus of a sphere of radius $2f$ or of a paraboloid, "
-        r"the exact two-support geometry at $\Delta\epsilon = 10^{-3}$, and the printed table.",
-        label="tab:pointing-thermal",
-        headers={
-            "f_over_d": "$f/D$",
-            "support_over_d": r"$\ell/D$",
-            "sphere": "sphere",
-            "paraboloid": "paraboloid",
-            "exact_1e3": "exact geometry",
-            "printed": "printed",
-        },
-        formats={
-            "f_over_d": "{:g}",
-            "support_over_d": "{:.4f}",
-            "sphere": "{:.4f}",
-            "paraboloid": "{:.4f}",
-            "exact_1e3": "{:.4f}",
-            "printed": "{:g}",
-        },
-    )
+    presentation.TABLES["thermal"].write(thermal, out.thermal_tex)
 
     figure_pressures(cfg, env, out.fig_1)
     figure_pitch(cfg, env, cm_stated, ks_ctrl, ps_design, amp2, out.fig_3_5)

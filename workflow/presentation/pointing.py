@@ -1,0 +1,33 @@
+"""How the pointing chapter's moved parts are shown: their tables declared as data.
+
+The words are the paper's: the captions in ``paper/sections/pointing.tex``, the ledger's in
+``paper/ledger/pointing.yaml``, the scored rows' notes in ``paper/notes/pointing.yaml``.
+"""
+
+from __future__ import annotations
+
+from pipeline import latex
+
+TABLES = {
+    "thermal": latex.Table(
+        columns=("f_over_d", "support_over_d", "sphere", "paraboloid", "exact_1e3", "printed"),
+        headers={
+            "f_over_d": "$f/D$",
+            "support_over_d": r"$\ell/D$",
+            "sphere": "sphere",
+            "paraboloid": "paraboloid",
+            "exact_1e3": "exact geometry",
+            "printed": "printed",
+        },
+        formats={
+            "f_over_d": "{:g}",
+            "support_over_d": "{:.4f}",
+            "sphere": "{:.4f}",
+            "paraboloid": "{:.4f}",
+            "exact_1e3": "{:.4f}",
+            "printed": "{:g}",
+        },
+    ),
+}
+# The chapter's ledger entries whose words are templates (paper/ledger/pointing.yaml).
+LEDGER_IDS = ("pointing-feed-supports",)
