@@ -15,6 +15,7 @@ import pytest
 
 from pipeline import ledger_text
 from pipeline.scoring import check_prediction, read_published_rows, rounds_to_printed, score_rows
+from presentation import pointing as feed_presentation
 from presentation import pointing_control as control_presentation
 from presentation import pointing_feedback as feedback_presentation
 from presentation import pointing_stability as stability_presentation
@@ -464,10 +465,31 @@ def test_thermal_rows_reproduce_the_printed_table(thermal):
 
 def test_thermal_ledger_and_notes_render(thermal):
     rows, facts, _ = thermal
-    facts = {**facts, "printed": PRINTED}
+    _, _, feed_facts = pointing_study.feed_study(
+        rule_inputs("pointing"), pointing_common.ScoreSheet(PRINTED)
+    )
+    facts = {**feed_facts, **facts, "printed": PRINTED}
     entries = ledger_text.ledger_entries(LEDGER_DIR / "pointing.yaml", facts)
     evidence = entries["pointing-feed-supports"]["evidence"]
     assert evidence.startswith("Delta eps/theta (f/D = 0.5, 1, 2): sphere ")
     assert ", ".join(f"{row['paraboloid']:.4f}" for row in rows) in evidence
     notes = ledger_text.notes(NOTES_DIR / "pointing.yaml", facts)
     assert notes["appA_ratio_10"] == f"supports to the focus, {BLOCK['feed_support_shape']}"
+
+
+def test_feed_table_model_gives_the_printed_entries_and_f_d_2_is_explained():
+    sheet = pointing_common.ScoreSheet(PRINTED)
+    rows, example, facts = pointing_study.feed_study(rule_inputs("pointing"), sheet)
+    assert_scored_rows_hold(sheet.records(), ["pointing-feed-mass"])
+    explained = {row["id"] for row in sheet.records() if row["ledger"]}
+    assert explained == {"s35_feed_20", "s51_feed_20"}
+    # every reflector model needs more feed than the printed f/D = 2 entry
+    last = rows[-1]
+    assert all(last[c] > float(PRINTED["s51_feed_20"]) for c in feed_presentation.FEED_MODELS)
+    # C_i and I_zz/I_xx of the example are of the configured reflector model
+    assert sheet.reproduced("eq53_ci") == example.coefficient
+    assert example.ratio > 1  # gravity-gradient stable at the example's feed ratio
+    entries = ledger_text.ledger_entries(
+        LEDGER_DIR / "pointing.yaml", {**facts, "thermal": [], "printed": PRINTED}
+    )
+    assert f"{example.coefficient:.5f}" in entries["pointing-feed-mass"]["evidence"]

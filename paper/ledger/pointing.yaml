@@ -17,3 +17,21 @@ pointing-feed-supports:
     sphere {% for row in thermal %}{{ "%.4f"|format(row.sphere) }}{{ ", " if not loop.last }}{% endfor %};
     paraboloid {% for row in thermal %}{{ "%.4f"|format(row.paraboloid) }}{{ ", " if not loop.last }}{% endfor %};
     exact geometry at Delta eps = 1e-3 {% for row in thermal %}{{ "%.4f"|format(row.exact_1e3) }}{{ ", " if not loop.last }}{% endfor %}.
+pointing-feed-mass:
+  topic: "Secs. 3.5 and 5.1: minimum feed mass for gravity-gradient stability"
+  source_says: >-
+    m_feed/m_refl of about {{ printed.s51_feed_05 }}, {{ printed.s51_feed_10 }} and
+    {{ printed.s51_feed_20 }} for f/D = 0.5, 1 and 2 (reflector mass uniform, supports
+    massless).
+  finding: >-
+    The table follows App. B's reflector: a {{ feed_table_shape }} of radius 2f, mass uniform
+    per unit {{ feed_table_distribution }} area, point feed at the focus, gives its f/D = 0.5
+    and 1 entries; Eq 53's C_i follows the {{ reflector_shape }} (mass per unit
+    {{ reflector_mass_distribution }} area). No reflector model gives
+    {{ printed.s51_feed_20 }} at f/D = 2: every one needs more feed (evidence), so the entry is
+    rounded loosely ('approximate'), on the unsafe side.
+  evidence: >-
+    Minimum feed ratio by model (f/D = 0.5, 1, 2):
+    {% for model in feed_models %}{{ model.model }}: {% for ratio in model.ratios %}{{ "%.4f"|format(ratio) }}{{ ", " if not loop.last }}{% endfor %}{{ "; " if not loop.last }}{% endfor %};
+    C_i and I_zz/I_xx at feed 1/2, f/D = 1:
+    {% for variant in feed_variants %}{{ variant.model }} {{ "%.5f"|format(variant.inertia.coefficient) }}, {{ "%.4f"|format(variant.inertia.ratio) }}{{ "; " if not loop.last }}{% endfor %}.

@@ -6,9 +6,19 @@ The words are the paper's: the captions in ``paper/sections/pointing.tex``, the 
 
 from __future__ import annotations
 
+from lss import pointing as pt
 from pipeline import latex
 
+FEED_MODELS = [f"{s}_{m}" for s in pt.SHAPES for m in pt.MASS_DISTRIBUTIONS]
 TABLES = {
+    "feeds": latex.Table(
+        headers={
+            "f_over_d": "$f/D$",
+            "printed": "printed",
+            **{f"{s}_{m}": f"{s[:5]}., {m[:4]}." for s in pt.SHAPES for m in pt.MASS_DISTRIBUTIONS},
+        },
+        formats={"f_over_d": "{:g}", "printed": "{:g}", **{c: "{:.4f}" for c in FEED_MODELS}},
+    ),
     "thermal": latex.Table(
         columns=("f_over_d", "support_over_d", "sphere", "paraboloid", "exact_1e3", "printed"),
         headers={
@@ -30,4 +40,4 @@ TABLES = {
     ),
 }
 # The chapter's ledger entries whose words are templates (paper/ledger/pointing.yaml).
-LEDGER_IDS = ("pointing-feed-supports",)
+LEDGER_IDS = ("pointing-feed-mass", "pointing-feed-supports")

@@ -461,59 +461,8 @@ def main(snakemake):
 
     # ------------------------------------------------------ gravity gradient, rigid
     shape, dist = cfg["reflector_shape"], cfg["reflector_mass_distribution"]
-    # the feed table follows App. B's reflector (a sphere of radius 2f), Eq 53 the paraboloid
-    feed_shape, feed_dist = cfg["feed_table_reflector_shape"], cfg["feed_table_mass_distribution"]
-    feed_rows = []
-    for fd in focal_ratios:
-        tag = study.focal_ratio_tag(fd)
-        row = {"f_over_d": fd, "printed": pub(f"s51_feed_{tag}")}
-        for s in pt.SHAPES:
-            for m in pt.MASS_DISTRIBUTIONS:
-                row[f"{s}_{m}"] = pt.minimum_feed_ratio(fd, s, m)
-        chosen = row[f"{feed_shape}_{feed_dist}"]
-        models = [row[f"{s}_{m}"] for s in pt.SHAPES for m in pt.MASS_DISTRIBUTIONS]
-        feed_rows.append(row)
-        for sec in ("s35", "s51"):
-            key = f"{sec}_feed_{tag}"
-            put(key, chosen, note=f"{feed_shape}, mass per unit {feed_dist} area")
-            # the explanation: a loose rounding below every reflector model
-            book.explain(
-                key,
-                "pointing-feed-mass",
-                pub(key) < min(models),
-                span_prediction(pub(key), models) if key in printed else "",
-            )
+    feed_rows, example, feed_facts = study.feed_study(cfg, book)
     feeds = pd.DataFrame(feed_rows)
-    example = pt.reflector_feed_inertia(fd_ctrl, cfg["example_feed_ratio_1"], shape, dist)
-    variants = {
-        (s, m): pt.reflector_feed_inertia(fd_ctrl, cfg["example_feed_ratio_1"], s, m)
-        for s in pt.SHAPES
-        for m in pt.MASS_DISTRIBUTIONS
-    }
-    put("eq53_ci", example.coefficient, note=f"{shape}, per unit {dist} area")
-    put("s53_ci", example.coefficient, note=f"{shape}, per unit {dist} area")
-    put("eq53_ratio", example.ratio)
-    finding(
-        "pointing-feed-mass",
-        "Secs. 3.5 and 5.1: minimum feed mass for gravity-gradient stability",
-        f"m_feed/m_refl of about {say('s51_feed_05')}, {say('s51_feed_10')} and "
-        f"{say('s51_feed_20')} for f/D = 0.5, 1 and 2 (reflector mass uniform, supports "
-        "massless).",
-        f"The table follows App. B's reflector: a {feed_shape} of radius 2f, mass uniform per "
-        f"unit {feed_dist} area, point feed at the focus, gives its f/D = 0.5 and 1 entries; Eq "
-        f"53's C_i follows the {shape} (mass per unit {dist} area). No reflector model gives "
-        f"{say('s51_feed_20')} at f/D = 2: every one needs more feed (evidence), so the entry is "
-        "rounded loosely ('approximate'), on the unsafe side.",
-        "Minimum feed ratio by model (f/D = 0.5, 1, 2): "
-        + "; ".join(
-            f"{s}/{m}: " + ", ".join(f"{v:.4f}" for v in feeds[f"{s}_{m}"])
-            for s in pt.SHAPES
-            for m in pt.MASS_DISTRIBUTIONS
-        )
-        + "; C_i and I_zz/I_xx at feed 1/2, f/D = 1: "
-        + "; ".join(f"{s}/{m} {v.coefficient:.5f}, {v.ratio:.4f}" for (s, m), v in variants.items())
-        + ".",
-    )
 
     omega2_stated = cfg["example_omega_squared_rad2_per_s2"]
     rate_ex = env.orbital_rate_squared(cfg["example_altitude_km"])
@@ -689,7 +638,7 @@ def main(snakemake):
     thermal = pd.DataFrame(thermal_rows)
 
     # the entries and notes whose words are templates (paper/ledger/, paper/notes/)
-    facts = {**thermal_facts, "printed": printed}
+    facts = {**feed_facts, **thermal_facts, "printed": printed}
     template_notes = ledger_text.notes(snakemake.input.notes_text, facts)
     templated = ledger_text.ledger_entries(snakemake.input.ledger_text, facts)
     findings += [(key, templated[key]) for key in presentation.LEDGER_IDS]
@@ -792,24 +741,7 @@ def main(snakemake):
     )
     write_csv(omega_table, out.omega)
     write_csv(feeds, out.feeds)
-    write_table(
-        feeds,
-        out.feeds_tex,
-        caption="Minimum feed-to-reflector mass ratio for $I_{zz} > I_{xx}$, by reflector model: "
-        "paraboloid or sphere of radius $2f$, mass uniform per unit surface or aperture area, "
-        "point feed at the focus, massless supports.",
-        label="tab:pointing-feeds",
-        headers={
-            "f_over_d": "$f/D$",
-            "printed": "printed",
-            **{f"{s}_{m}": f"{s[:5]}., {m[:4]}." for s in pt.SHAPES for m in pt.MASS_DISTRIBUTIONS},
-        },
-        formats={
-            "f_over_d": "{:g}",
-            "printed": "{:g}",
-            **{f"{s}_{m}": "{:.4f}" for s in pt.SHAPES for m in pt.MASS_DISTRIBUTIONS},
-        },
-    )
+    presentation.TABLES["feeds"].write(feeds, out.feeds_tex)
     write_csv(thermal, out.thermal)
     presentation.TABLES["thermal"].write(thermal, out.thermal_tex)
 

@@ -1,10 +1,11 @@
 """Pointing study, the chapter (seed 003 ch. 1 without Appendix C): the parts moved out of the
 chapter's adapter so far, as pure functions of the rule's keys and the stage's score sheet.
 
-Appendix A: the differential strain per unit pointing error of the feed supports
-(:func:`thermal_study`). Each function scores its rows on the chapter's
-:class:`studies.pointing_common.ScoreSheet` (in the order the chapter computes them) and returns
-its table as plain records and the facts its ledger entry is filled from. No file I/O, no LaTeX.
+The least feed mass for gravity-gradient stability (:func:`feed_study`); Appendix A: the
+differential strain per unit pointing error of the feed supports (:func:`thermal_study`). Each
+function scores its rows on the chapter's :class:`studies.pointing_common.ScoreSheet` (in the
+order the chapter computes them) and returns its table as plain records and the facts its
+ledger entry is filled from. No file I/O, no LaTeX.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from lss import pointing as pt
+from pipeline.scoring import span_prediction
 from studies.pointing_common import ScoreSheet
 
 # The published ids' tags of the chapter's focal ratios (f/D = 0.5 is "05").
@@ -56,3 +58,54 @@ def thermal_study(block: Mapping, sheet: ScoreSheet) -> tuple[list[dict], dict]:
         * pt.strain_per_pointing_error(block["control_focal_ratio_1"], shape),
     )
     return rows, {"thermal": rows, "feed_support_shape": shape}
+
+
+def feed_study(block: Mapping, sheet: ScoreSheet) -> tuple[list[dict], pt.Inertia, dict]:
+    """Secs. 3.5, 5.1 and Eq 53: the least feed-to-reflector mass ratio for I_zz > I_xx by
+    reflector model (paraboloid or sphere of radius 2f, mass per unit surface or aperture
+    area), the table's model scored with the explanation of its loose f/D = 2 entry, and the
+    example's C_i and I_zz/I_xx. Returns the table's rows, the example and the facts."""
+    shape, distribution = block["reflector_shape"], block["reflector_mass_distribution"]
+    # the feed table follows App. B's reflector (a sphere of radius 2f), Eq 53 the paraboloid
+    feed_shape = block["feed_table_reflector_shape"]
+    feed_distribution = block["feed_table_mass_distribution"]
+    models = [(s, m) for s in pt.SHAPES for m in pt.MASS_DISTRIBUTIONS]
+    rows = []
+    for focal_ratio in block["focal_ratios_1"]:
+        tag = focal_ratio_tag(focal_ratio)
+        row = {"f_over_d": focal_ratio, "printed": sheet.number(f"s51_feed_{tag}")}
+        for s, m in models:
+            row[f"{s}_{m}"] = pt.minimum_feed_ratio(focal_ratio, s, m)
+        chosen = row[f"{feed_shape}_{feed_distribution}"]
+        ratios = [row[f"{s}_{m}"] for s, m in models]
+        rows.append(row)
+        for section in ("s35", "s51"):
+            key = f"{section}_feed_{tag}"
+            sheet.put(key, chosen)
+            # the explanation: a loose rounding below every reflector model
+            sheet.explain(
+                key,
+                "pointing-feed-mass",
+                sheet.number(key) < min(ratios),
+                span_prediction(sheet.number(key), ratios) if key in sheet.printed else "",
+            )
+    focal_ratio, feed_ratio = block["control_focal_ratio_1"], block["example_feed_ratio_1"]
+    example = pt.reflector_feed_inertia(focal_ratio, feed_ratio, shape, distribution)
+    variants = [
+        {"model": f"{s}/{m}", "inertia": pt.reflector_feed_inertia(focal_ratio, feed_ratio, s, m)}
+        for s, m in models
+    ]
+    sheet.put("eq53_ci", example.coefficient)
+    sheet.put("s53_ci", example.coefficient)
+    sheet.put("eq53_ratio", example.ratio)
+    facts = {
+        "reflector_shape": shape,
+        "reflector_mass_distribution": distribution,
+        "feed_table_shape": feed_shape,
+        "feed_table_distribution": feed_distribution,
+        "feed_models": [
+            {"model": f"{s}/{m}", "ratios": [row[f"{s}_{m}"] for row in rows]} for s, m in models
+        ],
+        "feed_variants": variants,
+    }
+    return rows, example, facts
