@@ -13,6 +13,7 @@ import math
 import numpy as np
 import pytest
 
+from lss import pointing as pt
 from pipeline import ledger_text
 from pipeline.scoring import check_prediction, read_published_rows, rounds_to_printed, score_rows
 from presentation import pointing as feed_presentation
@@ -465,10 +466,7 @@ def test_thermal_rows_reproduce_the_printed_table(thermal):
 
 def test_thermal_ledger_and_notes_render(thermal):
     rows, facts, _ = thermal
-    _, _, feed_facts = pointing_study.feed_study(
-        rule_inputs("pointing"), pointing_common.ScoreSheet(PRINTED)
-    )
-    facts = {**feed_facts, **facts, "printed": PRINTED}
+    facts = {**chapter_facts()[0], **facts}
     entries = ledger_text.ledger_entries(LEDGER_DIR / "pointing.yaml", facts)
     evidence = entries["pointing-feed-supports"]["evidence"]
     assert evidence.startswith("Delta eps/theta (f/D = 0.5, 1, 2): sphere ")
@@ -479,7 +477,7 @@ def test_thermal_ledger_and_notes_render(thermal):
 
 def test_feed_table_model_gives_the_printed_entries_and_f_d_2_is_explained():
     sheet = pointing_common.ScoreSheet(PRINTED)
-    rows, example, facts = pointing_study.feed_study(rule_inputs("pointing"), sheet)
+    rows, example, _ = pointing_study.feed_study(rule_inputs("pointing"), sheet)
     assert_scored_rows_hold(sheet.records(), ["pointing-feed-mass"])
     explained = {row["id"] for row in sheet.records() if row["ledger"]}
     assert explained == {"s35_feed_20", "s51_feed_20"}
@@ -489,7 +487,56 @@ def test_feed_table_model_gives_the_printed_entries_and_f_d_2_is_explained():
     # C_i and I_zz/I_xx of the example are of the configured reflector model
     assert sheet.reproduced("eq53_ci") == example.coefficient
     assert example.ratio > 1  # gravity-gradient stable at the example's feed ratio
-    entries = ledger_text.ledger_entries(
-        LEDGER_DIR / "pointing.yaml", {**facts, "thermal": [], "printed": PRINTED}
-    )
+    entries = ledger_text.ledger_entries(LEDGER_DIR / "pointing.yaml", chapter_facts()[0])
     assert f"{example.coefficient:.5f}" in entries["pointing-feed-mass"]["evidence"]
+
+
+def chapter_facts():
+    """The facts of the chapter's moved parts, computed in the chapter's order, and the sheet."""
+    block, sheet = rule_inputs("pointing"), pointing_common.ScoreSheet(PRINTED)
+    env = pointing_common.Environment.from_block(block)
+    _, example, feed_facts = pointing_study.feed_study(block, sheet)
+    focal_ratio = block["control_focal_ratio_1"]
+    solar = pt.solar_moment_coefficient(focal_ratio, math.radians(block["sun_angle_deg"]))
+    exact_moment = pt.drag_moment_coefficient(focal_ratio)
+    example_values = pointing_study.example_study(block, env, sheet, example, solar, exact_moment)
+    _, thermal_facts = pointing_study.thermal_study(block, sheet)
+    facts = {
+        **feed_facts,
+        **example_values,
+        **thermal_facts,
+        "sun_angle_deg": block["sun_angle_deg"],
+        "printed": PRINTED,
+    }
+    return facts, sheet, example
+
+
+def test_example_pitch_errors_follow_eq_53_and_60_by_hand():
+    facts, sheet, _ = chapter_facts()
+    block = BLOCK
+    # Omega^2 = G R^2/(R + h)^3 with the table's G and R, and mu/(R + h)^3 exact
+    radius, gravity = block["omega_table_earth_radius_m"], block["omega_table_gravity_m_per_s2"]
+    height = 1e3 * block["example_altitude_km"]
+    assert facts["table_rate_squared"] == pytest.approx(
+        gravity * radius**2 / (radius + height) ** 3, rel=EXACT
+    )
+    mu, earth = block["earth_gravitational_parameter_m3_per_s2"], block["earth_radius_m"]
+    assert facts["rate_squared"] == pytest.approx(mu / (earth + height) ** 3, rel=EXACT)
+    # Eq 60 is Eq 53's form with k_s p_s for C_m P_d, times the amplification: their ratio
+    pressure = pointing_common.Environment.from_block(block).drag_pressure(
+        block["example_altitude_km"]
+    )
+    solar = sheet.reproduced("eq59_kp") * block["solar_pressure_design_pa"]
+    drag = block["example_moment_coefficient_1"] * pressure
+    assert facts["theta2"] / facts["theta0"] == pytest.approx(
+        solar / drag * facts["amplification"], rel=1e-9
+    )
+    # the printed p_s gives Eq 60 scaled by its ratio to the design value
+    assert facts["theta2_printed_pressure"] == pytest.approx(
+        facts["theta2"] * float(PRINTED["eq59_ps"]) / block["solar_pressure_design_pa"]
+    )
+    explained = {row["id"] for row in sheet.records() if row["ledger"]}
+    assert {"eq53_omega2", "eq59_ps"} <= explained
+    assert_scored_rows_hold(
+        sheet.records(), ["pointing-feed-mass", "pointing-eq53-omega", "pointing-eq59-ps"]
+    )

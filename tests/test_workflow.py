@@ -35,6 +35,8 @@ from tests.workflow_util import (
 SCORECARD_RULES = {"scorecard", "scorecard_page", "last_good"}
 # What a study may import of the pipeline: pure functions of numbers.
 PURE_SCORING = {
+    "equals_prediction",
+    "format_prediction",
     "printed_decimal",
     "printed_bound",
     "rounds_to_printed",

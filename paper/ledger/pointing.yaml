@@ -35,3 +35,27 @@ pointing-feed-mass:
     {% for model in feed_models %}{{ model.model }}: {% for ratio in model.ratios %}{{ "%.4f"|format(ratio) }}{{ ", " if not loop.last }}{% endfor %}{{ "; " if not loop.last }}{% endfor %};
     C_i and I_zz/I_xx at feed 1/2, f/D = 1:
     {% for variant in feed_variants %}{{ variant.model }} {{ "%.5f"|format(variant.inertia.coefficient) }}, {{ "%.4f"|format(variant.inertia.ratio) }}{{ "; " if not loop.last }}{% endfor %}.
+pointing-eq53-omega:
+  topic: "Sec. 5.1, Eqs 53 and 60: Omega^2 at {{ \"%g\"|format(example_altitude_km) }} km"
+  source_says: >-
+    Omega^2 = {{ printed.eq53_omega2 }} (rad/s)^2; theta_0 = {{ printed.eq53_pitch }}/(m'D),
+    theta_2 = {{ printed.eq60_pitch }}/(m'D).
+  finding: >-
+    The chapter's own table ({{ printed.s51_omega2_500 }}e-6) and mu/R^3 disagree with the
+    example's {{ printed.eq53_omega2 }}: one misprinted digit, carried into Eqs 53 and 60. With
+    the consistent inputs both errors are larger.
+  evidence: >-
+    Omega^2({{ "%g"|format(example_altitude_km) }} km) = {{ "%.4e"|format(rate_squared) }}
+    exact, {{ "%.4e"|format(table_rate_squared) }} by the Sec. 5.1 table's formula;
+    theta_0 m'D = {{ "%.4f"|format(theta0) }} (stated inputs) and
+    {{ "%.4f"|format(theta0_consistent) }} (exact C_m, table Omega^2);
+    theta_2 m'D = {{ "%.4f"|format(theta2) }} and {{ "%.4f"|format(theta2_consistent) }}.
+pointing-eq59-ps:
+  topic: Sec. 5.1, after Eq 59
+  source_says: The assumed value of p_s is {{ printed.eq59_ps }} N/m2.
+  finding: >-
+    A misprint for {{ "%g"|format(design_pressure) }} N/m2 (Sec. 3.3): only that value gives
+    Eq 60.
+  evidence: >-
+    theta_2 m'D = {{ "%.4f"|format(theta2) }} with {{ "%g"|format(design_pressure) }} N/m2,
+    {{ "%.2f"|format(theta2_printed_pressure) }} with {{ printed.eq59_ps }}.

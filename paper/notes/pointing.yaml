@@ -14,3 +14,8 @@ s51_feed_20: *feed_model
 eq53_ci: &example_model >-
   {{ reflector_shape }}, per unit {{ reflector_mass_distribution }} area
 s53_ci: *example_model
+eq53_omega2: the Sec. 5.1 table's formula at {{ "%g"|format(example_altitude_km) }} km
+eq53_pitch: stated C_m and Omega^2, C_i from the mass model
+eq59_kp: "k_s({{ \"%g\"|format(sun_angle_deg) }} deg): sin 2gamma turns at 2 Omega"
+eq59_ps: Sec. 3.3's design p_s
+eq60_pitch: stated Omega^2

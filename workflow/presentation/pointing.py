@@ -40,4 +40,9 @@ TABLES = {
     ),
 }
 # The chapter's ledger entries whose words are templates (paper/ledger/pointing.yaml).
-LEDGER_IDS = ("pointing-feed-mass", "pointing-feed-supports")
+LEDGER_IDS = (
+    "pointing-feed-mass",
+    "pointing-eq53-omega",
+    "pointing-eq59-ps",
+    "pointing-feed-supports",
+)

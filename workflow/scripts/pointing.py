@@ -464,64 +464,11 @@ def main(snakemake):
     feed_rows, example, feed_facts = study.feed_study(cfg, book)
     feeds = pd.DataFrame(feed_rows)
 
-    omega2_stated = cfg["example_omega_squared_rad2_per_s2"]
-    rate_ex = env.orbital_rate_squared(cfg["example_altitude_km"])
-    rate_table_ex = pt.orbital_rate_squared_from_gravity(
-        g_table, r_table, cfg["example_altitude_km"] * KM
-    )
-    put("eq53_omega2", rate_table_ex, note="the Sec. 5.1 table's formula at 500 km")
-    # the explanation: one misprinted digit of the table's value
-    book.explain(
-        "eq53_omega2", "pointing-eq53-omega", book.one_digit_apart("eq53_omega2"), "one_digit"
-    )
-    p_ex = env.drag_pressure(cfg["example_altitude_km"])
-    theta0 = pt.steady_pitch_error(cm_stated, p_ex, example.coefficient, omega2_stated, 1.0)
-    theta0_consistent = pt.steady_pitch_error(cm_ctrl, p_ex, example.coefficient, rate_ex, 1.0)
-    put("eq53_pitch", theta0, note="stated C_m and Omega^2, C_i from the mass model")
-    put("s51_md_limit", theta0 / cfg["pointing_tolerance_rad"])
-    wy = pt.pitch_frequency_ratio(example.ratio)
-    put("eq56_frequency", wy)
-    amp = pt.amplification(cfg["harmonic_order_1"] / wy)
-    put("eq57_amplification", amp)
-    put("eq59_kp", ks_ctrl, note="k_s(45 deg): sin 2gamma turns at 2 Omega")
-    put("eq59_ps", ps_design, note="Sec. 3.3's design p_s")
-    theta2 = (
-        pt.steady_pitch_error(ks_ctrl, ps_design, example.coefficient, omega2_stated, 1.0) * amp
-    )
-    theta2_consistent = (
-        pt.steady_pitch_error(ks_ctrl, ps_design, example.coefficient, rate_ex, 1.0) * amp
-    )
-    put("eq60_pitch", theta2, note="stated Omega^2")
-    theta2_printed_ps = theta2 * pub("eq59_ps") / ps_design
-    # the explanation: Eq 60 follows from the design p_s and not from the printed one
-    book.explain(
-        "eq59_ps",
-        "pointing-eq59-ps",
-        book.matches("eq60_pitch", theta2) and not book.matches("eq60_pitch", theta2_printed_ps),
-        # the printed p_s is the design value with its decimal point moved
-        format_prediction("scaled", 10.0 ** round(math.log10(pub("eq59_ps") / ps_design))),
-    )
-    finding(
-        "pointing-eq53-omega",
-        "Sec. 5.1, Eqs 53 and 60: Omega^2 at 500 km",
-        f"Omega^2 = {say('eq53_omega2')} (rad/s)^2; theta_0 = {say('eq53_pitch')}/(m'D), "
-        f"theta_2 = {say('eq60_pitch')}/(m'D).",
-        f"The chapter's own table ({say('s51_omega2_500')}e-6) and mu/R^3 disagree with the "
-        f"example's {say('eq53_omega2')}: one misprinted digit, carried into Eqs 53 and 60. With "
-        "the consistent inputs both errors are larger.",
-        f"Omega^2(500 km) = {rate_ex:.4e} exact, {rate_table_ex:.4e} by the Sec. 5.1 table's "
-        f"formula; theta_0 m'D = {theta0:.4f} (stated inputs) and "
-        f"{theta0_consistent:.4f} (exact C_m, table Omega^2); theta_2 m'D = {theta2:.4f} and "
-        f"{theta2_consistent:.4f}.",
-    )
-    finding(
-        "pointing-eq59-ps",
-        "Sec. 5.1, after Eq 59",
-        f"The assumed value of p_s is {say('eq59_ps')} N/m2.",
-        f"A misprint for {ps_design:g} N/m2 (Sec. 3.3): only that value gives Eq 60.",
-        f"theta_2 m'D = {theta2:.4f} with {ps_design:g} N/m2, "
-        f"{theta2_printed_ps:.2f} with {say('eq59_ps')}.",
-    )
+    example_values = study.example_study(cfg, env, book, example, ks_ctrl, cm_ctrl)
+    rate_ex = example_values["rate_squared"]
+    theta0, theta0_consistent = example_values["theta0"], example_values["theta0_consistent"]
+    theta2, theta2_consistent = example_values["theta2"], example_values["theta2_consistent"]
+    wy = example_values["pitch_frequency"]
 
     # ---------------------------------------------------------- anchor and cable
     rate_anchor = env.orbital_rate_squared(cfg["anchor_altitude_km"])
@@ -638,7 +585,13 @@ def main(snakemake):
     thermal = pd.DataFrame(thermal_rows)
 
     # the entries and notes whose words are templates (paper/ledger/, paper/notes/)
-    facts = {**feed_facts, **thermal_facts, "printed": printed}
+    facts = {
+        **feed_facts,
+        **example_values,
+        **thermal_facts,
+        "sun_angle_deg": cfg["sun_angle_deg"],
+        "printed": printed,
+    }
     template_notes = ledger_text.notes(snakemake.input.notes_text, facts)
     templated = ledger_text.ledger_entries(snakemake.input.ledger_text, facts)
     findings += [(key, templated[key]) for key in presentation.LEDGER_IDS]

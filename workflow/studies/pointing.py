@@ -1,7 +1,8 @@
 """Pointing study, the chapter (seed 003 ch. 1 without Appendix C): the parts moved out of the
 chapter's adapter so far, as pure functions of the rule's keys and the stage's score sheet.
 
-The least feed mass for gravity-gradient stability (:func:`feed_study`); Appendix A: the
+The least feed mass for gravity-gradient stability (:func:`feed_study`), the example's pitch
+errors (:func:`example_study`); Appendix A: the
 differential strain per unit pointing error of the feed supports (:func:`thermal_study`). Each
 function scores its rows on the chapter's :class:`studies.pointing_common.ScoreSheet` (in the
 order the chapter computes them) and returns its table as plain records and the facts its
@@ -10,11 +11,12 @@ ledger entry is filled from. No file I/O, no LaTeX.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 from lss import pointing as pt
-from pipeline.scoring import span_prediction
-from studies.pointing_common import ScoreSheet
+from pipeline.scoring import format_prediction, span_prediction
+from studies.pointing_common import KM, Environment, ScoreSheet
 
 # The published ids' tags of the chapter's focal ratios (f/D = 0.5 is "05").
 FOCAL_RATIO_TAGS = {0.5: "05", 1.0: "10", 2.0: "20"}
@@ -109,3 +111,85 @@ def feed_study(block: Mapping, sheet: ScoreSheet) -> tuple[list[dict], pt.Inerti
         "feed_variants": variants,
     }
     return rows, example, facts
+
+
+def table_rate_squared(block: Mapping, altitude_km: float) -> float:
+    """Omega^2 by the Sec. 5.1 table's formula G R^2/(R + h)^3, with the chapter's G and its
+    round radius."""
+    return pt.orbital_rate_squared_from_gravity(
+        block["omega_table_gravity_m_per_s2"],
+        block["omega_table_earth_radius_m"],
+        altitude_km * KM,
+    )
+
+
+def example_study(
+    block: Mapping,
+    env: Environment,
+    sheet: ScoreSheet,
+    example: pt.Inertia,
+    solar_coefficient: float,
+    exact_moment_coefficient: float,
+) -> dict:
+    """Sec. 5.1, Eqs 53-60: the steady drag pitch and the second-harmonic solar pitch of the
+    example at its altitude, with the stated inputs (C_m, Omega^2) and the consistent ones,
+    scored, with the explanations of the misprinted Omega^2 and p_s. Returns the values, which
+    are also the facts of the two ledger entries."""
+    stated_moment = block["example_moment_coefficient_1"]
+    design_pressure = block["solar_pressure_design_pa"]
+    stated_rate = block["example_omega_squared_rad2_per_s2"]
+    altitude_km = block["example_altitude_km"]
+    rate = env.orbital_rate_squared(altitude_km)
+    rate_table = table_rate_squared(block, altitude_km)
+    sheet.put("eq53_omega2", rate_table)
+    # the explanation: one misprinted digit of the table's value
+    sheet.explain(
+        "eq53_omega2", "pointing-eq53-omega", sheet.one_digit_apart("eq53_omega2"), "one_digit"
+    )
+    pressure = env.drag_pressure(altitude_km)
+    coefficient = example.coefficient
+    theta0 = pt.steady_pitch_error(stated_moment, pressure, coefficient, stated_rate, 1.0)
+    theta0_consistent = pt.steady_pitch_error(
+        exact_moment_coefficient, pressure, coefficient, rate, 1.0
+    )
+    sheet.put("eq53_pitch", theta0)
+    sheet.put("s51_md_limit", theta0 / block["pointing_tolerance_rad"])
+    pitch_frequency = pt.pitch_frequency_ratio(example.ratio)
+    sheet.put("eq56_frequency", pitch_frequency)
+    amplification = pt.amplification(block["harmonic_order_1"] / pitch_frequency)
+    sheet.put("eq57_amplification", amplification)
+    sheet.put("eq59_kp", solar_coefficient)
+    sheet.put("eq59_ps", design_pressure)
+    theta2 = (
+        pt.steady_pitch_error(solar_coefficient, design_pressure, coefficient, stated_rate, 1.0)
+        * amplification
+    )
+    theta2_consistent = (
+        pt.steady_pitch_error(solar_coefficient, design_pressure, coefficient, rate, 1.0)
+        * amplification
+    )
+    sheet.put("eq60_pitch", theta2)
+    printed_pressure = sheet.number("eq59_ps")
+    theta2_printed_pressure = theta2 * printed_pressure / design_pressure
+    # the explanation: Eq 60 follows from the design p_s and not from the printed one
+    sheet.explain(
+        "eq59_ps",
+        "pointing-eq59-ps",
+        sheet.matches("eq60_pitch", theta2)
+        and not sheet.matches("eq60_pitch", theta2_printed_pressure),
+        # the printed p_s is the design value with its decimal point moved
+        format_prediction("scaled", 10.0 ** round(math.log10(printed_pressure / design_pressure))),
+    )
+    return {
+        "example_altitude_km": altitude_km,
+        "rate_squared": rate,
+        "table_rate_squared": rate_table,
+        "theta0": theta0,
+        "theta0_consistent": theta0_consistent,
+        "pitch_frequency": pitch_frequency,
+        "amplification": amplification,
+        "theta2": theta2,
+        "theta2_consistent": theta2_consistent,
+        "theta2_printed_pressure": theta2_printed_pressure,
+        "design_pressure": design_pressure,
+    }
