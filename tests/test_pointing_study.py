@@ -500,10 +500,12 @@ def chapter_facts():
     solar = pt.solar_moment_coefficient(focal_ratio, math.radians(block["sun_angle_deg"]))
     exact_moment = pt.drag_moment_coefficient(focal_ratio)
     example_values = pointing_study.example_study(block, env, sheet, example, solar, exact_moment)
+    anchor_values = pointing_study.anchor_study(block, env, sheet, exact_moment)
     _, thermal_facts = pointing_study.thermal_study(block, sheet)
     facts = {
         **feed_facts,
         **example_values,
+        **anchor_values,
         **thermal_facts,
         "sun_angle_deg": block["sun_angle_deg"],
         "printed": PRINTED,
@@ -537,6 +539,34 @@ def test_example_pitch_errors_follow_eq_53_and_60_by_hand():
     )
     explained = {row["id"] for row in sheet.records() if row["ledger"]}
     assert {"eq53_omega2", "eq59_ps"} <= explained
-    assert_scored_rows_hold(
-        sheet.records(), ["pointing-feed-mass", "pointing-eq53-omega", "pointing-eq59-ps"]
+    assert_scored_rows_hold(sheet.records(), feed_presentation.LEDGER_IDS)
+
+
+def test_anchor_example_is_eqs_68_and_69_by_hand():
+    facts, sheet, _ = chapter_facts()
+    block = BLOCK
+    # Eq 68: (m' z_a m_a/m_r)_min = 2 C_m P_d / (3 Omega^2); Eq 69: z_a = margin x that / (m' x
+    # m_a/m_r)
+    minimum = (
+        2
+        * block["example_moment_coefficient_1"]
+        * facts["anchor_pressure"]
+        / (3 * facts["anchor_rate_squared"])
     )
+    assert facts["anchor_minimum"] == pytest.approx(minimum, rel=EXACT)
+    divisor = block["anchor_mass_per_area_kg_per_m2"] * block["anchor_mass_ratio_1"]
+    printed_minimum = float(PRINTED["eq68_example"])
+    assert sheet.reproduced("eq69_length") == pytest.approx(
+        block["anchor_margin_1"] * printed_minimum / divisor, rel=EXACT
+    )
+    assert facts["anchor_length_m"] == pytest.approx(
+        block["anchor_margin_1"] * minimum / divisor, rel=EXACT
+    )
+    # Figure 4's value lies above every reading: the row names its entry
+    row = next(row for row in sheet.records() if row["id"] == "eq68_example")
+    assert row["ledger"] == "pointing-anchor"
+    assert printed_minimum > facts["anchor_highest_reading"] >= facts["anchor_minimum"]
+    # the roll factor's approximation is the chapter's 1 + l/(4 l_a), close to the exact one
+    for factor in facts["roll_factors"]:
+        assert factor["approximate"] == 1 + factor["harness_ratio"] / 4
+        assert factor["exact"] == pytest.approx(factor["approximate"], rel=1e-2)

@@ -59,3 +59,48 @@ pointing-eq59-ps:
   evidence: >-
     theta_2 m'D = {{ "%.4f"|format(theta2) }} with {{ "%g"|format(design_pressure) }} N/m2,
     {{ "%.2f"|format(theta2_printed_pressure) }} with {{ printed.eq59_ps }}.
+pointing-anchor:
+  topic: >-
+    Sec. 5.3, Eqs 68-69: the anchor example at {{ "%.0f"|format(anchor_altitude_km) }} km
+  source_says: >-
+    (m' z_a m_a/m_r)_min = {{ printed.eq68_example }} (from Figure 4), so
+    z_a = {{ printed.eq69_length }} m.
+  finding: >-
+    Eq 68 with the chapter's own P_d and Omega^2 at {{ "%.0f"|format(anchor_altitude_km) }} km
+    gives {{ "%.2f"|format(anchor_minimum) }}, and no reading of it more than
+    {{ "%.2f"|format(anchor_highest_reading) }} (evidence); {{ printed.eq68_example }} would
+    need P_d {{ "%.0f"|format(anchor_needed_excess_percent) }} % above the Sec. 3.2 table at
+    {{ "%.0f"|format(anchor_altitude_km) }} km; a curve through the
+    {{ "%.0f"|format(anchor_lower_km) }} and {{ "%.0f"|format(anchor_upper_km) }} km rows alone
+    gives {{ "%.2f"|format(anchor_skipping) }} there, so Figure 4 was perhaps drawn without the
+    {{ "%.0f"|format(anchor_altitude_km) }} km row. Eq 69 is the source's arithmetic on that
+    reading, {{ "%g"|format(anchor_margin) }} x {{ printed.eq68_example }} /
+    ({{ "%g"|format(anchor_mass_per_area) }} x {{ "%g"|format(anchor_mass_ratio) }}) =
+    {{ "%.0f"|format(anchor_length_printed_m) }} m; with Eq 68 evaluated the cable is
+    {{ "%.1f"|format(anchor_length_km) }} km
+    ({{ "%+.0f"|format(anchor_length_excess_percent) }} %).
+  evidence: >-
+    P_d({{ "%.0f"|format(anchor_altitude_km) }} km) = {{ "%.3g"|format(anchor_pressure) }} N/m2,
+    Omega^2 = {{ "%.4e"|format(anchor_rate_squared) }}: minimum
+    {{ "%.4f"|format(anchor_minimum) }} (stated C_m), {{ "%.4f"|format(anchor_minimum_exact) }}
+    (exact C_m); z_a = {{ "%.0f"|format(anchor_length_m) }} m; {{ printed.eq68_example }} needs
+    P_d = {{ "%.3g"|format(anchor_needed_pressure) }} N/m2; the {{ anchor_readings }} readings
+    give {{ "%.4f"|format(anchor_least_reading) }} to {{ "%.4f"|format(anchor_highest_reading) }}
+    (highest: {{ anchor_highest_reading_name|join(", ") }}); a curve through the
+    {{ "%.0f"|format(anchor_lower_km) }} and {{ "%.0f"|format(anchor_upper_km) }} km rows alone
+    (log-linear, printed C_m) gives {{ "%.4f"|format(anchor_skipping) }} at
+    {{ "%.0f"|format(anchor_altitude_km) }} km,
+    {{ "the printed digits" if anchor_skipping_matches else "not the print" }}, but nothing in
+    the text says that Figure 4 was drawn so.
+pointing-roll-factor:
+  topic: "Sec. 5.3: restoring moment of the anchor cable in roll"
+  source_says: >-
+    The roll restoring moment is the pitch moment T l theta times approximately
+    (1 + l/(4 l_a)).
+  finding: >-
+    Anchor equilibrium under the lateral gravity gradient tilts the cable back by
+    l phi/(3 z_a + l_a), so the factor is 1 + l/(3 z_a + l_a); with z_a close to l + l_a this
+    is the chapter's 1 + l/(4 l_a) when l << l_a, and slightly less otherwise.
+  evidence: >-
+    Factor exact / approximate (m_a/m = {{ "%.4f"|format(anchor_over_system) }}):
+    {% for row in roll_factors %}l/l_a {{ "%g"|format(row.harness_ratio) }}: {{ "%.5f"|format(row.exact) }} / {{ "%.5f"|format(row.approximate) }}{{ ", " if not loop.last }}{% endfor %}.

@@ -19,3 +19,5 @@ eq53_pitch: stated C_m and Omega^2, C_i from the mass model
 eq59_kp: "k_s({{ \"%g\"|format(sun_angle_deg) }} deg): sin 2gamma turns at 2 Omega"
 eq59_ps: Sec. 3.3's design p_s
 eq60_pitch: stated Omega^2
+eq68_example: stated C_m, table P_d and Omega^2
+eq69_length: Eq 69 with the printed (m' z_a m_a/m_r)_min

@@ -44,5 +44,7 @@ LEDGER_IDS = (
     "pointing-feed-mass",
     "pointing-eq53-omega",
     "pointing-eq59-ps",
+    "pointing-anchor",
+    "pointing-roll-factor",
     "pointing-feed-supports",
 )

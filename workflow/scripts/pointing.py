@@ -471,114 +471,8 @@ def main(snakemake):
     wy = example_values["pitch_frequency"]
 
     # ---------------------------------------------------------- anchor and cable
-    rate_anchor = env.orbital_rate_squared(cfg["anchor_altitude_km"])
-    p_anchor = env.drag_pressure(cfg["anchor_altitude_km"])
-    anchor_min = pt.minimum_anchor_parameter(cm_stated, p_anchor, rate_anchor)
-    anchor_min_exact = pt.minimum_anchor_parameter(cm_ctrl, p_anchor, rate_anchor)
-    put("eq68_example", anchor_min, note="stated C_m, table P_d and Omega^2")
-    length = pt.anchor_cable_length(
-        anchor_min,
-        cfg["anchor_margin_1"],
-        cfg["anchor_mass_per_area_kg_per_m2"],
-        cfg["anchor_mass_ratio_1"],
-    )
-    # Eq 69 as the source evaluates it: with the minimum read from Figure 4, as printed
-    length_printed = pt.anchor_cable_length(
-        pub("eq68_example"),
-        cfg["anchor_margin_1"],
-        cfg["anchor_mass_per_area_kg_per_m2"],
-        cfg["anchor_mass_ratio_1"],
-    )
-    put("eq69_length", length_printed, note="Eq 69 with the printed (m' z_a m_a/m_r)_min")
-    needed_pd = pub("eq68_example") * 3 * rate_anchor / (2 * cm_stated)
-    # Eq 68 at 400 km by every reading: either C_m, the table read log-linearly or linearly,
-    # Omega^2 exact or by the Sec. 5.1 table's formula
-    anchor_readings = {}
-    for c_name, c_value in (("printed C_m", cm_stated), ("exact C_m", cm_ctrl)):
-        for law in ("log", "linear"):
-            for o_name, o_value in (
-                ("exact Omega^2", rate_anchor),
-                (
-                    "table Omega^2",
-                    pt.orbital_rate_squared_from_gravity(
-                        g_table, r_table, cfg["anchor_altitude_km"] * KM
-                    ),
-                ),
-            ):
-                anchor_readings[(c_name, law, o_name)] = pt.minimum_anchor_parameter(
-                    c_value, env.drag_pressure(cfg["anchor_altitude_km"], law), o_value
-                )
-    anchor_best = max(anchor_readings.values())
-    # the explanation: Figure 4 lies above every reading of Eq 68 with the chapter's atmosphere
-    book.explain(
-        "eq68_example",
-        "pointing-anchor",
-        pub("eq68_example") > anchor_best,
-        span_prediction(pub("eq68_example"), anchor_readings.values()),
-    )
-    # a figure drawn through the table's rows on either side of 400 km alone (log-linear, the
-    # 400 km row left out): a reading that the text does not state, reported beside the others
-    h_anchor = cfg["anchor_altitude_km"] * KM
-    lower = max(h for h in env.table_altitudes_m if h < h_anchor)
-    upper = min(h for h in env.table_altitudes_m if h > h_anchor)
-    skip = [i for i, h in enumerate(env.table_altitudes_m) if h in (lower, upper)]
-    anchor_skipping = pt.minimum_anchor_parameter(
-        cm_stated,
-        pt.drag_pressure(
-            h_anchor,
-            [env.table_altitudes_m[i] for i in skip],
-            [env.table_pressures_pa[i] for i in skip],
-            "log",
-        ),
-        rate_anchor,
-    )
-    finding(
-        "pointing-anchor",
-        "Sec. 5.3, Eqs 68-69: the anchor example at 400 km",
-        f"(m' z_a m_a/m_r)_min = {say('eq68_example')} (from Figure 4), so z_a = "
-        f"{say('eq69_length')} m.",
-        f"Eq 68 with the chapter's own P_d and Omega^2 at 400 km gives {anchor_min:.2f}, and no "
-        f"reading of it more than {anchor_best:.2f} (evidence); {say('eq68_example')} would need "
-        f"P_d {100 * (needed_pd / p_anchor - 1):.0f} % above the Sec. 3.2 table at "
-        f"{h_anchor / KM:.0f} km; a curve through the {lower / KM:.0f} and {upper / KM:.0f} km "
-        f"rows alone gives {anchor_skipping:.2f} there, so Figure 4 was perhaps drawn without "
-        f"the {h_anchor / KM:.0f} km row. Eq 69 is the source's arithmetic on that "
-        f"reading, {cfg['anchor_margin_1']:g} x {say('eq68_example')} / "
-        f"({cfg['anchor_mass_per_area_kg_per_m2']:g} x {cfg['anchor_mass_ratio_1']:g}) = "
-        f"{length_printed:.0f} m; with Eq 68 evaluated the cable is {length / KM:.1f} km "
-        f"({100 * (length / length_printed - 1):+.0f} %).",
-        f"P_d(400 km) = {p_anchor:.3g} N/m2, Omega^2 = {rate_anchor:.4e}: minimum "
-        f"{anchor_min:.4f} (stated C_m), {anchor_min_exact:.4f} (exact C_m); z_a = {length:.0f} m; "
-        f"{say('eq68_example')} needs P_d = {needed_pd:.3g} N/m2; the {len(anchor_readings)} "
-        f"readings give {min(anchor_readings.values()):.4f} to {anchor_best:.4f} (highest: "
-        f"{', '.join(max(anchor_readings, key=anchor_readings.get))}); a curve through the "
-        f"{lower / KM:.0f} and {upper / KM:.0f} km rows alone (log-linear, printed C_m) gives "
-        f"{anchor_skipping:.4f} at {h_anchor / KM:.0f} km, "
-        + ("the printed digits" if matches("eq68_example", anchor_skipping) else "not the print")
-        + ", but nothing in the text says that Figure 4 was drawn so.",
-    )
-    anchor_over_system = cfg["anchor_mass_ratio_1"] / (1 + cfg["example_feed_ratio_1"])
-    roll_rows = []
-    for ratio in cfg["figure_harness_ratios_1"]:
-        z_a = pt.anchor_distance(1.0, anchor_over_system, 1.0, ratio)
-        roll_rows.append((ratio, pt.roll_restoring_factor(ratio, 1.0, z_a), 1 + ratio / 4))
-    finding(
-        "pointing-roll-factor",
-        "Sec. 5.3: restoring moment of the anchor cable in roll",
-        "The roll restoring moment is the pitch moment T l theta times approximately "
-        "(1 + l/(4 l_a)).",
-        "Anchor equilibrium under the lateral gravity gradient tilts the cable back by "
-        "l phi/(3 z_a + l_a), so the factor is 1 + l/(3 z_a + l_a); with z_a close to l + l_a "
-        "this is the chapter's 1 + l/(4 l_a) when l << l_a, and slightly less otherwise.",
-        "Factor exact / approximate (m_a/m = "
-        f"{anchor_over_system:.4f}): "
-        + ", ".join(f"l/l_a {r:g}: {e:.5f} / {a:.5f}" for r, e, a in roll_rows)
-        + ".",
-    )
-    md_min = cfg["mass_per_area_range_kg_per_m2"][0] * cfg["diameter_range_m"][0]
-    md_max = cfg["mass_per_area_range_kg_per_m2"][1] * cfg["diameter_range_m"][1]
-    put("s53_md_min", md_min)
-    put("s53_md_max", md_max)
+    anchor_values = study.anchor_study(cfg, env, book, cm_ctrl)
+    anchor_min, length = anchor_values["anchor_minimum"], anchor_values["anchor_length_m"]
 
     # ---------------------------------------------------------------- Appendix A
     thermal_rows, thermal_facts = study.thermal_study(cfg, book)
@@ -588,6 +482,7 @@ def main(snakemake):
     facts = {
         **feed_facts,
         **example_values,
+        **anchor_values,
         **thermal_facts,
         "sun_angle_deg": cfg["sun_angle_deg"],
         "printed": printed,

@@ -193,3 +193,110 @@ def example_study(
         "theta2_printed_pressure": theta2_printed_pressure,
         "design_pressure": design_pressure,
     }
+
+
+def anchor_study(
+    block: Mapping, env: Environment, sheet: ScoreSheet, exact_moment_coefficient: float
+) -> dict:
+    """Sec. 5.3, Eqs 68-69: the least anchor parameter (m' z_a m_a/m_r) at the anchor's
+    altitude and the cable length, scored, with every reading of Eq 68 behind the explanation
+    of Figure 4's value; the roll restoring factor of the cable; the range of m'D. Returns the
+    values, which are also the facts of the two ledger entries."""
+    stated_moment = block["example_moment_coefficient_1"]
+    altitude_km = block["anchor_altitude_km"]
+    margin = block["anchor_margin_1"]
+    mass_per_area = block["anchor_mass_per_area_kg_per_m2"]
+    mass_ratio = block["anchor_mass_ratio_1"]
+    rate = env.orbital_rate_squared(altitude_km)
+    pressure = env.drag_pressure(altitude_km)
+    minimum = pt.minimum_anchor_parameter(stated_moment, pressure, rate)
+    minimum_exact = pt.minimum_anchor_parameter(exact_moment_coefficient, pressure, rate)
+    sheet.put("eq68_example", minimum)
+    length = pt.anchor_cable_length(minimum, margin, mass_per_area, mass_ratio)
+    # Eq 69 as the source evaluates it: with the minimum read from Figure 4, as printed
+    printed_minimum = sheet.number("eq68_example")
+    length_printed = pt.anchor_cable_length(printed_minimum, margin, mass_per_area, mass_ratio)
+    sheet.put("eq69_length", length_printed)
+    needed_pressure = printed_minimum * 3 * rate / (2 * stated_moment)
+    # Eq 68 at the anchor's altitude by every reading: either C_m, the table read log-linearly
+    # or linearly, Omega^2 exact or by the Sec. 5.1 table's formula
+    readings = {}
+    for moment_name, moment in (
+        ("printed C_m", stated_moment),
+        ("exact C_m", exact_moment_coefficient),
+    ):
+        for law in ("log", "linear"):
+            for rate_name, rate_value in (
+                ("exact Omega^2", rate),
+                ("table Omega^2", table_rate_squared(block, altitude_km)),
+            ):
+                readings[(moment_name, law, rate_name)] = pt.minimum_anchor_parameter(
+                    moment, env.drag_pressure(altitude_km, law), rate_value
+                )
+    highest = max(readings.values())
+    # the explanation: Figure 4 lies above every reading of Eq 68 with the chapter's atmosphere
+    sheet.explain(
+        "eq68_example",
+        "pointing-anchor",
+        printed_minimum > highest,
+        span_prediction(printed_minimum, readings.values()),
+    )
+    # a figure drawn through the table's rows on either side of the altitude alone (log-linear,
+    # its own row left out): a reading that the text does not state, reported beside the others
+    altitude_m = altitude_km * KM
+    lower = max(h for h in env.table_altitudes_m if h < altitude_m)
+    upper = min(h for h in env.table_altitudes_m if h > altitude_m)
+    kept = [i for i, h in enumerate(env.table_altitudes_m) if h in (lower, upper)]
+    skipping = pt.minimum_anchor_parameter(
+        stated_moment,
+        pt.drag_pressure(
+            altitude_m,
+            [env.table_altitudes_m[i] for i in kept],
+            [env.table_pressures_pa[i] for i in kept],
+            "log",
+        ),
+        rate,
+    )
+    anchor_over_system = mass_ratio / (1 + block["example_feed_ratio_1"])
+    roll_factors = []
+    for ratio in block["figure_harness_ratios_1"]:
+        distance = pt.anchor_distance(1.0, anchor_over_system, 1.0, ratio)
+        roll_factors.append(
+            {
+                "harness_ratio": ratio,
+                "exact": pt.roll_restoring_factor(ratio, 1.0, distance),
+                "approximate": 1 + ratio / 4,
+            }
+        )
+    sheet.put(
+        "s53_md_min", block["mass_per_area_range_kg_per_m2"][0] * block["diameter_range_m"][0]
+    )
+    sheet.put(
+        "s53_md_max", block["mass_per_area_range_kg_per_m2"][1] * block["diameter_range_m"][1]
+    )
+    return {
+        "anchor_altitude_km": altitude_m / KM,
+        "anchor_pressure": pressure,
+        "anchor_rate_squared": rate,
+        "anchor_minimum": minimum,
+        "anchor_minimum_exact": minimum_exact,
+        "anchor_length_m": length,
+        "anchor_length_km": length / KM,
+        "anchor_length_printed_m": length_printed,
+        "anchor_length_excess_percent": 100 * (length / length_printed - 1),
+        "anchor_needed_pressure": needed_pressure,
+        "anchor_needed_excess_percent": 100 * (needed_pressure / pressure - 1),
+        "anchor_readings": len(readings),
+        "anchor_least_reading": min(readings.values()),
+        "anchor_highest_reading": highest,
+        "anchor_highest_reading_name": max(readings, key=readings.get),
+        "anchor_lower_km": lower / KM,
+        "anchor_upper_km": upper / KM,
+        "anchor_skipping": skipping,
+        "anchor_skipping_matches": sheet.matches("eq68_example", skipping),
+        "anchor_margin": margin,
+        "anchor_mass_per_area": mass_per_area,
+        "anchor_mass_ratio": mass_ratio,
+        "anchor_over_system": anchor_over_system,
+        "roll_factors": roll_factors,
+    }
