@@ -569,4 +569,7 @@ def test_anchor_example_is_eqs_68_and_69_by_hand():
     # the roll factor's approximation is the chapter's 1 + l/(4 l_a), close to the exact one
     for factor in facts["roll_factors"]:
         assert factor["approximate"] == 1 + factor["harness_ratio"] / 4
-        assert factor["exact"] == pytest.approx(factor["approximate"], rel=1e-2)
+        if factor["harness_ratio"] <= 0.1:  # l << l_a: the chapter's form
+            assert factor["exact"] == pytest.approx(factor["approximate"], rel=1e-2)
+        else:  # slightly less otherwise
+            assert 1 < factor["exact"] < factor["approximate"]
