@@ -15,6 +15,7 @@ import pytest
 
 from lss import pointing as pt
 from pipeline import ledger_text
+from pipeline.configcheck import load_config_file
 from pipeline.scoring import check_prediction, read_published_rows, rounds_to_printed, score_rows
 from presentation import pointing as feed_presentation
 from presentation import pointing_control as control_presentation
@@ -24,8 +25,12 @@ from studies import pointing as pointing_study
 from studies import pointing_common, pointing_control, pointing_feedback, pointing_stability
 from studies.pointing_keys import rule_block
 from tests.pointing_util import BLOCK, LEDGER_DIR, NOTES_DIR, PRINTED, PUBLISHED
+from tests.workflow_util import ROOT
 
 PUBLISHED_ROWS = read_published_rows(PUBLISHED)
+LIGHT_SPEED = load_config_file(ROOT / "config" / "config.yaml")["constants"][
+    "speed_of_light_m_per_s"
+]
 EXACT = 1e-12
 SCAN = 1e-6
 
@@ -495,6 +500,7 @@ def chapter_facts():
     """The facts of the chapter's moved parts, computed in the chapter's order, and the sheet."""
     block, sheet = rule_inputs("pointing"), pointing_common.ScoreSheet(PRINTED)
     env = pointing_common.Environment.from_block(block)
+    penumbra_values = pointing_study.penumbra_study(block, env, sheet, LIGHT_SPEED)
     _, example, feed_facts = pointing_study.feed_study(block, sheet)
     focal_ratio = block["control_focal_ratio_1"]
     solar = pt.solar_moment_coefficient(focal_ratio, math.radians(block["sun_angle_deg"]))
@@ -503,6 +509,7 @@ def chapter_facts():
     anchor_values = pointing_study.anchor_study(block, env, sheet, exact_moment)
     _, thermal_facts = pointing_study.thermal_study(block, sheet)
     facts = {
+        **penumbra_values,
         **feed_facts,
         **example_values,
         **anchor_values,
@@ -573,3 +580,22 @@ def test_anchor_example_is_eqs_68_and_69_by_hand():
             assert factor["exact"] == pytest.approx(factor["approximate"], rel=1e-2)
         else:  # slightly less otherwise
             assert 1 < factor["exact"] < factor["approximate"]
+
+
+def test_penumbra_crossing_is_the_suns_diameter_over_the_orbital_rate():
+    facts, sheet, _ = chapter_facts()
+    block = BLOCK
+    mu, earth = block["earth_gravitational_parameter_m3_per_s2"], block["earth_radius_m"]
+    orbit = earth + 1e3 * block["penumbra_altitude_km"]
+    rate = math.sqrt(mu / orbit**3)
+    diameter = 2 * math.asin(block["sun_radius_m"] / block["astronomical_unit_m"])
+    assert facts["period_s"] == pytest.approx(2 * math.pi / rate, rel=EXACT)
+    assert facts["penumbra_time_s"] == pytest.approx(diameter / rate, rel=1e-6)
+    # the period over the crossing is 2 pi over the Sun's diameter, whatever the altitude
+    assert facts["period_over_penumbra"] == pytest.approx(2 * math.pi / diameter, rel=1e-6)
+    assert facts["reflected_solar_pressure_pa"] == pytest.approx(
+        2 * block["solar_constant_w_per_m2"] / LIGHT_SPEED, rel=EXACT
+    )
+    row = next(row for row in sheet.records() if row["id"] == "s33_period_over_penumbra")
+    assert row["ledger"] == "pointing-penumbra-fraction"
+    assert float(PRINTED["s33_period_over_penumbra"]) > facts["greatest_period_ratio"]

@@ -104,3 +104,19 @@ pointing-roll-factor:
   evidence: >-
     Factor exact / approximate (m_a/m = {{ "%.4f"|format(anchor_over_system) }}):
     {% for row in roll_factors %}l/l_a {{ "%g"|format(row.harness_ratio) }}: {{ "%.5f"|format(row.exact) }} / {{ "%.5f"|format(row.approximate) }}{{ ", " if not loop.last }}{% endfor %}.
+pointing-penumbra-fraction:
+  topic: "Sec. 3.3: penumbra crossing against the orbital period"
+  source_says: >-
+    Eight seconds is less than 1/{{ printed.s33_period_over_penumbra }} of the orbital period
+    ({{ "%.0f"|format(penumbra_altitude_km) }} km).
+  finding: >-
+    The crossing is about 1/{{ "%.0f"|format(period_over_penumbra) }} of the period, not below
+    1/{{ printed.s33_period_over_penumbra }}; the conclusion (a short transient against the
+    pitch period) is unchanged.
+  evidence: >-
+    Crossing {{ "%.2f"|format(penumbra_time_s) }} s (Sun {{ "%.3f"|format(sun_diameter_deg) }}
+    deg across, Omega {{ "%.4e"|format(orbital_rate_rad_per_s) }} rad/s); period
+    {{ "%.0f"|format(period_s) }} s; ratio {{ "%.2e"|format(penumbra_over_period) }}
+    = 1/{{ "%.0f"|format(period_over_penumbra) }}; from perihelion to aphelion
+    1/{{ "%.0f"|format(least_period_ratio) }} to 1/{{ "%.0f"|format(greatest_period_ratio) }},
+    at any altitude.

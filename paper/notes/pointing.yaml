@@ -21,3 +21,6 @@ eq59_ps: Sec. 3.3's design p_s
 eq60_pitch: stated Omega^2
 eq68_example: stated C_m, table P_d and Omega^2
 eq69_length: Eq 69 with the printed (m' z_a m_a/m_r)_min
+s31_penumbra_time: Sun's angular diameter / Omega
+s33_penumbra_length: circular speed x crossing time
+s33_ps: 2 S / c, perfect reflection at 1 au

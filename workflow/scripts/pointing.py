@@ -61,42 +61,9 @@ def main(snakemake):
     ps_design = cfg["solar_pressure_design_pa"]
 
     # ------------------------------------------------------------ orbit and penumbra
-    h_pen = cfg["penumbra_altitude_km"] * KM
-    sun_diameter = pt.sun_angular_diameter(cfg["sun_radius_m"], cfg["astronomical_unit_m"])
-    pen_time, pen_length = pt.penumbra_crossing(
-        env.gravitational_parameter_m3_per_s2, env.earth_radius_m, h_pen, sun_diameter
-    )
-    period = pt.orbital_period(env.gravitational_parameter_m3_per_s2, env.earth_radius_m, h_pen)
-    put("s31_penumbra_time", pen_time, note="Sun's angular diameter / Omega")
-    put("s33_penumbra_length", pen_length / KM, note="circular speed x crossing time")
-    put("s33_period_over_penumbra", period / pen_time)
-    # the ratio is 2 pi over the Sun's angular diameter at any altitude: its range over the year
-    ratios = [
-        2 * math.pi / pt.sun_angular_diameter(cfg["sun_radius_m"], distance)
-        for distance in cfg["sun_distance_range_m"]
-    ]
-    # the explanation: the stated ratio lies beyond every distance of the Sun
-    book.explain(
-        "s33_period_over_penumbra",
-        "pointing-penumbra-fraction",
-        pub("s33_period_over_penumbra") > max(ratios),
-        span_prediction(pub("s33_period_over_penumbra"), ratios),
-    )
-    finding(
-        "pointing-penumbra-fraction",
-        "Sec. 3.3: penumbra crossing against the orbital period",
-        f"Eight seconds is less than 1/{say('s33_period_over_penumbra')} of the orbital period "
-        "(500 km).",
-        f"The crossing is about 1/{period / pen_time:.0f} of the period, not below "
-        f"1/{say('s33_period_over_penumbra')}; the conclusion (a short transient against the "
-        "pitch period) is unchanged.",
-        f"Crossing {pen_time:.2f} s (Sun {math.degrees(sun_diameter):.3f} deg across, Omega "
-        f"{2 * math.pi / period:.4e} rad/s); period {period:.0f} s; ratio {pen_time / period:.2e} "
-        f"= 1/{period / pen_time:.0f}; from perihelion to aphelion 1/{min(ratios):.0f} to "
-        f"1/{max(ratios):.0f}, at any altitude.",
-    )
-    solar_check = 2 * cfg["solar_constant_w_per_m2"] / constants["speed_of_light_m_per_s"]
-    put("s33_ps", solar_check, note="2 S / c, perfect reflection at 1 au")
+    penumbra_values = study.penumbra_study(cfg, env, book, constants["speed_of_light_m_per_s"])
+    pen_time = penumbra_values["penumbra_time_s"]
+    solar_check = penumbra_values["reflected_solar_pressure_pa"]
 
     # the Sec. 5.1 table: Omega^2 = G R^2/(R + h)^3 with the chapter's G and a round radius
     g_table = cfg["omega_table_gravity_m_per_s2"]
@@ -480,6 +447,7 @@ def main(snakemake):
 
     # the entries and notes whose words are templates (paper/ledger/, paper/notes/)
     facts = {
+        **penumbra_values,
         **feed_facts,
         **example_values,
         **anchor_values,
@@ -617,8 +585,8 @@ def main(snakemake):
         "CmTwo": f"{pt.drag_moment_coefficient(2.0):.6f}",
         "KsRatio": f"{ks_ratio:.3f}",
         "PenumbraTime": f"{pen_time:.1f}",
-        "PenumbraLength": f"{pen_length / KM:.0f}",
-        "PenumbraFraction": f"{period / pen_time:.0f}",
+        "PenumbraLength": f"{penumbra_values['penumbra_length_km']:.0f}",
+        "PenumbraFraction": f"{penumbra_values['period_over_penumbra']:.0f}",
         "OmegaFive": f"{rate_ex * 1e6:.4f}",
         "ThetaZero": f"{theta0:.3f}",
         "ThetaZeroConsistent": f"{theta0_consistent:.3f}",

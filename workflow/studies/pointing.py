@@ -300,3 +300,48 @@ def anchor_study(
         "anchor_over_system": anchor_over_system,
         "roll_factors": roll_factors,
     }
+
+
+def penumbra_study(
+    block: Mapping, env: Environment, sheet: ScoreSheet, speed_of_light_m_per_s: float
+) -> dict:
+    """Secs. 3.1 and 3.3: the penumbra crossing time and length against the orbital period at
+    the penumbra's altitude, scored, with the Sun's angular diameter over the year behind the
+    explanation of the printed period ratio; the solar pressure 2 S/c of a perfect reflector.
+    Returns the values, which are also the facts of the ledger entry."""
+    altitude_m = block["penumbra_altitude_km"] * KM
+    mu, radius = env.gravitational_parameter_m3_per_s2, env.earth_radius_m
+    sun_diameter = pt.sun_angular_diameter(block["sun_radius_m"], block["astronomical_unit_m"])
+    crossing_s, crossing_length_m = pt.penumbra_crossing(mu, radius, altitude_m, sun_diameter)
+    period = pt.orbital_period(mu, radius, altitude_m)
+    sheet.put("s31_penumbra_time", crossing_s)
+    sheet.put("s33_penumbra_length", crossing_length_m / KM)
+    sheet.put("s33_period_over_penumbra", period / crossing_s)
+    # the ratio is 2 pi over the Sun's angular diameter at any altitude: its range over the year
+    ratios = [
+        2 * math.pi / pt.sun_angular_diameter(block["sun_radius_m"], distance)
+        for distance in block["sun_distance_range_m"]
+    ]
+    printed_ratio = sheet.number("s33_period_over_penumbra")
+    # the explanation: the stated ratio lies beyond every distance of the Sun
+    sheet.explain(
+        "s33_period_over_penumbra",
+        "pointing-penumbra-fraction",
+        printed_ratio > max(ratios),
+        span_prediction(printed_ratio, ratios),
+    )
+    solar_pressure = 2 * block["solar_constant_w_per_m2"] / speed_of_light_m_per_s
+    sheet.put("s33_ps", solar_pressure)
+    return {
+        "penumbra_altitude_km": altitude_m / KM,
+        "penumbra_time_s": crossing_s,
+        "penumbra_length_km": crossing_length_m / KM,
+        "period_s": period,
+        "period_over_penumbra": period / crossing_s,
+        "penumbra_over_period": crossing_s / period,
+        "orbital_rate_rad_per_s": 2 * math.pi / period,
+        "sun_diameter_deg": math.degrees(sun_diameter),
+        "least_period_ratio": min(ratios),
+        "greatest_period_ratio": max(ratios),
+        "reflected_solar_pressure_pa": solar_pressure,
+    }
