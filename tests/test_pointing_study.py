@@ -501,6 +501,7 @@ def chapter_facts():
     block, sheet = rule_inputs("pointing"), pointing_common.ScoreSheet(PRINTED)
     env = pointing_common.Environment.from_block(block)
     penumbra_values = pointing_study.penumbra_study(block, env, sheet, LIGHT_SPEED)
+    omega_rows, omega_facts = pointing_study.omega_table_study(block, env, sheet)
     _, example, feed_facts = pointing_study.feed_study(block, sheet)
     focal_ratio = block["control_focal_ratio_1"]
     solar = pt.solar_moment_coefficient(focal_ratio, math.radians(block["sun_angle_deg"]))
@@ -510,6 +511,7 @@ def chapter_facts():
     _, thermal_facts = pointing_study.thermal_study(block, sheet)
     facts = {
         **penumbra_values,
+        **omega_facts,
         **feed_facts,
         **example_values,
         **anchor_values,
@@ -517,6 +519,7 @@ def chapter_facts():
         "sun_angle_deg": block["sun_angle_deg"],
         "printed": PRINTED,
     }
+    facts["omega_rows"] = omega_rows
     return facts, sheet, example
 
 
@@ -599,3 +602,23 @@ def test_penumbra_crossing_is_the_suns_diameter_over_the_orbital_rate():
     row = next(row for row in sheet.records() if row["id"] == "s33_period_over_penumbra")
     assert row["ledger"] == "pointing-penumbra-fraction"
     assert float(PRINTED["s33_period_over_penumbra"]) > facts["greatest_period_ratio"]
+
+
+def test_omega_table_is_its_own_formula_and_the_sidereal_day():
+    facts, sheet, _ = chapter_facts()
+    block = BLOCK
+    gravity, radius = block["omega_table_gravity_m_per_s2"], block["omega_table_earth_radius_m"]
+    for row in facts["omega_rows"]:
+        if row["synchronous"]:
+            expected = (2 * math.pi / block["sidereal_day_s"]) ** 2
+        else:
+            height = 1e3 * row["altitude_km"]
+            expected = gravity * radius**2 / (radius + height) ** 3
+        assert row["omega2_e6"] == pytest.approx(1e6 * expected, rel=EXACT)
+    # the table's formula reproduces more entries than the exact orbit, and every entry it
+    # misses names the ledger entry
+    assert facts["omega_table_rounds"] > facts["omega_exact_rounds"]
+    for row in sheet.records():
+        if row["id"].startswith("s51_omega2_"):
+            missed = not rounds_to_printed(row["reproduced"], PRINTED[row["id"]])
+            assert (row["ledger"] == "pointing-omega-table") == missed

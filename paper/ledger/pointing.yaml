@@ -120,3 +120,22 @@ pointing-penumbra-fraction:
     = 1/{{ "%.0f"|format(period_over_penumbra) }}; from perihelion to aphelion
     1/{{ "%.0f"|format(least_period_ratio) }} to 1/{{ "%.0f"|format(greatest_period_ratio) }},
     at any altitude.
+pointing-omega-table:
+  topic: Sec. 5.1 table of Omega^2 against altitude
+  source_says: >-
+    Omega^2 x 1e6 = {{ omega_printed|join(", ") }} (rad/s)^2 for h = 0 to GEO.
+  finding: >-
+    The table is G R^2/(R + h)^3 with the chapter's G = {{ "%g"|format(omega_table_gravity) }}
+    m/s2 (Eqs 12 and 15) and R = {{ "%.1f"|format(omega_table_radius_km) }} km (2e7/pi m, the
+    metre's quarter meridian): it reproduces {{ omega_table_rounds }} of the
+    {{ omega_table_entries }} entries, against {{ omega_exact_rounds }} for mu/(R + h)^3 with
+    mu = {{ "%.6e"|format(gravitational_parameter) }} m3/s2 and the mean radius
+    {{ "%g"|format(earth_radius_km) }} km. The table's h = 0 entry fixes G/R, and so R. The
+    source's Omega^2 differs from the exact one by the amounts in the evidence; the design
+    analysis keeps the exact orbit.
+  evidence: >-
+    R implied by the h = 0 entry, G/Omega^2: {{ "%.1f"|format(omega_implied_radius_km) }} km.
+    Source formula / exact - 1:
+    {% for row in omega_offsets %}{{ "%.0f"|format(row.altitude_km) }} km {{ "%+.3f"|format(row.percent) }} %{{ ", " if not loop.last }}{% endfor %};
+    exact at
+    {% for row in omega_exact_misses %}{{ "%.0f"|format(row.altitude_km) }} km {{ "%.5f"|format(row.omega2_exact_e6) }} (printed {{ "%g"|format(row.printed) }}){{ ", " if not loop.last }}{% endfor %}.

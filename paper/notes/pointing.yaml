@@ -24,3 +24,13 @@ eq69_length: Eq 69 with the printed (m' z_a m_a/m_r)_min
 s31_penumbra_time: Sun's angular diameter / Omega
 s33_penumbra_length: circular speed x crossing time
 s33_ps: 2 S / c, perfect reflection at 1 au
+s51_omega2_0: &omega_formula >-
+  G R^2/(R + h)^3, G = {{ "%g"|format(omega_table_gravity) }},
+  R = {{ "%.1f"|format(omega_table_radius_km) }} km
+s51_omega2_500: *omega_formula
+s51_omega2_1000: *omega_formula
+s51_omega2_2000: *omega_formula
+s51_omega2_5000: *omega_formula
+s51_omega2_10000: *omega_formula
+s51_omega2_20000: *omega_formula
+s51_omega2_geo: (2 pi / sidereal day)^2

@@ -42,6 +42,7 @@ TABLES = {
 # The chapter's ledger entries whose words are templates (paper/ledger/pointing.yaml).
 LEDGER_IDS = (
     "pointing-penumbra-fraction",
+    "pointing-omega-table",
     "pointing-feed-mass",
     "pointing-eq53-omega",
     "pointing-eq59-ps",

@@ -37,7 +37,7 @@ def main(snakemake):
     published_rows = read_published_rows(snakemake.input.published)
     printed = {row["id"]: row["published"] for row in published_rows}
     book = ScoreSheet(printed)
-    pub, say, matches = book.number, book.text, book.matches
+    pub, say = book.number, book.text
     notes, findings = {}, []
 
     def put(key, value, ledger="", note=""):
@@ -66,65 +66,10 @@ def main(snakemake):
     solar_check = penumbra_values["reflected_solar_pressure_pa"]
 
     # the Sec. 5.1 table: Omega^2 = G R^2/(R + h)^3 with the chapter's G and a round radius
+    omega_rows, omega_facts = study.omega_table_study(cfg, env, book)
+    omega_table = pd.DataFrame(omega_rows)
     g_table = cfg["omega_table_gravity_m_per_s2"]
     r_table = cfg["omega_table_earth_radius_m"]
-    omega_rows = []
-    for key in [k for k in printed if k.startswith("s51_omega2_")]:
-        tail = key.rsplit("_", 1)[1]
-        if tail == "geo":
-            exact = pt.synchronous_rate_squared(cfg["sidereal_day_s"])
-            h_km = (env.gravitational_parameter_m3_per_s2 / exact) ** (
-                1 / 3
-            ) / KM - env.earth_radius_m / KM
-            table = exact  # a rate, not a radius: the sidereal day fixes it
-        else:
-            h_km = float(tail)
-            exact = env.orbital_rate_squared(h_km)
-            table = pt.orbital_rate_squared_from_gravity(g_table, r_table, h_km * KM)
-        omega_rows.append(
-            {
-                "altitude_km": h_km,
-                "synchronous": tail == "geo",
-                "omega2_e6": table * 1e6,
-                "omega2_exact_e6": exact * 1e6,
-                "printed": pub(key),
-                "rounds": matches(key, table * 1e6),
-                "exact_rounds": matches(key, exact * 1e6),
-            }
-        )
-        led = "" if matches(key, table * 1e6) else "pointing-omega-table"
-        how = f"G R^2/(R + h)^3, G = {g_table:g}, R = {r_table / KM:.1f} km"
-        put(key, table * 1e6, led, "(2 pi / sidereal day)^2" if tail == "geo" else how)
-    omega_table = pd.DataFrame(omega_rows)
-    finite = omega_table[~omega_table.synchronous]
-    omega_off = 100 * (finite.omega2_e6 / finite.omega2_exact_e6 - 1)
-    finding(
-        "pointing-omega-table",
-        "Sec. 5.1 table of Omega^2 against altitude",
-        "Omega^2 x 1e6 = "
-        + ", ".join(say(k) for k in printed if k.startswith("s51_omega2_"))
-        + " (rad/s)^2 for h = 0 to GEO.",
-        f"The table is G R^2/(R + h)^3 with the chapter's G = {g_table:g} m/s2 (Eqs 12 and 15) "
-        f"and R = {r_table / KM:.1f} km (2e7/pi m, the metre's quarter meridian): it reproduces "
-        f"{int(omega_table.rounds.sum())} of the {len(omega_table)} entries, against "
-        f"{int(omega_table.exact_rounds.sum())} for mu/(R + h)^3 with mu = {env.gravitational_parameter_m3_per_s2:.6e} m3/s2 "
-        f"and the mean radius {env.earth_radius_m / KM:g} km. The table's h = 0 entry fixes G/R, and so "
-        "R. "
-        "The source's Omega^2 differs from the exact one by the amounts in the evidence; the "
-        "design analysis keeps the exact orbit.",
-        f"R implied by the h = 0 entry, G/Omega^2: {g_table / (pub('s51_omega2_0') * 1e-6) / KM:.1f} "
-        "km. Source formula / exact - 1: "
-        + ", ".join(
-            f"{r.altitude_km:.0f} km {d:+.3f} %"
-            for r, d in zip(finite.itertuples(), omega_off, strict=True)
-        )
-        + "; exact at "
-        + ", ".join(
-            f"{r.altitude_km:.0f} km {r.omega2_exact_e6:.5f} (printed {r.printed:g})"
-            for r in omega_table[~omega_table.exact_rounds].itertuples()
-        )
-        + ".",
-    )
 
     # ------------------------------------------------------------- drag pressure
     ussa = pd.read_csv(snakemake.input.atmosphere)
@@ -448,6 +393,7 @@ def main(snakemake):
     # the entries and notes whose words are templates (paper/ledger/, paper/notes/)
     facts = {
         **penumbra_values,
+        **omega_facts,
         **feed_facts,
         **example_values,
         **anchor_values,
@@ -580,7 +526,7 @@ def main(snakemake):
         "CmOne": f"{cm_ctrl:.5f}",
         "OmegaTableRadius": f"{r_table / KM:.1f}",
         "OmegaTableGravity": f"{g_table:g}",
-        "OmegaTableOff": f"{abs(omega_off).max():.1f}",
+        "OmegaTableOff": f"{omega_facts['omega_offset_greatest_percent']:.1f}",
         "CmLeadTwo": f"{pt.drag_moment_coefficient_series(2.0, series_terms):.6f}",
         "CmTwo": f"{pt.drag_moment_coefficient(2.0):.6f}",
         "KsRatio": f"{ks_ratio:.3f}",

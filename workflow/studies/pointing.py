@@ -345,3 +345,62 @@ def penumbra_study(
         "greatest_period_ratio": max(ratios),
         "reflected_solar_pressure_pa": solar_pressure,
     }
+
+
+def omega_table_study(block: Mapping, env: Environment, sheet: ScoreSheet) -> tuple[list, dict]:
+    """Sec. 5.1's table of Omega^2 against altitude: the table's own formula G R^2/(R + h)^3
+    (the chapter's G and a round radius) against mu/(R + h)^3, scored (an entry the formula
+    misses names the entry), and the synchronous orbit from the sidereal day. Returns the
+    table's rows and the facts of its ledger entry."""
+    gravity = block["omega_table_gravity_m_per_s2"]
+    radius = block["omega_table_earth_radius_m"]
+    mu = env.gravitational_parameter_m3_per_s2
+    keys = [key for key in sheet.printed if key.startswith("s51_omega2_")]
+    rows = []
+    for key in keys:
+        tail = key.rsplit("_", 1)[1]
+        if tail == "geo":
+            exact = pt.synchronous_rate_squared(block["sidereal_day_s"])
+            altitude_km = (mu / exact) ** (1 / 3) / KM - env.earth_radius_m / KM
+            table = exact  # a rate, not a radius: the sidereal day fixes it
+        else:
+            altitude_km = float(tail)
+            exact = env.orbital_rate_squared(altitude_km)
+            table = pt.orbital_rate_squared_from_gravity(gravity, radius, altitude_km * KM)
+        rows.append(
+            {
+                "altitude_km": altitude_km,
+                "synchronous": tail == "geo",
+                "omega2_e6": table * 1e6,
+                "omega2_exact_e6": exact * 1e6,
+                "printed": sheet.number(key),
+                "rounds": sheet.matches(key, table * 1e6),
+                "exact_rounds": sheet.matches(key, exact * 1e6),
+            }
+        )
+        sheet.put(key, table * 1e6)
+        if not sheet.matches(key, table * 1e6):
+            sheet.rows[key]["ledger"] = "pointing-omega-table"
+    finite = [row for row in rows if not row["synchronous"]]
+    offsets = [
+        {
+            "altitude_km": row["altitude_km"],
+            "percent": 100 * (row["omega2_e6"] / row["omega2_exact_e6"] - 1),
+        }
+        for row in finite
+    ]
+    facts = {
+        "omega_printed": [sheet.text(key) for key in keys],
+        "omega_table_gravity": gravity,
+        "omega_table_radius_km": radius / KM,
+        "omega_table_rounds": sum(bool(row["rounds"]) for row in rows),
+        "omega_table_entries": len(rows),
+        "omega_exact_rounds": sum(bool(row["exact_rounds"]) for row in rows),
+        "gravitational_parameter": mu,
+        "earth_radius_km": env.earth_radius_m / KM,
+        "omega_implied_radius_km": gravity / (sheet.number("s51_omega2_0") * 1e-6) / KM,
+        "omega_offsets": offsets,
+        "omega_offset_greatest_percent": max(abs(row["percent"]) for row in offsets),
+        "omega_exact_misses": [row for row in rows if not row["exact_rounds"]],
+    }
+    return rows, facts
