@@ -8,6 +8,7 @@ printed digit (:func:`pipeline.scoring.rounds_to_printed`), or else the ledger e
 names must predict it (:func:`pipeline.scoring.check_prediction`).
 """
 
+import csv
 import math
 
 import numpy as np
@@ -31,6 +32,13 @@ PUBLISHED_ROWS = read_published_rows(PUBLISHED)
 LIGHT_SPEED = load_config_file(ROOT / "config" / "config.yaml")["constants"][
     "speed_of_light_m_per_s"
 ]
+# the 1976 Standard Atmosphere's densities the chapter's table is set against (altitudes in km)
+with (ROOT / "workflow" / "resources" / "pointing" / "ussa1976_density.csv").open() as handle:
+    _ATMOSPHERE = list(csv.DictReader(row for row in handle if not row.startswith("#")))
+STANDARD_ATMOSPHERE = (
+    [float(row["altitude_km"]) for row in _ATMOSPHERE],
+    [float(row["density_kg_per_m3"]) for row in _ATMOSPHERE],
+)
 EXACT = 1e-12
 SCAN = 1e-6
 
@@ -502,6 +510,7 @@ def chapter_facts():
     env = pointing_common.Environment.from_block(block)
     penumbra_values = pointing_study.penumbra_study(block, env, sheet, LIGHT_SPEED)
     omega_rows, omega_facts = pointing_study.omega_table_study(block, env, sheet)
+    _, atmosphere_facts = pointing_study.atmosphere_study(block, env, sheet, *STANDARD_ATMOSPHERE)
     _, example, feed_facts = pointing_study.feed_study(block, sheet)
     focal_ratio = block["control_focal_ratio_1"]
     solar = pt.solar_moment_coefficient(focal_ratio, math.radians(block["sun_angle_deg"]))
@@ -512,6 +521,7 @@ def chapter_facts():
     facts = {
         **penumbra_values,
         **omega_facts,
+        **atmosphere_facts,
         **feed_facts,
         **example_values,
         **anchor_values,
@@ -622,3 +632,25 @@ def test_omega_table_is_its_own_formula_and_the_sidereal_day():
         if row["id"].startswith("s51_omega2_"):
             missed = not rounds_to_printed(row["reproduced"], PRINTED[row["id"]])
             assert (row["ledger"] == "pointing-omega-table") == missed
+
+
+def test_drag_pressure_table_against_the_standard_atmosphere_by_hand():
+    facts, sheet, _ = chapter_facts()
+    block = BLOCK
+    mu, earth = block["earth_gravitational_parameter_m3_per_s2"], block["earth_radius_m"]
+    normal_force = block["normal_force_coefficient_1"]
+    densities = dict(zip(*STANDARD_ATMOSPHERE, strict=True))
+    for row in facts["atmosphere"]:
+        speed_squared = mu / (earth + 1e3 * row["altitude_km"])
+        model = 0.5 * densities[row["altitude_km"]] * speed_squared * normal_force
+        assert row["ussa1976"] == pytest.approx(model, rel=EXACT)
+        assert row["implied_density"] == pytest.approx(
+            densities[row["altitude_km"]] * row["ratio"], rel=1e-9
+        )
+        assert row["ratio"] > 1  # the chapter's thermosphere is denser
+    # the solar-pressure crossover lies where the table's drag pressure is the Eq 3 pressure
+    env = pointing_common.Environment.from_block(block)
+    crossover = sheet.reproduced("s32_ps_crossover")
+    assert env.drag_pressure(crossover) == pytest.approx(
+        block["solar_pressure_pa"], rel=1e-9, abs=0.0
+    )

@@ -139,3 +139,18 @@ pointing-omega-table:
     {% for row in omega_offsets %}{{ "%.0f"|format(row.altitude_km) }} km {{ "%+.3f"|format(row.percent) }} %{{ ", " if not loop.last }}{% endfor %};
     exact at
     {% for row in omega_exact_misses %}{{ "%.0f"|format(row.altitude_km) }} km {{ "%.5f"|format(row.omega2_exact_e6) }} (printed {{ "%g"|format(row.printed) }}){{ ", " if not loop.last }}{% endfor %}.
+pointing-atmosphere:
+  topic: Sec. 3.2 table of the drag pressure P_d
+  source_says: >-
+    P_d = rho V^2 C_N / 2 from {{ printed.s32_pd_300 }} N/m2 at 300 km to
+    {{ printed.s32_pd_1000 }} at 1000 km.
+  finding: >-
+    The table is not the 1976 Standard Atmosphere (moderate solar activity): it is
+    {{ "%.1f"|format(density_ratio_least) }} to {{ "%.1f"|format(density_ratio_greatest) }}
+    times denser, by a factor that mostly grows with altitude, the signature of a hotter (high
+    solar activity) thermosphere. The chapter's own table is used for every other result.
+  evidence: >-
+    Printed / 1976 standard:
+    {% for row in atmosphere %}{{ "%.0f"|format(row.altitude_km) }} km {{ "%.2f"|format(row.ratio) }}{{ ", " if not loop.last }}{% endfor %};
+    a constant factor (C_N, a speed convention, a unit) scales every ratio alike, and the
+    ratios spread by a factor {{ "%.2f"|format(density_ratio_spread) }}.

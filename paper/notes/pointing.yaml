@@ -34,3 +34,12 @@ s51_omega2_5000: *omega_formula
 s51_omega2_10000: *omega_formula
 s51_omega2_20000: *omega_formula
 s51_omega2_geo: (2 pi / sidereal day)^2
+s32_pd_300: &standard_atmosphere 1976 Standard Atmosphere, circular speed
+s32_pd_400: *standard_atmosphere
+s32_pd_500: *standard_atmosphere
+s32_pd_600: *standard_atmosphere
+s32_pd_700: *standard_atmosphere
+s32_pd_800: *standard_atmosphere
+s32_pd_900: *standard_atmosphere
+s32_pd_1000: *standard_atmosphere
+s32_ps_crossover: log-linear in the Sec. 3.2 table

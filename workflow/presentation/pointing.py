@@ -11,6 +11,22 @@ from pipeline import latex
 
 FEED_MODELS = [f"{s}_{m}" for s in pt.SHAPES for m in pt.MASS_DISTRIBUTIONS]
 TABLES = {
+    "atmosphere": latex.Table(
+        headers={
+            "altitude_km": "$h$ (km)",
+            "printed": "printed $P_d$ (N/m$^2$)",
+            "ussa1976": "1976 std. (N/m$^2$)",
+            "ratio": "ratio",
+            "implied_density": r"implied $\rho$ (kg/m$^3$)",
+        },
+        formats={
+            "altitude_km": "{:.0f}",
+            "printed": "{:.3g}",
+            "ussa1976": "{:.3g}",
+            "ratio": "{:.2f}",
+            "implied_density": "{:.3g}",
+        },
+    ),
     "feeds": latex.Table(
         headers={
             "f_over_d": "$f/D$",
@@ -43,6 +59,7 @@ TABLES = {
 LEDGER_IDS = (
     "pointing-penumbra-fraction",
     "pointing-omega-table",
+    "pointing-atmosphere",
     "pointing-feed-mass",
     "pointing-eq53-omega",
     "pointing-eq59-ps",

@@ -73,49 +73,10 @@ def main(snakemake):
 
     # ------------------------------------------------------------- drag pressure
     ussa = pd.read_csv(snakemake.input.atmosphere)
-    cn = cfg["normal_force_coefficient_1"]
-    pd_rows, pd_models = [], {}
-    for h_km, rho in zip(ussa["altitude_km"], ussa["density_kg_per_m3"], strict=True):
-        key = f"s32_pd_{int(h_km)}"
-        speed = pt.circular_speed(
-            env.gravitational_parameter_m3_per_s2, env.earth_radius_m, h_km * KM
-        )
-        model = 0.5 * rho * speed**2 * cn
-        if key in printed:
-            put(key, model, note="1976 Standard Atmosphere, circular speed")
-            pd_models[key] = model
-            pd_rows.append(
-                {
-                    "altitude_km": h_km,
-                    "printed": pub(key),
-                    "ussa1976": model,
-                    "ratio": pub(key) / model,
-                    "implied_density": 2 * pub(key) / (cn * speed**2),
-                }
-            )
-    pd_table = pd.DataFrame(pd_rows)
-    # the explanation: a denser (hotter) thermosphere than the 1976 standard, by the factors
-    # the finding states (from the least to the most over the table's altitudes)
-    density_factors = format_prediction(
-        "ratio_between", pd_table.ratio.min() * (1 - 1e-6), pd_table.ratio.max() * (1 + 1e-6)
+    atmosphere_rows, atmosphere_facts = study.atmosphere_study(
+        cfg, env, book, ussa["altitude_km"].tolist(), ussa["density_kg_per_m3"].tolist()
     )
-    for key, model in pd_models.items():
-        book.explain(key, "pointing-atmosphere", pub(key) > model, density_factors)
-    finding(
-        "pointing-atmosphere",
-        "Sec. 3.2 table of the drag pressure P_d",
-        f"P_d = rho V^2 C_N / 2 from {say('s32_pd_300')} N/m2 at 300 km to {say('s32_pd_1000')} "
-        "at 1000 km.",
-        "The table is not the 1976 Standard Atmosphere (moderate solar activity): it is "
-        f"{pd_table.ratio.min():.1f} to {pd_table.ratio.max():.1f} times denser, by a factor "
-        "that mostly grows with altitude, the signature of a hotter (high solar activity) "
-        "thermosphere. The chapter's own table is used for every other result.",
-        "Printed / 1976 standard: "
-        + ", ".join(f"{r.altitude_km:.0f} km {r.ratio:.2f}" for r in pd_table.itertuples())
-        + f"; a constant factor (C_N, a speed convention, a unit) scales every ratio alike, and "
-        f"the ratios spread by a factor {pd_table.ratio.max() / pd_table.ratio.min():.2f}.",
-    )
-    put("s32_ps_crossover", env.altitude_km(ps), note="log-linear in the Sec. 3.2 table")
+    pd_table = pd.DataFrame(atmosphere_rows)
 
     # ------------------------------------------------------- aerodynamic coefficients
     # App. B's table as printed is data of the source: the Sec. 3.2 moments and the C_d column
@@ -394,6 +355,7 @@ def main(snakemake):
     facts = {
         **penumbra_values,
         **omega_facts,
+        **atmosphere_facts,
         **feed_facts,
         **example_values,
         **anchor_values,
@@ -480,27 +442,7 @@ def main(snakemake):
         formats={"f_over_d": "{:g}", **{c: "{:.4g}" for c in mcols[1:]}},
     )
     write_csv(pd_table, out.atmosphere)
-    write_table(
-        pd_table,
-        out.atmosphere_tex,
-        caption="The chapter's drag-pressure table against the 1976 Standard Atmosphere "
-        f"($C_N$ = {cn:g}, circular speed).",
-        label="tab:pointing-atmosphere",
-        headers={
-            "altitude_km": "$h$ (km)",
-            "printed": "printed $P_d$ (N/m$^2$)",
-            "ussa1976": "1976 std. (N/m$^2$)",
-            "ratio": "ratio",
-            "implied_density": r"implied $\rho$ (kg/m$^3$)",
-        },
-        formats={
-            "altitude_km": "{:.0f}",
-            "printed": "{:.3g}",
-            "ussa1976": "{:.3g}",
-            "ratio": "{:.2f}",
-            "implied_density": "{:.3g}",
-        },
-    )
+    presentation.TABLES["atmosphere"].write(pd_table, out.atmosphere_tex)
     write_csv(omega_table, out.omega)
     write_csv(feeds, out.feeds)
     presentation.TABLES["feeds"].write(feeds, out.feeds_tex)
@@ -546,8 +488,8 @@ def main(snakemake):
         "Crossover": f"{crossover:.0f}",
         "CrossoverExact": f"{crossover_exact:.0f}",
         "SolarPressure": number_tex(f"{solar_check:.3e}"),
-        "AtmosphereMin": f"{pd_table.ratio.min():.1f}",
-        "AtmosphereMax": f"{pd_table.ratio.max():.1f}",
+        "AtmosphereMin": f"{atmosphere_facts['density_ratio_least']:.1f}",
+        "AtmosphereMax": f"{atmosphere_facts['density_ratio_greatest']:.1f}",
         "Shape": shape,
         "Distribution": dist,
         "CrossoverPs": f"{env.altitude_km(ps):.0f}",
@@ -565,6 +507,7 @@ def main(snakemake):
         "DiameterMin": f"{cfg['diameter_range_m'][0]:g}",
         "DiameterMax": f"{cfg['diameter_range_m'][1]:g}",
         "FeedRatio": f"{cfg['example_feed_ratio_1']:g}",
+        "NormalForce": f"{cfg['normal_force_coefficient_1']:g}",
     }
     write_macros(out.macros, "Pointing", macros)
 

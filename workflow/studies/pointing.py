@@ -404,3 +404,55 @@ def omega_table_study(block: Mapping, env: Environment, sheet: ScoreSheet) -> tu
         "omega_exact_misses": [row for row in rows if not row["exact_rounds"]],
     }
     return rows, facts
+
+
+def atmosphere_study(
+    block: Mapping,
+    env: Environment,
+    sheet: ScoreSheet,
+    altitudes_km: list[float],
+    densities_kg_per_m3: list[float],
+) -> tuple[list[dict], dict]:
+    """Sec. 3.2's drag-pressure table against the 1976 Standard Atmosphere (densities at
+    ``altitudes_km``, circular speed, the block's C_N): each printed entry scored with the
+    model's value, and explained as a denser thermosphere by the factors found; the altitude
+    where the table's drag pressure equals the Eq 3 solar pressure. Returns the table's rows
+    and the facts of its ledger entry."""
+    normal_force = block["normal_force_coefficient_1"]
+    rows, models = [], {}
+    for altitude_km, density in zip(altitudes_km, densities_kg_per_m3, strict=True):
+        key = f"s32_pd_{int(altitude_km)}"
+        speed = pt.circular_speed(
+            env.gravitational_parameter_m3_per_s2, env.earth_radius_m, altitude_km * KM
+        )
+        model = 0.5 * density * speed**2 * normal_force
+        if key in sheet.printed:
+            sheet.put(key, model)
+            models[key] = model
+            printed = sheet.number(key)
+            rows.append(
+                {
+                    "altitude_km": altitude_km,
+                    "printed": printed,
+                    "ussa1976": model,
+                    "ratio": printed / model,
+                    "implied_density": 2 * printed / (normal_force * speed**2),
+                }
+            )
+    ratios = [row["ratio"] for row in rows]
+    # the explanation: a denser (hotter) thermosphere than the 1976 standard, by the factors
+    # the finding states (from the least to the most over the table's altitudes)
+    density_factors = format_prediction(
+        "ratio_between", min(ratios) * (1 - 1e-6), max(ratios) * (1 + 1e-6)
+    )
+    for key, model in models.items():
+        sheet.explain(key, "pointing-atmosphere", sheet.number(key) > model, density_factors)
+    sheet.put("s32_ps_crossover", env.altitude_km(block["solar_pressure_pa"]))
+    facts = {
+        "atmosphere": rows,
+        "density_ratio_least": min(ratios),
+        "density_ratio_greatest": max(ratios),
+        "density_ratio_spread": max(ratios) / min(ratios),
+        "normal_force_coefficient": normal_force,
+    }
+    return rows, facts
