@@ -643,9 +643,9 @@ def test_drag_pressure_table_against_the_standard_atmosphere_by_hand():
     for row in facts["atmosphere"]:
         speed_squared = mu / (earth + 1e3 * row["altitude_km"])
         model = 0.5 * densities[row["altitude_km"]] * speed_squared * normal_force
-        assert row["ussa1976"] == pytest.approx(model, rel=EXACT)
+        assert row["ussa1976"] == pytest.approx(model, rel=EXACT, abs=0.0)
         assert row["implied_density"] == pytest.approx(
-            densities[row["altitude_km"]] * row["ratio"], rel=1e-9
+            densities[row["altitude_km"]] * row["ratio"], rel=1e-9, abs=0.0
         )
         assert row["ratio"] > 1  # the chapter's thermosphere is denser
     # the solar-pressure crossover lies where the table's drag pressure is the Eq 3 pressure
