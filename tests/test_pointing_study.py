@@ -511,6 +511,7 @@ def chapter_facts():
     penumbra_values = pointing_study.penumbra_study(block, env, sheet, LIGHT_SPEED)
     omega_rows, omega_facts = pointing_study.omega_table_study(block, env, sheet)
     _, atmosphere_facts = pointing_study.atmosphere_study(block, env, sheet, *STANDARD_ATMOSPHERE)
+    _, coefficient_facts = pointing_study.coefficients_study(block, sheet)
     _, example, feed_facts = pointing_study.feed_study(block, sheet)
     focal_ratio = block["control_focal_ratio_1"]
     solar = pt.solar_moment_coefficient(focal_ratio, math.radians(block["sun_angle_deg"]))
@@ -522,6 +523,7 @@ def chapter_facts():
         **penumbra_values,
         **omega_facts,
         **atmosphere_facts,
+        **coefficient_facts,
         **feed_facts,
         **example_values,
         **anchor_values,
@@ -654,3 +656,20 @@ def test_drag_pressure_table_against_the_standard_atmosphere_by_hand():
     assert env.drag_pressure(crossover) == pytest.approx(
         block["solar_pressure_pa"], rel=1e-9, abs=0.0
     )
+
+
+def test_solar_and_drag_coefficients_by_closed_form_and_second_method():
+    facts, sheet, _ = chapter_facts()
+    sun = math.radians(BLOCK["sun_angle_deg"])
+    for row in facts["coefficients"]:
+        inverse = 1 / row["f_over_d"]
+        # Eq 7 for a strip of chord D, and the whole cap: (1/24) and (1/32) (D/f) sin 2 gamma
+        assert row["ks"] == pytest.approx(inverse * math.sin(2 * sun) / 24, rel=1e-9)
+        assert row["ks_cap"] == pytest.approx(inverse * math.sin(2 * sun) / 32, rel=1e-6)
+        # Eq B-8 against the surface integration of the Newtonian pressure
+        assert row["cm_numerical"] == pytest.approx(row["cm"], rel=1e-6)
+        assert row["cd_numerical"] == pytest.approx(row["cd"], rel=1e-6)
+    assert facts["cap_ratio"] == pytest.approx(0.75, rel=1e-6)
+    # every printed C_m is the exact value, the leading term or between them (explained)
+    cm_rows = [row for row in sheet.records() if row["id"].startswith(("appB_cm", "s32_cm"))]
+    assert_scored_rows_hold(cm_rows, ["pointing-cm"])

@@ -43,7 +43,7 @@ PURE_SCORING = {
     "satisfies_bound",
     "span_prediction",
 }
-PURE_IO = {"snap_round_off", "resolve", "ROUND_OFF_RELATIVE"}
+PURE_IO = {"snap_round_off", "resolve", "ROUND_OFF_RELATIVE", "round_off_bound"}
 # The reproduction's keys the design part reads: the source's design, constants and numerics.
 DESIGN_READS = set(SOURCE_KEYS.values()) | set(DESIGN_SETTINGS_KEYS)
 REPORT_RULES = SCORECARD_RULES | {"provenance", "report"}

@@ -154,3 +154,46 @@ pointing-atmosphere:
     {% for row in atmosphere %}{{ "%.0f"|format(row.altitude_km) }} km {{ "%.2f"|format(row.ratio) }}{{ ", " if not loop.last }}{% endfor %};
     a constant factor (C_N, a speed convention, a unit) scales every ratio alike, and the
     ratios spread by a factor {{ "%.2f"|format(density_ratio_spread) }}.
+pointing-cm:
+  topic: "App. B: drag moment coefficient C_m and drag coefficient C_d"
+  source_says: >-
+    C_m = {{ printed.appB_cm_05 }}, {{ printed.appB_cm_10 }}, {{ printed.appB_cm_20 }}
+    (f/D = 0.5, 1, 2); C_d = {{ printed.appB_cd_05 }}, {{ printed.appB_cd_10 }},
+    {{ printed.appB_cd_20 }}.
+  finding: >-
+    Eq B-8 evaluated exactly, and an independent surface integration of the Newtonian pressure
+    with the moment taken about the vertex, agree
+    {% if integration_gap <= integration_round_off %}to round-off (below {{ "%.2g"|format(integration_round_off) }}){% else %}to {{ "%.2g"|format(integration_gap) }}{% endif %}.
+    12 theta - 8 sin 2theta + sin 4theta cancels to 6.4 theta^5 - 3.05 theta^7 + ...: the
+    printed entries at
+    f/D = {% for ratio in leading_ratios %}{{ "%g"|format(ratio) }}{{ ", " if not loop.last }}{% else %}none{% endfor %}
+    are that leading term, at
+    f/D = {% for ratio in exact_ratios %}{{ "%g"|format(ratio) }}{{ ", " if not loop.last }}{% else %}none{% endfor %}
+    the exact value; at
+    f/D = {% for ratio in between_ratios %}{{ "%g"|format(ratio) }}{{ ", " if not loop.last }}{% else %}none{% endfor %}
+    they lie between the two, reached by none of the searched ways of losing digits
+    (evidence). The C_d column is Eq B-10 of the printed C_m; at
+    f/D = {% for ratio in tie_ratios %}{{ "%g"|format(ratio) }}{{ ", " if not loop.last }}{% else %}none{% endfor %}
+    that is a tie, printed rounded down. The Sec. 3.2 moment table is built on the printed
+    C_m; the design analysis keeps the exact one.
+  evidence: >-
+    {% for row in coefficients %}f/D = {{ "%g"|format(row.f_over_d) }}: exact {{ "%.5g"|format(row.cm) }} (surface integral {{ "%.5g"|format(row.cm_numerical) }}),
+    leading term {{ "%.5g"|format(row.cm_leading) }} ({{ "%+.2f"|format(row.leading_percent) }} % from exact),
+    printed {{ "%g"|format(row.cm_printed) }} ({{ "%+.2f"|format(row.printed_percent) }} %);
+    {{ row.ways }} ways searched, {{ row.hits }} give the printed digits, nearest
+    {{ row.nearest }} {{ "%.5g"|format(row.nearest_value) }}; C_d of the printed C_m
+    {{ "%.6g"|format(row.cd_from_printed_cm) }} (printed {{ "%g"|format(row.cd_printed) }}),
+    exact {{ "%.4g"|format(row.cd) }}{{ "; " if not loop.last }}{% endfor %}.
+pointing-solar-cap:
+  topic: "Sec. 3.3, Eqs 5-7: the solar moment coefficient k_s"
+  source_says: >-
+    k_s = (1/24)(D/f) sin 2gamma, Eq 5 for a strip of chord D applied to the whole disc.
+  finding: >-
+    Integrating the reflected-light pressure over the spherical cap (no shading) gives exactly
+    (1/32)(D/f) sin 2gamma: the chords away from the centre line are shorter than D, so Eq 7
+    overstates the moment by 4/3. The chapter's k_s values follow Eq 7; results that use k_s
+    (Eqs 10-12, 22-32, 37-40, 58-60) are conservative by that factor.
+  evidence: >-
+    Cap integration at gamma = {{ "%g"|format(sun_angle_deg) }} deg:
+    {% for row in coefficients %}f/D = {{ "%g"|format(row.f_over_d) }}: {{ "%.5f"|format(row.ks_cap) }}{{ ", " if not loop.last }}{% endfor %};
+    ratio to Eq 7 = {{ "%.4f"|format(cap_ratio) }}.

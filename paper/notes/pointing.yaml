@@ -43,3 +43,15 @@ s32_pd_800: *standard_atmosphere
 s32_pd_900: *standard_atmosphere
 s32_pd_1000: *standard_atmosphere
 s32_ps_crossover: log-linear in the Sec. 3.2 table
+appB_cm_05: &series_05 Eq B-8{% if "05" in series_tags %}, series cut after {{ series_terms }} term(s){% endif %}
+s32_cm_05: *series_05
+appB_cm_10: &series_10 Eq B-8{% if "10" in series_tags %}, series cut after {{ series_terms }} term(s){% endif %}
+s32_cm_10: *series_10
+appB_cm_20: &series_20 Eq B-8{% if "20" in series_tags %}, series cut after {{ series_terms }} term(s){% endif %}
+s32_cm_20: *series_20
+appB_cd_05: &cd_of_printed Eq B-10 with App. B's printed C_m
+appB_cd_10: *cd_of_printed
+appB_cd_20: *cd_of_printed
+s33_ks_05: &eq7 Eq 7
+s33_ks_10: *eq7
+s33_ks_20: *eq7

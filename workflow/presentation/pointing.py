@@ -60,6 +60,8 @@ LEDGER_IDS = (
     "pointing-penumbra-fraction",
     "pointing-omega-table",
     "pointing-atmosphere",
+    "pointing-cm",
+    "pointing-solar-cap",
     "pointing-feed-mass",
     "pointing-eq53-omega",
     "pointing-eq59-ps",

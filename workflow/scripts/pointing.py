@@ -15,7 +15,7 @@ import pandas as pd
 
 from lss import pointing as pt
 from pipeline import figures, ledger_text
-from pipeline.io import agreement, write_csv, write_json
+from pipeline.io import write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.record import Recorder
 from pipeline.scoring import format_prediction, read_published_rows, span_prediction
@@ -79,139 +79,14 @@ def main(snakemake):
     pd_table = pd.DataFrame(atmosphere_rows)
 
     # ------------------------------------------------------- aerodynamic coefficients
-    # App. B's table as printed is data of the source: the Sec. 3.2 moments and the C_d column
-    # are computed from it (Eqs 2 and B-10); its own entries from Eq B-8 by the procedure each
-    # one follows (the leading term of the series for the f/D listed in the config)
-    series_fds = cfg["moment_series_focal_ratios_1"]
-    series_terms = cfg["moment_series_terms"]
-    coefficient_rows = []
-    cm_of, cd_of, cm_book = {}, {}, {}
-    for fd in focal_ratios:
-        tag = study.focal_ratio_tag(fd)
-        cm = pt.drag_moment_coefficient(fd)
-        cd = pt.drag_coefficient_from_moment(fd, cm)
-        cm_num, cd_num = pt.drag_coefficients_numerical(fd)
-        ks = pt.solar_moment_coefficient(fd, gamma)
-        ks_cap = pt.solar_moment_coefficient_cap(fd, gamma)
-        cm_of[fd], cd_of[fd] = cm, cd
-        cm_lead = pt.drag_moment_coefficient_series(fd, series_terms)
-        cm_book[fd] = pub(f"appB_cm_{tag}")
-        cd_book = pt.drag_coefficient_from_moment(fd, cm_book[fd])
-        coefficient_rows.append(
-            {
-                "f_over_d": fd,
-                "cm": cm,
-                "cm_numerical": cm_num,
-                "cm_leading": cm_lead,
-                "cd": cd,
-                "cd_numerical": cd_num,
-                "cd_from_printed_cm": cd_book,
-                "ks": ks,
-                "ks_cap": ks_cap,
-                "cm_printed": cm_book[fd],
-                "cd_printed": pub(f"appB_cd_{tag}"),
-                "ks_printed": pub(f"s33_ks_{tag}"),
-            }
-        )
-        if fd in series_fds:
-            cm_source, how = cm_lead, f"Eq B-8, series cut after {series_terms} term(s)"
-        else:
-            cm_source, how = cm, "Eq B-8"
-        for key in (f"appB_cm_{tag}", f"s32_cm_{tag}"):
-            put(key, cm_source, note=how)
-            # the explanation: a cancellation done with too few digits, between the exact value
-            # and the leading-order one
-            book.explain(
-                key,
-                "pointing-cm",
-                min(cm, cm_lead) <= pub(key) <= max(cm, cm_lead),
-                span_prediction(pub(key), [cm, cm_lead]) if key in printed else "",
-            )
-        put(f"appB_cd_{tag}", cd_book, note="Eq B-10 with App. B's printed C_m")
-        book.explain(f"appB_cd_{tag}", "pointing-cm", book.truncates(f"appB_cd_{tag}"), "truncated")
-        put(f"s33_ks_{tag}", ks, note="Eq 7")
+    coefficient_rows, coefficient_facts = study.coefficients_study(cfg, book)
     coefficients = pd.DataFrame(coefficient_rows)
-    cm_ctrl = pt.drag_moment_coefficient(fd_ctrl)
     c1 = coefficients.set_index("f_over_d")
-    # the closed form of Eq B-8 evaluated with too few digits, and the series cut short: every
-    # way searched for each printed entry, and the nearest it comes
-    cm_search = {}
-    for fd in focal_ratios:
-        variants = {f"series {n}": pt.drag_moment_coefficient_series(fd, n) for n in (1, 2, 3)}
-        for what in ("angle", "sines", "terms"):
-            for digits in cfg["moment_search_digits"]:
-                variants[f"{what} to {digits} digits"] = pt.drag_moment_coefficient_rounded(
-                    fd, digits, what
-                )
-        hits = [
-            k
-            for k, v in variants.items()
-            if book.matches(f"appB_cm_{study.focal_ratio_tag(fd)}", v)
-        ]
-        nearest = min(variants, key=lambda k: abs(variants[k] / cm_book[fd] - 1))
-        cm_search[fd] = (len(variants), hits, nearest, variants[nearest])
-    lead_fds = [
-        fd
-        for fd in focal_ratios
-        if book.matches(f"appB_cm_{study.focal_ratio_tag(fd)}", c1.cm_leading[fd])
-    ]
-    exact_fds = [
-        fd for fd in focal_ratios if book.matches(f"appB_cm_{study.focal_ratio_tag(fd)}", c1.cm[fd])
-    ]
-    between_fds = [
-        fd
-        for fd in focal_ratios
-        if fd not in lead_fds + exact_fds
-        and min(c1.cm[fd], c1.cm_leading[fd]) <= cm_book[fd] <= max(c1.cm[fd], c1.cm_leading[fd])
-    ]
-    tie_fds = [
-        fd
-        for fd in focal_ratios
-        if book.truncates(f"appB_cd_{study.focal_ratio_tag(fd)}")
-        and not book.matches(f"appB_cd_{study.focal_ratio_tag(fd)}", c1.cd_from_printed_cm[fd])
-    ]
-    finding(
-        "pointing-cm",
-        "App. B: drag moment coefficient C_m and drag coefficient C_d",
-        f"C_m = {say('appB_cm_05')}, {say('appB_cm_10')}, {say('appB_cm_20')} (f/D = 0.5, 1, 2); "
-        f"C_d = {say('appB_cd_05')}, {say('appB_cd_10')}, {say('appB_cd_20')}.",
-        "Eq B-8 evaluated exactly, and an independent surface integration of the Newtonian "
-        "pressure with the moment taken about the vertex, agree "
-        f"{agreement(max(abs(coefficients.cm_numerical / coefficients.cm - 1)), 1.0)}. "
-        "12 theta - 8 sin 2theta "
-        "+ sin 4theta cancels to 6.4 theta^5 - 3.05 theta^7 + ...: the printed entries at "
-        f"f/D = {listed(lead_fds)} are that leading term, at f/D = {listed(exact_fds)} the exact "
-        f"value; at f/D = {listed(between_fds)} they lie between the two, reached by none of the "
-        "searched ways of losing digits (evidence). The C_d column is Eq B-10 of the printed "
-        f"C_m; at f/D = {listed(tie_fds)} that is a tie, printed rounded down. The Sec. 3.2 "
-        "moment table is built on the printed C_m; the design analysis keeps the exact one.",
-        "; ".join(
-            f"f/D = {fd:g}: exact {c1.cm[fd]:.5g} (surface integral {c1.cm_numerical[fd]:.5g}), "
-            f"leading term {c1.cm_leading[fd]:.5g} ({100 * (c1.cm_leading[fd] / c1.cm[fd] - 1):+.2f} "
-            f"% from exact), printed {c1.cm_printed[fd]:g} "
-            f"({100 * (c1.cm_printed[fd] / c1.cm[fd] - 1):+.2f} %); {cm_search[fd][0]} ways "
-            f"searched, {len(cm_search[fd][1])} give the printed digits, nearest "
-            f"{cm_search[fd][2]} {cm_search[fd][3]:.5g}; C_d of the printed C_m "
-            f"{c1.cd_from_printed_cm[fd]:.6g} (printed {c1.cd_printed[fd]:g}), exact {c1.cd[fd]:.4g}"
-            for fd in focal_ratios
-        )
-        + ".",
-    )
-    ks_ratio = pt.solar_moment_coefficient_cap(fd_ctrl, gamma) / pt.solar_moment_coefficient(
-        fd_ctrl, gamma
-    )
-    finding(
-        "pointing-solar-cap",
-        "Sec. 3.3, Eqs 5-7: the solar moment coefficient k_s",
-        "k_s = (1/24)(D/f) sin 2gamma, Eq 5 for a strip of chord D applied to the whole disc.",
-        "Integrating the reflected-light pressure over the spherical cap (no shading) gives "
-        "exactly (1/32)(D/f) sin 2gamma: the chords away from the centre line are shorter than "
-        "D, so Eq 7 overstates the moment by 4/3. The chapter's k_s values follow Eq 7; results "
-        "that use k_s (Eqs 10-12, 22-32, 37-40, 58-60) are conservative by that factor.",
-        f"Cap integration at gamma = {cfg['sun_angle_deg']:g} deg: "
-        + ", ".join(f"f/D = {fd:g}: {c1.ks_cap[fd]:.5f}" for fd in focal_ratios)
-        + f"; ratio to Eq 7 = {ks_ratio:.4f}.",
-    )
+    cm_of = {row["f_over_d"]: row["cm"] for row in coefficient_rows}
+    cm_book = {row["f_over_d"]: row["cm_printed"] for row in coefficient_rows}
+    cm_ctrl = pt.drag_moment_coefficient(fd_ctrl)
+    ks_ratio = coefficient_facts["cap_ratio"]
+    series_terms = cfg["moment_series_terms"]
 
     # Sec. 3.2 moment table at 500 km: Eq 2 with App. B's printed C_m where the table used it,
     # the exact C_m in the design table
@@ -356,6 +231,7 @@ def main(snakemake):
         **penumbra_values,
         **omega_facts,
         **atmosphere_facts,
+        **coefficient_facts,
         **feed_facts,
         **example_values,
         **anchor_values,

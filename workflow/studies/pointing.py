@@ -15,6 +15,7 @@ import math
 from collections.abc import Mapping
 
 from lss import pointing as pt
+from pipeline.io import round_off_bound
 from pipeline.scoring import format_prediction, span_prediction
 from studies.pointing_common import KM, Environment, ScoreSheet
 
@@ -454,5 +455,128 @@ def atmosphere_study(
         "density_ratio_greatest": max(ratios),
         "density_ratio_spread": max(ratios) / min(ratios),
         "normal_force_coefficient": normal_force,
+    }
+    return rows, facts
+
+
+def coefficients_study(block: Mapping, sheet: ScoreSheet) -> tuple[list[dict], dict]:
+    """App. B and Sec. 3.3: the drag moment coefficient C_m (Eq B-8 exactly, by surface
+    integration, the series' leading term), the drag coefficient C_d (Eq B-10) and the solar
+    coefficient k_s (Eq 7, and integrated over the cap) at each f/D, scored by the procedure
+    each printed entry follows, with the search over ways of losing digits behind the
+    explanation of the entries no procedure reaches. Returns the table's rows and the values
+    and facts the later parts and the ledger entries read."""
+    sun_angle = math.radians(block["sun_angle_deg"])
+    series_ratios = block["moment_series_focal_ratios_1"]
+    series_terms = block["moment_series_terms"]
+    rows = []
+    for focal_ratio in block["focal_ratios_1"]:
+        tag = focal_ratio_tag(focal_ratio)
+        exact = pt.drag_moment_coefficient(focal_ratio)
+        numerical, drag_numerical = pt.drag_coefficients_numerical(focal_ratio)
+        leading = pt.drag_moment_coefficient_series(focal_ratio, series_terms)
+        printed_moment = sheet.number(f"appB_cm_{tag}")
+        drag_of_printed = pt.drag_coefficient_from_moment(focal_ratio, printed_moment)
+        rows.append(
+            {
+                "f_over_d": focal_ratio,
+                "cm": exact,
+                "cm_numerical": numerical,
+                "cm_leading": leading,
+                "cd": pt.drag_coefficient_from_moment(focal_ratio, exact),
+                "cd_numerical": drag_numerical,
+                "cd_from_printed_cm": drag_of_printed,
+                "ks": pt.solar_moment_coefficient(focal_ratio, sun_angle),
+                "ks_cap": pt.solar_moment_coefficient_cap(focal_ratio, sun_angle),
+                "cm_printed": printed_moment,
+                "cd_printed": sheet.number(f"appB_cd_{tag}"),
+                "ks_printed": sheet.number(f"s33_ks_{tag}"),
+            }
+        )
+        source = leading if focal_ratio in series_ratios else exact
+        for key in (f"appB_cm_{tag}", f"s32_cm_{tag}"):
+            sheet.put(key, source)
+            # the explanation: a cancellation done with too few digits, between the exact value
+            # and the leading-order one
+            sheet.explain(
+                key,
+                "pointing-cm",
+                min(exact, leading) <= sheet.number(key) <= max(exact, leading),
+                span_prediction(sheet.number(key), [exact, leading])
+                if key in sheet.printed
+                else "",
+            )
+        sheet.put(f"appB_cd_{tag}", drag_of_printed)
+        sheet.explain(
+            f"appB_cd_{tag}", "pointing-cm", sheet.truncates(f"appB_cd_{tag}"), "truncated"
+        )
+        sheet.put(f"s33_ks_{tag}", rows[-1]["ks"])
+    # the closed form of Eq B-8 evaluated with too few digits, and the series cut short: every
+    # way searched for each printed entry, and the nearest it comes
+    searches = []
+    for row in rows:
+        focal_ratio, key = row["f_over_d"], f"appB_cm_{focal_ratio_tag(row['f_over_d'])}"
+        variants = {
+            f"series {n}": pt.drag_moment_coefficient_series(focal_ratio, n) for n in (1, 2, 3)
+        }
+        for what in ("angle", "sines", "terms"):
+            for digits in block["moment_search_digits"]:
+                variants[f"{what} to {digits} digits"] = pt.drag_moment_coefficient_rounded(
+                    focal_ratio, digits, what
+                )
+        nearest = min(variants, key=lambda k: abs(variants[k] / row["cm_printed"] - 1))
+        searches.append(
+            {
+                **row,
+                "ways": len(variants),
+                "hits": sum(sheet.matches(key, value) for value in variants.values()),
+                "nearest": nearest,
+                "nearest_value": variants[nearest],
+                "leading_percent": 100 * (row["cm_leading"] / row["cm"] - 1),
+                "printed_percent": 100 * (row["cm_printed"] / row["cm"] - 1),
+            }
+        )
+
+    def tag_of(row):
+        return focal_ratio_tag(row["f_over_d"])
+
+    leading_ratios = [
+        row["f_over_d"]
+        for row in rows
+        if sheet.matches(f"appB_cm_{tag_of(row)}", row["cm_leading"])
+    ]
+    exact_ratios = [
+        row["f_over_d"] for row in rows if sheet.matches(f"appB_cm_{tag_of(row)}", row["cm"])
+    ]
+    between_ratios = [
+        row["f_over_d"]
+        for row in rows
+        if row["f_over_d"] not in leading_ratios + exact_ratios
+        and min(row["cm"], row["cm_leading"])
+        <= row["cm_printed"]
+        <= max(row["cm"], row["cm_leading"])
+    ]
+    tie_ratios = [
+        row["f_over_d"]
+        for row in rows
+        if sheet.truncates(f"appB_cd_{tag_of(row)}")
+        and not sheet.matches(f"appB_cd_{tag_of(row)}", row["cd_from_printed_cm"])
+    ]
+    integration_gap = max(abs(row["cm_numerical"] / row["cm"] - 1) for row in rows)
+    focal_ratio = block["control_focal_ratio_1"]
+    cap_ratio = pt.solar_moment_coefficient_cap(
+        focal_ratio, sun_angle
+    ) / pt.solar_moment_coefficient(focal_ratio, sun_angle)
+    facts = {
+        "coefficients": searches,
+        "integration_gap": integration_gap,
+        "integration_round_off": round_off_bound(1.0),
+        "leading_ratios": leading_ratios,
+        "exact_ratios": exact_ratios,
+        "between_ratios": between_ratios,
+        "tie_ratios": tie_ratios,
+        "series_tags": [focal_ratio_tag(ratio) for ratio in series_ratios],
+        "series_terms": series_terms,
+        "cap_ratio": cap_ratio,
     }
     return rows, facts
