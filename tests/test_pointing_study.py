@@ -511,7 +511,10 @@ def chapter_facts():
     penumbra_values = pointing_study.penumbra_study(block, env, sheet, LIGHT_SPEED)
     omega_rows, omega_facts = pointing_study.omega_table_study(block, env, sheet)
     _, atmosphere_facts = pointing_study.atmosphere_study(block, env, sheet, *STANDARD_ATMOSPHERE)
-    _, coefficient_facts = pointing_study.coefficients_study(block, sheet)
+    coefficient_rows, coefficient_facts = pointing_study.coefficients_study(block, sheet)
+    moment_rows, moment_facts = pointing_study.moment_table_study(
+        block, env, sheet, coefficient_rows
+    )
     _, example, feed_facts = pointing_study.feed_study(block, sheet)
     focal_ratio = block["control_focal_ratio_1"]
     solar = pt.solar_moment_coefficient(focal_ratio, math.radians(block["sun_angle_deg"]))
@@ -524,6 +527,7 @@ def chapter_facts():
         **omega_facts,
         **atmosphere_facts,
         **coefficient_facts,
+        **moment_facts,
         **feed_facts,
         **example_values,
         **anchor_values,
@@ -532,6 +536,7 @@ def chapter_facts():
         "printed": PRINTED,
     }
     facts["omega_rows"] = omega_rows
+    facts["moment_rows"] = moment_rows
     return facts, sheet, example
 
 
@@ -673,3 +678,19 @@ def test_solar_and_drag_coefficients_by_closed_form_and_second_method():
     # every printed C_m is the exact value, the leading term or between them (explained)
     cm_rows = [row for row in sheet.records() if row["id"].startswith(("appB_cm", "s32_cm"))]
     assert_scored_rows_hold(cm_rows, ["pointing-cm"])
+
+
+def test_moment_table_is_eq_2_by_hand_and_its_misses_are_explained():
+    facts, sheet, _ = chapter_facts()
+    pressure = facts["moment_table_pressure"]
+    exact = {row["f_over_d"]: row["cm"] for row in facts["coefficients"]}
+    for row in facts["moment_rows"]:
+        for diameter in BLOCK["diameters_m"]:
+            moment = exact[row["f_over_d"]] * math.pi / 4 * pressure * diameter**3
+            assert row[f"m{diameter:g}"] == pytest.approx(moment, rel=EXACT)
+    moment_rows = [row for row in sheet.records() if row["id"].startswith("s32_md_")]
+    assert len(moment_rows) == 9
+    assert_scored_rows_hold(moment_rows, ["pointing-moment-table"])
+    # the misses the finding lists are exactly the rows that do not round to the print
+    missed = {row["id"] for row in moment_rows if row["ledger"]}
+    assert {miss["key"] for miss in facts["moment_misses"]} == missed

@@ -197,3 +197,25 @@ pointing-solar-cap:
     Cap integration at gamma = {{ "%g"|format(sun_angle_deg) }} deg:
     {% for row in coefficients %}f/D = {{ "%g"|format(row.f_over_d) }}: {{ "%.5f"|format(row.ks_cap) }}{{ ", " if not loop.last }}{% endfor %};
     ratio to Eq 7 = {{ "%.4f"|format(cap_ratio) }}.
+pointing-moment-table:
+  topic: Sec. 3.2 table of M_d against D and f/D at 500 km
+  source_says: >-
+    M_d = C_m (pi/4) P_d D^3 with P_d = {{ printed.s32_pd_500 }} N/m2:
+    {{ printed.s32_md_05_100 }}, {{ printed.s32_md_05_300 }}, {{ printed.s32_md_05_1000 }} N m
+    (f/D = 0.5) ...
+  finding: >-
+    Eq 2 with App. B's printed C_m gives the
+    f/D = {% for ratio in printed_cm_ratios %}{{ "%g"|format(ratio) }}{{ ", " if not loop.last }}{% endfor %}
+    rows, with Eq B-8's unrounded C_m the others; the entries listed in the evidence miss by a
+    unit of their last digit (the 100 m column, rounded up) or by less than
+    {{ "%g"|format(moment_slip_percent) }} % (C_m close to, but not equal to, the printed one),
+    whichever C_m is used. The design table uses the exact C_m: the printed one is
+    {% for percent in printed_cm_percent %}{{ "%+.1f"|format(percent) }} %{{ ", " if not loop.last }}{% endfor %}
+    (f/D = {% for row in coefficients %}{{ "%g"|format(row.f_over_d) }}{{ ", " if not loop.last }}{% else %}none{% endfor %})
+    from it.
+  evidence: >-
+    Nearest of the exact, printed and leading-term C_m:
+    {% for miss in moment_misses %}f/D = {{ "%g"|format(miss.f_over_d) }}, D = {{ "%g"|format(miss.diameter_m) }} m: {{ miss.nearest }} {{ "%.4g"|format(miss.value) }} (printed {{ miss.printed }}, {{ "%+.2f"|format(miss.percent) }} %){{ "; " if not loop.last }}{% endfor %};
+    C_m implied by each printed moment:
+    {% for row in implied_cm %}f/D = {{ "%g"|format(row.f_over_d) }}: {% for value in row["values"] %}{{ "%.4g"|format(value) }}{{ ", " if not loop.last }}{% endfor %}{{ "; " if not loop.last }}{% endfor %};
+    exact C_m {% for row in coefficients %}{{ "%.4g"|format(row.cm) }}{{ ", " if not loop.last }}{% endfor %}.

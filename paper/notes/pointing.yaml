@@ -55,3 +55,12 @@ appB_cd_20: *cd_of_printed
 s33_ks_05: &eq7 Eq 7
 s33_ks_10: *eq7
 s33_ks_20: *eq7
+s32_md_05_100: &moment_05 Eq 2, {{ "App. B's printed C_m" if "05" in printed_cm_tags else "Eq B-8's C_m" }}
+s32_md_05_300: *moment_05
+s32_md_05_1000: *moment_05
+s32_md_10_100: &moment_10 Eq 2, {{ "App. B's printed C_m" if "10" in printed_cm_tags else "Eq B-8's C_m" }}
+s32_md_10_300: *moment_10
+s32_md_10_1000: *moment_10
+s32_md_20_100: &moment_20 Eq 2, {{ "App. B's printed C_m" if "20" in printed_cm_tags else "Eq B-8's C_m" }}
+s32_md_20_300: *moment_20
+s32_md_20_1000: *moment_20

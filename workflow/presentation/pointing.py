@@ -62,6 +62,7 @@ LEDGER_IDS = (
     "pointing-atmosphere",
     "pointing-cm",
     "pointing-solar-cap",
+    "pointing-moment-table",
     "pointing-feed-mass",
     "pointing-eq53-omega",
     "pointing-eq59-ps",

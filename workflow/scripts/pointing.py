@@ -18,7 +18,7 @@ from pipeline import figures, ledger_text
 from pipeline.io import write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.record import Recorder
-from pipeline.scoring import format_prediction, read_published_rows, span_prediction
+from pipeline.scoring import read_published_rows, span_prediction
 from presentation import pointing as presentation
 from studies import pointing as study
 from studies.pointing_common import KM, Environment, ScoreSheet
@@ -54,7 +54,6 @@ def main(snakemake):
             )
         )
 
-    focal_ratios = cfg["focal_ratios_1"]
     gamma = math.radians(cfg["sun_angle_deg"])
     fd_ctrl = cfg["control_focal_ratio_1"]
     ps = cfg["solar_pressure_pa"]
@@ -81,85 +80,14 @@ def main(snakemake):
     # ------------------------------------------------------- aerodynamic coefficients
     coefficient_rows, coefficient_facts = study.coefficients_study(cfg, book)
     coefficients = pd.DataFrame(coefficient_rows)
-    c1 = coefficients.set_index("f_over_d")
     cm_of = {row["f_over_d"]: row["cm"] for row in coefficient_rows}
-    cm_book = {row["f_over_d"]: row["cm_printed"] for row in coefficient_rows}
     cm_ctrl = pt.drag_moment_coefficient(fd_ctrl)
     ks_ratio = coefficient_facts["cap_ratio"]
     series_terms = cfg["moment_series_terms"]
 
-    # Sec. 3.2 moment table at 500 km: Eq 2 with App. B's printed C_m where the table used it,
-    # the exact C_m in the design table
-    p500 = env.drag_pressure(cfg["moment_table_altitude_km"])
-    printed_cm_fds = cfg["moment_table_printed_cm_focal_ratios_1"]
-    slip = cfg["moment_table_relative_slip_1"]
-    moment_rows, moment_search = [], []
-    for fd in focal_ratios:
-        row = {"f_over_d": fd}
-        source_cm = cm_book[fd] if fd in printed_cm_fds else cm_of[fd]
-        how = "Eq 2, App. B's printed C_m" if fd in printed_cm_fds else "Eq 2, Eq B-8's C_m"
-        for d in cfg["diameters_m"]:
-            key = f"s32_md_{study.focal_ratio_tag(fd)}_{d:g}"
-            row[f"m{d:g}"] = pt.drag_moment(cm_of[fd], p500, d)
-            row[f"p{d:g}"] = pub(key) if key in printed else math.nan
-            if key not in printed:
-                continue
-            put(key, pt.drag_moment(source_cm, p500, d), note=how)
-            variants = {
-                "exact C_m": pt.drag_moment(cm_of[fd], p500, d),
-                "printed C_m": pt.drag_moment(cm_book[fd], p500, d),
-                "leading-term C_m": pt.drag_moment(c1.cm_leading[fd], p500, d),
-            }
-            nearest = min(variants, key=lambda k: abs(variants[k] - pub(key)))
-            gap = variants[nearest] / pub(key) - 1
-            moment_search.append((key, fd, d, nearest, variants[nearest], gap))
-            # the explanation: a last-digit slip of the hand table, or the arithmetic of a C_m
-            # close to the printed one
-            last_digit = book.slip_units(key) <= 1.0
-            book.explain(
-                key,
-                "pointing-moment-table",
-                last_digit or abs(gap) <= slip,
-                "digits:1" if last_digit else format_prediction("within", slip),
-            )
-        moment_rows.append(row)
+    moment_rows, moment_facts = study.moment_table_study(cfg, env, book, coefficient_rows)
     moments = pd.DataFrame(moment_rows)
-    back = {
-        fd: [
-            pub(f"s32_md_{study.focal_ratio_tag(fd)}_{d:g}") / (math.pi / 4 * p500 * d**3)
-            for d in cfg["diameters_m"]
-        ]
-        for fd in focal_ratios
-    }
-    unexplained = [
-        m for m in moment_search if not book.matches(m[0], book.rows[m[0]]["reproduced"])
-    ]
-    finding(
-        "pointing-moment-table",
-        "Sec. 3.2 table of M_d against D and f/D at 500 km",
-        f"M_d = C_m (pi/4) P_d D^3 with P_d = {say('s32_pd_500')} N/m2: "
-        f"{say('s32_md_05_100')}, {say('s32_md_05_300')}, {say('s32_md_05_1000')} N m "
-        "(f/D = 0.5) ...",
-        "Eq 2 with App. B's printed C_m gives the f/D = "
-        + ", ".join(f"{fd:g}" for fd in printed_cm_fds)
-        + " rows, with Eq B-8's unrounded C_m the others; the entries listed in the evidence "
-        "miss by a unit of their last digit (the 100 m column, rounded up) or by less than "
-        f"{100 * slip:g} % (C_m close to, but not equal to, the printed one), whichever C_m "
-        "is used. The design table uses the exact C_m: the printed one is "
-        + ", ".join(f"{100 * (cm_book[fd] / cm_of[fd] - 1):+.1f} %" for fd in focal_ratios)
-        + f" (f/D = {listed(focal_ratios)}) from it.",
-        "Nearest of the exact, printed and leading-term C_m: "
-        + "; ".join(
-            f"f/D = {fd:g}, D = {d:g} m: {nearest} {value:.4g} (printed {say(key)}, "
-            f"{100 * gap:+.2f} %)"
-            for key, fd, d, nearest, value, gap in unexplained
-        )
-        + "; C_m implied by each printed moment: "
-        + "; ".join(
-            f"f/D = {fd:g}: " + ", ".join(f"{v:.4g}" for v in back[fd]) for fd in focal_ratios
-        )
-        + f"; exact C_m {', '.join(f'{cm_of[fd]:.4g}' for fd in focal_ratios)}.",
-    )
+    p500 = moment_facts["moment_table_pressure"]
 
     # --------------------------------------- Secs. 4.5 and 5.4: solar against drag
     # (the rest of Chapter 4, the sources of control moment, is pointing_control.py)
@@ -232,6 +160,7 @@ def main(snakemake):
         **omega_facts,
         **atmosphere_facts,
         **coefficient_facts,
+        **moment_facts,
         **feed_facts,
         **example_values,
         **anchor_values,

@@ -580,3 +580,83 @@ def coefficients_study(block: Mapping, sheet: ScoreSheet) -> tuple[list[dict], d
         "cap_ratio": cap_ratio,
     }
     return rows, facts
+
+
+def moment_table_study(
+    block: Mapping, env: Environment, sheet: ScoreSheet, coefficients: list[dict]
+) -> tuple[list[dict], dict]:
+    """Sec. 3.2's table of the drag moment M_d = C_m (pi/4) P_d D^3 at the table's altitude:
+    the design table with the exact C_m, each printed entry scored with the C_m the table used
+    (App. B's printed one for the configured f/D, Eq B-8's otherwise), with the nearest of the
+    exact, printed and leading-term C_m behind the explanation of the entries that miss.
+    ``coefficients`` are the rows of :func:`coefficients_study`. Returns the table's rows and
+    the facts of its ledger entry."""
+    pressure = env.drag_pressure(block["moment_table_altitude_km"])
+    printed_ratios = block["moment_table_printed_cm_focal_ratios_1"]
+    slip = block["moment_table_relative_slip_1"]
+    rows, searched = [], []
+    for coefficient in coefficients:
+        focal_ratio = coefficient["f_over_d"]
+        exact, printed_moment = coefficient["cm"], coefficient["cm_printed"]
+        row = {"f_over_d": focal_ratio}
+        source = printed_moment if focal_ratio in printed_ratios else exact
+        for diameter in block["diameters_m"]:
+            key = f"s32_md_{focal_ratio_tag(focal_ratio)}_{diameter:g}"
+            row[f"m{diameter:g}"] = pt.drag_moment(exact, pressure, diameter)
+            row[f"p{diameter:g}"] = sheet.number(key) if key in sheet.printed else math.nan
+            if key not in sheet.printed:
+                continue
+            sheet.put(key, pt.drag_moment(source, pressure, diameter))
+            variants = {
+                "exact C_m": pt.drag_moment(exact, pressure, diameter),
+                "printed C_m": pt.drag_moment(printed_moment, pressure, diameter),
+                "leading-term C_m": pt.drag_moment(coefficient["cm_leading"], pressure, diameter),
+            }
+            nearest = min(variants, key=lambda k: abs(variants[k] - sheet.number(key)))
+            gap = variants[nearest] / sheet.number(key) - 1
+            searched.append(
+                {
+                    "key": key,
+                    "f_over_d": focal_ratio,
+                    "diameter_m": diameter,
+                    "nearest": nearest,
+                    "value": variants[nearest],
+                    "printed": sheet.text(key),
+                    "percent": 100 * gap,
+                }
+            )
+            # the explanation: a last-digit slip of the hand table, or the arithmetic of a C_m
+            # close to the printed one
+            last_digit = sheet.slip_units(key) <= 1.0
+            sheet.explain(
+                key,
+                "pointing-moment-table",
+                last_digit or abs(gap) <= slip,
+                "digits:1" if last_digit else format_prediction("within", slip),
+            )
+        rows.append(row)
+    implied = [
+        {
+            "f_over_d": coefficient["f_over_d"],
+            "values": [
+                sheet.number(f"s32_md_{focal_ratio_tag(coefficient['f_over_d'])}_{d:g}")
+                / (math.pi / 4 * pressure * d**3)
+                for d in block["diameters_m"]
+            ],
+        }
+        for coefficient in coefficients
+    ]
+    facts = {
+        "moment_table_pressure": pressure,
+        "printed_cm_ratios": printed_ratios,
+        "printed_cm_tags": [focal_ratio_tag(ratio) for ratio in printed_ratios],
+        "moment_slip_percent": 100 * slip,
+        "printed_cm_percent": [100 * (c["cm_printed"] / c["cm"] - 1) for c in coefficients],
+        "moment_misses": [
+            item
+            for item in searched
+            if not sheet.matches(item["key"], sheet.reproduced(item["key"]))
+        ],
+        "implied_cm": implied,
+    }
+    return rows, facts
