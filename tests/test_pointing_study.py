@@ -519,6 +519,7 @@ def chapter_facts():
     focal_ratio = block["control_focal_ratio_1"]
     solar = pt.solar_moment_coefficient(focal_ratio, math.radians(block["sun_angle_deg"]))
     exact_moment = pt.drag_moment_coefficient(focal_ratio)
+    crossover_values = pointing_study.crossover_study(block, env, sheet, solar, exact_moment)
     example_values = pointing_study.example_study(block, env, sheet, example, solar, exact_moment)
     anchor_values = pointing_study.anchor_study(block, env, sheet, exact_moment)
     _, thermal_facts = pointing_study.thermal_study(block, sheet)
@@ -528,6 +529,7 @@ def chapter_facts():
         **atmosphere_facts,
         **coefficient_facts,
         **moment_facts,
+        **crossover_values,
         **feed_facts,
         **example_values,
         **anchor_values,
@@ -694,3 +696,16 @@ def test_moment_table_is_eq_2_by_hand_and_its_misses_are_explained():
     # the misses the finding lists are exactly the rows that do not round to the print
     missed = {row["id"] for row in moment_rows if row["ledger"]}
     assert {miss["key"] for miss in facts["moment_misses"]} == missed
+
+
+def test_solar_drag_crossover_is_where_the_two_pressures_meet():
+    facts, sheet, _ = chapter_facts()
+    env = pointing_common.Environment.from_block(BLOCK)
+    drag = env.drag_pressure(facts["crossover_km"]) * facts["stated_moment_coefficient"]
+    assert drag == pytest.approx(facts["solar_moment_pressure"], rel=1e-9, abs=0.0)
+    # the printed thresholds lie above every reading: both rows name the entry
+    for key in ("s45_solar_over_drag_km", "s54_harmonic_over_steady_km"):
+        assert float(PRINTED[key]) > facts["crossover_highest_km"]
+        row = next(row for row in sheet.records() if row["id"] == key)
+        assert row["ledger"] == "pointing-crossover"
+    assert facts["crossover_readings"] == 8

@@ -219,3 +219,22 @@ pointing-moment-table:
     C_m implied by each printed moment:
     {% for row in implied_cm %}f/D = {{ "%g"|format(row.f_over_d) }}: {% for value in row["values"] %}{{ "%.4g"|format(value) }}{{ ", " if not loop.last }}{% endfor %}{{ "; " if not loop.last }}{% endfor %};
     exact C_m {% for row in coefficients %}{{ "%.4g"|format(row.cm) }}{{ ", " if not loop.last }}{% endfor %}.
+pointing-crossover:
+  topic: "Secs. 4.5 and 5.4: where solar pressure overtakes drag"
+  source_says: >-
+    Above {{ printed.s45_solar_over_drag_km }} km the maximum solar moment exceeds the steady
+    drag moment (Sec. 4.5); the second-harmonic solar response exceeds the steady drag response
+    above {{ printed.s54_harmonic_over_steady_km }} km (Sec. 5.4).
+  finding: >-
+    Both statements compare k_s p_s with C_m P_d (Eq 59 with amplification 1 against Eq 52),
+    so they share one crossover, and it is lower than either: both statements hold, but the
+    thresholds are not where the text puts them. No reading of the comparison reaches them
+    (evidence: p_s of Eq 3 or the design value, printed or exact C_m, the table read
+    log-linearly or linearly).
+  evidence: >-
+    k_s p_s = {{ "%.3e"|format(solar_moment_pressure) }} N/m2 equals C_m P_d at
+    {{ "%.0f"|format(crossover_km) }} km (C_m = {{ "%g"|format(stated_moment_coefficient) }}) or
+    {{ "%.0f"|format(crossover_exact_km) }} km (exact C_m), log-linear in the Sec. 3.2 table;
+    the {{ crossover_readings }} readings give {{ "%.0f"|format(crossover_least_km) }} to
+    {{ "%.0f"|format(crossover_highest_km) }} km
+    (highest: {{ crossover_highest_name|join(", ") }}).

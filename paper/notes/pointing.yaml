@@ -64,3 +64,5 @@ s32_md_10_1000: *moment_10
 s32_md_20_100: &moment_20 Eq 2, {{ "App. B's printed C_m" if "20" in printed_cm_tags else "Eq B-8's C_m" }}
 s32_md_20_300: *moment_20
 s32_md_20_1000: *moment_20
+s45_solar_over_drag_km: k_s p_s = C_m P_d
+s54_harmonic_over_steady_km: Eq 59 = Eq 52

@@ -63,6 +63,7 @@ LEDGER_IDS = (
     "pointing-cm",
     "pointing-solar-cap",
     "pointing-moment-table",
+    "pointing-crossover",
     "pointing-feed-mass",
     "pointing-eq53-omega",
     "pointing-eq59-ps",

@@ -18,7 +18,7 @@ from pipeline import figures, ledger_text
 from pipeline.io import write_csv, write_json
 from pipeline.latex import number_tex, write_macros, write_table
 from pipeline.record import Recorder
-from pipeline.scoring import read_published_rows, span_prediction
+from pipeline.scoring import read_published_rows
 from presentation import pointing as presentation
 from studies import pointing as study
 from studies.pointing_common import KM, Environment, ScoreSheet
@@ -93,47 +93,10 @@ def main(snakemake):
     # (the rest of Chapter 4, the sources of control moment, is pointing_control.py)
     ks_ctrl = pt.solar_moment_coefficient(fd_ctrl, gamma)
     cm_stated = cfg["example_moment_coefficient_1"]
-    crossover = env.altitude_km(ks_ctrl * ps_design / cm_stated)
-    crossover_exact = env.altitude_km(ks_ctrl * ps_design / cm_ctrl)
-    put("s45_solar_over_drag_km", crossover, note="k_s p_s = C_m P_d")
     amp2 = cfg["second_harmonic_amplification_1"]
-    harmonic_cross = env.altitude_km(ks_ctrl * ps_design * amp2 / cm_stated)
-    put("s54_harmonic_over_steady_km", harmonic_cross, note="Eq 59 = Eq 52")
-    # every reading of the comparison of the maximum (Sec. 4.5) or second-harmonic (Eq 59,
-    # K_p = k_s) solar moment with the drag moment: either solar pressure, either C_m, the table
-    # read log-linearly or linearly
-    crossings = {}
-    for p_name, p_value in (("Eq 3 p_s", ps), ("design p_s", ps_design)):
-        for c_name, c_value in (("printed C_m", cm_stated), ("exact C_m", cm_ctrl)):
-            for law in ("log", "linear"):
-                crossings[(p_name, c_name, law)] = env.altitude_km(
-                    ks_ctrl * p_value * amp2 / c_value, law
-                )
-    highest = max(crossings.values())
-    for key in ("s45_solar_over_drag_km", "s54_harmonic_over_steady_km"):
-        # the explanation: the threshold lies above every reading of the comparison
-        book.explain(
-            key,
-            "pointing-crossover",
-            pub(key) > highest,
-            span_prediction(pub(key), crossings.values()),
-        )
-    finding(
-        "pointing-crossover",
-        "Secs. 4.5 and 5.4: where solar pressure overtakes drag",
-        f"Above {say('s45_solar_over_drag_km')} km the maximum solar moment exceeds the steady "
-        "drag moment (Sec. 4.5); the second-harmonic solar response exceeds the steady drag "
-        f"response above {say('s54_harmonic_over_steady_km')} km (Sec. 5.4).",
-        "Both statements compare k_s p_s with C_m P_d (Eq 59 with amplification 1 against Eq 52), "
-        "so they share one crossover, and it is lower than either: both statements hold, but "
-        "the thresholds are not where the text puts them. No reading of the comparison reaches "
-        "them (evidence: p_s of Eq 3 or the design value, printed or exact C_m, the table read "
-        "log-linearly or linearly).",
-        f"k_s p_s = {ks_ctrl * ps_design:.3e} N/m2 equals C_m P_d at {crossover:.0f} km "
-        f"(C_m = {cm_stated:g}) or {crossover_exact:.0f} km (exact C_m), log-linear in the "
-        f"Sec. 3.2 table; the {len(crossings)} readings give {min(crossings.values()):.0f} to "
-        f"{highest:.0f} km (highest: {', '.join(max(crossings, key=crossings.get))}).",
-    )
+    crossover_values = study.crossover_study(cfg, env, book, ks_ctrl, cm_ctrl)
+    crossover = crossover_values["crossover_km"]
+    crossover_exact = crossover_values["crossover_exact_km"]
 
     # ------------------------------------------------------ gravity gradient, rigid
     shape, dist = cfg["reflector_shape"], cfg["reflector_mass_distribution"]
@@ -161,6 +124,7 @@ def main(snakemake):
         **atmosphere_facts,
         **coefficient_facts,
         **moment_facts,
+        **crossover_values,
         **feed_facts,
         **example_values,
         **anchor_values,

@@ -660,3 +660,59 @@ def moment_table_study(
         "implied_cm": implied,
     }
     return rows, facts
+
+
+def crossover_study(
+    block: Mapping,
+    env: Environment,
+    sheet: ScoreSheet,
+    solar_coefficient: float,
+    exact_moment_coefficient: float,
+) -> dict:
+    """Secs. 4.5 and 5.4: the altitude where the solar moment k_s p_s overtakes the drag moment
+    C_m P_d (maximum, Sec. 4.5; second harmonic with its amplification, Eq 59 against Eq 52),
+    scored, with every reading of the comparison behind the explanation of the printed
+    thresholds. Returns the values, which are also the facts of the ledger entry."""
+    stated_moment = block["example_moment_coefficient_1"]
+    design_pressure = block["solar_pressure_design_pa"]
+    amplification = block["second_harmonic_amplification_1"]
+    solar = solar_coefficient * design_pressure
+    crossover = env.altitude_km(solar / stated_moment)
+    crossover_exact = env.altitude_km(solar / exact_moment_coefficient)
+    sheet.put("s45_solar_over_drag_km", crossover)
+    sheet.put("s54_harmonic_over_steady_km", env.altitude_km(solar * amplification / stated_moment))
+    # every reading of the comparison of the maximum (Sec. 4.5) or second-harmonic (Eq 59,
+    # K_p = k_s) solar moment with the drag moment: either solar pressure, either C_m, the table
+    # read log-linearly or linearly
+    crossings = {}
+    for pressure_name, pressure in (
+        ("Eq 3 p_s", block["solar_pressure_pa"]),
+        ("design p_s", design_pressure),
+    ):
+        for moment_name, moment in (
+            ("printed C_m", stated_moment),
+            ("exact C_m", exact_moment_coefficient),
+        ):
+            for law in ("log", "linear"):
+                crossings[(pressure_name, moment_name, law)] = env.altitude_km(
+                    solar_coefficient * pressure * amplification / moment, law
+                )
+    highest = max(crossings.values())
+    for key in ("s45_solar_over_drag_km", "s54_harmonic_over_steady_km"):
+        # the explanation: the threshold lies above every reading of the comparison
+        sheet.explain(
+            key,
+            "pointing-crossover",
+            sheet.number(key) > highest,
+            span_prediction(sheet.number(key), crossings.values()),
+        )
+    return {
+        "solar_moment_pressure": solar,
+        "crossover_km": crossover,
+        "crossover_exact_km": crossover_exact,
+        "stated_moment_coefficient": stated_moment,
+        "crossover_readings": len(crossings),
+        "crossover_least_km": min(crossings.values()),
+        "crossover_highest_km": highest,
+        "crossover_highest_name": max(crossings, key=crossings.get),
+    }
