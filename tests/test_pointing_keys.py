@@ -4,8 +4,9 @@ their params from it, and every key of the block reaches a rule."""
 
 import pytest
 
+from studies import pointing as pointing_chapter
 from studies import pointing_control, pointing_feedback, pointing_keys, pointing_stability
-from tests.pointing_util import BLOCK, PRINTED, ReadKeys
+from tests.pointing_util import BLOCK, LIGHT_SPEED, PRINTED, STANDARD_ATMOSPHERE, ReadKeys
 from tests.snakemake_rules import rule_table
 
 
@@ -21,7 +22,14 @@ def keys_read_by_stability(block):
     pointing_stability.run(pointing_stability.build_inputs(block, PRINTED))
 
 
+def keys_read_by_chapter(block):
+    pointing_chapter.run(
+        pointing_chapter.build_inputs(block, PRINTED, LIGHT_SPEED, *STANDARD_ATMOSPHERE)
+    )
+
+
 STUDIES = {
+    "pointing": keys_read_by_chapter,
     "pointing_feedback": keys_read_by_feedback,
     "pointing_control": keys_read_by_control,
     "pointing_stability": keys_read_by_stability,
@@ -32,11 +40,18 @@ STUDIES = {
 def test_a_rules_declared_keys_are_exactly_what_its_study_reads(rule):
     recording = ReadKeys(BLOCK)  # the whole block: a key read beyond the declaration shows
     STUDIES[rule](recording)
-    declared = set(pointing_keys.RULE_KEYS[rule])
+    declared = set(pointing_keys.RULE_KEYS[rule]) - set(pointing_keys.UNREAD_KEYS)
     assert recording.read == declared, (
         f"read, not declared: {sorted(recording.read - declared)}; "
         f"declared, not read: {sorted(declared - recording.read)}"
     )
+
+
+def test_the_unread_keys_are_read_by_no_study():
+    for rule, study in STUDIES.items():
+        recording = ReadKeys(BLOCK)
+        study(recording)
+        assert not recording.read & set(pointing_keys.UNREAD_KEYS), rule
 
 
 def test_the_recording_mapping_sees_a_read_and_a_full_iteration():

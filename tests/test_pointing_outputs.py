@@ -64,8 +64,10 @@ def run(cfg, out):
         ),
         output=Namespace({k: str(out / v) for k, v in OUTPUTS.items()}),
     )
-    runpy.run_path(str(ROOT / "workflow" / "scripts" / "pointing.py"), run_name="pointing")["main"](
-        fake
+    runpy.run_path(
+        str(ROOT / "workflow" / "scripts" / "pointing.py"),
+        init_globals={"snakemake": fake},
+        run_name="__main__",
     )
     for name, outputs in (
         ("pointing_control", CONTROL_OUTPUTS),

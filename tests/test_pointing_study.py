@@ -8,7 +8,6 @@ printed digit (:func:`pipeline.scoring.rounds_to_printed`), or else the ledger e
 names must predict it (:func:`pipeline.scoring.check_prediction`).
 """
 
-import csv
 import math
 
 import numpy as np
@@ -16,7 +15,6 @@ import pytest
 
 from lss import pointing as pt
 from pipeline import ledger_text
-from pipeline.configcheck import load_config_file
 from pipeline.scoring import check_prediction, read_published_rows, rounds_to_printed, score_rows
 from presentation import pointing as feed_presentation
 from presentation import pointing_control as control_presentation
@@ -25,20 +23,17 @@ from presentation import pointing_stability as stability_presentation
 from studies import pointing as pointing_study
 from studies import pointing_common, pointing_control, pointing_feedback, pointing_stability
 from studies.pointing_keys import rule_block
-from tests.pointing_util import BLOCK, LEDGER_DIR, NOTES_DIR, PRINTED, PUBLISHED
-from tests.workflow_util import ROOT
+from tests.pointing_util import (
+    BLOCK,
+    LEDGER_DIR,
+    LIGHT_SPEED,
+    NOTES_DIR,
+    PRINTED,
+    PUBLISHED,
+    STANDARD_ATMOSPHERE,
+)
 
 PUBLISHED_ROWS = read_published_rows(PUBLISHED)
-LIGHT_SPEED = load_config_file(ROOT / "config" / "config.yaml")["constants"][
-    "speed_of_light_m_per_s"
-]
-# the 1976 Standard Atmosphere's densities the chapter's table is set against (altitudes in km)
-with (ROOT / "workflow" / "resources" / "pointing" / "ussa1976_density.csv").open() as handle:
-    _ATMOSPHERE = list(csv.DictReader(row for row in handle if not row.startswith("#")))
-STANDARD_ATMOSPHERE = (
-    [float(row["altitude_km"]) for row in _ATMOSPHERE],
-    [float(row["density_kg_per_m3"]) for row in _ATMOSPHERE],
-)
 EXACT = 1e-12
 SCAN = 1e-6
 
@@ -709,3 +704,45 @@ def test_solar_drag_crossover_is_where_the_two_pressures_meet():
         row = next(row for row in sheet.records() if row["id"] == key)
         assert row["ledger"] == "pointing-crossover"
     assert facts["crossover_readings"] == 8
+
+
+# ------------------------------------------------------------------ the chapter as a whole
+
+
+@pytest.fixture(scope="module")
+def chapter():
+    return pointing_study.run(
+        pointing_study.build_inputs(
+            rule_inputs("pointing"), PRINTED, LIGHT_SPEED, *STANDARD_ATMOSPHERE
+        )
+    )
+
+
+def test_chapter_rows_match_the_print_or_are_explained(chapter):
+    """Every row the chapter scores, by the scorer's rules; with Chapter 4's and the stability
+    appendices' rows every published row of the stage is scored once."""
+    assert_scored_rows_hold(chapter.scored, feed_presentation.LEDGER_IDS)
+    control = pointing_control.run(
+        pointing_control.build_inputs(rule_inputs("pointing_control"), PRINTED)
+    )
+    stability = pointing_stability.run(
+        pointing_stability.build_inputs(rule_inputs("pointing_stability"), PRINTED)
+    )
+    ids = [row["id"] for part in (chapter, control, stability) for row in part.scored]
+    assert len(ids) == len(set(ids))
+    assert set(ids) == set(PRINTED)
+
+
+def test_chapter_ledger_notes_macros_and_headline(chapter):
+    entries = ledger_text.ledger_entries(LEDGER_DIR / "pointing.yaml", chapter.facts)
+    assert set(entries) == set(feed_presentation.LEDGER_IDS)
+    notes = ledger_text.notes(NOTES_DIR / "pointing.yaml", chapter.facts)
+    assert set(notes) <= {row["id"] for row in chapter.scored}
+    macros = feed_presentation.macros(chapter)
+    assert macros["MomentAltitude"] == f"{BLOCK['moment_table_altitude_km']:g}"
+    assert macros["CmOne"] == f"{pointing_study.pt.drag_moment_coefficient(1.0):.5f}"
+    headline = feed_presentation.headline(chapter)
+    assert headline["anchor_length_m"] == chapter.values["anchor_length_m"]
+    # the rows the ledger names exist, and each named entry is the chapter's or Chapter 4's
+    named = {row["ledger"] for row in chapter.scored if row["ledger"]}
+    assert named <= set(entries)

@@ -136,6 +136,11 @@ FEEDBACK_KEYS = (
     "feedback_mode_damping_1",
 )
 
+# Keys of the block that no study reads (the chapter's rule passes them, as it always has):
+# C_i's range of Sec. 5.3, which the figures do not use (they span C_i m'D). A candidate for
+# removal from config/config.yaml and its schema.
+UNREAD_KEYS = ("inertia_coefficient_range_1",)
+
 RULE_KEYS = {
     "pointing": CHAPTER_KEYS,
     "pointing_control": CONTROL_KEYS,
