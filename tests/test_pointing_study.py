@@ -746,3 +746,18 @@ def test_chapter_ledger_notes_macros_and_headline(chapter):
     # the rows the ledger names exist, and each named entry is the chapter's or Chapter 4's
     named = {row["ledger"] for row in chapter.scored if row["ledger"]}
     assert named <= set(entries)
+
+
+def test_the_searches_behind_the_explanations_cover_every_reading(chapter, stability):
+    """The searched ways of losing digits of C_m (series cut after 1 to 3 terms; angle, sines
+    or terms rounded to each configured digit count), the readings of Eq 68 and of the
+    crossover (2 x 2 x 2 each), and the mode ratio the printed P_2 implies."""
+    ways = 3 + 3 * len(BLOCK["moment_search_digits"])
+    assert all(row["ways"] == ways for row in chapter.facts["coefficients"])
+    assert chapter.facts["anchor_readings"] == 8
+    assert chapter.facts["crossover_readings"] == 8
+    implied = [row["mode_ratio_2_implied"] for row in stability.participation]
+    assert all(math.isfinite(value) for value in implied)
+    # a printed P_2 of Eq E-11 with that ratio cut to two digits is the printed digits
+    first = stability.participation[0]
+    assert first["mode_ratio_2_implied"] != pytest.approx(first["mode_ratio_2"], rel=1e-2)

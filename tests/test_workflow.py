@@ -299,13 +299,14 @@ def test_the_stability_appendices_rerun_for_their_keys_alone(built, key, expecte
 
 @pytest.mark.slow
 def test_a_changed_caption_value_needs_one_pdflatex_pass(built, tmp_path):
-    """The Appendix F table's caption prints a configured damping ratio. Caption text kept out
-    of the .aux (paper/report.tex), changing it re-typesets the report once, not twice."""
+    """The Appendix F table's caption prints a configured damping ratio (a macro of
+    feedback_macros.tex). Caption text kept out of the .aux (paper/report.tex), changing it
+    re-typesets the report once, not twice."""
     import shutil
 
     work = tmp_path / "project"
     shutil.copytree(built, work, symlinks=True)
-    table = work / "results" / "pointing" / "feedback.tex"
+    table = work / "results" / "pointing" / "feedback_macros.tex"
     before = table.read_text()
     config = load_config(work)
     config["pointing"]["feedback_mode_damping_1"] *= 1.01
