@@ -21,7 +21,14 @@ from presentation import pointing_control as control_presentation
 from presentation import pointing_feedback as feedback_presentation
 from presentation import pointing_stability as stability_presentation
 from studies import pointing as pointing_study
-from studies import pointing_common, pointing_control, pointing_feedback, pointing_stability
+from studies import (
+    pointing_common,
+    pointing_control,
+    pointing_errors,
+    pointing_feedback,
+    pointing_stability,
+    pointing_torques,
+)
 from studies.pointing_keys import rule_block
 from tests.pointing_util import (
     BLOCK,
@@ -438,7 +445,7 @@ def support_strain_ratio(focal_ratio, rim_sag):
 @pytest.fixture(scope="module")
 def thermal():
     sheet = pointing_common.ScoreSheet(PRINTED)
-    rows, facts = pointing_study.thermal_study(rule_inputs("pointing"), sheet)
+    rows, facts = pointing_errors.thermal_study(rule_inputs("pointing"), sheet)
     return rows, facts, sheet
 
 
@@ -485,7 +492,7 @@ def test_thermal_ledger_and_notes_render(thermal):
 
 def test_feed_table_model_gives_the_printed_entries_and_f_d_2_is_explained():
     sheet = pointing_common.ScoreSheet(PRINTED)
-    rows, example, _ = pointing_study.feed_study(rule_inputs("pointing"), sheet)
+    rows, example, _ = pointing_errors.feed_study(rule_inputs("pointing"), sheet)
     assert_scored_rows_hold(sheet.records(), ["pointing-feed-mass"])
     explained = {row["id"] for row in sheet.records() if row["ledger"]}
     assert explained == {"s35_feed_20", "s51_feed_20"}
@@ -503,21 +510,21 @@ def chapter_facts():
     """The facts of the chapter's moved parts, computed in the chapter's order, and the sheet."""
     block, sheet = rule_inputs("pointing"), pointing_common.ScoreSheet(PRINTED)
     env = pointing_common.Environment.from_block(block)
-    penumbra_values = pointing_study.penumbra_study(block, env, sheet, LIGHT_SPEED)
-    omega_rows, omega_facts = pointing_study.omega_table_study(block, env, sheet)
-    _, atmosphere_facts = pointing_study.atmosphere_study(block, env, sheet, *STANDARD_ATMOSPHERE)
-    coefficient_rows, coefficient_facts = pointing_study.coefficients_study(block, sheet)
-    moment_rows, moment_facts = pointing_study.moment_table_study(
+    penumbra_values = pointing_torques.penumbra_study(block, env, sheet, LIGHT_SPEED)
+    omega_rows, omega_facts = pointing_torques.omega_table_study(block, env, sheet)
+    _, atmosphere_facts = pointing_torques.atmosphere_study(block, env, sheet, *STANDARD_ATMOSPHERE)
+    coefficient_rows, coefficient_facts = pointing_torques.coefficients_study(block, sheet)
+    moment_rows, moment_facts = pointing_torques.moment_table_study(
         block, env, sheet, coefficient_rows
     )
-    _, example, feed_facts = pointing_study.feed_study(block, sheet)
+    _, example, feed_facts = pointing_errors.feed_study(block, sheet)
     focal_ratio = block["control_focal_ratio_1"]
     solar = pt.solar_moment_coefficient(focal_ratio, math.radians(block["sun_angle_deg"]))
     exact_moment = pt.drag_moment_coefficient(focal_ratio)
-    crossover_values = pointing_study.crossover_study(block, env, sheet, solar, exact_moment)
-    example_values = pointing_study.example_study(block, env, sheet, example, solar, exact_moment)
-    anchor_values = pointing_study.anchor_study(block, env, sheet, exact_moment)
-    _, thermal_facts = pointing_study.thermal_study(block, sheet)
+    crossover_values = pointing_torques.crossover_study(block, env, sheet, solar, exact_moment)
+    example_values = pointing_errors.example_study(block, env, sheet, example, solar, exact_moment)
+    anchor_values = pointing_errors.anchor_study(block, env, sheet, exact_moment)
+    _, thermal_facts = pointing_errors.thermal_study(block, sheet)
     facts = {
         **penumbra_values,
         **omega_facts,

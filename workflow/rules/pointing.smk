@@ -10,7 +10,13 @@ rule pointing:
     input:
         published="workflow/resources/published/pointing.csv",
         atmosphere="workflow/resources/pointing/ussa1976_density.csv",
-        lib=stage_sources("pointing", "lss/pointing.py", "studies/pointing_common.py"),
+        lib=stage_sources(
+            "pointing",
+            "lss/pointing.py",
+            "studies/pointing_common.py",
+            "studies/pointing_errors.py",
+            "studies/pointing_torques.py",
+        ),
         ledger_text="paper/ledger/pointing.yaml",
         notes_text="paper/notes/pointing.yaml",
     output:

@@ -18,6 +18,14 @@ from pipeline.scoring import printed_decimal, rounds_to_printed
 KM = 1000.0  # metres per kilometre: the block gives altitudes in km
 
 
+# The published ids' tags of the chapter's focal ratios (f/D = 0.5 is "05").
+FOCAL_RATIO_TAGS = {0.5: "05", 1.0: "10", 2.0: "20"}
+
+
+def focal_ratio_tag(focal_ratio: float) -> str:
+    return FOCAL_RATIO_TAGS.get(focal_ratio, f"{focal_ratio:g}".replace(".", ""))
+
+
 @dataclass(frozen=True)
 class Environment:
     """The block's Earth constants and drag table (seed 003 Sec. 3.2), with the functions of
