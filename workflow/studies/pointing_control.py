@@ -45,24 +45,50 @@ def build_inputs(block: Mapping, printed: Mapping[str, str]) -> ControlInputs:
     )
 
 
-def run(inputs: ControlInputs) -> ControlResults:
-    cfg, env = inputs.block, inputs.environment
-    sheet = ScoreSheet(inputs.printed)
-    pub, say, matches, put = sheet.number, sheet.text, sheet.matches, sheet.put
+@dataclass(frozen=True)
+class ControlBasis:
+    """What Chapter 4's sections share: the control examples' f/D, the design solar pressure,
+    G and I_sp of the jets, the mission time, and the chapter's coefficients at that f/D (C_m of
+    Eq B-8, C_d of Eq B-10, k_s of Eq 7 and the average moment's share of it, Eq 10)."""
 
-    sun_angle = math.radians(cfg["sun_angle_deg"])
+    focal_ratio: float
+    solar_pressure_pa: float
+    gravity_m_per_s2: float
+    specific_impulse_s: float
+    mission_s: float
+    moment_coefficient: float
+    drag_coefficient: float
+    solar_coefficient: float
+    average_coefficient: float
+
+
+def control_basis(cfg: Mapping) -> ControlBasis:
     focal_ratio = cfg["control_focal_ratio_1"]
-    solar_pressure = cfg["solar_pressure_design_pa"]
-    gravity = cfg["standard_gravity_m_per_s2"]
-    specific_impulse = cfg["specific_impulse_s"]
-    mission_s = cfg["mission_years"] * cfg["year_s"]
-    # the chapter's coefficients at the control examples' f/D (App. B, Eq 7)
     moment_coefficient = pt.drag_moment_coefficient(focal_ratio)
-    drag_coefficient = pt.drag_coefficient_from_moment(focal_ratio, moment_coefficient)
+    solar_coefficient = pt.solar_moment_coefficient(focal_ratio, math.radians(cfg["sun_angle_deg"]))
+    return ControlBasis(
+        focal_ratio=focal_ratio,
+        solar_pressure_pa=cfg["solar_pressure_design_pa"],
+        gravity_m_per_s2=cfg["standard_gravity_m_per_s2"],
+        specific_impulse_s=cfg["specific_impulse_s"],
+        mission_s=cfg["mission_years"] * cfg["year_s"],
+        moment_coefficient=moment_coefficient,
+        drag_coefficient=pt.drag_coefficient_from_moment(focal_ratio, moment_coefficient),
+        solar_coefficient=solar_coefficient,
+        average_coefficient=cfg["average_to_maximum_moment_1"] * solar_coefficient,
+    )
 
-    # ------------------------------------------------------------- expelled mass
-    solar_coefficient = pt.solar_moment_coefficient(focal_ratio, sun_angle)
-    average_coefficient = cfg["average_to_maximum_moment_1"] * solar_coefficient
+
+def expelled_mass_study(
+    cfg: Mapping, env: Environment, sheet: ScoreSheet, basis: ControlBasis
+) -> dict:
+    """Sec. 4.1: the expelled mass of jets against the solar moment (Eqs 10-12) and against
+    drag (Eq 15), scored as the source evaluates them (its rounded coefficients and t_m)."""
+    pub, put = sheet.number, sheet.put
+    focal_ratio, solar_pressure = basis.focal_ratio, basis.solar_pressure_pa
+    gravity, specific_impulse = basis.gravity_m_per_s2, basis.specific_impulse_s
+    mission_s = basis.mission_s
+    average_coefficient, drag_coefficient = basis.average_coefficient, basis.drag_coefficient
     put("eq10_coefficient", average_coefficient)
     # Eq 12 as the source evaluates it: four times its printed (rounded) Eq 10 coefficient, and
     # the example with that coefficient and the printed mission time
@@ -99,7 +125,27 @@ def run(inputs: ControlInputs) -> ControlResults:
         )
     )
 
-    # ------------------------------------------------------- stored angular momentum
+    return {
+        "altitude_exact_km": altitude_exact,
+        "altitude_stated_km": altitude_stated,
+        "altitude_tenfold_km": altitude_tenfold,
+        "expelled_mass_kg_per_m2": expelled,
+        "average_coefficient": average_coefficient,
+        "eq12_coefficient": 4 * average_coefficient,
+        "expelled_printed_kg_per_m2": expelled_printed,
+        "expelled_excess_percent": 100 * (expelled / expelled_printed - 1),
+        "mission_s": mission_s,
+    }
+
+
+def stored_momentum_study(cfg: Mapping, sheet: ScoreSheet, basis: ControlBasis) -> dict:
+    """Sec. 4.2: wheels against jets (Eq 19, with every reading behind the explanation of its
+    printed coefficient and G) and the gyrostabilizer example (Eqs 22-32)."""
+    pub, put = sheet.number, sheet.put
+    solar_pressure = basis.solar_pressure_pa
+    gravity, specific_impulse = basis.gravity_m_per_s2, basis.specific_impulse_s
+    mission_s = basis.mission_s
+    say, matches = sheet.text, sheet.matches
     tip_speed = pt.wheel_tip_speed(cfg["wheel_stress_pa"], cfg["wheel_density_kg_per_m3"])
     put("s42_tip_speed", tip_speed)
     wheel_ratio = pt.wheel_to_jet_coefficient(tip_speed, gravity, specific_impulse)
@@ -140,7 +186,7 @@ def run(inputs: ControlInputs) -> ControlResults:
         "one_digit",
     )
     gyro = pt.gyrostabilizer(
-        average_coefficient,
+        basis.average_coefficient,
         solar_pressure,
         cfg["wheel_radius_m"],
         tip_speed,
@@ -186,7 +232,30 @@ def run(inputs: ControlInputs) -> ControlResults:
     )
     put("eq32_yaw", yaw_printed)
 
-    # ------------------------------------------------------------ control surfaces
+    return {
+        "yaw_rad": yaw,
+        "wheel_ratio": wheel_ratio,
+        "misprint_ratio": misprint,
+        "gravities": gravities,
+        "eq19_readings": len(eq19_readings),
+        "eq19_least": min(eq19_readings.values()),
+        "eq19_greatest": max(eq19_readings.values()),
+        "eq19_hits": len(eq19_hits),
+        "gravity_needed_m_per_s2": gravity_needed,
+        "yaw_printed_rad": yaw_printed,
+        "yaw_excess_percent": 100 * (yaw / yaw_printed - 1),
+        "yaw_rate_per_area": gyro.yaw_rate_per_area,
+        "yaw_coefficient_printed": yaw_coefficient_printed,
+        # Eq 10 is the average moment: the maximum moment's roll is twice Eq 30's
+        "roll_unfavourable_maximum_moment_rad": 2 * roll_unfavourable,
+    }
+
+
+def control_surface_study(cfg: Mapping, sheet: ScoreSheet, basis: ControlBasis) -> dict:
+    """Secs. 4.4-4.5: aerodynamic control surfaces (Eqs 33-36) and solar panels (Eqs 37-40)."""
+    pub, put = sheet.number, sheet.put
+    focal_ratio, moment_coefficient = basis.focal_ratio, basis.moment_coefficient
+    solar_coefficient = basis.solar_coefficient
     stated_moment = cfg["example_moment_coefficient_1"]
     put("eq33_cm", moment_coefficient)
     # the explanation (ledger pointing-cm): between Eq B-8's exact value and its leading term
@@ -209,7 +278,13 @@ def run(inputs: ControlInputs) -> ControlResults:
     put("eq37_coefficient", solar_coefficient)
     put("eq40_area_ratio", pt.solar_panel_area_ratio(solar_coefficient))
 
-    # ----------------------------------------------------------------- magnetic
+    return {"area_ratio_exact": area_exact}
+
+
+def magnetic_study(cfg: Mapping, env: Environment, sheet: ScoreSheet, basis: ControlBasis) -> dict:
+    """Sec. 4.6: the dipole field at the example's altitude and latitude, magnetic loops
+    (Eq 43) and solar panels as torquers (Eq 45)."""
+    put, solar_pressure = sheet.put, basis.solar_pressure_pa
     altitude_m = cfg["magnetic_altitude_km"] * KM
     surface_field = cfg["dipole_surface_field_t"]
     field = pt.dipole_field(
@@ -234,38 +309,35 @@ def run(inputs: ControlInputs) -> ControlResults:
         pt.solar_panel_torque_per_mass(solar_pressure, cfg["panel_area_per_mass_m2_per_kg"]),
     )
 
-    values = {
-        "altitude_exact_km": altitude_exact,
-        "altitude_stated_km": altitude_stated,
-        "altitude_tenfold_km": altitude_tenfold,
-        "area_ratio_exact": area_exact,
-        "expelled_mass_kg_per_m2": expelled,
-        "yaw_rad": yaw,
-        "field_t": field,
-        "field_equator_t": field_equator,
+    return {"field_t": field, "field_equator_t": field_equator}
+
+
+VALUE_NAMES = (
+    "altitude_exact_km",
+    "altitude_stated_km",
+    "altitude_tenfold_km",
+    "area_ratio_exact",
+    "expelled_mass_kg_per_m2",
+    "yaw_rad",
+    "field_t",
+    "field_equator_t",
+)
+
+
+def run(inputs: ControlInputs) -> ControlResults:
+    cfg, env = inputs.block, inputs.environment
+    sheet = ScoreSheet(inputs.printed)
+    basis = control_basis(cfg)
+    found = {
+        **expelled_mass_study(cfg, env, sheet, basis),
+        **stored_momentum_study(cfg, sheet, basis),
+        **control_surface_study(cfg, sheet, basis),
+        **magnetic_study(cfg, env, sheet, basis),
     }
+    values = {name: found[name] for name in VALUE_NAMES}
     facts = {
-        **values,
+        **found,
         "config": cfg,
-        "printed": {key: say(key) for key in inputs.printed},
-        "average_coefficient": average_coefficient,
-        "eq12_coefficient": 4 * average_coefficient,
-        "expelled_printed_kg_per_m2": expelled_printed,
-        "expelled_excess_percent": 100 * (expelled / expelled_printed - 1),
-        "mission_s": mission_s,
-        "wheel_ratio": wheel_ratio,
-        "misprint_ratio": misprint,
-        "gravities": gravities,
-        "eq19_readings": len(eq19_readings),
-        "eq19_least": min(eq19_readings.values()),
-        "eq19_greatest": max(eq19_readings.values()),
-        "eq19_hits": len(eq19_hits),
-        "gravity_needed_m_per_s2": gravity_needed,
-        "yaw_printed_rad": yaw_printed,
-        "yaw_excess_percent": 100 * (yaw / yaw_printed - 1),
-        "yaw_rate_per_area": gyro.yaw_rate_per_area,
-        "yaw_coefficient_printed": yaw_coefficient_printed,
-        # Eq 10 is the average moment: the maximum moment's roll is twice Eq 30's
-        "roll_unfavourable_maximum_moment_rad": 2 * roll_unfavourable,
+        "printed": {key: sheet.text(key) for key in inputs.printed},
     }
     return ControlResults(inputs=inputs, scored=sheet.records(), values=values, facts=facts)
