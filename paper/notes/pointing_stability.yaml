@@ -5,8 +5,13 @@ s51_mathieu_band1_low: &floquet Floquet multipliers
 s51_mathieu_band1_high: *floquet
 s51_mathieu_band2_low: *floquet
 s51_mathieu_band2_high: *floquet
-appE_p1_01: Eq E-11 as printed, l/l_a = {{ "%g"|format(first_ratio_by_tag["01"]) }}
-appE_p1_05: Eq E-11 as printed, l/l_a = {{ "%g"|format(first_ratio_by_tag["05"]) }}
+# (a column the configured l/l_a do not reach is not scored: its note stays empty)
+appE_p1_01: >-
+  {% if "01" in first_ratio_by_tag %}Eq E-11 as printed,
+  l/l_a = {{ "%g"|format(first_ratio_by_tag["01"]) }}{% endif %}
+appE_p1_05: >-
+  {% if "05" in first_ratio_by_tag %}Eq E-11 as printed,
+  l/l_a = {{ "%g"|format(first_ratio_by_tag["05"]) }}{% endif %}
 appE_p2_01: &printed_formula Eq E-11 as printed
 appE_p2_05: *printed_formula
 appE_ad1_a3_l01: &exact_roots Eq E-18, exact Eq E-6 roots
