@@ -19,7 +19,7 @@ from pipeline.record import Recorder
 from pipeline.scoring import printed_decimal
 from studies.pointing import ChapterResults
 
-FEED_MODELS = [f"{s}_{m}" for s in pt.SHAPES for m in pt.MASS_DISTRIBUTIONS]
+FEED_MODELS = [f"{shape}_{mass}" for shape in pt.SHAPES for mass in pt.MASS_DISTRIBUTIONS]
 COEFFICIENT_COLUMNS = (
     "f_over_d",
     "cm",
@@ -77,7 +77,11 @@ TABLES = {
         headers={
             "f_over_d": "$f/D$",
             "printed": "printed",
-            **{f"{s}_{m}": f"{s[:5]}., {m[:4]}." for s in pt.SHAPES for m in pt.MASS_DISTRIBUTIONS},
+            **{
+                f"{shape}_{mass}": f"{shape[:5]}., {mass[:4]}."
+                for shape in pt.SHAPES
+                for mass in pt.MASS_DISTRIBUTIONS
+            },
         },
         formats={"f_over_d": "{:g}", "printed": "{:g}", **{c: "{:.4f}" for c in FEED_MODELS}},
     ),
@@ -122,14 +126,14 @@ LEDGER_IDS = (
 def moments_table(diameters_m) -> latex.Table:
     """The Sec. 3.2 moment table: per diameter the design value and the printed one."""
     columns = ["f_over_d"]
-    for d in diameters_m:
-        columns += [f"m{d:g}", f"p{d:g}"]
+    for diameter in diameters_m:
+        columns += [f"m{diameter:g}", f"p{diameter:g}"]
     return latex.Table(
         columns=tuple(columns),
         headers={
             "f_over_d": "$f/D$",
-            **{f"m{d:g}": f"{d:g} m" for d in diameters_m},
-            **{f"p{d:g}": "printed" for d in diameters_m},
+            **{f"m{diameter:g}": f"{diameter:g} m" for diameter in diameters_m},
+            **{f"p{diameter:g}": "printed" for diameter in diameters_m},
         },
         formats={"f_over_d": "{:g}", **{c: "{:.4g}" for c in columns[1:]}},
     )

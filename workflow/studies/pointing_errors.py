@@ -64,15 +64,17 @@ def feed_study(block: Mapping, sheet: ScoreSheet) -> tuple[list[dict], pt.Inerti
     # the feed table follows App. B's reflector (a sphere of radius 2f), Eq 53 the paraboloid
     feed_shape = block["feed_table_reflector_shape"]
     feed_distribution = block["feed_table_mass_distribution"]
-    models = [(s, m) for s in pt.SHAPES for m in pt.MASS_DISTRIBUTIONS]
+    models = [(shape, mass) for shape in pt.SHAPES for mass in pt.MASS_DISTRIBUTIONS]
     rows = []
     for focal_ratio in block["focal_ratios_1"]:
         tag = focal_ratio_tag(focal_ratio)
         row = {"f_over_d": focal_ratio, "printed": sheet.number(f"s51_feed_{tag}")}
-        for s, m in models:
-            row[f"{s}_{m}"] = pt.minimum_feed_ratio(focal_ratio, s, m)
+        for model_shape, model_mass in models:
+            row[f"{model_shape}_{model_mass}"] = pt.minimum_feed_ratio(
+                focal_ratio, model_shape, model_mass
+            )
         chosen = row[f"{feed_shape}_{feed_distribution}"]
-        ratios = [row[f"{s}_{m}"] for s, m in models]
+        ratios = [row[f"{model_shape}_{model_mass}"] for model_shape, model_mass in models]
         rows.append(row)
         for section in ("s35", "s51"):
             key = f"{section}_feed_{tag}"
@@ -87,8 +89,11 @@ def feed_study(block: Mapping, sheet: ScoreSheet) -> tuple[list[dict], pt.Inerti
     focal_ratio, feed_ratio = block["control_focal_ratio_1"], block["example_feed_ratio_1"]
     example = pt.reflector_feed_inertia(focal_ratio, feed_ratio, shape, distribution)
     variants = [
-        {"model": f"{s}/{m}", "inertia": pt.reflector_feed_inertia(focal_ratio, feed_ratio, s, m)}
-        for s, m in models
+        {
+            "model": f"{model_shape}/{model_mass}",
+            "inertia": pt.reflector_feed_inertia(focal_ratio, feed_ratio, model_shape, model_mass),
+        }
+        for model_shape, model_mass in models
     ]
     sheet.put("eq53_ci", example.coefficient)
     sheet.put("s53_ci", example.coefficient)
@@ -99,7 +104,11 @@ def feed_study(block: Mapping, sheet: ScoreSheet) -> tuple[list[dict], pt.Inerti
         "feed_table_shape": feed_shape,
         "feed_table_distribution": feed_distribution,
         "feed_models": [
-            {"model": f"{s}/{m}", "ratios": [row[f"{s}_{m}"] for row in rows]} for s, m in models
+            {
+                "model": f"{model_shape}/{model_mass}",
+                "ratios": [row[f"{model_shape}_{model_mass}"] for row in rows],
+            }
+            for model_shape, model_mass in models
         ],
         "feed_variants": variants,
     }

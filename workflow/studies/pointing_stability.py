@@ -289,7 +289,7 @@ def rigid_body_curves() -> dict:
     for ixx_iyy in RIGID_INERTIA_RATIOS:
         modes = [pt.roll_yaw_frequency_ratios(r, ixx_iyy) for r in ratios]
         roll_yaw[ixx_iyy] = tuple(
-            [math.sqrt(max(m[k].real, 0.0)) for m in modes] for k in (0, 1)
+            [math.sqrt(max(mode[which].real, 0.0)) for mode in modes] for which in (0, 1)
         )  # (yaw, roll)
     return {"ratios": ratios, "pitch": pitch, "roll_yaw": roll_yaw}
 

@@ -358,9 +358,9 @@ def moment_table_study(
         {
             "f_over_d": coefficient["f_over_d"],
             "values": [
-                sheet.number(f"s32_md_{focal_ratio_tag(coefficient['f_over_d'])}_{d:g}")
-                / (math.pi / 4 * pressure * d**3)
-                for d in block["diameters_m"]
+                sheet.number(f"s32_md_{focal_ratio_tag(coefficient['f_over_d'])}_{diameter:g}")
+                / (math.pi / 4 * pressure * diameter**3)
+                for diameter in block["diameters_m"]
             ],
         }
         for coefficient in coefficients
