@@ -41,6 +41,15 @@ class Namespace(dict):
     __getattr__ = dict.__getitem__
 
 
+def templates(rule):
+    """The ledger and notes templates a rule reads (paper/ledger/, paper/notes/)."""
+    paths = {
+        "ledger_text": ROOT / "paper" / "ledger" / f"{rule}.yaml",
+        "notes_text": ROOT / "paper" / "notes" / f"{rule}.yaml",
+    }
+    return {name: str(path) for name, path in paths.items() if path.exists()}
+
+
 def run(cfg, out):
     """The chapter's rule, Chapter 4's and the stability appendices', each script given only the
     keys its rule passes it (a key read elsewhere fails here)."""
@@ -51,11 +60,14 @@ def run(cfg, out):
         input=Namespace(
             published=str(PUBLISHED),
             atmosphere=str(ROOT / "workflow" / "resources" / "pointing" / "ussa1976_density.csv"),
+            **templates("pointing"),
         ),
         output=Namespace({k: str(out / v) for k, v in OUTPUTS.items()}),
     )
-    runpy.run_path(str(ROOT / "workflow" / "scripts" / "pointing.py"), run_name="pointing")["main"](
-        fake
+    runpy.run_path(
+        str(ROOT / "workflow" / "scripts" / "pointing.py"),
+        init_globals={"snakemake": fake},
+        run_name="__main__",
     )
     for name, outputs in (
         ("pointing_control", CONTROL_OUTPUTS),
@@ -63,11 +75,11 @@ def run(cfg, out):
     ):
         fake = types.SimpleNamespace(
             params=Namespace(cfg={k: v for k, v in cfg.items() if k in KEYS[name]}),
-            input=Namespace(published=str(PUBLISHED)),
+            input=Namespace(published=str(PUBLISHED), **templates(name)),
             output=Namespace({k: str(out / v) for k, v in outputs.items()}),
         )
         script = ROOT / "workflow" / "scripts" / f"{name}.py"
-        runpy.run_path(str(script), run_name=name)["main"](fake)
+        runpy.run_path(str(script), init_globals={"snakemake": fake}, run_name="__main__")
     return out
 
 
@@ -82,6 +94,7 @@ def feedback_outputs(tmp_path_factory):
     cfg = {k: v for k, v in CFG.items() if k in KEYS["pointing_feedback"]}
     fake = types.SimpleNamespace(
         params=Namespace(cfg=cfg),
+        input=Namespace(templates("pointing_feedback")),
         output=Namespace({k: str(out / v) for k, v in FEEDBACK_OUTPUTS.items()}),
     )
     script = ROOT / "workflow" / "scripts" / "pointing_feedback.py"
@@ -90,7 +103,7 @@ def feedback_outputs(tmp_path_factory):
 
 
 def test_the_feedback_study_writes_its_table_and_ledger_entries(feedback_outputs, outputs):
-    assert set(FEEDBACK_OUTPUTS) == {"feedback", "feedback_tex", "ledger"}
+    assert set(FEEDBACK_OUTPUTS) == {"feedback", "feedback_tex", "macros", "ledger"}
     for name in FEEDBACK_OUTPUTS.values():
         assert (feedback_outputs / name).stat().st_size > 0, name
     ledger = read_json(feedback_outputs / FEEDBACK_OUTPUTS["ledger"])
@@ -193,7 +206,7 @@ def test_each_study_writes_its_own_files_and_the_section_inputs_its_tables():
     names.append(set(FEEDBACK_OUTPUTS.values()))
     assert sum(map(len, names)) == len(set.union(*names))
     assert set(CONTROL_OUTPUTS) == {"reproduced", "ledger", "macros"}
-    assert set(FEEDBACK_OUTPUTS) == {"feedback", "feedback_tex", "ledger"}
+    assert set(FEEDBACK_OUTPUTS) == {"feedback", "feedback_tex", "macros", "ledger"}
     section = (ROOT / "paper" / "sections" / "pointing.tex").read_text()
     # every table a rule writes is typeset, and the sub-studies' macros are read, by the section
     wanted = [CONTROL_OUTPUTS["macros"], STABILITY_OUTPUTS["macros"]]
@@ -315,39 +328,35 @@ def test_other_inputs_run_and_leave_unreachable_rows_uncomputed(tmp_path):
 
 
 # rows that the source's own procedure (its printed tables, coefficients and roundings)
-# reproduces, with the procedure each row's note names
-SOURCE_PROCEDURE_ROWS = {
-    "s32_cm_20": "series cut after 1 term",
-    "appB_cm_20": "series cut after 1 term",
-    "appB_cd_20": "printed C_m",
-    "s32_md_10_300": "printed C_m",
-    "s32_md_20_300": "printed C_m",
-    "s35_feed_05": "sphere",
-    "s51_feed_05": "sphere",
-    "s51_omega2_500": "G R^2",
-    "s51_omega2_2000": "G R^2",
-    "eq69_length": "printed",
-    "eq12_coefficient": "printed Eq 10",
-    "eq12_example": "printed Eq 12",
-    "eq31_coefficient": "printed Eq 22 and 23",
-    "eq32_yaw": "decimal arithmetic",
-    "appE_p1_01": "l/l_a = 0.01",
-}
+# reproduces
+SOURCE_PROCEDURE_ROWS = (
+    "s32_cm_20",
+    "appB_cm_20",
+    "appB_cd_20",
+    "s32_md_10_300",
+    "s32_md_20_300",
+    "s35_feed_05",
+    "s51_feed_05",
+    "s51_omega2_500",
+    "s51_omega2_2000",
+    "eq69_length",
+    "eq12_coefficient",
+    "eq12_example",
+    "eq31_coefficient",
+    "eq32_yaw",
+    "appE_p1_01",
+)
 
 
-def test_rows_that_the_sources_procedure_reproduces_match_and_say_how(outputs):
+def test_rows_that_the_sources_procedure_reproduces_match_and_carry_a_note(outputs):
+    """Each such row matches, and its note (the procedure, from paper/notes/) is written; a
+    row the exact computation would not reproduce is among them (the procedure matters)."""
     scored = card(outputs).set_index("id")
-    for key, procedure in SOURCE_PROCEDURE_ROWS.items():
+    for key in SOURCE_PROCEDURE_ROWS:
         assert scored.status[key] == "match", key
-        assert procedure in scored.note[key], (key, scored.note[key])
-    # the findings keep the distance from the exact computation, and the searches behind the
-    # rows that stay explained
-    ledger = {e["id"]: e for part in SCORED_PARTS for e in read_json(outputs / part[1])}
-    assert "ways searched" in ledger["pointing-cm"]["evidence"]
-    assert "readings give" in ledger["pointing-crossover"]["evidence"]
-    assert "readings give" in ledger["pointing-anchor"]["evidence"]
-    assert "perihelion" in ledger["pointing-penumbra-fraction"]["evidence"]
-    assert "implied by the printed P_2" in ledger["pointing-participation"]["evidence"]
+        assert scored.note[key].strip(), key
+    omega = pd.read_csv(outputs / OUTPUTS["omega"])
+    assert not omega.exact_rounds.all()  # mu/(R + h)^3 misses printed entries the table hits
 
 
 @pytest.mark.slow

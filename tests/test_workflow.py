@@ -34,8 +34,16 @@ from tests.workflow_util import (
 # last good build, made after them.
 SCORECARD_RULES = {"scorecard", "scorecard_page", "last_good"}
 # What a study may import of the pipeline: pure functions of numbers.
-PURE_SCORING = {"printed_decimal", "printed_bound", "rounds_to_printed", "satisfies_bound"}
-PURE_IO = {"snap_round_off", "resolve", "ROUND_OFF_RELATIVE"}
+PURE_SCORING = {
+    "equals_prediction",
+    "format_prediction",
+    "printed_decimal",
+    "printed_bound",
+    "rounds_to_printed",
+    "satisfies_bound",
+    "span_prediction",
+}
+PURE_IO = {"snap_round_off", "resolve", "ROUND_OFF_RELATIVE", "round_off_bound"}
 # The reproduction's keys the design part reads: the source's design, constants and numerics.
 DESIGN_READS = set(SOURCE_KEYS.values()) | set(DESIGN_SETTINGS_KEYS)
 REPORT_RULES = SCORECARD_RULES | {"provenance", "report"}
@@ -291,13 +299,14 @@ def test_the_stability_appendices_rerun_for_their_keys_alone(built, key, expecte
 
 @pytest.mark.slow
 def test_a_changed_caption_value_needs_one_pdflatex_pass(built, tmp_path):
-    """The Appendix F table's caption prints a configured damping ratio. Caption text kept out
-    of the .aux (paper/report.tex), changing it re-typesets the report once, not twice."""
+    """The Appendix F table's caption prints a configured damping ratio (a macro of
+    feedback_macros.tex). Caption text kept out of the .aux (paper/report.tex), changing it
+    re-typesets the report once, not twice."""
     import shutil
 
     work = tmp_path / "project"
     shutil.copytree(built, work, symlinks=True)
-    table = work / "results" / "pointing" / "feedback.tex"
+    table = work / "results" / "pointing" / "feedback_macros.tex"
     before = table.read_text()
     config = load_config(work)
     config["pointing"]["feedback_mode_damping_1"] *= 1.01

@@ -39,8 +39,11 @@ class RecordError(ValueError):
 class Recorder:
     """Reproduced values and ledger entries of one stage (or one part of a stage)."""
 
-    def __init__(self, published_rows: Iterable[Mapping]):
+    def __init__(self, published_rows: Iterable[Mapping], elsewhere: Iterable[str] = ()):
+        """``elsewhere``: ledger ids that another part of the stage records, which a value of
+        this part may name (the scorecard joins the parts' ledgers)."""
         self._published = frozenset(str(row["id"]) for row in published_rows)
+        self._elsewhere = frozenset(elsewhere)
         self._values: dict[str, dict] = {}
         self._findings: dict[str, dict] = {}
 
@@ -86,13 +89,20 @@ class Recorder:
         dangling = sorted(
             (row["id"], row["ledger"])
             for row in self._values.values()
-            if row["ledger"] and row["ledger"] not in self._findings
+            if row["ledger"]
+            and row["ledger"] not in self._findings
+            and row["ledger"] not in self._elsewhere
         )
         if dangling:
             raise RecordError(f"rows name ledger entries that were not recorded: {dangling}")
         write_reproduced(self._values.values(), reproduced_path)
         write_ledger(self._findings.values(), ledger_path)
 
+    def write_findings(self, ledger_path: str | os.PathLike) -> None:
+        """Write ``ledger.json`` of a part that scores no published value."""
+        if self._values:
+            raise RecordError("a part with reproduced values writes them with write()")
+        write_ledger(self._findings.values(), ledger_path)
 
 def printed_values(published_rows: Iterable[Mapping]) -> dict[str, str]:
     """Published id -> the value as the source prints it (the ledger's and notes' ``printed``)."""
