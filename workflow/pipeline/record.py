@@ -104,6 +104,7 @@ class Recorder:
             raise RecordError("a part with reproduced values writes them with write()")
         write_ledger(self._findings.values(), ledger_path)
 
+
 def printed_values(published_rows: Iterable[Mapping]) -> dict[str, str]:
     """Published id -> the value as the source prints it (the ledger's and notes' ``printed``)."""
     return {row["id"]: row["published"] for row in published_rows}
