@@ -1,7 +1,7 @@
 # Stage `phase`: phase errors and antenna performance (seed 003 ch. 2).
 
 # Read only by the surface-requirements study (rule phase_requirements, below).
-PHASE_REQUIREMENT_KEYS = ("requirement_gain_loss_db", "requirement_sidelobe_db")
+from studies.phase_keys import REQUIREMENT_KEYS as PHASE_REQUIREMENT_KEYS
 
 
 rule phase:

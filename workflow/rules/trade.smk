@@ -3,11 +3,11 @@
 
 from pipeline.configcheck import DECLARED_RESOURCES
 
-# The sections of the design (config/design.yaml) that the study reads (studies.trade
-# SECTION_TYPES): a change of any of their keys re-runs the sweep, a key of another section or
-# of the reproduction's blocks does not.
-TRADE_DESIGN_SECTIONS = ("antenna", "geometry", "material", "stick", "spin")
-TRADE_DESIGN = {section: config["design"][section] for section in TRADE_DESIGN_SECTIONS}
+# The sections of the design (config/design.yaml) that the study reads: a change of any of
+# their keys re-runs the sweep, a key of another section or of the reproduction's blocks does not.
+from studies.design_settings import TRADE_SECTIONS
+
+TRADE_DESIGN = {section: config["design"][section] for section in TRADE_SECTIONS}
 
 TRADE_CHUNKS = range(config["trade"]["sweep_chunks"])
 TRADE_MC_CHUNKS = range(config["trade"]["monte_carlo_chunks"])

@@ -23,6 +23,10 @@ STRUCTURE_CONFIG_KEYS: tuple[str, ...] = (
     "members.bay_count_step_1",
 )
 
+# The design sections the trade study reads (studies.trade; rules trade_sweep_chunk and trade):
+# a key of another section re-runs none of it.
+TRADE_SECTIONS = ("antenna", "geometry", "material", "stick", "spin")
+
 # Each setting's dotted configuration key.
 VIBRATION_SETTING_KEYS = {
     "poissons_ratio_1": "vibration.poissons_ratio_1",

@@ -19,14 +19,10 @@ import numpy as np
 from lss import phase_study
 from pipeline.io import snap_round_off
 from pipeline.scoring import printed_decimal, rounds_to_printed
+from studies.phase_keys import REQUIREMENT_KEYS
 
 # The exact half-power point among the searched formulations (lss.phase_study's key of it).
 EXACT_HALF_POWER = "exact"
-# The requirement limits are read by the requirement study alone (rule phase_requirements).
-REQUIREMENT_KEYS = {
-    "requirement_gain_loss_db": "gain_loss_db",
-    "requirement_sidelobe_db": "sidelobe_db",
-}
 
 
 @dataclass(frozen=True)

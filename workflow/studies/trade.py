@@ -18,17 +18,12 @@ from dataclasses import dataclass, fields
 from typing import Any
 
 from lss import sizing, trade
-from studies.design_inputs import Antenna, Geometry, Material, Spin, Stick
+from studies.design_inputs import SECTIONS, Antenna, Geometry, Material, Spin, Stick
+from studies.design_settings import TRADE_SECTIONS
 from studies.stick_interface import design_stick_basis
 
 # The sections of the design that the study reads, and the type of each.
-SECTION_TYPES: dict[str, type] = {
-    "antenna": Antenna,
-    "geometry": Geometry,
-    "material": Material,
-    "stick": Stick,
-    "spin": Spin,
-}
+SECTION_TYPES: dict[str, type] = {name: SECTIONS[name] for name in TRADE_SECTIONS}
 # Columns that identify a grid point.
 POINT_KEYS = ("spin_rate_rev_per_hr", "segment_length_m", "imperfection", "frequency_hz")
 
