@@ -97,7 +97,7 @@ atomic_write_text(
                 latex.fixed_column(1.8),
             ]
         ),
-        caption="The published values that this run does not reproduce to their printed digits or tolerance.",
+        caption=r"\ScorecardRowsCaption",  # the words: paper/sections/appendices.tex
         label="tab:scorecard",
         longtable=True,
         size=r"\scriptsize\setlength{\tabcolsep}{3pt}",
@@ -109,7 +109,7 @@ atomic_write_text(
         scoring.stage_counts(card),
         columns=["stage", *scoring.STATUSES],
         align="l" + "r" * len(scoring.STATUSES),
-        caption="Scorecard by stage.",
+        caption=r"\ScorecardByStageCaption",  # the words: paper/sections/appendices.tex
         label="tab:scorecard-by-stage",
         formats={s: "{:d}" for s in scoring.STATUSES},
     ),
