@@ -344,6 +344,12 @@ def two_digits(value) -> float:
     return float(f"{float(value):.2g}")
 
 
+def source_figure(value: float) -> str:
+    """A configured value back in the source's unit, as the note writes it: six significant
+    digits take off the round trip through SI, ``g`` drops the trailing zeros."""
+    return f"{value:.6g}"
+
+
 def macros(results: BoomsResults) -> dict:
     """The numbers the section quotes, by macro name (prefix ``Booms``)."""
     inputs = results.inputs
@@ -413,6 +419,14 @@ def macros(results: BoomsResults) -> dict:
         ),
         "RootMomentA": float(row.loc[("a", LEAD_BOOM), "root_moment_lbf_ft"]),
         "NominalHalfAngle": nominal,
+        # the design as the note gives it (its units), and the printed figure of case a
+        "Length": source_figure(ft(design.boom.length_m)),
+        "Stiffness": source_figure(
+            to_si(design.boom.bending_stiffness_n_m2, "N*m**2", "lbf*ft**2")
+        ),
+        "Altitude": source_figure(to_si(design.altitude_m, "m", "km")),
+        "StatementTip": inputs.printed_case_a_tip,
+        "ChainLinks": " and ".join(str(links) for links in inputs.solver.chain_links),
         "ExampleCase": inputs.example_case,
         "StabilityLinks": inputs.solver.chain_links[1],
         "SearchStarts": int(search_frame.starts.sum()),
@@ -429,6 +443,10 @@ def macros(results: BoomsResults) -> dict:
         values[f"Axis{key}"] = deg(geometry.upper_axis_rad)
         values[f"Misalign{key}"] = deg(geometry.misalignment_rad)
         values[f"TipOne{key}"] = float(row.loc[(name, LEAD_BOOM), "tip_normal_ft"])
+    for case in inputs.cases:
+        values[f"DeltaT{case.name.upper()}"] = source_figure(
+            to_si(case.delta_t_max_k, "K", "delta_degF")
+        )
     for name in results.case_results:
         values[f"Sym{name.upper()}"] = float(
             min(checks.loc[name, "asymmetry_x_ft"], checks.loc[name, "asymmetry_y_ft"])

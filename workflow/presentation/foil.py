@@ -207,6 +207,9 @@ def macros(results: FoilResults) -> dict:
         "GravityStandardRows": int(scan.standard_rows),
         "Gravity": float(settings.gravity_m_per_s2),
         "EqTenRatio": model.eq10_over_direct,
+        # the factor of Eq 8's dw over the derivative of Eq 6: it multiplies the mean square,
+        # so it is the square of Eq 10's rms over that of Eqs 1-3 integrated directly
+        "EqEightFactor": _num(model.eq10_over_direct**2, 1),
         "EqTenTau": model.tau_check,
         "ThetaFive": float(settings.figure5_theta0_deg),
         "TailShortening": model.tail_exact.shortening_nd,
@@ -251,6 +254,8 @@ def macros(results: FoilResults) -> dict:
             if comparison["tail_close_load_n_per_m"] is not None
             else "--"
         ),
+        # the relative gap under which the isolated tail counts as close, in percent
+        "TailClosePct": f"{100.0 * settings.tail_close_relative_1:g}",
         "ModelRatioMax": _num(comparison["ratio_max"], 2),
         "ModelRatioMin": _num(comparison["ratio_min"], 2),
         "ModelUnderLoad": comparison["under_load_n_per_m"],
