@@ -429,6 +429,17 @@ def test_macros_and_switches_quote_the_tables(results):
     assert values["NominalHalfAngle"] == pytest.approx(BLOCK["v_half_angle_deg"], rel=1e-12)
     assert values["ExampleCase"] == BLOCK["linear_example_case"]
     assert values["StabilityLinks"] == BLOCK["solver"]["chain_links"][1]
+    # the design in the note's units, read back from SI: the configured digits
+    assert float(values["Length"]) == BLOCK["length_ft"]
+    assert float(values["Stiffness"]) == BLOCK["bending_stiffness_lbf_ft2"]
+    assert float(values["Altitude"]) == BLOCK["altitude_km"]
+    for name, case in BLOCK["cases"].items():
+        assert float(values[f"DeltaT{name.upper()}"]) == case["delta_t_max_degf"]
+    links = BLOCK["solver"]["chain_links"]
+    assert values["ChainLinks"] == f"{links[0]} and {links[1]}"
+    # the note's round figure is quoted as printed, not as reproduced
+    assert values["StatementTip"] == PRINTED["booms_a_tip"]
+    assert values["StatementTip"] != f"{values['CaseATip']:.0f}"
     # the case a tip against the note's round figure, as the section words it
     below = values["CaseATip"] < PUB["booms_a_tip"]["value"]
     assert switches["CaseABelowStatement"] is below

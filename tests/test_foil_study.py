@@ -430,5 +430,8 @@ def test_macros_and_headline_from_the_results(results):
         low, high = target["interval"]
         assert low < target["load_n_per_m"] < high
     assert headline["eq10_over_direct_rms"] == pytest.approx(math.sqrt(2.0), rel=1e-8)
+    # Eq 8's dw is twice the derivative of Eq 6: the factor the prose quotes
+    assert macros["EqEightFactor"] == "2"
+    assert float(macros["TailClosePct"]) == pytest.approx(100 * BLOCK["tail_close_relative_1"])
     low, high = headline["gravity_interval_m_per_s2"]
     assert low <= BLOCK["gravity_m_per_s2"] <= high
