@@ -50,7 +50,7 @@ NAME_COMMANDS = (
 # How the sources number their things, followed by the number (ranges and lists included):
 # the number names something, it states no quantity.
 NUMBERED = (
-    r"(?:Eqs?|Equations?|Tables?|Figs?|Figures?|[Ss]ecs?|[Ss]ections?|App|Appendix|Appendices"
+    r"(?:Eqs?|[Ee]quations?|Tables?|Figs?|Figures?|[Ss]ecs?|[Ss]ections?|App|Appendix|Appendices"
     r"|Chapters?|ch|[Ss]eed|Items?|[Nn]odes?|[Mm]embers?|[Mm]odes?|[Cc]ases?|[Rr]ows?"
     r"|[Cc]olumns?|[Ss]teps?|[Pp]oints?|[Nn]otes?|[Pp]ages?|[Pp]arts?|[Ll]evels?|[Tt]ests?"
     r"|[Ee]ntr(?:y|ies)|[Cc]ells?|[Ss]pecimens?|[Ss]trips?|[Bb]ooms?)"
@@ -61,7 +61,9 @@ NUMBER_LIST = rf"{ONE_NUMBER}(?:(?:[\s~]*(?:--|-|,|and|to|or)[\s~]*)(?:{ONE_NUMB
 # decades (the 1960s).
 DESIGNATIONS = r"(?:TN\s*D-\d+|CR-\d+|SP-\d+|\b(?:19|20)\d\ds?\b)"
 # An equation number in parentheses, as the sources cite them: (2.6), (A.15), (13), (E-18).
-EQUATION_NUMBER = r"\((?:[A-Z][.-]?)?\d+(?:[.-]\d+)?[a-z]?(?:(?:--|,\s*)(?:[A-Z][.-]?)?\d+(?:[.-]\d+)?[a-z]?)*\)"
+EQUATION_NUMBER = (
+    r"\((?:[A-Z][.-]?)?\d+(?:[.-]\d+)?[a-z]?(?:(?:--|,\s*)(?:[A-Z][.-]?)?\d+(?:[.-]\d+)?[a-z]?)*\)"
+)
 
 
 def prose(text: str) -> str:
@@ -70,9 +72,7 @@ def prose(text: str) -> str:
     text = re.sub(r"(?<!\\)%.*", "", text)
     for name in NOT_PROSE_ENVIRONMENTS:
         escaped = re.escape(name)
-        text = re.sub(
-            rf"\\begin\{{{escaped}\}}.*?\\end\{{{escaped}\}}", " ", text, flags=re.DOTALL
-        )
+        text = re.sub(rf"\\begin\{{{escaped}\}}.*?\\end\{{{escaped}\}}", " ", text, flags=re.DOTALL)
     text = re.sub(r"\$\$.*?\$\$|\$[^$]*\$|\\\(.*?\\\)|\\\[.*?\\\]", " ", text, flags=re.DOTALL)
     commands = "|".join(NAME_COMMANDS)
     text = re.sub(rf"\\(?:{commands})\*?(?:\[[^]]*\])?\{{[^}}]*\}}", " ", text)
@@ -104,7 +104,8 @@ def test_a_typed_quantity_is_found():
 def test_the_sources_numbering_is_not_a_quantity():
     text = (
         r"Equation~(2.6) and Eqs 2.3a--d, Table~5-3 (modes 7--21), Figures A-7 to A-10, "
-        r"sec.~4.4, Appendix~C, nodes 1--3, NASA CR-165744 (1981), (A.15), $E = 110.2$~GPa, "
+        r"sec.~4.4, the matrix equation D-2, Appendix~C, nodes 1--3, NASA CR-165744 (1981), "
+        r"(A.15), $E = 110.2$~GPa, "
         r"\SizingStickMass{}"
     )
     assert typed_numbers(text) == []

@@ -453,6 +453,21 @@ def macros(results: ImperfectionResults) -> dict:
     return {**step_macros(results), **sine_and_distribution_macros(results)}
 
 
+# The source's printed values the prose quotes: macro name -> published id.
+PRINTED_MACROS = {
+    "PrintedSineFirst": "imperfection_a22_coefficient",
+    "PrintedSineFirstWzero": "imperfection_a22_ratio",
+}
+
+
+def printed_macros(printed: Mapping[str, str]) -> dict[str, str]:
+    """The printed values the section quotes, with the source's digits."""
+    return {
+        name: latex.number_tex(str(scoring.printed_decimal(printed[key])))
+        for name, key in PRINTED_MACROS.items()
+    }
+
+
 def switches(results: ImperfectionResults) -> dict[str, bool]:
     """The section's conditionals: whether the three cases come in the thesis's order."""
     return {"ThesisOrdering": results.thesis_ordering}

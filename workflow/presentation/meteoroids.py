@@ -14,7 +14,7 @@ import pandas as pd
 
 from pipeline import figures, latex
 from pipeline.record import Recorder
-from studies.meteoroids import MeteoroidResults, worst_rod_set
+from studies.meteoroids import CURVE_DIAMETERS_M, MeteoroidInputs, MeteoroidResults, worst_rod_set
 
 SIG3 = "{:.3g}"
 
@@ -97,6 +97,14 @@ SENSITIVITY_LABELS = {
 }
 # the density is shown in kg/m^3, the environment holds it in g/cm^3
 SHOWN_SCALE = {"density_g_cm3": 1000.0}
+
+
+# The reflector chain's results whose excess over the source's carried digits the prose quotes.
+CHAIN_RESULTS = (
+    "single_impact_error_times_omega",
+    "undamped_error_rad",
+    "damped_error_coefficient",
+)
 
 
 def frames(results: MeteoroidResults) -> dict[str, pd.DataFrame]:
@@ -205,7 +213,16 @@ def macros(results: MeteoroidResults) -> dict:
     """The numbers the section quotes, by macro name (prefix ``Met``)."""
     one_cm, one_mm = results.examples[0], results.examples[1]
     worst = worst_rod_set(results.risk)
+    # how far the unrounded reflector chain's results lie above those of the source's carried
+    # digits (per cent): the single impact, the undamped and damped errors, the damping
+    chain_excess = [results.facts["chain_excess_percent"][key] for key in CHAIN_RESULTS] + [
+        results.facts["damping_excess_percent"]
+    ]
+    cords = sorted({row["diameter_m"] for row in results.risk if row["role"] == "cord"})
     return {
+        "ChainExcessMinPct": f"{min(chain_excess):.0f}",
+        "ChainExcessMaxPct": f"{max(chain_excess):.0f}",
+        "CordDiameterMm": ", ".join(latex.fmt(diameter * 1000) for diameter in cords) or "--",
         "RmsSpeed": results.rms_speed_m_s / 1000,
         "Ratio": results.swept_area_ratio,
         "RateCoef": results.rate_per_m_s,
@@ -231,6 +248,25 @@ def macros(results: MeteoroidResults) -> dict:
         "SingleImpact": results.pointing["single_impact_error_times_omega"],
         "ImpactMinutes": results.pointing["minutes_between_impacts"],
         "MaxCheck": results.largest_check_difference,
+    }
+
+
+def input_macros(inputs: MeteoroidInputs) -> dict:
+    """The configured values the section quotes, in the units it prints them in (prefix ``Met``):
+    the mean speed, the two worked examples and the reflector of Appendix C."""
+    one_cm, one_mm = inputs.examples[0], inputs.examples[1]
+    thin_rod_m, thick_rod_m = CURVE_DIAMETERS_M
+    return {
+        "MeanSpeed": inputs.environment.average_speed_m_s / 1000,
+        "ExampleOneCmDiameterCm": one_cm.diameter_m * 100,
+        "ExampleOneCmLengthKm": one_cm.length_m / 1000,
+        "ExampleOneCmYears": one_cm.years,
+        "ExampleOneMmDiameterMm": one_mm.diameter_m * 1000,
+        "ExampleOneMmLengthKm": one_mm.length_m / 1000,
+        "CurveThinRodMm": thin_rod_m * 1000,
+        "CurveThickRodCm": thick_rod_m * 100,
+        "ReflectorDiameter": inputs.impact.diameter,
+        "ReflectorArealMass": inputs.impact.areal_mass,
     }
 
 

@@ -15,6 +15,7 @@ import pandas as pd
 from lss.phase_study import RequirementLimits
 from pipeline import figures, latex
 from pipeline.record import Recorder
+from pipeline.scoring import printed_decimal
 from studies.phase import PhaseResults
 
 # LaTeX names of the phase-error cases in tables and legends
@@ -566,6 +567,22 @@ def macros(results: PhaseResults) -> dict:
         "SurfaceCoarseN": f"{1 / settings.surface_rms_over_wavelength[1]:.3g}",
         "SphericalDiameterWavelengths": f"{settings.spherical_diameter_over_wavelength:g}",
         "RuzeWideAngleU": f"{settings.ruze_wide_angle_u:g}",
+    }
+
+
+# The source's printed values the prose quotes: macro name -> published id.
+PRINTED_MACROS = {
+    "PrintedLossFiftyPct": "s6-loss-lambda50",
+    "PrintedSideOverallFiftyDb": "s6-sl-overall-lambda50",
+    "PrintedSideLocalSixteenDb": "s6-sl-local-lambda16",
+}
+
+
+def printed_macros(printed: Mapping[str, str]) -> dict[str, str]:
+    """The printed values the section quotes (of a bound, its limit), with the source's digits."""
+    return {
+        name: latex.number_tex(str(printed_decimal(printed[key])))
+        for name, key in PRINTED_MACROS.items()
     }
 
 

@@ -261,6 +261,17 @@ def macros(results: ChapterResults) -> dict[str, str]:
         "NormalForce": f"{block['normal_force_coefficient_1']:g}",
         "MomentAltitude": f"{block['moment_table_altitude_km']:g}",
         "MomentPressure": number_tex(f"{values['moment_table_pressure']:.3g}"),
+        # the diameters (m) of the moment table's entries that no C_m brings within the slip
+        "MomentMissDiameters": ", ".join(
+            f"{diameter:g}"
+            for diameter in sorted(
+                {
+                    miss["diameter_m"]
+                    for miss in results.facts["moment_misses"]
+                    if abs(miss["percent"]) > results.facts["moment_slip_percent"]
+                }
+            )
+        ),
     }
 
 

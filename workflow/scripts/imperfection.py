@@ -50,7 +50,7 @@ def main(smk) -> None:
         latex.write_macros(
             out.macros,
             "Imperfection",
-            presentation.macros(results),
+            {**presentation.macros(results), **presentation.printed_macros(printed)},
             presentation.switches(results),
         )
 

@@ -36,7 +36,8 @@ def main(smk) -> None:
         with recording(rows, out) as recorder:
             presentation.record(recorder, results, *ledger_text.stage_words(smk.input, facts))
         write_json(presentation.headline(results), out.headline)
-        latex.write_macros(out.macros, "Met", presentation.macros(results))
+        macros = {**presentation.macros(results), **presentation.input_macros(inputs)}
+        latex.write_macros(out.macros, "Met", macros)
 
 
 main(snakemake)  # noqa: F821  (injected by Snakemake)

@@ -34,7 +34,8 @@ def main(smk) -> None:
         facts = {**results.facts, "printed": printed}
         with recording(rows, out) as recorder:
             presentation.record(recorder, results, *ledger_text.stage_words(smk.input, facts))
-        latex.write_macros(out.macros, "Phase", presentation.macros(results))
+        macros = {**presentation.macros(results), **presentation.printed_macros(printed)}
+        latex.write_macros(out.macros, "Phase", macros)
         write_json(presentation.headline(results), out.headline)
 
 
