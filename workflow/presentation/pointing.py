@@ -8,6 +8,7 @@ The words are the paper's: the captions in ``paper/sections/pointing.tex``, the 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 import pandas as pd
@@ -206,6 +207,14 @@ def headline(results: ChapterResults) -> dict:
     }
 
 
+def upper_bound_text(value: float) -> str:
+    """A positive ``value`` rounded up to one significant figure (a bound it stays within)."""
+    if not math.isfinite(value) or value <= 0:
+        return "--"
+    scale = 10 ** math.floor(math.log10(value))
+    return f"{math.ceil(value / scale) * scale:g}"
+
+
 def macros(results: ChapterResults) -> dict[str, str]:
     """The values the section quotes (macros ``\\Pointing...``), in the units it prints."""
     values, block = results.values, results.inputs.block
@@ -241,6 +250,7 @@ def macros(results: ChapterResults) -> dict[str, str]:
         "SolarPressure": number_tex(f"{values['reflected_solar_pressure_pa']:.3e}"),
         "AtmosphereMin": f"{values['density_ratio_least']:.1f}",
         "AtmosphereMax": f"{values['density_ratio_greatest']:.1f}",
+        "AtmosphereFitPct": upper_bound_text(values["atmosphere_fit_greatest_percent"]),
         "Shape": block["reflector_shape"],
         "Distribution": block["reflector_mass_distribution"],
         "CrossoverPs": f"{values['solar_pressure_crossover_km']:.0f}",

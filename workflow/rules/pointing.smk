@@ -10,6 +10,7 @@ rule pointing:
     input:
         published="workflow/resources/published/pointing.csv",
         atmosphere="workflow/resources/pointing/ussa1976_density.csv",
+        atmosphere_fit="workflow/resources/pointing/ussa1976_density_fit.csv",
         lib=script_sources("pointing.py"),
         ledger_text="paper/ledger/pointing.yaml",
         notes_text="paper/notes/pointing.yaml",

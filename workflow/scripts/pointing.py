@@ -16,12 +16,16 @@ from pipeline.scoring import read_published_rows
 from presentation import pointing as presentation
 from studies import pointing as study
 
+# the fit's columns: the band's start (km), then its coefficients from z^4 down to z^0
+FIT_COLUMNS = ["band_start_km", "z4_per_km4", "z3_per_km3", "z2_per_km2", "z1_per_km", "z0"]
+
 
 def main(smk) -> None:
     out = smk.output
     rows = read_published_rows(smk.input.published)
     printed = {row["id"]: row["published"] for row in rows}
     atmosphere = pd.read_csv(smk.input.atmosphere)
+    fit = pd.read_csv(smk.input.atmosphere_fit)
     results = study.run(
         study.build_inputs(
             smk.params.cfg,
@@ -29,6 +33,7 @@ def main(smk) -> None:
             smk.params.constants["speed_of_light_m_per_s"],
             atmosphere["altitude_km"].tolist(),
             atmosphere["density_kg_per_m3"].tolist(),
+            [(row[0], row[1:]) for row in fit[FIT_COLUMNS].itertuples(index=False)],
         )
     )
 

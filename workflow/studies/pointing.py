@@ -112,6 +112,30 @@ class ChapterInputs:
     speed_of_light_m_per_s: float
     atmosphere_altitudes_km: tuple[float, ...]
     atmosphere_densities_kg_per_m3: tuple[float, ...]
+    # a published fit to the same table, ln rho = sum of c_k z^k per altitude band (z in km):
+    # (band start in km, coefficients from z^4 down to z^0); empty: no comparison
+    atmosphere_fit_bands: tuple[tuple[float, tuple[float, ...]], ...] = ()
+
+
+def fitted_density(altitude_km: float, bands: tuple[tuple[float, tuple[float, ...]], ...]) -> float:
+    """The density (kg/m^3) of a fit ln rho = sum of c_k z^k at ``altitude_km``, from the band
+    that starts highest at or below it (coefficients from the highest power down)."""
+    _, coefficients = max((band for band in bands if band[0] <= altitude_km), key=lambda b: b[0])
+    highest = len(coefficients) - 1
+    return math.exp(sum(c * altitude_km ** (highest - k) for k, c in enumerate(coefficients)))
+
+
+def fit_deviation_greatest_percent(inputs: ChapterInputs) -> float:
+    """The largest relative difference (per cent) between the atmosphere table's densities and
+    the published fit to it (NaN without a fit)."""
+    if not inputs.atmosphere_fit_bands:
+        return math.nan
+    return max(
+        100 * abs(density / fitted_density(altitude, inputs.atmosphere_fit_bands) - 1)
+        for altitude, density in zip(
+            inputs.atmosphere_altitudes_km, inputs.atmosphere_densities_kg_per_m3, strict=True
+        )
+    )
 
 
 @dataclass(frozen=True)
@@ -130,6 +154,7 @@ def build_inputs(
     speed_of_light_m_per_s: float,
     atmosphere_altitudes_km,
     atmosphere_densities_kg_per_m3,
+    atmosphere_fit_bands=(),
 ) -> ChapterInputs:
     return ChapterInputs(
         block=block,
@@ -138,6 +163,10 @@ def build_inputs(
         speed_of_light_m_per_s=speed_of_light_m_per_s,
         atmosphere_altitudes_km=tuple(atmosphere_altitudes_km),
         atmosphere_densities_kg_per_m3=tuple(atmosphere_densities_kg_per_m3),
+        atmosphere_fit_bands=tuple(
+            (float(start), tuple(float(c) for c in coefficients))
+            for start, coefficients in atmosphere_fit_bands
+        ),
     )
 
 
@@ -177,6 +206,7 @@ def run(inputs: ChapterInputs) -> ChapterResults:
         "omega_offset_greatest_percent": omega_facts["omega_offset_greatest_percent"],
         "density_ratio_least": atmosphere_facts["density_ratio_least"],
         "density_ratio_greatest": atmosphere_facts["density_ratio_greatest"],
+        "atmosphere_fit_greatest_percent": fit_deviation_greatest_percent(inputs),
         "moment_table_pressure": moment_facts["moment_table_pressure"],
         "leading_moment_at_two": pt.drag_moment_coefficient_series(2.0, series_terms),
         "exact_moment_at_two": pt.drag_moment_coefficient(2.0),
