@@ -60,6 +60,9 @@ def run(cfg, out):
         input=Namespace(
             published=str(PUBLISHED),
             atmosphere=str(ROOT / "workflow" / "resources" / "pointing" / "ussa1976_density.csv"),
+            atmosphere_fit=str(
+                ROOT / "workflow" / "resources" / "pointing" / "ussa1976_density_fit.csv"
+            ),
             **templates("pointing"),
         ),
         output=Namespace({k: str(out / v) for k, v in OUTPUTS.items()}),
