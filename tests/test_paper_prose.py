@@ -50,7 +50,7 @@ NAME_COMMANDS = (
 # How the sources number their things, followed by the number (ranges and lists included):
 # the number names something, it states no quantity.
 NUMBERED = (
-    r"(?:Eqs?|Equations?|Tables?|Figs?|Figures?|[Ss]ecs?|[Ss]ections?|App|Appendix|Appendices"
+    r"(?:Eqs?|[Ee]quations?|Tables?|Figs?|Figures?|[Ss]ecs?|[Ss]ections?|App|Appendix|Appendices"
     r"|Chapters?|ch|[Ss]eed|Items?|[Nn]odes?|[Mm]embers?|[Mm]odes?|[Cc]ases?|[Rr]ows?"
     r"|[Cc]olumns?|[Ss]teps?|[Pp]oints?|[Nn]otes?|[Pp]ages?|[Pp]arts?|[Ll]evels?|[Tt]ests?"
     r"|[Ee]ntr(?:y|ies)|[Cc]ells?|[Ss]pecimens?|[Ss]trips?|[Bb]ooms?)"
@@ -108,7 +108,7 @@ def test_a_typed_quantity_is_found():
 def test_the_sources_numbering_is_not_a_quantity():
     text = (
         r"Equation~(2.6) and Eqs 2.3a--d, Table~5-3 (modes 7--21), Figures A-7 to A-10, "
-        r"sec.~4.4, Appendix~C, nodes 1--3, NASA CR-165744 (1981), (A.15), $E = 110.2$~GPa, "
-        r"\SizingStickMass{} of a 1000-series foil"
+        r"sec.~4.4, the matrix equation D-2, Appendix~C, nodes 1--3, NASA CR-165744 (1981), "
+        r"(A.15), $E = 110.2$~GPa, \SizingStickMass{} of a 1000-series foil"
     )
     assert typed_numbers(text) == []
