@@ -13,6 +13,7 @@ import numpy as np
 import pandas as pd
 
 from lss import loads as loads_lib
+from lss.units import to_si
 from pipeline import figures, latex, ledger_text
 from pipeline.io import agreement, snap_round_off
 from pipeline.record import Recorder
@@ -175,11 +176,47 @@ def envelope_figure(results: LoadsResults):
 FIGURES = {"figure_governing": governing_figure, "figure_envelope": envelope_figure}
 
 
+def exact_thrust_lbf(inputs) -> float:
+    """The thrust, in lbf, of the one Table C-11 reading that takes a thrust other than the
+    stage's (the thrust as exactly one pound-force)."""
+    other = {float(r["thrust_n"]) for r in inputs.c11_readings} - {inputs.thrust_n}
+    if len(other) != 1:
+        raise ValueError(f"expected one Table C-11 reading with its own thrust, got {other}")
+    return to_si(other.pop(), "newton", "lbf")
+
+
+def level_nodes(results: LoadsResults, level: str) -> str:
+    """The nodes of one level of the model as a range of their numbers (``1--3``)."""
+    numbers = [
+        int(n)
+        for n, at in zip(results.nodes["node"], results.nodes["level"], strict=True)
+        if at == level
+    ]
+    if numbers != list(range(numbers[0], numbers[-1] + 1)):
+        raise ValueError(f"the {level} nodes {numbers} are not a range")
+    return f"{numbers[0]}--{numbers[-1]}"
+
+
 def macros(results: LoadsResults) -> dict:
     """The numbers the section quotes, by macro name (prefix ``Loads``)."""
     inputs, counts, printed = results.inputs, results.counts, results.inputs.printed
     factor, design = inputs.thesis_factor, results.design
+    kinds = loads_lib.member_types()
+    # one row of influence coefficients per member, one column (a unit solve) per thruster
+    members, thrusters = results.influence.shape
     values = {
+        "Members": members,
+        "TopNodes": level_nodes(results, "top"),
+        "CentreNodes": level_nodes(results, "centre"),
+        "BottomNodes": level_nodes(results, "bottom"),
+        "StickMembers": kinds.count(loads_lib.STICK),
+        "CrossMembers": kinds.count(loads_lib.CROSS),
+        "DiagMembers": kinds.count(loads_lib.DIAGONAL),
+        # one equilibrium equation per node and axis: the rows of the equilibrium matrix
+        "Equations": results.positions.size,
+        "Thrusters": thrusters,
+        "CFourCoefficients": sum(rid.startswith("C4_") for rid in printed),
+        "ExactThrustLbf": exact_thrust_lbf(inputs),
         "Thrust": inputs.thrust_n,
         "HalfStick": inputs.half_stick_length_m,
         "Radius": inputs.circumradius_m,

@@ -460,6 +460,7 @@ def macros(results: MembersResults, text: Mapping[str, str]) -> dict:
         "ThesisDiagonalRl": printed("s443_rl_diagonal"),
         "ThesisDiagonalLoad": printed("s443_load_diagonal"),
         "ThesisCrossLoad": printed("s442_load_cross"),
+        "ThesisCordMass": latex.number_tex(inputs.printed["s444_cord_mass"]),
         "ThesisDiagonalLength": inputs.printed["s443_length_diagonal"],
         "ThesisCrossBays": round(printed("s442_bays_cross")),
         "ThesisDiagonalBays": round(printed("s443_bays_diagonal")),

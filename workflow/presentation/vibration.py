@@ -14,8 +14,9 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
+from lss import femodal
 from lss import vibration as vib
-from lss.loads import CROSS, DIAGONAL, STICK
+from lss.loads import CROSS, DIAGONAL, MEMBERS, STICK
 from pipeline import figures, io, latex, ledger_text, scoring
 from pipeline.record import Recorder
 from studies import vibration as study
@@ -483,6 +484,11 @@ def macros(results: study.VibrationResults, facts: Mapping) -> dict:
         "RigidShare": vib.RIGID_BODY_EIGENVALUE_SHARE,
         "ElasticMin": model27["first_elastic_hz"],
         "ModelDof": model27["dof"],
+        "ElasticCount": model27["dof"] - model27["rigid_body_modes"],
+        "ModelMembers": len(MEMBERS),
+        # the translations a node keeps once the rotations are condensed out
+        "NodeTranslations": len(femodal.TRANSLATIONS),
+        "ShearAreaRatio": settings.shear_area_ratio,
         "BestRms": float(model27["best"]["rms_low_percent"]),
         "UsedRms": float(model27["used"]["rms_low_percent"]),
         "BestJoints": latex.escape(str(model27["best"]["joints"])),
@@ -566,6 +572,7 @@ def macros(results: study.VibrationResults, facts: Mapping) -> dict:
         "StructModeAbsMax": model162["struct_abs_max_percent"],
         "SearchVariants": model162["search_variants"],
         "TubeCut": tube["conventional_hz"],
+        "TubeRounded": f"{tube['rounded_hz']:.{tube['decimals']}f}",
         "PropsExplained": len(facts["properties"]["unexplained"]),
         # the numbers of the table captions, at the digits the captions print
         "ThesisModeSeven": printed["t53_mode07"],
