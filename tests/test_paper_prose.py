@@ -63,7 +63,8 @@ DESIGNATIONS = r"(?:TN\s*D-\d+|CR-\d+|SP-\d+|\b(?:19|20)\d\ds?\b)"
 # A reciprocal unit after its quantity (a growth rate in 1/s): the 1 is the unit's, no quantity.
 RECIPROCAL_UNIT = r"(?<=~)1/s\b"
 # An equation number in parentheses, as the sources cite them: (2.6), (A.15), (13), (E-18).
-EQUATION_NUMBER = r"\((?:[A-Z][.-]?)?\d+(?:[.-]\d+)?[a-z]?(?:(?:--|,\s*)(?:[A-Z][.-]?)?\d+(?:[.-]\d+)?[a-z]?)*\)"
+ONE_EQUATION = r"(?:[A-Z][.-]?)?\d+(?:[.-]\d+)?[a-z]?"
+EQUATION_NUMBER = rf"\({ONE_EQUATION}(?:(?:--|,\s*){ONE_EQUATION})*\)"
 
 
 def prose(text: str) -> str:
@@ -72,9 +73,7 @@ def prose(text: str) -> str:
     text = re.sub(r"(?<!\\)%.*", "", text)
     for name in NOT_PROSE_ENVIRONMENTS:
         escaped = re.escape(name)
-        text = re.sub(
-            rf"\\begin\{{{escaped}\}}.*?\\end\{{{escaped}\}}", " ", text, flags=re.DOTALL
-        )
+        text = re.sub(rf"\\begin\{{{escaped}\}}.*?\\end\{{{escaped}\}}", " ", text, flags=re.DOTALL)
     text = re.sub(r"\$\$.*?\$\$|\$[^$]*\$|\\\(.*?\\\)|\\\[.*?\\\]", " ", text, flags=re.DOTALL)
     commands = "|".join(NAME_COMMANDS)
     text = re.sub(rf"\\(?:{commands})\*?(?:\[[^]]*\])?\{{[^}}]*\}}", " ", text)
