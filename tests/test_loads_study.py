@@ -369,3 +369,43 @@ def test_an_explanation_lapses_when_the_gap_outgrows_it(inputs):
     assert rows["C5_n2_Fy"].ledger == ""
     assert rows["C6_fe_P16"].ledger == "" and rows["C10_P1"].ledger == ""
     assert rows["C5_n4_Fy"].ledger == "loads-c5-last-digit"
+
+
+def test_the_counts_the_prose_quotes_follow_the_model(results):
+    """The section's counts are the model's: the members by type, one equation and one thruster
+    per node and axis, the node numbers of each level, and Table C-4's coefficients (each
+    member's load is a linear form in T_x, T_y, T_z and m_s Omega^2 R: four per member)."""
+    macros = presentation.macros(results)
+    kinds = [kind for _, _, kind in loads_lib.MEMBERS]
+    assert macros["Members"] == len(loads_lib.MEMBERS)
+    assert [macros["StickMembers"], macros["CrossMembers"], macros["DiagMembers"]] == [
+        kinds.count(kind) for kind in loads_lib.MEMBER_TYPES
+    ]
+    assert sum(kinds.count(kind) for kind in loads_lib.MEMBER_TYPES) == macros["Members"]
+    per_node_and_axis = loads_lib.N_NODES * len(loads_lib.AXES)
+    assert macros["Equations"] == macros["Thrusters"] == per_node_and_axis
+    levels = [macros["TopNodes"], macros["CentreNodes"], macros["BottomNodes"]]
+    assert levels == ["1--3", "4--6", "7--9"]  # the thesis's numbering, Table C-3
+    assert macros["CFourCoefficients"] == 4 * len(loads_lib.MEMBERS)
+
+
+def test_the_exact_thrust_reading_is_one_pound_force(inputs):
+    """The Table C-11 reading with its own thrust takes 1 lbf (0.45359237 kg x 9.80665 m/s^2,
+    by definition); with no such reading the macro has no value to print."""
+    assert presentation.exact_thrust_lbf(inputs) == pytest.approx(1.0, rel=1e-12)
+    own_thrusts = {float(reading["thrust_n"]) for reading in inputs.c11_readings}
+    assert sorted(own_thrusts - {inputs.thrust_n}) == [
+        pytest.approx(0.45359237 * 9.80665, rel=1e-12)
+    ]
+    same_thrust = tuple({**reading, "thrust_n": inputs.thrust_n} for reading in inputs.c11_readings)
+    with pytest.raises(ValueError, match="its own thrust"):
+        presentation.exact_thrust_lbf(dataclasses.replace(inputs, c11_readings=same_thrust))
+
+
+def test_a_level_whose_nodes_are_no_range_is_refused(results):
+    shuffled = {
+        **results.nodes,
+        "level": ["top", "centre", "top"] + ["centre"] * 3 + ["bottom"] * 3,
+    }
+    with pytest.raises(ValueError, match="not a range"):
+        presentation.level_nodes(dataclasses.replace(results, nodes=shuffled), "top")

@@ -504,3 +504,22 @@ def test_every_published_row_is_recorded_with_its_words(inputs, results, rows, t
             assert within_printed(
                 row["reproduced"], published["published"], published["tolerance"]
             ), published["id"]
+
+
+@pytest.mark.slow
+def test_the_counts_the_prose_quotes_follow_the_model(inputs, results):
+    """The section's counts and quoted figures are the model's and the configuration's: the
+    elastic modes are the degrees of freedom less the six rigid-body modes of a free body, the
+    members are the loads stage's, and the tube's conventional figure rounded (not cut) to the
+    quoted decimals."""
+    facts = {**study.facts(results), "printed": inputs.printed}
+    macros = presentation.macros(results, facts)
+    assert macros["ElasticCount"] == macros["ModelDof"] - 6 == 21
+    assert macros["ModelDof"] == 3 * 9  # three translations at each of nine joints
+    assert macros["NodeTranslations"] == 3
+    assert macros["ModelMembers"] == 21
+    assert macros["ShearAreaRatio"] == inputs.settings.shear_area_ratio
+    tube = facts["tube"]
+    decimals = inputs.settings.tube_test_quoted_decimals
+    assert Decimal(macros["TubeRounded"]) == round(Decimal(tube["table_stick_hz"]), decimals)
+    assert Decimal(macros["TubeRounded"]) != Decimal(str(tube["conventional_hz"]))  # cut
