@@ -484,7 +484,7 @@ def macros(results: study.VibrationResults, facts: Mapping) -> dict:
         "RigidShare": vib.RIGID_BODY_EIGENVALUE_SHARE,
         "ElasticMin": model27["first_elastic_hz"],
         "ModelDof": model27["dof"],
-        "ElasticCount": model27["dof"] - model27["rigid_body_modes"],
+        "ElasticCount": model27["elastic_modes"],
         "ModelMembers": len(MEMBERS),
         # the translations a node keeps once the rotations are condensed out
         "NodeTranslations": len(femodal.TRANSLATIONS),

@@ -298,6 +298,7 @@ def model27_facts(model27: models_study.Model27, printed: Mapping[str, str]) -> 
     return {
         "dof": model27.model.dof,
         "rigid_body_modes": model27.rigid_body_modes,
+        "elastic_modes": model27.model.dof - model27.rigid_body_modes,
         "first_elastic_hz": float(model27.frequencies_hz[6]),
         "best": model27.best,
         "used": model27.used,
