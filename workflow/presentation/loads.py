@@ -18,7 +18,7 @@ from pipeline import figures, latex, ledger_text
 from pipeline.io import agreement, snap_round_off
 from pipeline.record import Recorder
 from pipeline.scoring import format_prediction
-from studies.loads import LoadsResults
+from studies.loads import LoadsInputs, LoadsResults
 from studies.loads_findings import NOTE_KINDS
 
 FORCE = "{:.4f}"
@@ -176,7 +176,7 @@ def envelope_figure(results: LoadsResults):
 FIGURES = {"figure_governing": governing_figure, "figure_envelope": envelope_figure}
 
 
-def exact_thrust_lbf(inputs) -> float:
+def exact_thrust_lbf(inputs: LoadsInputs) -> float:
     """The thrust, in lbf, of the one Table C-11 reading that takes a thrust other than the
     stage's (the thrust as exactly one pound-force)."""
     other = {float(r["thrust_n"]) for r in inputs.c11_readings} - {inputs.thrust_n}
