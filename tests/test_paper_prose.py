@@ -60,8 +60,13 @@ NUMBER_LIST = rf"{ONE_NUMBER}(?:(?:[\s~]*(?:--|-|,|and|to|or)[\s~]*)(?:{ONE_NUMB
 # The reports' designations (NASA TN D-3173, CR-165744, SP-8013), the years of citations and
 # decades (the 1960s).
 DESIGNATIONS = r"(?:TN\s*D-\d+|CR-\d+|SP-\d+|\b(?:19|20)\d\ds?\b)"
+# Names that hold a digit and state no quantity: the classical fourth-order Runge-Kutta method
+# (RK4) and the astronomical unit as the reference distance a solar flux is quoted at (1 AU).
+NAMED = r"\bRK4\b|\b1~AU\b"
 # An equation number in parentheses, as the sources cite them: (2.6), (A.15), (13), (E-18).
-EQUATION_NUMBER = r"\((?:[A-Z][.-]?)?\d+(?:[.-]\d+)?[a-z]?(?:(?:--|,\s*)(?:[A-Z][.-]?)?\d+(?:[.-]\d+)?[a-z]?)*\)"
+EQUATION_NUMBER = (
+    r"\((?:[A-Z][.-]?)?\d+(?:[.-]\d+)?[a-z]?(?:(?:--|,\s*)(?:[A-Z][.-]?)?\d+(?:[.-]\d+)?[a-z]?)*\)"
+)
 
 
 def prose(text: str) -> str:
@@ -70,9 +75,7 @@ def prose(text: str) -> str:
     text = re.sub(r"(?<!\\)%.*", "", text)
     for name in NOT_PROSE_ENVIRONMENTS:
         escaped = re.escape(name)
-        text = re.sub(
-            rf"\\begin\{{{escaped}\}}.*?\\end\{{{escaped}\}}", " ", text, flags=re.DOTALL
-        )
+        text = re.sub(rf"\\begin\{{{escaped}\}}.*?\\end\{{{escaped}\}}", " ", text, flags=re.DOTALL)
     text = re.sub(r"\$\$.*?\$\$|\$[^$]*\$|\\\(.*?\\\)|\\\[.*?\\\]", " ", text, flags=re.DOTALL)
     commands = "|".join(NAME_COMMANDS)
     text = re.sub(rf"\\(?:{commands})\*?(?:\[[^]]*\])?\{{[^}}]*\}}", " ", text)
@@ -81,6 +84,7 @@ def prose(text: str) -> str:
     text = re.sub(r"\\[A-Za-z@]+", " ", text)
     text = re.sub(rf"\b{NUMBERED}\.?[~\s]*{NUMBER_LIST}", " ", text)
     text = re.sub(DESIGNATIONS, " ", text)
+    text = re.sub(NAMED, " ", text)
     return re.sub(EQUATION_NUMBER, " ", text)
 
 
@@ -99,12 +103,14 @@ def test_the_prose_types_no_number(section):
 def test_a_typed_quantity_is_found():
     assert typed_numbers(r"The stick is 1000~m long, \DesignInGeometryStickLength{}.")
     assert typed_numbers(r"a spin of 12~rev/hr (Table~2-1)")
+    assert typed_numbers(r"the flux at 1.5~AU, integrated by RK45")
 
 
 def test_the_sources_numbering_is_not_a_quantity():
     text = (
         r"Equation~(2.6) and Eqs 2.3a--d, Table~5-3 (modes 7--21), Figures A-7 to A-10, "
         r"sec.~4.4, Appendix~C, nodes 1--3, NASA CR-165744 (1981), (A.15), $E = 110.2$~GPa, "
+        r"a fixed-step RK4, the flux at 1~AU, "
         r"\SizingStickMass{}"
     )
     assert typed_numbers(text) == []

@@ -247,6 +247,14 @@ def truss_width_eq_2_15_as_printed(
 
 
 LOAD_MODELS = ("thesis", "consistent")
+# A_s ~ 9 A_l: the stick's area as the thesis writes it for the truss (Eqs 2.10, 2.11)
+THESIS_AREA_RATIO = 9.0
+
+
+def rod_diameter_coefficient(buckling_safety_factor: float, area_ratio: float) -> float:
+    """8 n (2 kappa / sqrt 3): the factor of D_l^2 and D_d^2 in Eqs 2.22 and 2.26, for the
+    buckling safety factor n and the ratio kappa of the stick's area to one longeron's."""
+    return 8.0 * buckling_safety_factor * 2.0 * area_ratio / math.sqrt(3.0)
 
 
 def consistent_area_ratio(bays: int, phi_rad: float) -> float:
@@ -305,7 +313,7 @@ def truss_design(
             f"{spin_rad_s:.6g} rad/s, imperfection {basis.imperfection:.6g})"
         )
     if load_model == "thesis":
-        kappa = 9.0
+        kappa = THESIS_AREA_RATIO
         width = math.sqrt(2.0 * kappa * gyration)
         bays = integer_bay_count(segment_length_m, width, phi, bay_rounding)
     else:
@@ -317,11 +325,7 @@ def truss_design(
     # Q0 L^2 / (sqrt(3) H_s), and with I/A = D^2/8 for a thin-walled rod this gives
     # D_l^2 = 8 n (2 kappa / sqrt 3) ... ; kappa = 9 is the 72 sqrt(3) of Eqs 2.22 and 2.26.
     common = (
-        8.0
-        * basis.buckling_safety_factor
-        * 2.0
-        * kappa
-        / math.sqrt(3.0)
+        rod_diameter_coefficient(basis.buckling_safety_factor, kappa)
         * (1.0 + mass_ratio)
         * spin_rad_s**2
         * basis.radius_m

@@ -86,6 +86,20 @@ def number_tex(text: str) -> str:
     return body
 
 
+def number_range(values: Iterable[float]) -> str:
+    """The least and the greatest of ``values`` as a range the prose quotes ("1--15")."""
+    ordered = sorted(values)
+    return f"{number_tex(fmt(ordered[0]))}--{number_tex(fmt(ordered[-1]))}"
+
+
+def number_series(values: Iterable[float], conjunction: str = "and") -> str:
+    """``values`` in order as the prose lists them ("200, 250 and 500")."""
+    words = [number_tex(fmt(value)) for value in values]
+    if len(words) < 2:
+        return "".join(words)
+    return f"{', '.join(words[:-1])} {conjunction} {words[-1]}"
+
+
 def agreement(gap: float, scale: float) -> str:
     """:func:`pipeline.io.agreement` for the prose: "to round-off, below <bound>" when ``gap`` is
     round-off of quantities of size ``scale``, else "to <gap>" (two digits; the unit follows)."""

@@ -14,7 +14,7 @@ import pandas as pd
 
 from lss import sizing
 from pipeline import figures
-from pipeline.latex import number_tex, write_table
+from pipeline.latex import number_range, number_series, number_tex, write_table
 from pipeline.record import Recorder
 from pipeline.scoring import (
     bound_up,
@@ -515,6 +515,15 @@ def input_macros(results: SizingResults) -> dict:
         "SpecificStiffnessUsed": scientific(basis.specific_stiffness_m2_per_s2, 4),
         "SpecificStiffnessExact": scientific(results.unrounded_ratio, 5),
         "PrintedRatio": number_tex(f"{results.printed['s22_specific_stiffness']}"),
+        "PrintedTubeHMin": number_tex(results.printed["ch1_tube_H_1rev"]),
+        "PrintedThicknessIError": number_tex(results.printed["s24_thickness_I_error"]),
+        "PrintedNominalH": number_tex(results.printed["ch2_nominal_H"]),
+        "GridSpinRates": number_range(results.settings.spin_rates_rev_per_hr),
+        "GridSegmentLengths": number_series(results.settings.segment_lengths_m),
+        "YoungsModulusGPa": facts["youngs_modulus_gpa"],
+        "Density": facts["density_kg_per_m3"],
+        "ThicknessToleranceMm": facts["wall_thickness_tolerance_mm"],
+        "RodDiameterConstant": facts["rod_diameter_constant"],
         "AllowedErrorCm": basis.allowed_error_m * 100,
         "SpinRate": facts["spin_rate_rev_per_hr"],
         "SegmentLength": facts["design_length_m"],

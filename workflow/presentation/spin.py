@@ -9,6 +9,7 @@ ledger's in ``paper/ledger/spin.yaml``, the scored rows' notes in ``paper/notes/
 from __future__ import annotations
 
 from collections.abc import Mapping
+from datetime import datetime
 
 import numpy as np
 import pandas as pd
@@ -354,6 +355,29 @@ def macros(results: SpinResults) -> dict:
         "LeverFitRmsPct": facts["lever_fit_rms_pct"],
         "ShadowRows": facts["shadow_rows"],
         "RateMax": float(results.rates_rev_per_hr.max()),
+        **input_macros(results),
+    }
+
+
+def input_macros(results: SpinResults) -> dict:
+    """The configured inputs and the printed statements as the section quotes them."""
+    facts = results.facts
+    epoch = datetime.fromisoformat(facts["epoch"])
+    return {
+        "SegmentLength": facts["segment_length_m"],
+        "JointPct": facts["joint_pct"],
+        "AllowancePct": facts["allowance_pct"],
+        "DurationHr": facts["duration_hr"],
+        "StepsPerPeriod": facts["steps_per_period"],
+        "RateCount": facts["rates_count"],
+        "EpochTime": f"{epoch:%H:%M}",
+        "EpochDay": f"{epoch.day}~{epoch:%B}",
+        "EpochDate": f"{epoch.day}~{epoch:%B}~{epoch.year}",
+        "IxxRate": facts["ixx_key"],
+        "StepMismatchRates": latex.number_series(row["key"] for row in facts["step_mismatch"]),
+        "PrintedBudget": latex.number_tex(facts["printed_budget"]),
+        "PrintedMarginPct": latex.number_tex(facts["printed_margin_pct"]),
+        "PrintedInertiaRatio": latex.number_tex(facts["printed_inertia_ratio"]),
     }
 
 

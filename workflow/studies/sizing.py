@@ -677,6 +677,12 @@ def ledger_facts(inputs: SizingInputs, results: SizingResults) -> dict:
         "inputs": {key: block[key] for key in PERTURBED_INPUTS},
         "youngs_modulus_gpa": block["youngs_modulus_pa"] / 1e9,
         "density_kg_per_m3": block["density_kg_per_m3"],
+        "wall_thickness_tolerance_mm": 1000 * block["wall_thickness_tolerance_m"],
+        # the constant of Eqs 2.22 and 2.26 without its sqrt(3)
+        "rod_diameter_constant": sizing.rod_diameter_coefficient(
+            basis.buckling_safety_factor, sizing.THESIS_AREA_RATIO
+        )
+        / math.sqrt(3.0),
         "specific_stiffness_digits": block["specific_stiffness_significant_digits"],
         "variant_step_percent": 100 * block["variant_relative_step_1"],
         "joint_fraction_percent": 100 * block["joint_mass_fraction_1"],
