@@ -760,3 +760,15 @@ def test_write_frames_writes_every_csv_and_the_bodies_of_the_tabled_ones(tmp_pat
     assert (tmp_path / "data_only.csv").read_text().splitlines()[0] == "b"
     assert "2.25" in (tmp_path / "shown.tex").read_text()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["data_only.csv", "shown.csv", "shown.tex"]
+
+
+def test_number_range_quotes_the_least_and_the_greatest():
+    assert latex.number_range([3.0, 1.0, 15.0, 7.0]) == "1--15"
+    assert latex.number_range([0.5, 12000.0]) == r"0.5--\ensuremath{1.2\times10^{4}}"
+
+
+def test_number_series_lists_in_order_with_a_conjunction():
+    assert latex.number_series([200.0, 250.0, 500.0]) == "200, 250 and 500"
+    assert latex.number_series([13.0]) == "13"
+    assert latex.number_series([1, 2], conjunction="or") == "1 or 2"
+    assert latex.number_series([]) == ""

@@ -282,3 +282,13 @@ def test_nominal_deflection_widths_follow_the_closed_form_scalings():
         BASIS, [w1], [250.0], [BASIS.load_margin], ["single_update"]
     )
     assert row[0]["H_m"] == sizing.design_tube(nominal, w1, 250.0, "single_update").H_m
+
+
+def test_rod_diameter_coefficient_is_the_theses_72_sqrt3():
+    """Eqs 2.22 and 2.26 print 72 sqrt(3) for n = 1.5 and A_s = 9 A_l; it scales with both."""
+    coefficient = sizing.rod_diameter_coefficient(1.5, sizing.THESIS_AREA_RATIO)
+    assert coefficient == pytest.approx(72 * math.sqrt(3), rel=1e-12)
+    assert sizing.rod_diameter_coefficient(3.0, sizing.THESIS_AREA_RATIO) == pytest.approx(
+        2 * coefficient, rel=1e-12
+    )
+    assert sizing.rod_diameter_coefficient(1.5, 18.0) != pytest.approx(coefficient)

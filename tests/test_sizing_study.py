@@ -363,3 +363,25 @@ def test_printed_unit_is_one_in_the_last_printed_digit():
     assert study.printed_unit("80") == 1.0
     assert study.printed_unit("0.545") == pytest.approx(1e-3, rel=1e-15)
     assert float(printed_decimal("7.724e7")) == 7.724e7
+
+
+def test_the_quoted_inputs_and_statements_follow_the_block_and_the_printed_rows(results):
+    """The section's configured and printed numbers are the block's and the published rows'."""
+    quoted = presentation.input_macros(results)
+    assert quoted["GridSpinRates"] == (
+        f"{min(BLOCK['spin_rates_rev_per_hr']):g}--{max(BLOCK['spin_rates_rev_per_hr']):g}"
+    )
+    lengths = [f"{length:g}" for length in BLOCK["segment_lengths_m"]]
+    assert quoted["GridSegmentLengths"] == ", ".join(lengths[:-1]) + " and " + lengths[-1]
+    assert quoted["YoungsModulusGPa"] == pytest.approx(BLOCK["youngs_modulus_pa"] * 1e-9)
+    assert quoted["Density"] == BLOCK["density_kg_per_m3"]
+    assert quoted["ThicknessToleranceMm"] == pytest.approx(
+        BLOCK["wall_thickness_tolerance_m"] * 1e3
+    )
+    # Eqs 2.22 and 2.26 print 72 sqrt(3) at n_b = 1.5
+    assert quoted["RodDiameterConstant"] == pytest.approx(
+        72 * BLOCK["buckling_safety_factor_1"] / 1.5
+    )
+    assert quoted["PrintedTubeHMin"] == PRINTED["ch1_tube_H_1rev"]
+    assert quoted["PrintedThicknessIError"] == PRINTED["s24_thickness_I_error"]
+    assert quoted["PrintedNominalH"] == PRINTED["ch2_nominal_H"]

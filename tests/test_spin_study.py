@@ -245,3 +245,22 @@ def test_the_rules_pass_exactly_the_sizing_keys_the_study_reads():
     layout = ReadRecorder(SIZING)
     study.build_stability_inputs(layout, {"members": {}}, {"spin_rate_rev_per_hr": 12.0})
     assert layout.read == set(STABILITY_SIZING_KEYS)
+
+
+def test_the_quoted_inputs_and_statements_follow_the_config_and_the_printed_rows(results):
+    """The section's configured and printed numbers are the block's and the published rows'."""
+    quoted = presentation.input_macros(results)
+    assert quoted["SegmentLength"] == BLOCK["appendix_b_segment_length_m"]
+    assert quoted["DurationHr"] == pytest.approx(BLOCK["duration_hr"])
+    assert quoted["StepsPerPeriod"] == BLOCK["steps_per_spin_period"]
+    assert quoted["RateCount"] == len(BLOCK["spin_rates_rev_per_hr"])
+    assert quoted["JointPct"] == pytest.approx(100 * SIZING["joint_mass_fraction_1"])
+    assert quoted["AllowancePct"] == pytest.approx(100 * BLOCK["other_sources_allowance_1"])
+    assert quoted["EpochTime"] == BLOCK["epoch_utc"][11:16]
+    assert quoted["EpochDate"].endswith(BLOCK["epoch_utc"][:4])
+    assert quoted["PrintedBudget"] == PRINTED["budget-deg-week"]
+    assert quoted["PrintedMarginPct"] == PRINTED["margin-pct"]
+    assert quoted["PrintedInertiaRatio"] == PRINTED["inertia-ratio"]
+    # the rows the section names are those whose printed entries the search finds broken
+    assert f"b-ixx-{quoted['IxxRate']}" in PRINTED
+    assert [row["key"] for row in results.facts["step_mismatch"]] == [quoted["StepMismatchRates"]]
