@@ -64,6 +64,9 @@ DESIGNATIONS = r"(?:TN\s*D-\d+|CR-\d+|SP-\d+|\b(?:19|20)\d\ds?\b)"
 ALLOY_SERIES = r"\b[1-8]000-series\b"
 # A reciprocal unit after its quantity (a growth rate in 1/s): the 1 is the unit's, no quantity.
 RECIPROCAL_UNIT = r"(?<=~)1/s\b"
+# Names that hold a digit and state no quantity: the classical fourth-order Runge-Kutta method
+# (RK4) and the astronomical unit as the reference distance a solar flux is quoted at (1 AU).
+NAMED = r"\bRK4\b|\b1~AU\b"
 # An equation number in parentheses, as the sources cite them: (2.6), (A.15), (13), (E-18).
 ONE_EQUATION = r"(?:[A-Z][.-]?)?\d+(?:[.-]\d+)?[a-z]?"
 EQUATION_NUMBER = rf"\({ONE_EQUATION}(?:(?:--|,\s*){ONE_EQUATION})*\)"
@@ -86,6 +89,7 @@ def prose(text: str) -> str:
     text = re.sub(DESIGNATIONS, " ", text)
     text = re.sub(ALLOY_SERIES, " ", text)
     text = re.sub(RECIPROCAL_UNIT, " ", text)
+    text = re.sub(NAMED, " ", text)
     return re.sub(EQUATION_NUMBER, " ", text)
 
 
@@ -106,6 +110,7 @@ def test_a_typed_quantity_is_found():
     assert typed_numbers(r"a spin of 12~rev/hr (Table~2-1)")
     assert typed_numbers(r"a 1000-foot boom of 6000-series alloy")
     assert typed_numbers(r"a growth rate of 0.5~1/s")
+    assert typed_numbers(r"the flux at 1.5~AU, integrated by RK45")
 
 
 def test_the_sources_numbering_is_not_a_quantity():
@@ -113,6 +118,6 @@ def test_the_sources_numbering_is_not_a_quantity():
         r"Equation~(2.6) and Eqs 2.3a--d, Table~5-3 (modes 7--21), Figures A-7 to A-10, "
         r"sec.~4.4, the matrix equation D-2, Appendix~C, nodes 1--3, NASA CR-165744 (1981), "
         r"(A.15), $E = 110.2$~GPa, \SizingStickMass{} of a 1000-series foil, "
-        r"\VibrationFreeGrowth~1/s"
+        r"\VibrationFreeGrowth~1/s, a fixed-step RK4, the flux at 1~AU"
     )
     assert typed_numbers(text) == []
