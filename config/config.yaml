@@ -70,6 +70,9 @@ spin:
   precession_source: published  # published: Appendix B's 24-h precession (seed 000 App. B) | model: this stage's first-principles model
   spin_rates_rev_per_hr: [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0]  # seed 000 App. B rows
   pointing_requirement_deg: 1.0  # seed 000 sec. 1.1: spin axis within one degree
+  # I_zz/I_xx and I_zz/I_yy desired of a large flexible spinner (seed 000 ch. 6: "values of 2
+  # or greater are desirable"); the report quotes it beside the designed structure's ratios.
+  desired_inertia_ratio_1: 2.0
   other_sources_allowance_1: 0.2  # seed 000 sec. 3.1: 20 % for sources other than solar pressure and gravity gradient
   budget_rule: divide  # divide: share * (1 + 0.2) <= 1 deg (gives the printed 0.83); subtract: 1 deg * (1 - 0.2) = 0.80 (assumption, the other reading)
   attitude_adjustment_interval_days: 7.0  # seed 000 sec. 3.1: attitude adjusted once per week

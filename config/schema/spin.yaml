@@ -5,6 +5,7 @@ required:
   - precession_source
   - spin_rates_rev_per_hr
   - pointing_requirement_deg
+  - desired_inertia_ratio_1
   - other_sources_allowance_1
   - budget_rule
   - attitude_adjustment_interval_days
@@ -46,6 +47,7 @@ properties:
     minItems: 1
     items: {type: number, exclusiveMinimum: 0, maximum: 600}
   pointing_requirement_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
+  desired_inertia_ratio_1: {type: number, minimum: 1}
   other_sources_allowance_1: {type: number, minimum: 0, exclusiveMaximum: 1}
   budget_rule: {enum: [divide, subtract]}
   attitude_adjustment_interval_days: {type: number, exclusiveMinimum: 0, maximum: 365}

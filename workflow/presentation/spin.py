@@ -378,6 +378,7 @@ def input_macros(results: SpinResults) -> dict:
         "PrintedBudget": latex.number_tex(facts["printed_budget"]),
         "PrintedMarginPct": latex.number_tex(facts["printed_margin_pct"]),
         "PrintedInertiaRatio": latex.number_tex(facts["printed_inertia_ratio"]),
+        "DesiredInertiaRatio": f"{facts['desired_inertia_ratio']:g}",
     }
 
 

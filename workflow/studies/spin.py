@@ -92,6 +92,8 @@ class SpinInputs:
     integration_max_evaluations: int
     # the selection
     requirement_deg: float
+    # the ratios I_zz/I_xx, I_zz/I_yy the conclusions desire of a large flexible spinner
+    desired_inertia_ratio_1: float
     other_sources_allowance_1: float
     budget_rule: str
     precession_source: str
@@ -149,6 +151,7 @@ def build_inputs(block: Mapping, sizing: Mapping, printed: Mapping[str, str]) ->
         integration_rtol_1=block["integration_rtol_1"],
         integration_max_evaluations=block["integration_max_evaluations"],
         requirement_deg=block["pointing_requirement_deg"],
+        desired_inertia_ratio_1=block["desired_inertia_ratio_1"],
         other_sources_allowance_1=block["other_sources_allowance_1"],
         budget_rule=block["budget_rule"],
         precession_source=block["precession_source"],
@@ -649,6 +652,7 @@ def ledger_facts(inputs: SpinInputs, parts: Mapping) -> dict:
         "printed_budget": inputs.printed["budget-deg-week"],
         "printed_margin_pct": inputs.printed["margin-pct"],
         "printed_inertia_ratio": inputs.printed["inertia-ratio"],
+        "desired_inertia_ratio": inputs.desired_inertia_ratio_1,
         "joint_factor": 1 + inputs.joint_mass_fraction_1,
         "closed_ends": inputs.closed_ends,
         "budget_rule": inputs.budget_rule,
