@@ -15,7 +15,7 @@ import pytest
 
 from lss import booms
 from lss import booms_study as case_study
-from pipeline import ledger_text
+from pipeline import ledger_text, parallel
 from pipeline.configcheck import load_config_file
 from pipeline.record import Recorder
 from pipeline.scoring import check_prediction, format_prediction, rounds_to_printed
@@ -343,10 +343,11 @@ def test_a_fact_the_study_did_not_compute_is_an_error(cheap_facts):
 
 @pytest.fixture(scope="module")
 def results(inputs):
-    return study.run(inputs)
+    """The whole stage at its shipped inputs, its independent solves side by side as the
+    stage's job runs them."""
+    return study.run(inputs, runner=parallel.run_side_by_side)
 
 
-@pytest.mark.slow
 def test_every_scored_row_is_printed_or_its_ledger_prediction_holds(results):
     rows = presentation.scored_values(results)
     assert {key for key, *_ in rows} == set(PUB)
@@ -359,7 +360,6 @@ def test_every_scored_row_is_printed_or_its_ledger_prediction_holds(results):
             assert rounds_to_printed(value, PRINTED[key]), (key, value)
 
 
-@pytest.mark.slow
 def test_the_recorder_takes_the_stages_rows_and_entries(results, tmp_path):
     facts = {**results.facts, "printed": PRINTED}
     recorder = Recorder([{"id": key} for key in PUB])
@@ -373,7 +373,6 @@ def test_the_recorder_takes_the_stages_rows_and_entries(results, tmp_path):
     assert (tmp_path / "reproduced.csv").read_text().count("\n") == len(PUB) + 1
 
 
-@pytest.mark.slow
 def test_headline_against_independent_computations(results):
     headline = presentation.headline(results)
     radius_km, altitude_km = BLOCK["earth_radius_km"], BLOCK["altitude_km"]
@@ -395,7 +394,6 @@ def test_headline_against_independent_computations(results):
     )
 
 
-@pytest.mark.slow
 def test_sweeps_and_searches_cover_the_configured_grids(results):
     sweeps = BLOCK["sweeps"]
     lengths = sorted({row["value"] for row in results.sweep_rows if row["parameter"] == "length_m"})
@@ -418,7 +416,6 @@ def test_sweeps_and_searches_cover_the_configured_grids(results):
     assert all(b > a for a, b in itertools.pairwise(ratios))
 
 
-@pytest.mark.slow
 def test_macros_and_switches_quote_the_tables(results):
     values = presentation.macros(results)
     switches = presentation.switches(results)
