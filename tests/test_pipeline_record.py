@@ -119,3 +119,22 @@ def test_recording_writes_nothing_when_the_block_raises(tmp_path):
 def test_printed_values_are_the_published_texts_by_id():
     rows = [{"id": "a-one", "published": "1,204"}, {"id": "a-two", "published": "-0.5"}]
     assert printed_values(rows) == {"a-one": "1,204", "a-two": "-0.5"}
+
+
+def test_scored_rows_carry_their_notes_and_predictions(tmp_path):
+    recorder = Recorder(PUBLISHED)
+    rows = [
+        {"id": "a-one", "reproduced": 1.0, "ledger": "", "prediction": None},
+        {"id": "a-two", "reproduced": -2.0, "ledger": "led-x", "prediction": ("negated",)},
+    ]
+    recorder.scored_rows(rows, {"a-two": "sign dropped"}, lambda p: "" if p is None else p[0])
+    recorder.findings({"led-x": ENTRY, "led-unused": ENTRY}, ["led-x"])
+    outputs = Outputs(tmp_path)
+    recorder.write(outputs.reproduced, outputs.ledger)
+    written = {row["id"]: row for row in read_reproduced_rows(outputs.reproduced)}
+    assert written["a-one"]["note"] == "" and written["a-one"]["prediction"] == ""
+    assert written["a-two"]["note"] == "sign dropped"
+    assert written["a-two"]["prediction"] == "negated"
+    assert [entry["id"] for entry in json.loads(outputs.ledger.read_text())] == ["led-x"]
+    with pytest.raises(RecordError, match="recorded twice"):
+        recorder.findings({"led-x": ENTRY})

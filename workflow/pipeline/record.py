@@ -84,6 +84,34 @@ class Recorder:
             )
         self._findings[id] = {"id": id, **fields}
 
+    def scored_rows(
+        self,
+        rows: Iterable[Mapping],
+        notes: Mapping[str, str],
+        prediction_spec=None,
+    ) -> None:
+        """Record a study's scored rows (dicts with ``id``, ``reproduced``, ``ledger`` and
+        ``prediction``), each with its note (none if ``notes`` has no entry for it); a
+        prediction the study states as data is turned into the scorer's spec by
+        ``prediction_spec``."""
+        for row in rows:
+            prediction = row["prediction"]
+            self.value(
+                row["id"],
+                row["reproduced"],
+                note=notes.get(row["id"], ""),
+                ledger=row["ledger"],
+                prediction=prediction if prediction_spec is None else prediction_spec(prediction),
+            )
+
+    def findings(
+        self, entries: Mapping[str, Mapping[str, str]], ids: Iterable[str] | None = None
+    ) -> None:
+        """Record the ledger ``entries`` (ledger id -> fields), those of ``ids`` in that order,
+        or all of them."""
+        for ledger_id in entries if ids is None else ids:
+            self.finding(ledger_id, **entries[ledger_id])
+
     def write(self, reproduced_path: str | os.PathLike, ledger_path: str | os.PathLike) -> None:
         """Write ``reproduced.csv`` and ``ledger.json`` once every named ledger entry exists."""
         dangling = sorted(

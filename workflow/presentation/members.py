@@ -328,16 +328,8 @@ def record(
     ledger: Mapping[str, Mapping[str, str]],
 ) -> None:
     """Hand the scored rows (with their notes) and the ledger entries to the recorder."""
-    for row in results.scored:
-        recorder.value(
-            row["id"],
-            row["reproduced"],
-            note=notes.get(row["id"], ""),
-            ledger=row["ledger"],
-            prediction=prediction_spec(row["prediction"]),
-        )
-    for ledger_id, fields in ledger.items():
-        recorder.finding(ledger_id, **fields)
+    recorder.scored_rows(results.scored, notes, prediction_spec)
+    recorder.findings(ledger)
 
 
 def text_facts(results: MembersResults) -> dict:

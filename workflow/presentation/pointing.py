@@ -292,13 +292,5 @@ def record(
     ledger: Mapping[str, Mapping[str, str]],
 ) -> None:
     """The scored rows (with their notes) and the ledger entries, in the order computed."""
-    for row in results.scored:
-        recorder.value(
-            row["id"],
-            row["reproduced"],
-            note=notes.get(row["id"], ""),
-            ledger=row["ledger"],
-            prediction=row["prediction"],
-        )
-    for key in LEDGER_IDS:
-        recorder.finding(key, **ledger[key])
+    recorder.scored_rows(results.scored, notes)
+    recorder.findings(ledger, LEDGER_IDS)
