@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import importlib.util
 import json
-import math
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -12,8 +11,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from lss.units import rev_per_hr_to_rad_s
 from pipeline.io import SIGNIFICANT_DIGITS
+from tests.members_fixture import stick_fixture
 from tests.published import published
 from tests.snakemake_rules import rule_table
 
@@ -22,43 +21,6 @@ ROOT = Path(__file__).resolve().parents[1]
 OUTPUTS = {
     k: v.removeprefix("results/members/") for k, v in rule_table()["members"]["output"].items()
 }
-
-
-def stick_fixture():
-    """stick_design.json as the sizing stage writes it, with the thesis's sec. 4.2 numbers
-    (tube 6.452 m x 0.381 mm, 11,753 kg; truss 15.46 m, 28 bays, 6.943/3.711 cm, 1191 kg),
-    0.82 kg/m of antenna elements (sec. 2), m_s = 12,573 kg (sec. 4.4.4), 12 rev/hr, R = 577.35 m.
-    """
-    t = 0.381e-3
-    h, dl, dd, hs = 6.452, 6.943e-2, 3.711e-2, 15.46
-    a_l = math.pi * dl * t
-    return {
-        "spin_rate_rad_s": rev_per_hr_to_rad_s(12.0),
-        "segment_length_m": 250.0,
-        "stick_length_m": 1000.0,
-        "radius_m": 577.35,
-        "element_mass_per_length_kg_per_m": 0.82,
-        "tube": {
-            "H_m": h,
-            "t_m": t,
-            "mass_kg": 11753.0,
-            "A_m2": math.pi * h * t,
-            "I_m4": math.pi * h**3 * t / 8,
-        },
-        "truss": {
-            "H_m": hs,
-            "bays": 28,
-            "phi_deg": 30.0,
-            "D_longeron_m": dl,
-            "D_diagonal_m": dd,
-            "t_m": t,
-            "mass_kg": 1191.0,
-            "A_m2": 9 * a_l,
-            "I_m4": a_l * hs**2 / 2,
-        },
-        "design": "tube",
-        "stick_mass_kg": 12573.0,
-    }
 
 
 def loads_fixture(with_alternative):
