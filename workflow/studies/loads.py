@@ -11,7 +11,6 @@ No file I/O, no LaTeX, no plotting.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -530,7 +529,7 @@ def run(inputs: LoadsInputs) -> LoadsResults:
     )
     solved = loads_findings.Solved(
         model=model,
-        **{name.name: getattr(tables, name.name) for name in dataclasses.fields(tables)},
+        tables=tables,
         influence=enumeration.influence,
         enumeration=enumeration,
         c11=c11,

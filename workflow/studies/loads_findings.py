@@ -25,7 +25,7 @@ from studies.loads_interface import THESIS_CASE_ROWS
 from studies.loads_readings import FeReadings, HandReadings, SuperpositionReadings
 
 if TYPE_CHECKING:  # studies.loads imports this module
-    from studies.loads import ThrusterEnumeration
+    from studies.loads import NumericTables, ThrusterEnumeration
 
 # round-off of an exact zero of a scored value (N or a ratio of order one)
 SCORED_ZERO = 1e-12
@@ -80,20 +80,7 @@ class Solved:
     """The model's solutions the findings read (forces in N, tension positive)."""
 
     model: loads_lib.NineMassModel
-    case6: loads_symbolic.SymbolicCase
-    case3: loads_symbolic.SymbolicCase
-    loads6: np.ndarray
-    loads3: np.ndarray
-    loads3_nodal: np.ndarray
-    forces6: np.ndarray
-    forces3: np.ndarray
-    forces3_nodal: np.ndarray
-    fe6: np.ndarray
-    fe3: np.ndarray
-    fe_gap: float
-    force_scale: float
-    reaction_gap: float
-    load_scale: float
+    tables: NumericTables  # the symbolic derivation and the numeric tables C-5 to C-10
     influence: np.ndarray
     enumeration: ThrusterEnumeration
     c11: dict
@@ -214,20 +201,20 @@ def _geometry_rows(scores, inputs, model):
 
 def _symbolic_rows(scores, solved):
     """Tables C-2, C-4 and C-8 coefficient by coefficient, and Eq. C.10's one-way cases."""
-    for table, case in (("C2", solved.case6), ("C8", solved.case3)):
+    for table, case in (("C2", solved.tables.case6), ("C8", solved.tables.case3)):
         for i in range(loads_lib.N_NODES):
             for k, axis in enumerate(loads_lib.AXES):
                 for name, value in loads_symbolic.coefficients(case.loads[i, k]).items():
                     rid = f"{table}_n{i + 1}_F{axis}_{name}"
                     scores.put(rid, float(value), "exact_coefficient", exact=sp.sstr(value))
     for j in range(loads_lib.N_MEMBERS):
-        for name, value in loads_symbolic.coefficients(solved.case6.forces[j]).items():
+        for name, value in loads_symbolic.coefficients(solved.tables.case6.forces[j]).items():
             scores.put(
                 f"C4_P{j + 1}_{name}", float(value), "exact_coefficient", exact=sp.sstr(value)
             )
     # Eq. C.10: the worst compression per member type for thrusters that fire one way only
     kinds = loads_lib.member_types()
-    one_way = loads_symbolic.one_way_compression(solved.case6.forces)
+    one_way = loads_symbolic.one_way_compression(solved.tables.case6.forces)
     one_way_min = {
         kind: min(
             sum(float(term) for term in one_way[j + 1].values())
@@ -246,15 +233,15 @@ def _symbolic_rows(scores, solved):
 def _numeric_rows(scores, solved, fe, hand):
     """Tables C-5, C-9 (nodal loads), C-6 and C-10 (member loads), with the readings."""
     for table, loads, note in (
-        ("C5", solved.loads6, "point6_nodal"),
-        ("C9", solved.loads3_nodal, "point3_nodal"),
+        ("C5", solved.tables.loads6, "point6_nodal"),
+        ("C9", solved.tables.loads3_nodal, "point3_nodal"),
     ):
         for i in range(loads_lib.N_NODES):
             for k, axis in enumerate(loads_lib.AXES):
                 scores.put(f"{table}_n{i + 1}_F{axis}", loads[i, k], note)
-    fe_used = fe.forces[fe.best] if fe.reproduces_all else (solved.fe6, solved.fe3)
+    fe_used = fe.forces[fe.best] if fe.reproduces_all else (solved.tables.fe6, solved.tables.fe3)
     for j in range(loads_lib.N_MEMBERS):
-        scores.put(f"C6_conv_P{j + 1}", solved.forces6[j], "equilibrium")
+        scores.put(f"C6_conv_P{j + 1}", solved.tables.forces6[j], "equilibrium")
         scores.put(f"C6_fe_P{j + 1}", fe_used[0][j], "fe")
         scores.put(f"C10_P{j + 1}", fe_used[1][j], "fe_point3")
     if hand.reproduces_all:
@@ -296,7 +283,7 @@ def _explain_table_c4(scores, inputs, solved) -> dict:
     for rid in wrong:
         member, name = int(rid.split("_")[1][1:]), rid.split("_")[2]
         exact, typo = scores.value(rid), float(printed[rid])
-        coefficients = loads_symbolic.coefficients(solved.case6.forces[member - 1])
+        coefficients = loads_symbolic.coefficients(solved.tables.case6.forces[member - 1])
         load_of = {"Tx": thrust, "Ty": thrust, "Tz": thrust, "W": 0.0}
         with_typo = (
             sum(float(value) * load_of[name] for name, value in coefficients.items())
@@ -310,7 +297,7 @@ def _explain_table_c4(scores, inputs, solved) -> dict:
                 "printed_form": inputs.printed_forms[rid],
                 "exact_form": scores.rows[rid]["note_facts"]["exact"],
                 "with_printed_n": with_typo,
-                "exact_n": float(solved.forces6[member - 1]),
+                "exact_n": float(solved.tables.forces6[member - 1]),
                 "c6_printed": c6_printed,
             }
         )
@@ -386,12 +373,12 @@ def _point3_directions(printed, solved) -> dict:
         )
 
     return {
-        "c9_gap_table_signs_n": max_gap_nodal("C9_", solved.loads3_nodal),
-        "c9_gap_text_signs_n": max_gap_nodal("C9_", solved.loads3),
-        "c10_gap_text_signs_n": max_gap_members("C10_P", solved.fe3),
-        "c10_gap_table_signs_n": max_gap_members("C10_P", solved.forces3_nodal),
-        "p4_text_signs_n": float(solved.fe3[3]),
-        "p4_table_signs_n": float(solved.forces3_nodal[3]),
+        "c9_gap_table_signs_n": max_gap_nodal("C9_", solved.tables.loads3_nodal),
+        "c9_gap_text_signs_n": max_gap_nodal("C9_", solved.tables.loads3),
+        "c10_gap_text_signs_n": max_gap_members("C10_P", solved.tables.fe3),
+        "c10_gap_table_signs_n": max_gap_members("C10_P", solved.tables.forces3_nodal),
+        "p4_text_signs_n": float(solved.tables.fe3[3]),
+        "p4_table_signs_n": float(solved.tables.forces3_nodal[3]),
     }
 
 
@@ -567,12 +554,12 @@ def _facts(inputs, scores, solved, explained, readings) -> dict:
         "symbolic": symbolic,
         "directions": _point3_directions(printed, solved),
         "c5": {"count": c5["count"], "parts": c5["parts"]},
-        "c9_n5_fy_exact_n": float(solved.loads3_nodal[4, 1]),
+        "c9_n5_fy_exact_n": float(solved.tables.loads3_nodal[4, 1]),
         "c5_n4_fy_wrong": c5["n4_fy_wrong"],
         "hand": readings["hand"],
         "p5": {
-            "exact_n": float(solved.forces6[4]),
-            "stiffness_n": float(solved.fe6[4]),
+            "exact_n": float(solved.tables.forces6[4]),
+            "stiffness_n": float(solved.tables.fe6[4]),
             # Table C-4's printed form of P5 evaluated at T (the spin term W is 0 there)
             "printed_form_n": sum(
                 float(printed[f"C4_P5_{load}"]) * (thrust if load != "W" else 0.0)
@@ -587,10 +574,10 @@ def _facts(inputs, scores, solved, explained, readings) -> dict:
             ],
             "count": len(fe_wrong),
             "worst_n": fe_listing_max,
-            "gap_n": solved.fe_gap,
-            "force_scale_n": solved.force_scale,
-            "reaction_gap_n": solved.reaction_gap,
-            "load_scale_n": solved.load_scale,
+            "gap_n": solved.tables.fe_gap,
+            "force_scale_n": solved.tables.force_scale,
+            "reaction_gap_n": solved.tables.reaction_gap,
+            "load_scale_n": solved.tables.load_scale,
         },
         "c11": {
             **readings["c11"],
@@ -635,8 +622,8 @@ def score(
     recorded = ["loads-c4-coefficients"] if c4["count"] else []
     symbolic = {}
     for table, numeric, nodal, ledger in (
-        ("C2", "C5", solved.loads6, "loads-c2-coefficients"),
-        ("C8", "C9", solved.loads3_nodal, "loads-c8-coefficients"),
+        ("C2", "C5", solved.tables.loads6, "loads-c2-coefficients"),
+        ("C8", "C9", solved.tables.loads3_nodal, "loads-c8-coefficients"),
     ):
         symbolic[table] = _explain_symbolic_table(scores, inputs, table, numeric, nodal, ledger)
         if symbolic[table]["count"]:
