@@ -767,6 +767,10 @@ def test_the_snakefile_loads_through_build_config():
     assert text.index("build_config(") < text.index('include: "workflow/rules/common.smk"')
 
 
+# What a refusal may cost: Snakemake's start, the configuration read and checked, no more.
+REFUSAL_CPU_S = 3.0
+
+
 def _run_snakemake(project, case, config_text, override_text, given, extra=()):
     before = _tree(project / "results")
     with _Given(project, config_text, override_text, given) as setup:
@@ -779,9 +783,11 @@ def _run_snakemake(project, case, config_text, override_text, given, extra=()):
     assert "Traceback" not in text, f"{case}: a traceback:\n{text[-3000:]}"
     assert "Job stats" not in text and "Select jobs" not in text, f"{case}: jobs were planned"
     assert _tree(project / "results") == before, f"{case}: results/ changed"
-    # CPU time, not wall time: the build machine is shared
+    # CPU time, not wall time: the build machine is shared. Snakemake's own start is 1.0-1.5
+    # CPU-s alone and up to 2.2 inside the whole slow suite; that no rule was parsed into a plan
+    # is what the output assertions above check, this bounds the refusal's cost.
     cpu = after.ru_utime + after.ru_stime - usage.ru_utime - usage.ru_stime
-    assert cpu < 2.0, f"{case}: Snakemake spent {cpu:.2f} CPU-s before refusing"
+    assert cpu < REFUSAL_CPU_S, f"{case}: Snakemake spent {cpu:.2f} CPU-s before refusing"
     return text, ran
 
 
